@@ -1,0 +1,254 @@
+"""`igl`: the command line, the project's composition root.
+
+Each subcommand wires the layers it needs and imports them lazily, so that
+`igl --help` stays instant.  Results go to stdout, diagnostics to stderr;
+`-` reads a program from standard input everywhere a file is taken.
+
+Exit codes: 0 success, 1 errors in the input, 2 usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from interpreter.signature import Signature
+    from interpreter.syntax import Parsed
+
+EXAMPLES = {
+    "check": "igl check corpus/programs/getcoffee.ig\n  cat prog.ig | igl check -",
+    "fmt": "igl fmt --canonical corpus/programs/getcoffee.ig\n  igl fmt --check prog.ig   # exit 1 if not canonical",
+    "graph": "igl graph --format dot corpus/programs/getcoffee.ig | dot -Tpng > g.png\n"
+             "  igl graph --format mermaid prog.ig",
+    "trace": "igl trace corpus/programs/getcoffee.ig --input 1,1,1",
+    "schema": "igl schema > program.schema.json",
+}
+
+
+def _parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="igl",
+        description="Teach a mobile robot a task by talking to it: the Instruction Graph Language tools.",
+        epilog="examples:\n  " + "\n  ".join(EXAMPLES.values())
+        + "\n\nRun 'igl COMMAND --help' for a command's options.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    sub = top.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    def command(name: str, help_text: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help_text, description=help_text,
+                              epilog=f"example:\n  {EXAMPLES[name]}",
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    p = command("check", "Check programs: syntax, validity, typing against the robot's signature, warnings.")
+    p.add_argument("files", nargs="+", metavar="FILE", help="program files ('-' for stdin)")
+    p.add_argument("--signature", metavar="FILE", help="a robot signature file (default: the TurtleBot)")
+    p.add_argument("--json", action="store_true", help="print the diagnostics as one JSON object")
+    p.set_defaults(run=_check)
+
+    p = command("fmt", "Print a program in canonical form.")
+    p.add_argument("file", metavar="FILE", help="program file ('-' for stdin)")
+    p.add_argument("--canonical", action="store_true",
+                   help="also renumber vertices 1..n depth-first from the start (then before else)")
+    p.add_argument("--check", action="store_true",
+                   help="print nothing; exit 1 if the file is not already in this form")
+    p.set_defaults(run=_fmt)
+
+    p = command("graph", "Export a program's graph as Graphviz DOT, Mermaid or JSON.")
+    p.add_argument("file", metavar="FILE", help="program file ('-' for stdin)")
+    p.add_argument("--format", choices=("dot", "mermaid", "json"), default="dot")
+    p.set_defaults(run=_graph)
+
+    p = command("trace", "Run the paper's abstract machine, printing each configuration and rule.")
+    p.add_argument("file", metavar="FILE", help="program file ('-' for stdin)")
+    p.add_argument("--input", default="", metavar="BITS",
+                   help="the condition inputs I, e.g. 1,0,1 (also true/false, yes/no)")
+    p.add_argument("--max-steps", type=int, default=10_000, metavar="N",
+                   help="stop after N steps (a goto loop never ends on its own; default 10000)")
+    p.set_defaults(run=_trace)
+
+    p = command("schema", "Print the JSON Schema of a program's JSON form.")
+    p.set_defaults(run=_schema)
+    return top
+
+
+# -- helpers ---------------------------------------------------------------------
+def _load(path: str) -> Parsed:
+    from interpreter.syntax import parse_source, read_text
+
+    name = "<stdin>" if path == "-" else path
+    return parse_source(read_text(path), name)
+
+
+def _signature(path: str | None) -> Signature:
+    from interpreter.signature import load_signature, turtlebot
+
+    return load_signature(path) if path else turtlebot()
+
+
+def _valid_or_exit(parsed: Parsed) -> None:
+    from interpreter.diagnostics import IGLError
+    from interpreter.statics import valid
+
+    errors = valid(parsed.program, parsed.source_map)
+    if errors:
+        raise IGLError(errors, parsed.text, parsed.filename)
+
+
+# -- commands --------------------------------------------------------------------
+def _check(args: argparse.Namespace) -> int:
+    from interpreter.diagnostics import IGLError
+    from interpreter.statics import check
+
+    signature = _signature(args.signature)
+    failed = False
+    report: dict[str, object] = {}
+    for path in args.files:
+        try:
+            parsed = _load(path)
+        except IGLError as err:
+            failed = True
+            report[path] = {"ok": False, "diagnostics": [d.to_dict() for d in err.diagnostics]}
+            if not args.json:
+                print(err.render(), file=sys.stderr)
+            continue
+        result = check(parsed.program, signature, parsed.source_map)
+        failed |= not result.ok
+        report[path] = {"ok": result.ok, "vertices": len(parsed.program),
+                        "diagnostics": [d.to_dict() for d in result.diagnostics]}
+        if args.json:
+            continue
+        for d in result.diagnostics:
+            print(d.render(parsed.text, parsed.filename), file=sys.stderr)
+        if result.ok:
+            extra = f", {len(result.warnings)} warning(s)" if result.warnings else ""
+            print(f"{parsed.filename}: ok ({len(parsed.program)} vertices{extra})")
+        else:
+            print(f"{parsed.filename}: {len(result.errors)} error(s)", file=sys.stderr)
+    if args.json:
+        print(json.dumps(report, indent=2))
+    return 1 if failed else 0
+
+
+def _fmt(args: argparse.Namespace) -> int:
+    from interpreter.printer import print_program, renumber
+
+    parsed = _load(args.file)
+    program = parsed.program
+    if args.canonical:
+        _valid_or_exit(parsed)
+        program = renumber(program)
+    text = print_program(program)
+    if args.check:
+        if text != parsed.text:
+            print(f"{parsed.filename}: not in {'canonical' if args.canonical else 'standard'} form "
+                  f"(run: igl fmt{' --canonical' if args.canonical else ''} {args.file})", file=sys.stderr)
+            return 1
+        return 0
+    sys.stdout.write(text)
+    return 0
+
+
+def _graph(args: argparse.Namespace) -> int:
+    from interpreter import exports
+
+    parsed = _load(args.file)
+    _valid_or_exit(parsed)
+    name = Path(parsed.filename).stem
+    out = {"dot": lambda: exports.to_dot(parsed.program, name),
+           "mermaid": lambda: exports.to_mermaid(parsed.program),
+           "json": lambda: exports.to_json_graph(parsed.program)}[args.format]()
+    sys.stdout.write(out)
+    return 0
+
+
+def _inputs(text: str) -> list[bool]:
+    truthy = {"1", "t", "true", "y", "yes"}
+    falsy = {"0", "f", "false", "n", "no"}
+    values = []
+    for i, word in enumerate(w.strip().lower() for w in text.replace(" ", ",").split(",")):
+        if not word:
+            continue
+        if word in truthy:
+            values.append(True)
+        elif word in falsy:
+            values.append(False)
+        else:
+            raise _Usage(f"--input: item {i + 1} is {word!r}; use 1/0, true/false or yes/no")
+    return values
+
+
+def _trace(args: argparse.Namespace) -> int:
+    from interpreter.dynamics import Config, Machine
+    from interpreter.printer import format_call, format_content
+
+    parsed = _load(args.file)
+    _valid_or_exit(parsed)
+    machine = Machine(parsed.program)
+    config = machine.initial(_inputs(args.input))
+
+    def show(c: Config) -> str:
+        rest = "".join("1" if b else "0" for b in c.remaining)
+        actions = c.done(limit=5)
+        done = ", ".join(format_call(a) for a in actions[:4]) + (", …" if len(actions) > 4 else "")
+        return f"({c.vertex}, I=[{rest}], O=[{done}])  {c.vertex}: {format_content(machine.contents[c.vertex])}"
+
+    print(show(config))
+    count = 0
+    for step in machine.run(config, args.max_steps):
+        count += 1
+        print(f"  --{step.rule}-->")
+        print(show(step.config))
+        config = step.config
+    if machine.terminated(config):
+        print(f"terminated at vertex {config.vertex} after {count} steps")
+    elif machine.waiting(config):
+        print(f"waiting at vertex {config.vertex} after {count} steps: no input left for its condition")
+    else:
+        print(f"stopped after {count} steps (--max-steps) at vertex {config.vertex}")
+    return 0
+
+
+def _schema(args: argparse.Namespace) -> int:
+    from interpreter.ast import json_schema
+
+    print(json_schema())
+    return 0
+
+
+class _Usage(Exception):
+    pass
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from interpreter.diagnostics import IGLError
+    from interpreter.signature import SignatureError
+
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        code: int = args.run(args)
+        return code
+    except IGLError as err:
+        print(err.render(), file=sys.stderr)
+        return 1
+    except SignatureError as err:
+        print(f"igl: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:
+        if isinstance(err, BrokenPipeError):  # `igl graph big.ig | head`
+            return 0
+        print(f"igl: cannot read {err.filename or 'the input'}: {err.strerror or err}", file=sys.stderr)
+        return 1
+    except _Usage as err:
+        parser.exit(2, f"igl {args.command}: {err}\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,93 @@
+"""Short readable labels for calls and vertices ("3: Move 5 m"), for graphs and logs.
+
+These know the TurtleBot signature's calls by name; any other call is shown
+as written, so a program for another robot still gets honest labels.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .ast import Call, Do, DoUntil, End, GoTo, If, Vertex
+from .printer import format_call, format_number
+
+COMPASS = {0: "east", 45: "north-east", 90: "north", 135: "north-west", 180: "west",
+           -180: "west", -135: "south-west", -90: "south", -45: "south-east"}
+
+
+def _num(x: float, digits: int = 2) -> str:
+    return format_number(round(x, digits))
+
+
+def _deg(rad: float) -> str:
+    return f"{_num(math.degrees(rad), 0)}°"
+
+
+def action_label(call: Call) -> str:
+    a = call.args
+    nums = all(isinstance(x, float | int) for x in a)
+    if call.name == "Move" and len(a) == 5 and nums:
+        dx, dy, dtheta = float(a[0]), float(a[1]), float(a[2])
+        parts = []
+        if dx or dy:
+            dist = math.hypot(dx, dy)
+            if dy == 0:
+                parts.append(f"Move {_num(dist)} m" + (" back" if dx < 0 else ""))
+            elif dx == 0:
+                parts.append(f"Move {_num(dist)} m {'left' if dy > 0 else 'right'}")
+            else:
+                parts.append(f"Move to ({_num(dx)}, {_num(dy)}) m")
+        if dtheta:
+            parts.append(f"turn {_deg(abs(dtheta))} {'left' if dtheta > 0 else 'right'}")
+        if not parts:
+            return "Stay"
+        text = ", then ".join(parts)
+        return text[0].upper() + text[1:]
+    if call.name == "Say" and len(a) == 1 and isinstance(a[0], str):
+        return f'Say "{_short(a[0])}"'
+    if call.name == "Photo" and not a:
+        return "Photo"
+    if call.name == "Navigate" and len(a) == 1 and isinstance(a[0], str):
+        return f"Go to {a[0]}"
+    if call.name == "Face" and len(a) == 1 and nums:
+        deg = round(math.degrees(float(a[0])))
+        return f"Face {COMPASS.get(deg, _deg(float(a[0])))}"
+    if call.name == "Wait" and len(a) == 1 and nums:
+        return f"Wait {_num(float(a[0]))} s"
+    return format_call(call)
+
+
+def condition_label(call: Call) -> str:
+    a = call.args
+    if call.name == "Stop" and len(a) == 2 and isinstance(a[1], str) and not isinstance(a[0], str):
+        return f"within {_num(float(a[0]))} m of {a[1]}"
+    if call.name == "Visible" and len(a) == 1 and isinstance(a[0], str):
+        return f"see {a[0]}"
+    if call.name == "Obstacle" and len(a) == 1 and not isinstance(a[0], str):
+        return f"obstacle within {_num(float(a[0]))} m"
+    if call.name == "Told" and len(a) == 1 and isinstance(a[0], str):
+        return f'told "{_short(a[0])}"'
+    if call.name == "Asked" and len(a) == 1 and isinstance(a[0], str):
+        return f'answer yes to "{_short(a[0])}"'
+    return format_call(call)
+
+
+def _short(text: str, limit: int = 40) -> str:
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def content_label(content: Do | DoUntil | If | GoTo | End) -> str:
+    if isinstance(content, Do):
+        return action_label(content.action)
+    if isinstance(content, DoUntil):
+        return f"{action_label(content.action)} until {condition_label(content.until)}"
+    if isinstance(content, If):
+        return f"if {condition_label(content.condition)}"
+    if isinstance(content, GoTo):
+        return f"goto {content.target}"
+    return "end"
+
+
+def vertex_label(vertex: Vertex) -> str:
+    return f"{vertex.id}: {content_label(vertex.content)}"

@@ -1,0 +1,91 @@
+"""Canonical program text, and canonical renumbering.
+
+The canonical form is the paper's layout: the start vertex on the first line
+inside `P(`, the second vertex on the next line, every later one on its own
+line after `::`, and `::nil)` last.  Numbers print as the shortest decimal that reads back as the same float
+(`5`, `0.5`, `-1.57`), so `parse(print_program(p)) == p` for every program.
+"""
+
+from __future__ import annotations
+
+from .ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from .syntax import encode_string
+
+
+def format_number(value: float) -> str:
+    if value == 0:
+        return "0"
+    if value.is_integer() and abs(value) < 1e16:
+        return str(int(value))
+    return repr(value)
+
+
+def format_call(call: Call) -> str:
+    args = ", ".join(encode_string(a) if isinstance(a, str) else format_number(a) for a in call.args)
+    return f"{call.name}({args})"
+
+
+def format_content(content: Do | DoUntil | If | GoTo | End) -> str:
+    if isinstance(content, Do):
+        return f"do {format_call(content.action)} then {content.then}"
+    if isinstance(content, DoUntil):
+        return f"do {format_call(content.action)} until {format_call(content.until)} then {content.then}"
+    if isinstance(content, If):
+        return f"if {format_call(content.condition)} then {content.then} else {content.orelse}"
+    if isinstance(content, GoTo):
+        return f"goto {content.target}"
+    return "end"
+
+
+def format_vertex(vertex: Vertex) -> str:
+    return f"V({vertex.id}, {format_content(vertex.content)})"
+
+
+def print_program(program: Program) -> str:
+    """The canonical text, ending in a newline, laid out as the paper writes it."""
+    start, *rest = program.vertices
+    lines = [f"P({format_vertex(start)},"]
+    lines.extend(format_vertex(v) if i == 0 else "::" + format_vertex(v) for i, v in enumerate(rest))
+    lines.append("::nil)" if rest else "nil)")
+    return "\n".join(lines) + "\n"
+
+
+def renumber(program: Program) -> Program:
+    """Vertices renumbered 1..n in depth-first order from the start, then-edge before else-edge.
+
+    Vertices the start cannot reach keep their source order after the rest;
+    targets that name no vertex are left as written (the checker reports them).
+    """
+    by_id: dict[int, Vertex] = {}
+    for v in program.vertices:
+        by_id.setdefault(v.id, v)
+    order: list[int] = []
+    seen: set[int] = set()
+    stack = [program.start.id]
+    while stack:
+        n = stack.pop()
+        if n in seen or n not in by_id:
+            continue
+        seen.add(n)
+        order.append(n)
+        stack.extend(reversed(by_id[n].content.targets()))
+    for v in program.vertices:
+        if v.id not in seen:
+            seen.add(v.id)
+            order.append(v.id)
+    new_id = {old: i for i, old in enumerate(order, start=1)}
+
+    def move(n: int) -> int:
+        return new_id.get(n, n)
+
+    def content(c: Do | DoUntil | If | GoTo | End) -> Do | DoUntil | If | GoTo | End:
+        if isinstance(c, Do | DoUntil):
+            return c.model_copy(update={"then": move(c.then)})
+        if isinstance(c, If):
+            return c.model_copy(update={"then": move(c.then), "orelse": move(c.orelse)})
+        if isinstance(c, GoTo):
+            return c.model_copy(update={"target": move(c.target)})
+        return c
+
+    vertices = tuple(Vertex(id=new_id[old], content=content(by_id[old].content)) for old in order)
+    return Program(vertices=vertices)
