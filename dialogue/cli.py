@@ -16,6 +16,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from . import run_command
+
 if TYPE_CHECKING:
     from interpreter.signature import Signature
     from interpreter.syntax import Parsed
@@ -27,6 +29,7 @@ EXAMPLES = {
              "  igl graph --format mermaid prog.ig",
     "trace": "igl trace corpus/programs/getcoffee.ig --input 1,1,1",
     "schema": "igl schema > program.schema.json",
+    "run": run_command.EXAMPLE,
 }
 
 
@@ -74,6 +77,8 @@ def _parser() -> argparse.ArgumentParser:
 
     p = command("schema", "Print the JSON Schema of a program's JSON form.")
     p.set_defaults(run=_schema)
+
+    run_command.register(command)
     return top
 
 

@@ -91,3 +91,25 @@ def content_label(content: Do | DoUntil | If | GoTo | End) -> str:
 
 def vertex_label(vertex: Vertex) -> str:
     return f"{vertex.id}: {content_label(vertex.content)}"
+
+
+def event_line(event: object) -> str | None:
+    """One line for a live log of a run ("  3.25 s  vertex 2  start: Turn 90° right"), or None to skip."""
+    from .executor import ActionFinished, ActionStarted, ConditionChanged, RunFinished, VertexEntered, Waiting
+
+    if isinstance(event, VertexEntered):
+        return f"{event.time:8.2f} s  vertex {event.vertex}: {content_label(event.content)}"
+    if isinstance(event, ActionStarted):
+        return f"{event.time:8.2f} s    start {action_label(event.action)}"
+    if isinstance(event, ActionFinished):
+        how = {"success": "done", "failure": "FAILED", "invalid": "stopped"}[event.status.value]
+        extra = f" ({event.feedback})" if event.feedback else ""
+        return f"{event.time:8.2f} s    {how}: {action_label(event.action)}{extra}"
+    if isinstance(event, ConditionChanged):
+        state = {True: "yes", False: "no", None: "unknown"}[event.value]
+        return f"{event.time:8.2f} s    {condition_label(event.condition)}? {state}"
+    if isinstance(event, Waiting):
+        return f"{event.time:8.2f} s    waiting: {condition_label(event.condition)}?"
+    if isinstance(event, RunFinished):
+        return f"{event.time:8.2f} s  {event.result.summary()}"
+    return None

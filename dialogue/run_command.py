@@ -1,0 +1,91 @@
+"""`igl run`: a program on the simulated TurtleBot, with a live log, a report and a recording."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+EXAMPLE = ("igl run corpus/programs/getcoffee.ig --world coffee\n"
+           "  igl run patrol.ig --tell 12:stop --json --rrd patrol.rrd")
+
+
+def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
+    p = command("run", "Run a program on the simulated TurtleBot (headless, faster than real time).")
+    p.add_argument("file", metavar="FILE", help="program file ('-' for stdin)")
+    p.add_argument("--world", default="office", help="a built-in world (office, coffee) or a world file")
+    p.add_argument("--rrd", type=Path, metavar="PATH", help="where to write the rerun recording")
+    p.add_argument("--spawn", action="store_true", help="open the rerun viewer on the recording")
+    p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
+    p.add_argument("--gui", action="store_true", help="open pybullet's window (needs a display)")
+    p.add_argument("--json", action="store_true", help="print the report as one JSON object on stdout")
+    p.add_argument("--max-time", type=float, default=300.0, metavar="S", help="simulated-time budget (300 s)")
+    p.add_argument("--max-steps", type=int, default=10_000, metavar="N", help="step budget (10000)")
+    p.add_argument("--tell", action="append", default=[], metavar="T:WORDS",
+                   help="say WORDS to the robot at simulated time T s (for Told conditions); repeatable")
+    p.add_argument("--answers", default="", metavar="yes,no,...",
+                   help="answers to Asked questions in order; after them, ask at the keyboard if there is one")
+    p.add_argument("--speak", action="store_true", help="speak Say lines with espeak-ng, if installed")
+    p.add_argument("--quiet", action="store_true", help="no live log, only the report")
+    p.set_defaults(run=run)
+
+
+def _tells(items: list[str]) -> list[tuple[float, str]]:
+    out = []
+    for item in items:
+        at, sep, words = item.partition(":")
+        try:
+            if not sep or not words.strip():
+                raise ValueError
+            out.append((float(at), words.strip()))
+        except ValueError:
+            raise SystemExit(f"igl run: --tell {item!r}: write it as SECONDS:WORDS, e.g. --tell 12:stop") from None
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from interpreter.ast import Call
+    from interpreter.describe import event_line
+    from interpreter.executor import Budget, Event
+    from interpreter.syntax import parse_source, read_text
+    from sim.run import RunOptions, default_run_dir, run_program
+    from sim.world import load_world
+
+    world = load_world(args.world)
+    name = "<stdin>" if args.file == "-" else args.file
+    parsed = parse_source(read_text(args.file), name)
+    answers = [a.strip().lower() in ("y", "yes", "1", "true") for a in args.answers.split(",") if a.strip()]
+    log = sys.stderr if args.json else sys.stdout
+
+    def oracle(condition: Call, vertex: int) -> bool | None:
+        if answers:
+            return answers.pop(0)
+        if not sys.stdin.isatty() or args.file == "-":
+            return None  # nobody to ask: the run waits until a budget ends it
+        question = str(condition.args[0]) if condition.args else condition.name
+        reply = input(f"vertex {vertex} asks: {question} [y/n] ").strip().lower()
+        return reply.startswith("y")
+
+    def live(event: Event) -> None:
+        line = event_line(event)
+        if line is not None and not args.quiet:
+            print(line, file=log, flush=True)
+
+    gui = args.gui
+    if gui and not os.environ.get("DISPLAY"):
+        print("igl run: no display here, so no pybullet window; running headless", file=sys.stderr)
+        gui = False
+    run_dir = default_run_dir(Path(name).stem if args.file != "-" else "stdin")
+    options = RunOptions(budget=Budget(max_steps=args.max_steps, max_sim_time=args.max_time), run_dir=run_dir,
+                         rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=args.speak,
+                         tells=_tells(args.tell))
+    report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
+                         source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
+    if args.json:
+        print(json.dumps(report.to_dict(), indent=2))
+    else:
+        print(report.text())
+    return 0 if report.status == "terminated" else 3

@@ -1,0 +1,257 @@
+"""The TurtleBot's actions as behaviours, closed-loop on the simulated pose.
+
+Each `update` reads the pose, sets a velocity command (v, w) on the robot and
+returns at once; the robot applies its acceleration limits and steps the
+physics in `tick`.  Motions fail when the robot is commanded to move and has
+not moved for `BLOCKED_AFTER` seconds, naming where and what it is against.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import subprocess
+from typing import TYPE_CHECKING
+
+from interpreter.behaviour import Behaviour, Status
+
+from .geometry import centre_of, wrap
+
+if TYPE_CHECKING:
+    from .robot import SimRobot
+
+BLOCKED_AFTER = 2.0  # s without progress while commanded to move
+POSITION_TOLERANCE = 0.02  # m
+HEADING_TOLERANCE = 0.01  # rad
+AIM_TOLERANCE = 0.05  # rad: turn toward the goal first until this close
+
+
+class _Motion(Behaviour):
+    """Shared by every action that drives the wheels: the blocked check and the stop."""
+
+    def __init__(self, name: str, robot: SimRobot) -> None:
+        super().__init__(name)
+        self.robot = robot
+
+    def initialise(self) -> None:
+        self.robot.reset_progress()
+
+    def blocked(self) -> bool:
+        if self.robot.time - self.robot.progress_time < BLOCKED_AFTER:
+            return False
+        x, y, _ = self.robot.pose()
+        against = self.robot.contacts()
+        what = f"against {', '.join(against)}" if against else "with nothing in contact (wheels slipping?)"
+        self.feedback = f"blocked at ({x:.2f}, {y:.2f}) {what}: no progress for {BLOCKED_AFTER:g} s"
+        return True
+
+    def terminate(self, new_status: Status) -> None:
+        self.robot.command = (0.0, 0.0)
+
+    def turn_speed(self, remaining: float, cap: float) -> float:
+        """A yaw rate that reaches `remaining` radians without overshoot under the robot's limits."""
+        alpha = self.robot.dims.limits.max_angular_acceleration
+        speed = min(cap, math.sqrt(2 * alpha * abs(remaining) * 0.8), 4.0 * abs(remaining) + 0.05)
+        return math.copysign(speed, remaining)
+
+    def drive_speed(self, remaining: float, cap: float) -> float:
+        a = self.robot.dims.limits.max_acceleration
+        return min(cap, math.sqrt(2 * a * max(remaining, 0.0) * 0.8), 2.0 * remaining + 0.03)
+
+
+class Move(_Motion):
+    """Move(dx, dy, dtheta, v, w): turn toward (dx, dy), drive there, then turn to the final heading.
+
+    The final heading counts whole turns: Move(0, 0, -12.5, ...) turns almost
+    two full times clockwise.  Backing up (dx < 0, dy = 0) drives in reverse
+    instead of turning around.
+    """
+
+    def __init__(self, robot: SimRobot, dx: float, dy: float, dtheta: float, v: float, w: float) -> None:
+        super().__init__("Move", robot)
+        self.dx, self.dy, self.dtheta, self.v, self.w = dx, dy, dtheta, v, w
+        self.phase = "aim"
+        self.goal = (0.0, 0.0)
+        self.reverse = dx < 0 and dy == 0
+        self.turn_start = 0.0
+
+    def initialise(self) -> None:
+        super().initialise()
+        x, y, yaw = self.robot.pose()
+        c, s = math.cos(yaw), math.sin(yaw)
+        self.goal = (x + self.dx * c - self.dy * s, y + self.dx * s + self.dy * c)
+        self.turn_start = self.robot.turned
+        self.phase = "aim" if math.hypot(self.dx, self.dy) > POSITION_TOLERANCE else "turn"
+
+    def update(self) -> Status:
+        robot = self.robot
+        x, y, yaw = robot.pose()
+        if self.phase in ("aim", "drive"):
+            gx, gy = self.goal
+            remaining = math.hypot(gx - x, gy - y)
+            bearing = math.atan2(gy - y, gx - x) + (math.pi if self.reverse else 0.0)
+            error = wrap(bearing - yaw)
+            if self.v <= 0:
+                self.feedback = "cannot drive: the speed v is 0"
+                return Status.FAILURE
+            if self.phase == "aim":
+                if abs(error) > AIM_TOLERANCE and remaining > POSITION_TOLERANCE:
+                    if self.w <= 0:
+                        self.feedback = "cannot turn toward the goal: the turn rate w is 0"
+                        return Status.FAILURE
+                    robot.command = (0.0, self.turn_speed(error, self.w))
+                    return Status.FAILURE if self.blocked() else Status.RUNNING
+                self.phase = "drive"
+            # Along-track distance left: stop when the goal is reached or passed.
+            ahead = (gx - x) * math.cos(yaw) + (gy - y) * math.sin(yaw)
+            along = -ahead if self.reverse else ahead
+            if remaining > POSITION_TOLERANCE and along > 0.005:
+                speed = self.drive_speed(along, self.v)
+                w = max(-self.w, min(self.w, 2.0 * error)) if self.w > 0 else 0.0
+                robot.command = (-speed if self.reverse else speed, w)
+                return Status.FAILURE if self.blocked() else Status.RUNNING
+            self.phase = "turn"
+        remaining_turn = self.dtheta - (robot.turned - self.turn_start)
+        if abs(remaining_turn) > HEADING_TOLERANCE:
+            if self.w <= 0:
+                self.feedback = "cannot turn: the turn rate w is 0"
+                return Status.FAILURE
+            robot.command = (0.0, self.turn_speed(remaining_turn, self.w))
+            return Status.FAILURE if self.blocked() else Status.RUNNING
+        robot.command = (0.0, 0.0)
+        return Status.SUCCESS
+
+
+class Face(Move):
+    """Face(heading): the shortest turn to an absolute compass heading."""
+
+    def __init__(self, robot: SimRobot, heading: float) -> None:
+        super().__init__(robot, 0.0, 0.0, 0.0, 0.0, 1.5)
+        self.name = "Face"
+        self.heading = heading
+
+    def initialise(self) -> None:
+        self.dtheta = wrap(self.heading - self.robot.pose()[2])
+        super().initialise()
+
+
+class Navigate(_Motion):
+    """Navigate(landmark): follow an A* path over the world's occupancy grid, then face the landmark."""
+
+    LOOKAHEAD = 0.35  # m, pure pursuit
+    SPEED = 0.5  # m/s
+    TURN = 1.5  # rad/s
+
+    def __init__(self, robot: SimRobot, landmark: str) -> None:
+        super().__init__("Navigate", robot)
+        self.landmark = landmark
+        self.path: list[tuple[float, float]] = []
+        self.index = 0
+        self.facing: Move | None = None
+
+    def initialise(self) -> None:
+        from .planner import PlanError, goal_for, plan
+
+        super().initialise()
+        self.facing = None
+        x, y, _ = self.robot.pose()
+        try:
+            goal = goal_for(self.robot.world, self.landmark, (x, y))
+            path = plan(self.robot.world, (x, y), goal)
+        except PlanError as err:
+            self.feedback = str(err)
+            path = None
+        if path is None:
+            self.feedback = self.feedback or f"no path to {self.landmark}"
+            self.path = []
+        else:
+            self.path = path
+        self.index = 0
+
+    def update(self) -> Status:
+        robot = self.robot
+        if not self.path:
+            return Status.FAILURE
+        if self.facing is not None:
+            status = self.facing.update()
+            self.feedback = self.facing.feedback
+            return status
+        x, y, yaw = robot.pose()
+        # Advance along the path to the first waypoint farther than the lookahead.
+        while self.index < len(self.path) - 1 and math.dist((x, y), self.path[self.index]) < self.LOOKAHEAD:
+            self.index += 1
+        tx, ty = self.path[self.index]
+        last = self.index == len(self.path) - 1
+        remaining = math.dist((x, y), self.path[-1])
+        if last and remaining < 0.05:
+            return self._face_landmark()
+        error = wrap(math.atan2(ty - y, tx - x) - yaw)
+        if abs(error) > 0.6:
+            robot.command = (0.0, self.turn_speed(error, self.TURN))
+        else:
+            speed = self.drive_speed(remaining, self.SPEED) if last else self.SPEED
+            robot.command = (speed * max(0.3, math.cos(error)), max(-self.TURN, min(self.TURN, 2.5 * error)))
+        return Status.FAILURE if self.blocked() else Status.RUNNING
+
+    def _face_landmark(self) -> Status:
+        from .world import Body
+
+        item = self.robot.world.find(self.landmark)
+        if not isinstance(item, Body):
+            self.robot.command = (0.0, 0.0)
+            return Status.SUCCESS
+        x, y, yaw = self.robot.pose()
+        cx, cy = centre_of(self.robot.world, item)
+        self.facing = Move(self.robot, 0.0, 0.0, wrap(math.atan2(cy - y, cx - x) - yaw), 0.0, self.TURN)
+        self.facing.initialise()
+        return self.facing.update()
+
+
+class Hold(Behaviour):
+    """Stand still for a time: the shape of Wait, Say and Photo."""
+
+    def __init__(self, name: str, robot: SimRobot, seconds: float) -> None:
+        super().__init__(name)
+        self.robot = robot
+        self.seconds = seconds
+        self.until = 0.0
+
+    def initialise(self) -> None:
+        self.robot.command = (0.0, 0.0)
+        self.until = self.robot.time + self.seconds
+
+    def update(self) -> Status:
+        self.robot.command = (0.0, 0.0)
+        return Status.SUCCESS if self.robot.time >= self.until - 1e-9 else Status.RUNNING
+
+
+class Wait(Hold):
+    def __init__(self, robot: SimRobot, seconds: float) -> None:
+        super().__init__("Wait", robot, seconds)
+
+
+class Say(Hold):
+    """Say(text): logged and shown at once; spoken with espeak-ng when that is installed and asked for."""
+
+    def __init__(self, robot: SimRobot, text: str) -> None:
+        words = len(text.split())
+        super().__init__("Say", robot, max(0.5, words / 2.5))  # about 150 words a minute
+        self.text = text
+
+    def initialise(self) -> None:
+        super().initialise()
+        self.robot.said.append((self.robot.time, self.text))
+        if self.robot.speak and shutil.which("espeak-ng"):
+            subprocess.Popen(["espeak-ng", "--", self.text], stdout=subprocess.DEVNULL,  # noqa: S603
+                             stderr=subprocess.DEVNULL)
+
+
+class Photo(Hold):
+    """Photo(): render the camera at full resolution and keep the picture with the run."""
+
+    def __init__(self, robot: SimRobot) -> None:
+        super().__init__("Photo", robot, 0.5)
+
+    def initialise(self) -> None:
+        super().initialise()
+        self.feedback = self.robot.take_photo()

@@ -1,0 +1,234 @@
+"""The simulated TurtleBot as the executor's `Robot`: behaviours, sensing and time.
+
+One `tick` is one control period (20 Hz by default): the velocity command
+that the running behaviour set is limited by the robot's accelerations, turned
+into wheel speeds, and the physics is stepped until the period is over.
+Everything that follows a run from outside (the recorder, the live log) hooks
+into `tick_listeners` and the executor's events; the robot itself keeps the
+facts a report needs: trajectory, distance, speech, photos.
+"""
+
+from __future__ import annotations
+
+import math
+import time as wallclock
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from interpreter.ast import Call
+from interpreter.behaviour import Behaviour
+from interpreter.signature import Signature, turtlebot
+
+from . import behaviours
+from .geometry import distance_to, wrap
+from .scene import Scene, build_scene
+from .sensing import Frame, in_line_of_sight, obstacle_within, pixels_of, render
+from .turtlebot import RobotDims, turtlebot2
+from .world import Body, Doorway, Marker, Place, World
+
+TickListener = Callable[["SimRobot"], None]
+
+
+@dataclass
+class Photo:
+    time: float
+    path: Path | None
+    pose: tuple[float, float, float]
+
+
+class SimRobot:
+    """A TurtleBot in a pybullet world, stepping only when the executor ticks it."""
+
+    def __init__(self, world: World, *, dims: RobotDims | None = None, signature: Signature | None = None,
+                 control_hz: float = 20.0, physics_hz: float = 120.0, camera_hz: float = 10.0,
+                 photo_dir: Path | None = None, speak: bool = False, gui: bool = False,
+                 realtime: bool = False) -> None:
+        self.world = world
+        self.dims = dims or turtlebot2()
+        self.signature = signature or turtlebot()
+        self.scene: Scene = build_scene(world, dims=self.dims, gui=gui, physics_hz=physics_hz)
+        self.substeps = max(1, round(physics_hz / control_hz))
+        self.dt = self.substeps / physics_hz
+        self.camera_period = 1.0 / camera_hz
+        self.photo_dir = photo_dir
+        self.speak = speak
+        self.realtime = realtime
+        self.time = 0.0
+        self.ticks = 0
+        self.command: tuple[float, float] = (0.0, 0.0)  # wanted (v, w), set by behaviours
+        self.applied: tuple[float, float] = (0.0, 0.0)  # after acceleration limits
+        self.distance = 0.0  # metres driven
+        self.turned = 0.0  # radians turned, unwrapped (counter-clockwise positive)
+        x, y, yaw = self.pose()
+        self.trajectory: list[tuple[float, float, float, float]] = [(0.0, x, y, yaw)]
+        self.said: list[tuple[float, str]] = []
+        self.photos: list[Photo] = []
+        self.heard: list[tuple[float, str]] = []  # everything told, for the report
+        self._unread: list[str] = []  # told words not yet consumed by a Told condition
+        self._scheduled: list[tuple[float, str]] = []
+        self._frame: Frame | None = None
+        self.tick_listeners: list[TickListener] = []
+        self.progress_time = 0.0
+        self._anchor = (x, y, yaw)
+        self._wall_start = wallclock.monotonic()
+
+    # -- the Robot protocol ------------------------------------------------------
+    def now(self) -> float:
+        return self.time
+
+    def behaviour(self, action: Call) -> Behaviour:
+        a = action.args
+        name = action.name
+        if name == "Move":
+            return behaviours.Move(self, *(float(v) for v in a))
+        if name == "Face":
+            return behaviours.Face(self, float(a[0]))
+        if name == "Navigate":
+            return behaviours.Navigate(self, str(a[0]))
+        if name == "Say":
+            return behaviours.Say(self, str(a[0]))
+        if name == "Photo":
+            return behaviours.Photo(self)
+        if name == "Wait":
+            return behaviours.Wait(self, float(a[0]))
+        raise ValueError(f"the TurtleBot has no action {name}")  # the checker prevents this
+
+    def sense(self, condition: Call) -> bool | None:
+        name, a = condition.name, condition.args
+        if name == "Stop":
+            item = self.world.find(str(a[1]))
+            x, y, _ = self.pose()
+            return item is not None and distance_to(self.world, item, x, y) <= float(a[0])
+        if name == "Visible":
+            return self.visible(str(a[0]))
+        if name == "Obstacle":
+            return obstacle_within(self.scene, float(a[0]), backwards=self.applied[0] < -1e-3) is not None
+        if name == "Told":
+            return self._consume(str(a[0]))
+        return None  # Asked: only the person knows; the executor asks its oracle
+
+    def tick(self) -> None:
+        self._apply_command()
+        client = self.scene.client
+        for _ in range(self.substeps):
+            client.stepSimulation()
+        self.ticks += 1
+        self.time = round(self.ticks * self.dt, 9)
+        x, y, yaw = self.pose()
+        _, px, py, pyaw = self.trajectory[-1]
+        self.distance += math.hypot(x - px, y - py)
+        self.turned += wrap(yaw - pyaw)
+        self.trajectory.append((self.time, x, y, yaw))
+        ax, ay, ayaw = self._anchor
+        if math.hypot(x - ax, y - ay) > 0.01 or abs(wrap(yaw - ayaw)) > 0.03 or self.command == (0.0, 0.0):
+            self.reset_progress()
+        while self._scheduled and self._scheduled[0][0] <= self.time + 1e-9:
+            self.tell(self._scheduled.pop(0)[1])
+        for listener in self.tick_listeners:
+            listener(self)
+        if self.realtime:
+            ahead = self.time - (wallclock.monotonic() - self._wall_start)
+            if ahead > 0:
+                wallclock.sleep(ahead)
+
+    def halt(self) -> None:
+        self.command = (0.0, 0.0)
+        self.applied = (0.0, 0.0)
+        self.scene.robot.drive(0.0, 0.0)
+
+    # -- state ---------------------------------------------------------------------
+    def pose(self) -> tuple[float, float, float]:
+        return self.scene.robot.pose()
+
+    def reset_progress(self) -> None:
+        self.progress_time = self.time
+        self._anchor = self.pose()
+
+    def contacts(self) -> list[str]:
+        """Names of what the robot's shell or deck touches (not the floor)."""
+        names = []
+        for contact in self.scene.client.getContactPoints(bodyA=self.scene.robot.id):
+            other = contact[2]
+            name = self.scene.names.get(other)
+            if name and name != "the floor" and name not in names:
+                names.append(name)
+        return names
+
+    def _apply_command(self) -> None:
+        v, w = self.command
+        lim = self.dims.limits
+        v = max(-lim.max_speed, min(lim.max_speed, v))
+        w = max(-lim.max_angular_speed, min(lim.max_angular_speed, w))
+        av, aw = self.applied
+        dv, dw = lim.max_acceleration * self.dt, lim.max_angular_acceleration * self.dt
+        av += max(-dv, min(dv, v - av))
+        aw += max(-dw, min(dw, w - aw))
+        self.applied = (av, aw)
+        self.scene.robot.drive(av, aw)
+
+    # -- perception ----------------------------------------------------------------
+    def frame(self) -> Frame:
+        """The camera image, rendered at most `camera_hz` times a simulated second."""
+        if self._frame is None or self.time - self._frame.time >= self.camera_period - 1e-9:
+            self._frame = render(self.scene, time=self.time)
+        return self._frame
+
+    def visible(self, name: str) -> bool:
+        item = self.world.find(name)
+        x, y, yaw = self.pose()
+        cam = self.dims.camera
+        if isinstance(item, Body | Marker):
+            if distance_to(self.world, item, x, y) > cam.visible_max_range:
+                return False
+            body = self.scene.landmark_ids[item.name]
+            return pixels_of(self.frame(), body) >= cam.visible_min_pixels
+        if isinstance(item, Place):
+            return distance_to(self.world, item, x, y) == 0.0
+        if isinstance(item, Doorway):
+            cx, cy = self.world.doorway_centre(item)
+            bearing = wrap(math.atan2(cy - y, cx - x) - yaw)
+            return (abs(bearing) <= cam.horizontal_fov / 2 and math.hypot(cx - x, cy - y) <= cam.visible_max_range
+                    and in_line_of_sight(self.scene, (cx, cy, 0.5)))
+        return False
+
+    def take_photo(self) -> str:
+        pose = self.pose()
+        path = None
+        if self.photo_dir is not None:
+            from PIL import Image
+
+            self.photo_dir.mkdir(parents=True, exist_ok=True)
+            path = self.photo_dir / f"photo-{len(self.photos) + 1:03d}.png"
+            cam = self.dims.camera
+            frame = render(self.scene, cam.width * 2, cam.height * 2, self.time)
+            Image.fromarray(np.ascontiguousarray(frame.rgb)).save(path)
+        self.photos.append(Photo(self.time, path, pose))
+        return f"saved {path}" if path else "taken"
+
+    # -- the person ----------------------------------------------------------------
+    def tell(self, text: str) -> None:
+        """Words the person says while the task runs; each feeds one `Told` condition."""
+        self.heard.append((self.time, text))
+        self._unread.extend(w for w in _words(text))
+
+    def tell_at(self, at: float, text: str) -> None:
+        self._scheduled.append((at, text))
+        self._scheduled.sort()
+
+    def _consume(self, word: str) -> bool:
+        wanted = _words(word)
+        if wanted and all(w in self._unread for w in wanted):
+            for w in wanted:
+                self._unread.remove(w)
+            return True
+        return False
+
+    def close(self) -> None:
+        self.scene.close()
+
+
+def _words(text: str) -> list[str]:
+    return [w.strip(".,!?;:\"'").lower() for w in text.split() if w.strip(".,!?;:\"'")]

@@ -1,0 +1,108 @@
+"""A world file made into pybullet bodies: floor, wall pieces, landmarks, and the robot.
+
+Each landmark's body id is kept by name so that sensing (segmentation masks,
+ray tests, contacts) can say which landmark it saw or hit.  Markers have no
+collision shape: the robot drives over them and the camera still sees them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from .quiet import bullet_client, silenced_stdout
+from .quiet import pybullet as p
+
+from .turtlebot import RobotDims, TurtleBotBody, turtlebot2
+from .world import Body, Marker, Place, World
+
+MARKER_HEIGHT = 0.004  # m: flat enough to drive over
+
+
+@dataclass
+class Scene:
+    world: World
+    client: Any
+    robot: TurtleBotBody
+    dt: float
+    names: dict[int, str] = field(default_factory=dict)  # body id -> landmark or wall name
+    landmark_ids: dict[str, int] = field(default_factory=dict)  # landmark name -> body id
+    wall_ids: set[int] = field(default_factory=set)
+    marker_ids: set[int] = field(default_factory=set)
+
+    def close(self) -> None:
+        try:
+            self.client.disconnect()
+        except p.error:  # already gone
+            pass
+
+
+def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = False,
+                physics_hz: float = 120.0) -> Scene:
+    """A fresh physics client holding `world` and a TurtleBot at the world's start pose."""
+    mode = p.GUI if gui else p.DIRECT
+    with silenced_stdout():
+        client = bullet_client.BulletClient(connection_mode=mode)
+    client.resetSimulation()
+    client.setGravity(0, 0, -9.81)
+    client.setTimeStep(1.0 / physics_hz)
+    client.setPhysicsEngineParameter(deterministicOverlappingPairs=1)
+    if gui:
+        client.configureDebugVisualizer(p.COV_ENABLE_GUI, 0)
+    floor_col = client.createCollisionShape(p.GEOM_PLANE)
+    (x0, y0), (x1, y1) = world.floor.min, world.floor.max
+    floor_vis = client.createVisualShape(p.GEOM_BOX, halfExtents=[(x1 - x0) / 2, (y1 - y0) / 2, 0.0005],
+                                         rgbaColor=[0.82, 0.8, 0.76, 1])
+    floor = client.createMultiBody(0, floor_col, floor_vis, basePosition=[(x0 + x1) / 2, (y0 + y1) / 2, -0.0005])
+    client.changeDynamics(floor, -1, lateralFriction=1.0)
+    robot = TurtleBotBody(client, dims or turtlebot2(), world.start.x, world.start.y, world.start.heading)
+    scene = Scene(world, client, robot, 1.0 / physics_hz, names={floor: "the floor"})
+    for wall, a, b in world.wall_segments():
+        length = math.dist(a, b)
+        half = [length / 2 + wall.thickness / 2, wall.thickness / 2, wall.height / 2]
+        yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+        col = client.createCollisionShape(p.GEOM_BOX, halfExtents=half)
+        vis = client.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.93, 0.92, 0.88, 1])
+        wid = client.createMultiBody(0, col, vis, basePosition=[(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, wall.height / 2],
+                                     baseOrientation=client.getQuaternionFromEuler([0, 0, yaw]))
+        scene.names[wid] = f"the wall {wall.name!r}"
+        scene.wall_ids.add(wid)
+    for lm in world.landmarks:
+        if isinstance(lm, Place):
+            continue
+        bid = _landmark_body(client, lm)
+        scene.names[bid] = lm.name
+        scene.landmark_ids[lm.name] = bid
+        if isinstance(lm, Marker):
+            scene.marker_ids.add(bid)
+    return scene
+
+
+def _landmark_body(client: Any, lm: Body | Marker) -> int:
+    rgba = [*lm.rgb, 1.0]
+    orientation = client.getQuaternionFromEuler([0, 0, lm.pose.heading])
+    if isinstance(lm, Marker):
+        sx, sy = lm.size
+        if lm.shape == "cylinder":
+            vis = client.createVisualShape(p.GEOM_CYLINDER, radius=sx / 2, length=MARKER_HEIGHT, rgbaColor=rgba)
+        else:
+            vis = client.createVisualShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, MARKER_HEIGHT / 2],
+                                           rgbaColor=rgba)
+        return int(client.createMultiBody(0, -1, vis, basePosition=[lm.pose.x, lm.pose.y, MARKER_HEIGHT / 2],
+                                          baseOrientation=orientation))
+    sx, sy, sz = lm.size
+    if lm.shape == "box":
+        col = client.createCollisionShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, sz / 2])
+        vis = client.createVisualShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, sz / 2], rgbaColor=rgba)
+        z = sz / 2
+    elif lm.shape == "cylinder":
+        col = client.createCollisionShape(p.GEOM_CYLINDER, radius=sx / 2, height=sz)
+        vis = client.createVisualShape(p.GEOM_CYLINDER, radius=sx / 2, length=sz, rgbaColor=rgba)
+        z = sz / 2
+    else:
+        col = client.createCollisionShape(p.GEOM_SPHERE, radius=sx / 2)
+        vis = client.createVisualShape(p.GEOM_SPHERE, radius=sx / 2, rgbaColor=rgba)
+        z = sx / 2
+    return int(client.createMultiBody(0, col, vis, basePosition=[lm.pose.x, lm.pose.y, z],
+                                      baseOrientation=orientation))
