@@ -1,0 +1,570 @@
+"""A run as a rerun recording (.rrd) that a person can open and replay.
+
+The recorder follows a run from outside, like the chat's live log: it is an
+executor listener (`on_event`) and a robot tick listener (`on_tick`), so
+neither the executor nor the robot knows it exists.  Everything is logged on
+one timeline, `sim_time` (simulated seconds), and the recording carries a
+blueprint that lays the views out for a person:
+
+* the 3D world (``world/...``): floor, walls, doorways, landmarks as coloured
+  bodies with their names, the robot moving over time and the trail it drove;
+* the instruction graph (``graph``): one node per vertex, labelled the way the
+  chat describes it ("3: Move 5 m"), with the active vertex highlighted;
+* the robot's camera (``world/robot/camera``): colour image and segmentation;
+* a text log (``log/...``): vertices, actions, conditions, speech, chat lines;
+* plots (``plots/...``): speed, and distance to the landmark the current
+  vertex names.
+
+Entity layout (names in angle brackets are escaped entity-path parts):
+
+    world                         view coordinates (z up), static
+    world/floor                   Boxes3D, static
+    world/walls                   Boxes3D, one box per built wall piece, static
+    world/doorways                Points3D with names, static
+    world/landmarks/<name>        Boxes3D / Cylinders3D / Ellipsoids3D with the name, static
+    world/robot                   Transform3D per tick: the robot's pose
+    world/robot/body              Cylinders3D (shell and deck), static
+    world/robot/heading           Arrows3D, static
+    world/robot/camera            Transform3D + Pinhole, static
+    world/robot/camera/image      Image, `camera_hz` per simulated second
+    world/robot/camera/segmentation  SegmentationImage (+ AnnotationContext), likewise
+    world/trajectory              LineStrips3D: one two-point segment per tick
+    graph                         GraphNodes (static ids, labels, positions;
+                                  colours and radii per vertex change) + GraphEdges
+    log/program, log/actions, log/sensing, log/speech, log/chat   TextLog
+    plots/speed/linear, plots/speed/angular      Scalars per tick
+    plots/distance/<landmark>                    Scalars per tick while a vertex names it
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from interpreter.ast import Do, DoUntil, End, GoTo, If, Program, calls
+from interpreter.behaviour import Status
+from interpreter.describe import action_label, condition_label, content_label, vertex_label
+from interpreter.executor import (
+    ActionFinished,
+    ActionStarted,
+    ConditionChanged,
+    Event,
+    RunFinished,
+    VertexEntered,
+    Waiting,
+)
+from interpreter.exports import edges
+
+from .geometry import distance_to
+from .robot import SimRobot
+from .sensing import render
+from .world import Body, Marker, Place, World
+
+TIMELINE = "sim_time"
+
+RGB = tuple[int, int, int]
+
+# Graph colours.  Kinds of vertex get calm colours; the active vertex a loud one.
+_VERTEX_COLOURS: dict[str, RGB] = {"do": (70, 110, 170), "do_until": (70, 110, 170), "if": (130, 80, 170),
+                                   "goto": (120, 120, 120), "end": (60, 60, 60)}
+_ACTIVE: RGB = (255, 140, 0)
+_DONE: RGB = (40, 160, 60)
+_FAILED: RGB = (210, 40, 40)
+_EDGE_COLOURS: dict[str, RGB] = {"then": (46, 125, 50), "else": (198, 40, 40), "until": (21, 101, 192)}
+_VERTEX_RADIUS, _ACTIVE_RADIUS, _EDGE_LABEL_RADIUS = 8.0, 14.0, 3.0
+_DX, _DY = 340.0, 150.0  # graph layout: spacing of vertices within a layer, and between layers
+
+_TRAIL: RGB = (255, 120, 0)
+
+
+def _rgb(colour: tuple[float, float, float]) -> RGB:
+    r, g, b = (max(0, min(255, round(c * 255))) for c in colour)
+    return (r, g, b)
+
+
+class GraphLayout:
+    """The instruction graph as rerun graph nodes and edges.
+
+    rerun 0.41's GraphEdges carry no label and no colour, so an edge whose
+    kind matters (an If's then and else, a DoUntil's until loop) is drawn
+    through a small extra node labelled with the kind: a -> "else" -> b.  Plain
+    sequencing edges (a Do's or GoTo's then) stay direct, as in the DOT and
+    Mermaid exports.
+
+    Positions are computed here (layers by breadth-first depth from the start)
+    rather than left to the viewer's force layout: the viewer recomputes a
+    force layout whenever the data it shows changes, and the node colours change
+    every time the active vertex does, so an unpositioned graph would jump
+    around while the run plays back.
+    """
+
+    def __init__(self, program: Program) -> None:
+        seen: dict[int, int] = {}
+        self.vertex_ids: list[int] = []
+        self.node_ids: list[str] = []
+        self.labels: list[str] = []
+        self.base_colours: list[RGB] = []
+        self.base_radii: list[float] = []
+        self.edge_kinds: list[str] = []  # per edge-label node
+        for v in program.vertices:
+            if v.id in seen:
+                continue  # the executor uses the first vertex with an id; so does the picture
+            seen[v.id] = len(self.node_ids)
+            self.vertex_ids.append(v.id)
+            self.node_ids.append(str(v.id))
+            self.labels.append(vertex_label(v))
+            self.base_colours.append(_VERTEX_COLOURS.get(v.content.kind, (120, 120, 120)))
+            self.base_radii.append(_VERTEX_RADIUS)
+        self.index = seen
+        contents = {v.id: v.content for v in reversed(program.vertices)}
+        branching = {n for n, c in contents.items() if isinstance(c, If)}
+        positions = _layers(program, self.vertex_ids)
+        pos = [positions[n] for n in self.vertex_ids]
+        self.edges: list[tuple[str, str]] = []
+        used = {(round(x), round(y)) for x, y in pos}
+        done: set[tuple[int, int, str]] = set()
+        for src, dst, kind in edges(program):
+            if (src, dst, kind) in done or src not in seen or dst not in seen:
+                continue
+            done.add((src, dst, kind))
+            if kind == "then" and src not in branching:
+                self.edges.append((str(src), str(dst)))
+                continue
+            label_id = f"{kind}:{src}->{dst}"
+            (x0, y0), (x1, y1) = positions[src], positions[dst]
+            if src == dst:  # the until loop: beside the vertex, clear of its (long) label
+                x, y = x0 + max(90.0, 4.2 * len(self.labels[seen[src]]) + 50.0), y0 - _DY * 0.3
+            else:
+                x, y = (x0 + x1) / 2, (y0 + y1) / 2
+                if y1 <= y0:  # an edge back up (a loop) or sideways: keep its label off the forward edges
+                    x += _DX * 0.4
+            while (round(x), round(y)) in used:
+                y += 28.0
+            used.add((round(x), round(y)))
+            self.node_ids.append(label_id)
+            self.labels.append(kind)
+            self.base_colours.append(_EDGE_COLOURS.get(kind, (120, 120, 120)))
+            self.base_radii.append(_EDGE_LABEL_RADIUS)
+            self.edge_kinds.append(kind)
+            pos.append((x, y))
+            self.edges += [(str(src), label_id), (label_id, str(dst))]
+        self.positions = pos
+
+    def highlight(self, vertex: int | None, colour: RGB = _ACTIVE) -> tuple[list[RGB], list[float]]:
+        """Colours and radii with `vertex` (if any) standing out."""
+        colours, radii = list(self.base_colours), list(self.base_radii)
+        if vertex is not None and vertex in self.index:
+            i = self.index[vertex]
+            colours[i], radii[i] = colour, _ACTIVE_RADIUS
+        return colours, radii
+
+
+def _layers(program: Program, ids: Sequence[int]) -> dict[int, tuple[float, float]]:
+    """Vertex positions: a layer per breadth-first depth from the start, unreachable vertices below."""
+    succ: dict[int, list[int]] = {n: [] for n in ids}
+    for src, dst, _ in edges(program):
+        if src != dst and src in succ and dst in succ and dst not in succ[src]:
+            succ[src].append(dst)
+    depth: dict[int, int] = {}
+    order: list[int] = []
+    for root in ids:  # the start first; then whatever it cannot reach, each as a new root
+        if root in depth:
+            continue
+        depth[root] = (max(depth.values()) + 1) if depth else 0
+        queue = [root]
+        while queue:
+            n = queue.pop(0)
+            order.append(n)
+            for m in succ[n]:
+                if m not in depth:
+                    depth[m] = depth[n] + 1
+                    queue.append(m)
+    rows: dict[int, list[int]] = {}
+    for n in order:
+        rows.setdefault(depth[n], []).append(n)
+    out: dict[int, tuple[float, float]] = {}
+    for d, row in rows.items():
+        for i, n in enumerate(row):
+            out[n] = ((i - (len(row) - 1) / 2) * _DX, d * _DY)
+    return out
+
+
+def target_landmark(world: World, content: Do | DoUntil | If | GoTo | End) -> str | None:
+    """The landmark the vertex is about: the first string argument of its calls that names one.
+
+    `Stop(0.1, "landmark[1]")`, `Navigate("kitchen")` and `Visible("crate")`
+    all name the place the robot is heading for or looking at, which is what
+    a person wants to see the distance to.
+    """
+    for call in calls(content):
+        for arg in call.args:
+            if isinstance(arg, str) and world.find(arg) is not None:
+                return arg
+    return None
+
+
+class Recorder:
+    """Writes one run to a .rrd file (and, when asked, to a spawned viewer).
+
+    It uses its own `rr.RecordingStream`, never rerun's global one, so two
+    recordings in one process (tests, a chat that runs twice) stay apart.
+    """
+
+    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 4.0,
+                 spawn: bool = False, name: str = "igl run") -> None:
+        if camera_hz < 0:
+            raise ValueError("camera_hz must be at least 0 (0 records no camera images)")
+        self.path = Path(path).absolute()  # a report that names it stays true from any directory
+        self.world = world
+        self.program = program
+        self.camera_hz = camera_hz
+        self.graph = GraphLayout(program)
+        self._lock = threading.Lock()
+        self._closed = False
+        self._robot: SimRobot | None = None
+        self._now = 0.0
+        self._vertex: int | None = None
+        self._target: str | None = None
+        self._last_point: tuple[float, float] | None = None
+        self._next_frame = 0.0
+        self._said = self._heard = self._photos = 0
+        self.counts: dict[str, int] = {"ticks": 0, "frames": 0, "segments": 0}
+
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.rec = rr.RecordingStream("igl")
+        # Only simulated time means anything in a run: wall-clock `log_time` would be a second,
+        # misleading timeline in the viewer's time panel.
+        self.rec.set_log_time_enabled(False)
+        self.blueprint = self._blueprint()
+        if spawn:
+            self._spawn()
+        else:
+            self.rec.save(self.path)
+        # Active, not only default: a viewer that already shows another run's layout switches to this one.
+        self.rec.send_blueprint(self.blueprint, make_active=True, make_default=True)
+        self.rec.send_recording_name(name)
+
+    def _spawn(self) -> None:
+        """Tee to a freshly spawned viewer and to the file; if no viewer can start, the file alone."""
+        try:
+            self.rec.spawn(connect=False)
+            self.rec.set_sinks(rr.FileSink(str(self.path)), rr.GrpcSink())
+        except Exception as err:  # no viewer binary, no display, port in use: the recording still matters
+            warnings.warn(f"could not spawn the rerun viewer ({err}); recording to {self.path} only",
+                          RuntimeWarning, stacklevel=3)
+            self.rec.save(self.path)
+
+    # -- the layout -------------------------------------------------------------
+    def _blueprint(self) -> rrb.Blueprint:
+        (x0, y0), (x1, y1) = self.world.floor.min, self.world.floor.max
+        span = max(x1 - x0, y1 - y0)
+        eye = rrb.EyeControls3D(position=((x0 + x1) / 2, y0 - 0.45 * span, 0.75 * span),
+                                look_target=((x0 + x1) / 2, (y0 + y1) / 2, 0.0), eye_up=(0.0, 0.0, 1.0))
+        trail = rrb.VisibleTimeRanges([rrb.VisibleTimeRange(TIMELINE, start=rrb.TimeRangeBoundary.infinite(),
+                                                            end=rrb.TimeRangeBoundary.cursor_relative())])
+        world_view = rrb.Spatial3DView(
+            name="World", origin="world",
+            # The camera images have a view of their own; in the 3D view only the frustum shows.
+            contents=["+ $origin/**", "- /world/robot/camera/image", "- /world/robot/camera/segmentation"],
+            eye_controls=eye,
+            # Everything else is shown as it is at the time cursor; the trail as all it has been so far.
+            overrides={"/world/trajectory": trail},
+        )
+        plots = rrb.Horizontal(rrb.TimeSeriesView(name="Speed (m/s, rad/s)", origin="plots/speed"),
+                               rrb.TimeSeriesView(name="Distance to the landmark (m)", origin="plots/distance"))
+        right = rrb.Vertical(rrb.GraphView(name="Instruction graph", origin="graph"),
+                             rrb.Spatial2DView(name="Camera", origin="world/robot/camera"),
+                             rrb.TextLogView(name="Log", origin="log"), row_shares=[3, 2, 3])
+        return rrb.Blueprint(
+            rrb.Horizontal(rrb.Vertical(world_view, plots, row_shares=[3, 1]), right, column_shares=[3, 2]),
+            rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
+            rrb.TimePanel(state="expanded", timeline=TIMELINE),
+        )
+
+    # -- the static scene ---------------------------------------------------------
+    def attach(self, robot: SimRobot) -> None:
+        """Log the world, the robot's shape, the graph; follow the robot from now on."""
+        with self._lock:
+            if self._closed:
+                raise RuntimeError("the recording is closed")
+            self._robot = robot
+            self._log_world(robot)
+            self._log_robot(robot)
+            self._log_graph()
+            self._now = robot.time
+            self.rec.set_time(TIMELINE, duration=robot.time)
+            self._log_highlight(self._vertex)
+            x, y, _ = robot.pose()
+            self._last_point = (x, y)
+            self._log_pose(robot)
+            self._next_frame = robot.time
+            self._log_camera(robot)
+            self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
+        robot.tick_listeners.append(self.on_tick)
+
+    def _log_world(self, robot: SimRobot) -> None:
+        w = self.world
+        rec = self.rec
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        (x0, y0), (x1, y1) = w.floor.min, w.floor.max
+        rec.log("world/floor", rr.Boxes3D(centers=[((x0 + x1) / 2, (y0 + y1) / 2, -0.005)],
+                                          half_sizes=[((x1 - x0) / 2, (y1 - y0) / 2, 0.005)],
+                                          colors=[(209, 204, 194)], fill_mode=rr.components.FillMode.Solid,
+                                          labels=[w.name], show_labels=False), static=True)
+        pieces = w.wall_segments()
+        if pieces:
+            centres, halves, angles, names = [], [], [], []
+            for wall, a, b in pieces:
+                centres.append(((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, wall.height / 2))
+                halves.append((math.dist(a, b) / 2 + wall.thickness / 2, wall.thickness / 2, wall.height / 2))
+                angles.append(rr.RotationAxisAngle(axis=(0.0, 0.0, 1.0),
+                                                   radians=math.atan2(b[1] - a[1], b[0] - a[0])))
+                names.append(f"wall {wall.name}")
+            rec.log("world/walls", rr.Boxes3D(centers=centres, half_sizes=halves, rotation_axis_angles=angles,
+                                              colors=[(237, 235, 224)], fill_mode=rr.components.FillMode.Solid,
+                                              labels=names, show_labels=False), static=True)
+        if w.doorways:
+            rec.log("world/doorways", rr.Points3D([(*w.doorway_centre(d), 0.05) for d in w.doorways],
+                                                  labels=[d.name for d in w.doorways], colors=[(90, 90, 90)],
+                                                  radii=0.06, show_labels=True), static=True)
+        for lm in w.landmarks:
+            rec.log(["world", "landmarks", lm.name], _landmark(lm), static=True)
+
+    def _log_robot(self, robot: SimRobot) -> None:
+        b, d, cam = robot.dims.base, robot.dims.deck, robot.dims.camera
+        rec = self.rec
+        deck_len = d.height - (b.clearance + b.height)
+        rec.log("world/robot/body", rr.Cylinders3D(
+            lengths=[b.height, deck_len], radii=[b.radius, d.radius],
+            centers=[(0.0, 0.0, b.clearance + b.height / 2), (0.0, 0.0, b.clearance + b.height + deck_len / 2)],
+            colors=[(38, 38, 38), (191, 191, 199)], fill_mode=rr.components.FillMode.Solid,
+            labels=["robot", ""], show_labels=False), static=True)
+        rec.log("world/robot/heading", rr.Arrows3D(vectors=[(b.radius * 1.6, 0.0, 0.0)],
+                                                   origins=[(0.0, 0.0, d.height + 0.02)],
+                                                   colors=[_ACTIVE], radii=0.015), static=True)
+        # The pinhole uses the robot's own axes (x forward, y left, z up), so only the tilt turns it.
+        focal = (cam.height / 2) / math.tan(math.radians(cam.fov) / 2)
+        rec.log("world/robot/camera", rr.Transform3D(
+            translation=(cam.mount_forward, 0.0, cam.mount_height),
+            rotation_axis_angle=rr.RotationAxisAngle(axis=(0.0, 1.0, 0.0), degrees=-cam.tilt)), static=True)
+        rec.log("world/robot/camera", rr.Pinhole(focal_length=focal, width=cam.width, height=cam.height,
+                                                 camera_xyz=rr.ViewCoordinates.FLU, image_plane_distance=0.4),
+                static=True)
+        # Segmentation class = pybullet body id + 1 (0 is "nothing"); floor and background stay clear
+        # so the mask tints only what the robot can see and name.
+        scene = robot.scene
+        classes: list[rr.AnnotationInfo] = [rr.AnnotationInfo(id=0, label="nothing", color=(0, 0, 0, 0))]
+        landmarks = {lm.name: lm for lm in self.world.landmarks}
+        for body, label in sorted(scene.names.items()):
+            if body in scene.landmark_ids.values() and label in landmarks:
+                colour: tuple[int, ...] = (*_rgb(landmarks[label].rgb), 255)
+            elif body in scene.wall_ids:
+                colour = (150, 150, 165, 255)
+            else:
+                colour = (0, 0, 0, 0)
+            classes.append(rr.AnnotationInfo(id=body + 1, label=label, color=colour))
+        classes.append(rr.AnnotationInfo(id=scene.robot.id + 1, label="the robot", color=(40, 40, 40, 255)))
+        rec.log("world/robot/camera/segmentation", rr.AnnotationContext(classes), static=True)
+        rec.log("world/trajectory", rr.LineStrips3D.from_fields(colors=[_TRAIL], radii=[0.02]), static=True)
+        rec.log("plots/speed/linear", rr.SeriesLines(names="forward speed (m/s)", colors=[(31, 119, 180)]),
+                static=True)
+        rec.log("plots/speed/angular", rr.SeriesLines(names="turn rate (rad/s)", colors=[(255, 127, 14)]),
+                static=True)
+        for lm in self.world.landmarks:
+            rec.log(["plots", "distance", lm.name], rr.SeriesLines(names=lm.name, colors=[_rgb(lm.rgb)]),
+                    static=True)
+        for door in self.world.doorways:
+            rec.log(["plots", "distance", door.name], rr.SeriesLines(names=door.name, colors=[(90, 90, 90)]),
+                    static=True)
+
+    def _log_graph(self) -> None:
+        g = self.graph
+        # Ids, labels and positions never change: static.  Colours and radii are logged on the
+        # timeline only (static values would hide every later change).
+        self.rec.log("graph", rr.GraphNodes(g.node_ids, labels=g.labels, positions=g.positions, show_labels=True),
+                     rr.GraphEdges(g.edges, graph_type="directed"), static=True)
+
+    # -- following the run -------------------------------------------------------
+    def on_event(self, event: Event) -> None:
+        """An executor listener: the graph highlight, the text log, the distance target."""
+        with self._lock:
+            if self._closed:
+                return
+            self._now = max(self._now, event.time)
+            self.rec.set_time(TIMELINE, duration=event.time)
+            if isinstance(event, VertexEntered):
+                self._vertex = event.vertex
+                self._target = target_landmark(self.world, event.content)
+                if isinstance(event.content, End):
+                    self._log_highlight(event.vertex, _DONE)
+                else:
+                    self._log_highlight(event.vertex)
+                self._text("log/program", f"→ {event.vertex}: {content_label(event.content)}", "INFO")
+                if self._robot is not None:
+                    self._log_distance(self._robot)
+            elif isinstance(event, ActionStarted):
+                self._text("log/actions", f"{event.vertex}: start {action_label(event.action)}", "INFO")
+            elif isinstance(event, ActionFinished):
+                self._log_finished(event)
+            elif isinstance(event, ConditionChanged):
+                value = {True: "yes", False: "no", None: "cannot tell yet"}[event.value]
+                self._text("log/sensing", f"{event.vertex}: {condition_label(event.condition)}? {value}", "INFO")
+            elif isinstance(event, Waiting):
+                self._text("log/sensing", f"{event.vertex}: waiting for an answer: "
+                                          f"{condition_label(event.condition)}?", "WARN")
+            elif isinstance(event, RunFinished):
+                result = event.result
+                level = {"terminated": "INFO", "budget": "WARN", "interrupted": "WARN"}.get(result.status, "ERROR")
+                self._text("log/program", f"run {result.summary()} after {result.sim_time:.2f} s "
+                                          f"({result.steps} steps)", level)
+                if result.status != "terminated":
+                    self._log_highlight(result.vertex, _FAILED)
+
+    def _log_finished(self, event: ActionFinished) -> None:
+        what = action_label(event.action)
+        note = f" ({event.feedback})" if event.feedback else ""
+        if event.status is Status.SUCCESS:
+            self._text("log/actions", f"{event.vertex}: done {what}{note}", "INFO")
+        elif event.status is Status.FAILURE:
+            self._text("log/actions", f"{event.vertex}: FAILED {what}{note}", "ERROR")
+        else:
+            self._text("log/actions", f"{event.vertex}: stopped {what}{note}", "INFO")
+
+    def on_tick(self, robot: SimRobot) -> None:
+        """A robot tick listener: pose, trail, speeds, distance, speech; a camera frame now and then."""
+        with self._lock:
+            if self._closed:
+                return
+            self._now = robot.time
+            self.counts["ticks"] += 1
+            self.rec.set_time(TIMELINE, duration=robot.time)
+            self._log_pose(robot)
+            v, w = robot.applied
+            self.rec.log("plots/speed/linear", rr.Scalars(v))
+            self.rec.log("plots/speed/angular", rr.Scalars(w))
+            self._log_distance(robot)
+            for t, text in robot.said[self._said:]:
+                self._text("log/speech", f"robot says: “{text}”", "INFO", t)
+            for t, text in robot.heard[self._heard:]:
+                self._text("log/speech", f"person says: “{text}”", "INFO", t)
+            for photo in robot.photos[self._photos:]:
+                where = f" ({photo.path})" if photo.path else ""
+                self._text("log/actions", f"photo taken at ({photo.pose[0]:.2f}, {photo.pose[1]:.2f}){where}",
+                           "INFO", photo.time)
+            self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
+            self._log_camera(robot)
+
+    def log_text(self, text: str, level: str = "INFO") -> None:
+        """A line from outside the run (the chat: what the person said, what the robot answered)."""
+        with self._lock:
+            if self._closed:
+                return
+            self._text("log/chat", text, level, self._now)
+
+    def close(self) -> Path:
+        """Flush and close the file (it gets its footer, so readers can index it); return its path."""
+        with self._lock:
+            if not self._closed:
+                self._closed = True
+                if self._robot is not None and self.on_tick in self._robot.tick_listeners:
+                    self._robot.tick_listeners.remove(self.on_tick)
+                try:
+                    self.rec.flush(timeout_sec=30.0)
+                except RuntimeError as err:  # a spawned viewer that went away: the file is still complete
+                    warnings.warn(f"rerun: {err}", RuntimeWarning, stacklevel=2)
+                self.rec.disconnect()
+        return self.path
+
+    def __enter__(self) -> Recorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # -- pieces ------------------------------------------------------------------
+    def _text(self, entity: str, text: str, level: str, at: float | None = None) -> None:
+        """A log line, at `at` if given (a Say's own time), leaving the stream's time as it was."""
+        if at is None:
+            self.rec.log(entity, rr.TextLog(text, level=level))
+            return
+        self.rec.set_time(TIMELINE, duration=at)
+        self.rec.log(entity, rr.TextLog(text, level=level))
+        self.rec.set_time(TIMELINE, duration=self._now)
+
+    def _log_highlight(self, vertex: int | None, colour: RGB = _ACTIVE) -> None:
+        colours, radii = self.graph.highlight(vertex, colour)
+        self.rec.log("graph", rr.GraphNodes.from_fields(colors=colours, radii=radii))
+
+    def _log_pose(self, robot: SimRobot) -> None:
+        x, y, yaw = robot.pose()
+        self.rec.log("world/robot", rr.Transform3D(
+            translation=(x, y, 0.0), rotation_axis_angle=rr.RotationAxisAngle(axis=(0.0, 0.0, 1.0), radians=yaw)))
+        if self._last_point is not None and self._last_point != (x, y):
+            # One new segment per tick, shown together by the view's time range: the file grows
+            # with the run's length, not with its square.
+            (px, py) = self._last_point
+            self.rec.log("world/trajectory", rr.LineStrips3D.from_fields(strips=[[(px, py, 0.01), (x, y, 0.01)]]))
+            self.counts["segments"] += 1
+        self._last_point = (x, y)
+
+    def _log_distance(self, robot: SimRobot) -> None:
+        if self._target is None:
+            return
+        item = self.world.find(self._target)
+        if item is None:
+            return
+        x, y, _ = robot.pose()
+        self.rec.log(["plots", "distance", item.name], rr.Scalars(distance_to(self.world, item, x, y)))
+
+    def _log_camera(self, robot: SimRobot) -> None:
+        if self.camera_hz <= 0 or robot.time + 1e-9 < self._next_frame:
+            return
+        # Render here rather than through robot.frame(): that caches the frame the robot's own
+        # sensing uses, and a recorded run must sense exactly what an unrecorded one does.
+        frame = render(robot.scene, time=robot.time)
+        self.rec.log("world/robot/camera/image", rr.Image(frame.rgb))
+        self.rec.log("world/robot/camera/segmentation",
+                     rr.SegmentationImage((frame.segmentation + 1).astype(np.uint16)))
+        self.counts["frames"] += 1
+        self._next_frame = (math.floor(robot.time * self.camera_hz + 1e-6) + 1) / self.camera_hz
+
+
+def _landmark(lm: Body | Marker | Place) -> rr.Boxes3D | rr.Cylinders3D | rr.Ellipsoids3D:
+    """A landmark as a solid, coloured, labelled shape; a place as a wire box over its area."""
+    colour = [_rgb(lm.rgb)]
+    solid = rr.components.FillMode.Solid
+    if isinstance(lm, Place):
+        (x0, y0), (x1, y1) = lm.min, lm.max
+        return rr.Boxes3D(centers=[((x0 + x1) / 2, (y0 + y1) / 2, 0.01)],
+                          half_sizes=[((x1 - x0) / 2, (y1 - y0) / 2, 0.01)], colors=colour,
+                          fill_mode=rr.components.FillMode.MajorWireframe, labels=[lm.name], show_labels=True)
+    turn = [rr.RotationAxisAngle(axis=(0.0, 0.0, 1.0), radians=lm.pose.heading)]
+    if isinstance(lm, Marker):
+        sx, sy = lm.size
+        height = 0.004
+        if lm.shape == "cylinder":
+            return rr.Cylinders3D(lengths=[height], radii=[sx / 2], centers=[(lm.pose.x, lm.pose.y, height / 2)],
+                                  colors=colour, fill_mode=solid, labels=[lm.name], show_labels=True)
+        return rr.Boxes3D(centers=[(lm.pose.x, lm.pose.y, height / 2)], half_sizes=[(sx / 2, sy / 2, height / 2)],
+                          rotation_axis_angles=turn, colors=colour, fill_mode=solid, labels=[lm.name],
+                          show_labels=True)
+    sx, sy, sz = lm.size
+    if lm.shape == "box":
+        return rr.Boxes3D(centers=[(lm.pose.x, lm.pose.y, sz / 2)], half_sizes=[(sx / 2, sy / 2, sz / 2)],
+                          rotation_axis_angles=turn, colors=colour, fill_mode=solid, labels=[lm.name],
+                          show_labels=True)
+    if lm.shape == "cylinder":
+        return rr.Cylinders3D(lengths=[sz], radii=[sx / 2], centers=[(lm.pose.x, lm.pose.y, sz / 2)],
+                              colors=colour, fill_mode=solid, labels=[lm.name], show_labels=True)
+    return rr.Ellipsoids3D(half_sizes=[(sx / 2, sx / 2, sx / 2)], centers=[(lm.pose.x, lm.pose.y, sx / 2)],
+                           colors=colour, fill_mode=solid, labels=[lm.name], show_labels=True)
+
+
+__all__ = ["TIMELINE", "GraphLayout", "Recorder", "target_landmark"]

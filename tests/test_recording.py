@@ -1,0 +1,362 @@
+"""The rerun recording of a run, read back from the .rrd file as a viewer would see it."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import warnings
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import rerun as rr
+from rerun.chunk import RrdReader
+
+from interpreter.describe import vertex_label
+from interpreter.executor import Budget, Executor, RunResult
+from interpreter.syntax import parse
+from sim.recording import Recorder
+from sim.robot import SimRobot
+from sim.world import WORLDS, World, load_world
+
+ROOM = World.model_validate({
+    "name": "room", "floor": {"max": [10, 6]},
+    "walls": [{"name": "north", "start": [0, 6], "end": [10, 6]}],
+    "doorways": [{"name": "north door", "wall": "north", "at": 5}],
+    "landmarks": [
+        {"kind": "marker", "name": "landmark[1]", "colour": "red", "pose": {"x": 2.5, "y": 3}},
+        {"kind": "body", "name": "crate", "colour": "brown", "size": [0.5, 0.5, 0.5], "pose": {"x": 5, "y": 3}},
+        {"kind": "place", "name": "kitchen", "colour": "green", "min": [7, 0], "max": [10, 2]},
+    ],
+    "start": {"x": 1, "y": 3},
+})
+
+SHORT = ('P(V(1, do Move(2, 0, 0, 0.5, 0.5) until Stop(0.1, "landmark[1]") then 2), '
+         'V(2, if Visible("crate") then 3 else 4)::V(3, do Say("hello") then 4)::V(4, end)::nil)')
+CIRCLES = 'P(V(1, do Move(1.5, 0, 1.5708, 0.4, 0.8) then 1), nil)'  # drives until a budget stops it
+
+
+# -- reading a recording back ----------------------------------------------------
+@dataclass
+class Entity:
+    """One entity's data: static columns, and temporal rows in time order."""
+
+    static: dict[str, Any] = field(default_factory=dict)
+    rows: list[tuple[float, dict[str, Any]]] = field(default_factory=list)  # (sim_time s, column -> value)
+
+    def column(self, name: str) -> list[Any]:
+        return [cols[name] for _, cols in self.rows if cols.get(name) is not None]
+
+    def values(self, name: str) -> list[Any]:
+        """The single instance each row holds (a text line, a scalar)."""
+        return [v[0] for v in self.column(name)]
+
+    def times(self, name: str) -> list[float]:
+        return [t for t, cols in self.rows if cols.get(name) is not None]
+
+
+def read(path: Path, store: str = "recording") -> dict[str, Entity]:
+    reader = RrdReader(path)
+    entry = reader.recordings()[0] if store == "recording" else reader.blueprints()[0]
+    out: dict[str, Entity] = {}
+    pending: dict[str, list[tuple[int, bytes, dict[str, Any]]]] = {}
+    for chunk in reader.stream(store=entry):
+        batch = chunk.to_record_batch()
+        index = {"rerun.controls.RowId", *chunk.timeline_names}
+        names = [n for n in batch.schema.names if n not in index]
+        entity = out.setdefault(chunk.entity_path, Entity())
+        if chunk.is_static or "sim_time" not in chunk.timeline_names:  # (the blueprint has wall-clock time)
+            for n in names:
+                entity.static[n] = batch.column(n).to_pylist()[-1]
+            continue
+        times = batch.column("sim_time").cast("int64").to_pylist()
+        row_ids = batch.column("rerun.controls.RowId").to_pylist()
+        columns = {n: batch.column(n).to_pylist() for n in names}
+        for i, t in enumerate(times):
+            pending.setdefault(chunk.entity_path, []).append((t, row_ids[i], {n: columns[n][i] for n in names}))
+    for path_, rows in pending.items():
+        rows.sort(key=lambda r: (r[0], r[1]))  # row ids grow with logging order
+        out[path_].rows = [(t / 1e9, cols) for t, _, cols in rows]
+    return out
+
+
+def part(name: str) -> str:
+    return rr.escape_entity_path_part(name)
+
+
+@dataclass
+class Run:
+    path: Path
+    robot: SimRobot
+    recorder: Recorder
+    result: RunResult
+    pose: tuple[float, float, float]  # robot.pose() at the end, before the physics is closed
+    data: dict[str, Entity]
+
+
+def record(path: Path, text: str, world: World = ROOM, *, seconds: float = 60.0, camera_hz: float = 4.0) -> Run:
+    program = parse(text)
+    robot = SimRobot(world)
+    recorder = Recorder(path, world, program, camera_hz=camera_hz)
+    recorder.attach(robot)
+    result = Executor(program, robot, listeners=[recorder.on_event], budget=Budget(max_sim_time=seconds)).run()
+    recorder.close()
+    pose = robot.pose()
+    robot.close()
+    return Run(path, robot, recorder, result, pose, read(path))
+
+
+@pytest.fixture(scope="module")
+def short(tmp_path_factory: pytest.TempPathFactory) -> Run:
+    return record(tmp_path_factory.mktemp("rec") / "short.rrd", SHORT)
+
+
+def rgba(packed: int) -> tuple[int, int, int, int]:
+    return ((packed >> 24) & 255, (packed >> 16) & 255, (packed >> 8) & 255, packed & 255)
+
+
+# -- the static scene ----------------------------------------------------------------
+def test_the_entities_a_person_looks_at_are_there(short: Run) -> None:
+    assert short.result.status == "terminated"
+    expected = {
+        "/world", "/world/floor", "/world/walls", "/world/doorways",
+        f"/world/landmarks/{part('landmark[1]')}", "/world/landmarks/crate", "/world/landmarks/kitchen",
+        "/world/robot", "/world/robot/body", "/world/robot/heading", "/world/robot/camera",
+        "/world/robot/camera/image", "/world/robot/camera/segmentation", "/world/trajectory",
+        "/graph", "/log/program", "/log/actions", "/log/sensing", "/log/speech",
+        "/plots/speed/linear", "/plots/speed/angular", f"/plots/distance/{part('landmark[1]')}",
+    }
+    assert expected <= set(short.data)
+
+
+def test_walls_and_landmarks_are_coloured_labelled_bodies(short: Run) -> None:
+    walls = short.data["/world/walls"].static
+    assert len(walls["Boxes3D:centers"]) == len(ROOM.wall_segments()) == 2  # the door splits the wall
+    crate = short.data["/world/landmarks/crate"].static
+    assert crate["Boxes3D:labels"] == ["crate"] and crate["Boxes3D:show_labels"] == [True]
+    assert rgba(crate["Boxes3D:colors"][0])[:3] == (140, 89, 51)  # "brown"
+    assert crate["Boxes3D:half_sizes"] == [[0.25, 0.25, 0.25]]
+    marker = short.data[f"/world/landmarks/{part('landmark[1]')}"].static
+    assert marker["Cylinders3D:labels"] == ["landmark[1]"]
+    assert short.data["/world/doorways"].static["Points3D:labels"] == ["north door"]
+
+
+# -- the instruction graph ---------------------------------------------------------------
+def test_the_graph_has_a_labelled_node_per_vertex_and_kind_nodes_on_branching_edges(short: Run) -> None:
+    graph = short.data["/graph"].static
+    program = parse(SHORT)
+    ids, labels = graph["GraphNodes:node_ids"], graph["GraphNodes:labels"]
+    vertex_nodes = dict(zip(ids[: len(program)], labels[: len(program)], strict=True))
+    assert vertex_nodes == {str(v.id): vertex_label(v) for v in program.vertices}
+    assert vertex_nodes["1"] == "1: Move 2 m until within 0.1 m of landmark[1]"
+    kinds = dict(zip(ids[len(program):], labels[len(program):], strict=True))
+    assert kinds == {"until:1->1": "until", "then:2->3": "then", "else:2->4": "else"}
+    edges = {(e["first"], e["second"]) for e in graph["GraphEdges:edges"]}
+    assert edges == {("1", "until:1->1"), ("until:1->1", "1"), ("1", "2"), ("2", "then:2->3"),
+                     ("then:2->3", "3"), ("2", "else:2->4"), ("else:2->4", "4"), ("3", "4")}
+    assert graph["GraphEdges:graph_type"] == [2]  # directed
+    assert len(graph["GraphNodes:positions"]) == len(ids)  # laid out here, so playback never reshuffles it
+    assert len({tuple(p) for p in graph["GraphNodes:positions"]}) == len(ids)
+
+
+def test_the_active_vertex_is_highlighted_as_time_passes(short: Run) -> None:
+    graph = short.data["/graph"]
+    ids = graph.static["GraphNodes:node_ids"]
+    active = []
+    for radii, colours in zip(graph.column("GraphNodes:radii"), graph.column("GraphNodes:colors"), strict=True):
+        big = [ids[i] for i, r in enumerate(radii) if r == max(radii)] if len(set(radii[:4])) > 1 else []
+        active.append((big[0] if big else None, rgba(colours[ids.index(big[0])])[:3] if big else None))
+    assert [a for a, _ in active] == [None, "1", "2", "3", "4"]
+    assert active[-1][1] == (40, 160, 60)  # the end, reached: green
+    times = graph.times("GraphNodes:colors")
+    assert times[2] == pytest.approx(2.75, abs=0.06)  # vertex 2 once the marker is reached
+    assert times == sorted(times) and times[-1] == pytest.approx(short.result.sim_time)
+
+
+# -- the robot in time ---------------------------------------------------------------------
+def test_the_last_logged_pose_is_the_robots_pose(short: Run) -> None:
+    robot = short.data["/world/robot"]
+    translations = robot.column("Transform3D:translation")
+    assert len(translations) == short.robot.ticks + 1  # the start, then one per tick
+    x, y, yaw = short.pose
+    last = translations[-1][0]
+    assert math.hypot(last[0] - x, last[1] - y) < 0.01
+    angle = robot.column("Transform3D:rotation_axis_angle")[-1][0]
+    assert angle["axis"] == [0.0, 0.0, 1.0] and angle["angle"] == pytest.approx(yaw, abs=1e-3)
+
+
+def test_the_trajectory_is_logged_a_segment_per_tick_not_whole_each_time(short: Run) -> None:
+    trail = short.data["/world/trajectory"]
+    strips = trail.column("LineStrips3D:strips")
+    ticks = short.robot.ticks
+    assert len(strips) == ticks
+    assert all(len(s) == 1 and len(s[0]) == 2 for s in strips)
+    assert sum(len(p) for s in strips for p in s) == 2 * ticks  # linear in the run, not quadratic
+    for (a,), (b,) in itertools.pairwise(strips):
+        assert a[1] == b[0]  # segments join into one trail
+    start, end = strips[0][0][0], strips[-1][0][1]
+    assert start[:2] == pytest.approx([ROOM.start.x, ROOM.start.y], abs=1e-3)
+    assert end[:2] == pytest.approx(list(short.pose[:2]), abs=1e-3)
+    assert trail.static["LineStrips3D:radii"] == [pytest.approx(0.02)]
+
+
+def test_the_blueprint_lays_out_the_views_and_keeps_the_trail(short: Run) -> None:
+    blueprint = read(short.path, store="blueprint")
+    views = {e.static.get("ViewBlueprint:class_identifier", [None])[0]: e.static.get("ViewBlueprint:display_name")
+             for e in blueprint.values() if "ViewBlueprint:class_identifier" in e.static}
+    assert {"3D", "Graph", "2D", "TimeSeries", "TextLog"} <= set(views)
+    assert views["Graph"] == ["Instruction graph"]
+    assert any(p.endswith("/overrides/world/trajectory/visualizers") for p in blueprint)
+    assert any(e.static.get("TimePanelBlueprint:timeline") == ["sim_time"] for e in blueprint.values())
+
+
+# -- log and plots ------------------------------------------------------------------------
+def test_the_text_log_has_actions_conditions_and_speech(short: Run) -> None:
+    speech = short.data["/log/speech"].values("TextLog:text")
+    assert speech == ["robot says: “hello”"]
+    actions = short.data["/log/actions"].values("TextLog:text")
+    assert '3: start Say "hello"' in actions and any(a.startswith("1: stopped Move 2 m") for a in actions)
+    sensing = short.data["/log/sensing"].values("TextLog:text")
+    assert "2: see crate? yes" in sensing
+    program = short.data["/log/program"].values("TextLog:text")
+    assert program[0] == "→ 1: Move 2 m until within 0.1 m of landmark[1]"
+    assert program[-1].startswith("run terminated at vertex 4")
+
+
+def test_speed_and_distance_to_the_named_landmark_are_plotted(short: Run) -> None:
+    speed = short.data["/plots/speed/linear"].column("Scalars:scalars")
+    assert len(speed) == short.robot.ticks and max(s[0] for s in speed) > 0.3
+    distance = [d[0] for d in short.data[f"/plots/distance/{part('landmark[1]')}"].column("Scalars:scalars")]
+    assert distance[0] == pytest.approx(1.5 - 0.15, abs=0.01)  # from the start to the marker's rim
+    assert distance[-1] <= 0.1  # Stop(0.1, "landmark[1]") held there
+    assert all(b <= a + 1e-3 for a, b in itertools.pairwise(distance))  # driving straight at it
+    crate = short.data["/plots/distance/crate"].column("Scalars:scalars")
+    assert len(crate) == 1  # vertex 2 looked at the crate once; vertex 3 names no landmark
+    assert short.data["/plots/speed/linear"].static["SeriesLines:names"] == ["forward speed (m/s)"]
+
+
+# -- the camera -----------------------------------------------------------------------------
+def test_camera_frames_come_at_the_asked_rate_with_their_segmentation(short: Run, tmp_path: Path) -> None:
+    images = short.data["/world/robot/camera/image"]
+    times = images.times("Image:buffer")
+    assert times == pytest.approx([i * 0.25 for i in range(len(times))])
+    assert len(times) == math.floor(short.result.sim_time * 4) + 1
+    fmt = images.column("Image:format")[0][0]
+    assert (fmt["width"], fmt["height"]) == (160, 120)
+    seg = short.data["/world/robot/camera/segmentation"]
+    assert seg.times("SegmentationImage:buffer") == times
+    classes = {c["class_id"]: c["class_description"]["info"]["label"]
+               for c in seg.static["AnnotationContext:context"][0]}  # one class per body the camera can see
+    assert {"nothing", "the floor", "the robot", "crate", "landmark[1]"} <= set(classes.values())
+    crate = next(k for k, v in classes.items() if v == "crate")
+    masks = [np.frombuffer(bytes(buf), dtype=np.uint16) for buf in seg.values("SegmentationImage:buffer")]
+    assert all(m.size == 160 * 120 for m in masks)
+    assert any(np.count_nonzero(m == crate) > 30 for m in masks)  # it saw the crate, as Visible("crate") said
+
+    slow = record(tmp_path / "slow.rrd", SHORT, camera_hz=1.0)
+    assert len(slow.data["/world/robot/camera/image"].times("Image:buffer")) == 4  # 0, 1, 2, 3 s
+    none = record(tmp_path / "none.rrd", SHORT, camera_hz=0.0)
+    assert "/world/robot/camera/image" not in none.data
+
+
+def test_recording_does_not_change_what_the_robot_does(short: Run) -> None:
+    program = parse(SHORT)
+    robot = SimRobot(ROOM)
+    Executor(program, robot).run()
+    robot.close()
+    assert robot.trajectory == short.robot.trajectory
+
+
+# -- the recorder as a component -----------------------------------------------------------
+def test_two_recordings_in_one_process_do_not_mix(tmp_path: Path) -> None:
+    other = World.model_validate({"name": "other", "floor": {"max": [4, 4]}, "start": {"x": 1, "y": 1},
+                                  "landmarks": [{"kind": "marker", "name": "spot", "pose": {"x": 3, "y": 1}}]})
+    r1, r2 = SimRobot(ROOM), SimRobot(other)
+    p1, p2 = parse(SHORT), parse('P(V(1, do Wait(1) then 2), V(2, end)::nil)')
+    a = Recorder(tmp_path / "a.rrd", ROOM, p1)
+    b = Recorder(tmp_path / "b.rrd", other, p2)
+    a.attach(r1)
+    b.attach(r2)
+    Executor(p1, r1, listeners=[a.on_event]).run()
+    Executor(p2, r2, listeners=[b.on_event]).run()
+    a.log_text("first")
+    b.log_text("second")
+    a.close(), b.close()
+    da, db = read(tmp_path / "a.rrd"), read(tmp_path / "b.rrd")
+    assert "/world/landmarks/crate" in da and "/world/landmarks/crate" not in db
+    assert "/world/landmarks/spot" in db
+    assert da["/log/chat"].values("TextLog:text") == ["first"]
+    assert db["/log/chat"].values("TextLog:text") == ["second"]
+    assert len(db["/graph"].static["GraphNodes:node_ids"]) == 2
+    assert RrdReader(tmp_path / "a.rrd").recordings()[0].recording_id != \
+        RrdReader(tmp_path / "b.rrd").recordings()[0].recording_id
+
+
+def test_chat_lines_land_at_the_current_simulated_time(tmp_path: Path) -> None:
+    robot = SimRobot(ROOM)
+    program = parse('P(V(1, do Wait(1) then 2), V(2, end)::nil)')
+    with Recorder(tmp_path / "chat.rrd", ROOM, program) as recorder:
+        recorder.attach(robot)
+        recorder.log_text("person: wait a second")
+        Executor(program, robot, listeners=[recorder.on_event]).run()
+        recorder.log_text("robot: done", level="WARN")
+    recorder.on_tick(robot)  # after close: ignored, no error
+    recorder.log_text("late")
+    chat = read(tmp_path / "chat.rrd")["/log/chat"]
+    assert chat.values("TextLog:text") == ["person: wait a second", "robot: done"]
+    assert chat.times("TextLog:text") == pytest.approx([0.0, robot.time])
+    assert chat.values("TextLog:level") == ["INFO", "WARN"]
+    assert recorder.close() == tmp_path / "chat.rrd"  # closing twice is fine
+    assert recorder.on_tick not in robot.tick_listeners
+
+
+def test_a_viewer_that_cannot_start_leaves_the_file_recording(tmp_path: Path,
+                                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_viewer(self: rr.RecordingStream, **kwargs: object) -> None:
+        raise RuntimeError("no display")
+
+    monkeypatch.setattr(rr.RecordingStream, "spawn", no_viewer)
+    robot = SimRobot(ROOM)
+    program = parse('P(V(1, do Say("hi") then 2), V(2, end)::nil)')
+    with pytest.warns(RuntimeWarning, match="could not spawn the rerun viewer"):
+        recorder = Recorder(tmp_path / "spawned.rrd", ROOM, program, spawn=True)
+    recorder.attach(robot)
+    Executor(program, robot, listeners=[recorder.on_event]).run()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        path = recorder.close()
+    assert read(path)["/log/speech"].values("TextLog:text") == ["robot says: “hi”"]
+
+
+def test_the_coffee_world_records_every_landmark(tmp_path: Path) -> None:
+    if not (WORLDS / "coffee.yaml").exists():
+        pytest.skip("no built-in coffee world")
+    world = load_world("coffee")
+    run = record(tmp_path / "coffee.rrd", 'P(V(1, do Wait(0.5) then 2), V(2, end)::nil)', world)
+    for lm in world.landmarks:
+        assert f"/world/landmarks/{part(lm.name)}" in run.data
+    assert len(run.data["/world/walls"].static["Boxes3D:centers"]) == len(world.wall_segments())
+
+
+@pytest.mark.slow
+def test_a_minute_of_driving_makes_a_modest_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    run = record(tmp_path / "minute.rrd", CIRCLES, seconds=60.0)
+    assert run.result.status == "budget" and run.robot.ticks == 1200
+    size = run.path.stat().st_size
+    with capsys.disabled():
+        print(f"\n60 s of driving: {size / 1e6:.2f} MB, {summary(run.data)}")
+    assert size < 20e6
+    assert len(run.data["/world/robot/camera/image"].rows) == 241  # 4 Hz for 60 s, and the start
+    assert len(run.data["/world/trajectory"].column("LineStrips3D:strips")) == 1200
+
+
+def summary(data: dict[str, Entity]) -> str:
+    """What a person would find in the recording: entities and how many timed rows each has."""
+    def rows() -> Iterator[str]:
+        for path, entity in sorted(data.items()):
+            if entity.rows:
+                yield f"{path}: {len(entity.rows)}"
+    return ", ".join(rows())
