@@ -1,0 +1,117 @@
+"""`python -m benchmarks`: the language core's performance benchmarks (issue 2).
+
+    python -m benchmarks                      everything: 1k..1M vertices, the lark reference, the machine
+    python -m benchmarks --quick              a short run (1k and 10k vertices, 100,000 machine steps)
+    python -m benchmarks --sizes 1000,10000   chosen sizes (leave out 1000000 to skip the slowest runs)
+    python -m benchmarks --only machine       one part: parse, lark, earlier, machine (comma separated)
+    python -m benchmarks --markdown           tables as Markdown, for docs/benchmarks.md
+
+Progress goes to stderr and the tables to stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import asdict
+from pathlib import Path
+
+from rich.console import Console
+
+from . import anchor, environment, machine, report
+from .parse_check import Runner
+from .programs import MIN_SIZE, SHAPES
+
+PARTS = ("parse", "lark", "earlier", "machine")
+DEFAULT_SIZES = "1000,10000,100000,1000000"
+DEFAULT_LARK_SIZES = "1000,10000,100000"
+
+
+def _sizes(text: str) -> list[int]:
+    try:
+        sizes = [int(s.replace("_", "")) for s in text.split(",") if s.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"sizes are comma-separated integers, not {text!r}") from None
+    if any(n < MIN_SIZE for n in sizes):
+        raise argparse.ArgumentTypeError(f"every size is at least {MIN_SIZE}")
+    return sizes
+
+
+def _names(known: Sequence[str]) -> Callable[[str], list[str]]:
+    def parse(text: str) -> list[str]:
+        names = [s.strip() for s in text.split(",") if s.strip()]
+        unknown = [n for n in names if n not in known]
+        if unknown:
+            raise argparse.ArgumentTypeError(f"unknown {', '.join(unknown)}; known: {', '.join(known)}")
+        return names
+    return parse
+
+
+def arguments(argv: Sequence[str] | None = None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sizes", type=_sizes, default=None, help=f"program sizes in vertices (default {DEFAULT_SIZES})")
+    p.add_argument("--shapes", type=_names(list(SHAPES)), default=list(SHAPES),
+                   help=f"program shapes (default {','.join(SHAPES)})")
+    p.add_argument("--lark-sizes", type=_sizes, default=None,
+                   help=f"sizes for the lark reference reader (default {DEFAULT_LARK_SIZES}; "
+                        "from 100000 up, chain shape only: ~40 s each)")
+    p.add_argument("--steps", type=int, default=None, help="abstract machine steps per case (default 1000000)")
+    p.add_argument("--repeat", type=int, default=None, help="abstract machine repeats, best taken (default 3)")
+    p.add_argument("--only", type=_names(PARTS), default=list(PARTS), help=f"parts to run (default {','.join(PARTS)})")
+    p.add_argument("--quick", action="store_true",
+                   help="short run: sizes 1000,10000; lark at 1000; 100000 machine steps, one repeat")
+    p.add_argument("--no-gc", action="store_true", help="parse and check with the cyclic garbage collector off")
+    p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
+    p.add_argument("--json", type=Path, default=None, help="also write every measurement to this JSON file")
+    args = p.parse_args(argv)
+    args.sizes = args.sizes or _sizes("1000,10000" if args.quick else DEFAULT_SIZES)
+    args.lark_sizes = args.lark_sizes or _sizes("1000" if args.quick else DEFAULT_LARK_SIZES)
+    args.steps = args.steps or (100_000 if args.quick else 1_000_000)
+    args.repeat = args.repeat or (1 if args.quick else 3)
+    return args
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = arguments(argv)
+    out = Console(soft_wrap=True) if args.markdown else Console()
+    if not args.markdown and not out.is_terminal:
+        out = Console(width=140)  # piped to a file or a pager: room for the widest table
+    err = Console(stderr=True)
+
+    def log(message: str) -> None:
+        err.print(message, style="dim", markup=False, highlight=False)
+
+    command = " ".join(["python -m benchmarks", *(sys.argv[1:] if argv is None else argv)])
+    report.show(out, report.environment(environment.describe(), command), args.markdown)
+    runner = Runner(log, gc=not args.no_gc)
+    raw: dict[str, object] = {"environment": dict(environment.describe()), "command": command}
+
+    if "parse" in args.only:
+        ms = runner.grid(args.shapes, args.sizes)
+        report.show(out, report.parse_check(ms), args.markdown)
+        report.show(out, report.growth(ms), args.markdown)
+        raw["parse_check"] = [asdict(m) for m in ms]
+    if "lark" in args.only:
+        pairs = runner.lark(args.shapes, args.lark_sizes)
+        report.show(out, report.lark(pairs), args.markdown)
+        raw["lark"] = [{"lark": asdict(a), "fast": asdict(b)} for a, b in pairs]
+    if "earlier" in args.only:
+        sizes = [n for n in anchor.SIZES if not args.quick or n <= 10_000]
+        anchored = {(shape, n): runner.run(runner.job(shape, n)) for shape in anchor.SHAPES for n in sizes}
+        report.show(out, report.earlier(anchored), args.markdown)
+        raw["earlier"] = [asdict(m) for m in anchored.values()]
+    if "machine" in args.only:
+        results = machine.run_all(args.steps, args.repeat, log)
+        report.show(out, report.machine(results), args.markdown)
+        raw["machine"] = [{"case": r.case.name, "description": r.case.description, "steps": r.steps,
+                           "seconds": r.seconds, "steps_per_s": r.steps_per_s} for r in results]
+    if args.json is not None:
+        args.json.write_text(json.dumps(raw, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
