@@ -29,6 +29,8 @@ EXAMPLES = {
              "  igl graph --format mermaid prog.ig",
     "trace": "igl trace corpus/programs/getcoffee.ig --input 1,1,1",
     "schema": "igl schema > program.schema.json",
+    "worlds": "igl worlds",
+    "world": "igl world show office --png office-map.png\n  igl world show my-world.yaml",
     "run": run_command.EXAMPLE,
 }
 
@@ -77,6 +79,19 @@ def _parser() -> argparse.ArgumentParser:
 
     p = command("schema", "Print the JSON Schema of a program's JSON form.")
     p.set_defaults(run=_schema)
+
+    p = command("worlds", "List the built-in worlds: what each is for and what is in it.")
+    p.set_defaults(run=_worlds)
+
+    p = command("world", "Show a world: a top-down map picture and the table of landmarks the robot knows.")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    show = actions.add_parser("show", help="write the map as a PNG and print the landmarks",
+                              description="Write a world's map as a PNG and print its landmarks.",
+                              epilog=f"example:\n  {EXAMPLES['world']}",
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    show.add_argument("name", metavar="NAME", help="a built-in world (see 'igl worlds') or a world file")
+    show.add_argument("--png", metavar="PATH", help="where to write the map (default: NAME-map.png here)")
+    show.set_defaults(run=_world_show)
 
     run_command.register(command)
     return top
@@ -226,6 +241,53 @@ def _schema(args: argparse.Namespace) -> int:
     return 0
 
 
+def _worlds(args: argparse.Namespace) -> int:
+    from sim.world import Body, Marker, Place, load_world, world_names
+
+    for name in world_names():
+        world = load_world(name)
+        (x0, y0), (x1, y1) = world.floor.min, world.floor.max
+        counts = [(sum(isinstance(lm, k) for lm in world.landmarks), one, many)
+                  for k, one, many in ((Body, "body", "bodies"), (Marker, "marker", "markers"),
+                                       (Place, "place", "places"))]
+        counts.append((len(world.doorways), "doorway", "doorways"))
+        parts = [f"{n} {one if n == 1 else many}" for n, one, many in counts]
+        print(f"{name}: {x1 - x0:g} x {y1 - y0:g} m; {len(world.landmarks)} landmarks "
+              f"({', '.join(parts[:3])}), {parts[3]}")
+        print(f"    {world.description}")
+    return 0
+
+
+def _world_show(args: argparse.Namespace) -> int:
+    import re
+
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    from sim.map import draw_map, landmark_table
+    from sim.world import load_world
+
+    world = load_world(args.name)
+    stem = re.sub(r"[^\w.-]+", "-", world.name)  # a world's name may hold spaces; a file name should not
+    png = draw_map(world, args.png or f"{stem}-map.png")
+    print(f"wrote {png}")
+    table = Table(title=f"{world.name}: {world.description}" if world.description else world.name)
+    for column in ("name", "kind", "shape", "colour", "position", "aliases"):
+        table.add_column(column, overflow="fold")
+    items = {item.name: item for item in (*world.landmarks, *world.doorways)}
+    for row in landmark_table(world):
+        item = items[row["name"]]
+        colour = Text(row["colour"])
+        if row["colour"] and hasattr(item, "rgb"):
+            r, g, b = (round(255 * c) for c in item.rgb)
+            colour = Text("■ ", style=f"rgb({r},{g},{b})") + colour
+        x, y = row["position"]
+        table.add_row(row["name"], row["kind"], row["shape"], colour, f"({x:g}, {y:g})", ", ".join(row["aliases"]))
+    Console(width=None if sys.stdout.isatty() else 140).print(table)
+    return 0
+
+
 class _Usage(Exception):
     pass
 
@@ -233,6 +295,7 @@ class _Usage(Exception):
 def main(argv: Sequence[str] | None = None) -> int:
     from interpreter.diagnostics import IGLError
     from interpreter.signature import SignatureError
+    from sim.world import WorldError
 
     parser = _parser()
     args = parser.parse_args(argv)
@@ -243,6 +306,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(err.render(), file=sys.stderr)
         return 1
     except SignatureError as err:
+        print(f"igl: {err}", file=sys.stderr)
+        return 1
+    except WorldError as err:  # a broken world file: the file, the field, the reason
         print(f"igl: {err}", file=sys.stderr)
         return 1
     except OSError as err:

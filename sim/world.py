@@ -116,7 +116,8 @@ class Body(_Landmark):
 
     kind: Literal["body"] = "body"
     shape: Literal["box", "cylinder", "sphere"] = "box"
-    size: tuple[float, float, float] = Field(description="box: x, y, z; cylinder and sphere: diameter, diameter, height")
+    size: tuple[float, float, float] = Field(
+        description="box: x, y, z; cylinder and sphere: diameter, diameter, height")
     pose: Pose
 
 
@@ -193,6 +194,7 @@ class World(_Model):
                 problems.append((f"{where}.at", f"a {d.width:g} m doorway at {d.at:g} m does not fit in wall "
                                                 f"{d.wall!r} ({walls[d.wall].length:g} m long)"))
         seen: dict[str, str] = {}
+        entries: list[tuple[str, int, Body | Marker | Place | Doorway]]
         entries = [("landmarks", i, item) for i, item in enumerate(self.landmarks)]
         entries += [("doorways", i, item) for i, item in enumerate(self.doorways)]
         for section, i, item in entries:
