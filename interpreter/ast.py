@@ -24,7 +24,8 @@ from typing import Annotated, Literal, TypeAlias
 
 from pydantic import BaseModel, ConfigDict, Field
 
-VertexId: TypeAlias = Annotated[int, Field(ge=0, description="A vertex id n (a natural number).")]
+VertexId: TypeAlias = Annotated[
+    int, Field(ge=0, lt=10**18, description="A vertex id n: a natural number of at most 18 digits.")]
 Argument: TypeAlias = float | str
 
 

@@ -53,12 +53,20 @@ def print_program(program: Program) -> str:
 def renumber(program: Program) -> Program:
     """Vertices renumbered 1..n in depth-first order from the start, then-edge before else-edge.
 
-    Vertices the start cannot reach keep their source order after the rest;
-    targets that name no vertex are left as written (the checker reports them).
+    Vertices the start cannot reach keep their source order after the rest.
+    A program with a duplicate id or a target that names no vertex cannot be
+    renumbered faithfully (a dangling target could land on a new id), so it is
+    refused with ValueError; the checker says what is wrong with it.
     """
     by_id: dict[int, Vertex] = {}
     for v in program.vertices:
-        by_id.setdefault(v.id, v)
+        if v.id in by_id:
+            raise ValueError(f"cannot renumber: vertex {v.id} is defined twice")
+        by_id[v.id] = v
+    for v in program.vertices:
+        missing = [t for t in v.content.targets() if t not in by_id]
+        if missing:
+            raise ValueError(f"cannot renumber: vertex {v.id} goes to vertex {missing[0]}, which does not exist")
     order: list[int] = []
     seen: set[int] = set()
     stack = [program.start.id]

@@ -91,7 +91,10 @@ class SourceMap:
 
 
 GAP = r"(?:[ \t\f\r\n]|\#[^\n]*)*+"  # lark's WS and COMMENT, never backtracked into
-NUMBER = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+# The grammar's NUMBER, written so that a regex engine cannot try the digits of
+# one long number in many ways when what follows fails (possessive quantifiers).
+NUMBER = r"[+-]?+(?:\d++(?:\.\d*+)?+|\.\d++)(?:[eE][+-]?+\d++)?+"
+MAX_ID_DIGITS = 18
 STRING = r'"(?:[^"\\\n]|\\.)*"'
 NAME = r"[A-Za-z_][A-Za-z0-9_]*"
 _CALL_OPEN = re.compile(NAME + GAP + r"\(")
@@ -165,10 +168,14 @@ class _Reject(Exception):
         self.offset = offset
 
 
+def _short(text: str) -> str:
+    return text if len(text) <= 24 else text[:20] + "…"
+
+
 def number(text: str, offset: int) -> float:
     value = float(text)
     if not math.isfinite(value):
-        raise _Reject("syntax.number", f"the number {text} is too large", offset)
+        raise _Reject("syntax.number", f"the number {_short(text)} is too large", offset)
     return value
 
 
@@ -214,9 +221,13 @@ class _Build(Transformer[Token, object]):
     def vertex_id(self, children: list[Token]) -> int:
         tok = children[0]
         if not tok.value.isdigit():
-            raise _Reject("syntax.vertex_id", f"vertex ids are integers, not {tok.value}", tok.start_pos or 0)
+            raise _Reject("syntax.vertex_id", f"vertex ids are integers, not {_short(tok.value)}", tok.start_pos or 0)
+        digits = tok.value.lstrip("0") or "0"  # leading zeros count neither here nor for int()'s limit
+        if len(digits) > MAX_ID_DIGITS:
+            raise _Reject("syntax.vertex_id", f"vertex id {_short(tok.value)} is too large "
+                          f"(at most {MAX_ID_DIGITS} digits)", tok.start_pos or 0)
         self._ids.append(tok.start_pos or 0)
-        return int(tok.value)
+        return int(digits)
 
     def call(self, children: list[Token]) -> Call:
         name, *args = children
@@ -308,32 +319,57 @@ def _error(code: str, message: str, offset: int, text: str, filename: str) -> IG
     return IGLError(Diagnostic("error", code, message, position), text, filename)
 
 
-def parse_with_lark(text: str, filename: str = "<input>") -> Parsed:
-    """The reference reader: lark and the grammar file, with an error for anything wrong."""
+class _LarkFailure(NamedTuple):
+    code: str
+    message: str
+    offset: int
+
+
+def _lark_read(text: str) -> tuple[Program, array[int]] | _LarkFailure:
     lark, build = _lark()
     build.reset()
     try:
         program = lark.parse(text)
     except UnexpectedInput as err:
         message, offset = _syntax_error(err, text)
-        raise _error("syntax", message, offset, text, filename) from None
+        return _LarkFailure("syntax", message, offset)
     except _Reject as err:
-        raise _error(err.code, err.message, err.offset, text, filename) from None
+        return _LarkFailure(err.code, err.message, err.offset)
     except VisitError as err:  # lark wraps a callback's exception on some paths
         if isinstance(err.orig_exc, _Reject):
             e = err.orig_exc
-            raise _error(e.code, e.message, e.offset, text, filename) from None
+            return _LarkFailure(e.code, e.message, e.offset)
         raise
     assert isinstance(program, Program)
-    return Parsed(program, SourceMap(text, build.offsets), text, filename)
+    return program, build.offsets
+
+
+def parse_with_lark(text: str, filename: str = "<input>") -> Parsed:
+    """The reference reader: lark and the grammar file, with an error for anything wrong."""
+    result = _lark_read(text)
+    if isinstance(result, _LarkFailure):
+        raise _error(result.code, result.message, result.offset, text, filename)
+    return Parsed(result[0], SourceMap(text, result[1]), text, filename)
 
 
 def parse_source(text: str, filename: str = "<input>") -> Parsed:
-    """Parse program text; raise `IGLError` with a position on any syntax error."""
-    from ._fastpath import fast_parse
+    """Parse program text; raise `IGLError` with a position on any syntax error.
 
-    fast = fast_parse(text)
-    if fast is not None:
+    When the fast path gives up deep in a long text, lark reads only the rest,
+    after a stand-in prefix that leaves its parser in the same state, so the
+    error in a million-vertex program costs seconds, not minutes.  Should lark
+    accept that rest (the fast path deferred on something valid), the whole
+    text is read by lark after all.
+    """
+    from ._fastpath import Deferred, fast_parse_or_defer
+
+    fast = fast_parse_or_defer(text)
+    if isinstance(fast, Deferred):
+        rest = _lark_read(fast.prefix + text[fast.offset:])
+        if isinstance(rest, _LarkFailure):
+            offset = max(rest.offset - len(fast.prefix), 0) + fast.offset
+            raise _error(rest.code, rest.message, offset, text, filename)
+    elif fast is not None:
         program, offsets = fast
         return Parsed(program, SourceMap(text, offsets), text, filename)
     return parse_with_lark(text, filename)

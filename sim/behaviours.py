@@ -242,7 +242,7 @@ class Say(Hold):
         super().initialise()
         self.robot.said.append((self.robot.time, self.text))
         if self.robot.speak and shutil.which("espeak-ng"):
-            subprocess.Popen(["espeak-ng", "--", self.text], stdout=subprocess.DEVNULL,  # noqa: S603
+            subprocess.Popen(["espeak-ng", "--", self.text], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)
 
 

@@ -15,10 +15,8 @@ from collections.abc import Iterator
 
 
 def _flush_c_stdio() -> None:
-    try:
+    with contextlib.suppress(OSError, AttributeError):  # no C library to ask: nothing we can reach
         ctypes.CDLL(None).fflush(None)
-    except (OSError, AttributeError):  # no C library to ask: nothing buffered we can reach
-        pass
 
 
 @contextlib.contextmanager

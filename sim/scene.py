@@ -7,13 +7,13 @@ collision shape: the robot drives over them and the camera still sees them.
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass, field
 from typing import Any
 
 from .quiet import bullet_client, silenced_stdout
 from .quiet import pybullet as p
-
 from .turtlebot import RobotDims, TurtleBotBody, turtlebot2
 from .world import Body, Marker, Place, World
 
@@ -32,10 +32,8 @@ class Scene:
     marker_ids: set[int] = field(default_factory=set)
 
     def close(self) -> None:
-        try:
+        with contextlib.suppress(p.error):  # already gone
             self.client.disconnect()
-        except p.error:  # already gone
-            pass
 
 
 def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = False,

@@ -49,7 +49,7 @@ def calls() -> st.SearchStrategy[Call]:
 
 def vertex_ids() -> st.SearchStrategy[int]:
     """Mostly small ids (so that random targets often hit), sometimes huge ones."""
-    return st.one_of(st.integers(0, 12), st.integers(0, 2**70))
+    return st.one_of(st.integers(0, 12), st.integers(0, 10**18 - 1))  # the AST allows 18 digits
 
 
 def contents(targets: st.SearchStrategy[int]) -> st.SearchStrategy[Content]:

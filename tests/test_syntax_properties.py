@@ -15,6 +15,7 @@ import re
 from collections import deque
 from typing import Any
 
+import pytest
 from hypothesis import HealthCheck, Phase, event, given, settings
 from hypothesis import strategies as st
 from strategies import GRAMMAR_CHARS, GRAMMAR_TOKENS, Content, mutated, programs, valid_programs
@@ -301,23 +302,35 @@ def test_renumber_numbers_valid_programs_one_to_n(p: Program) -> None:
     assert renumber(r) == r
 
 
+def _renumbered(p: Program) -> Program | None:
+    """renumber(p), or None when it refuses (a duplicate id or a dangling target)."""
+    ids = [v.id for v in p.vertices]
+    refuses = len(set(ids)) != len(ids) or any(t not in ids for v in p.vertices for t in v.content.targets())
+    if refuses:
+        with pytest.raises(ValueError, match="cannot renumber"):
+            renumber(p)
+        return None
+    return renumber(p)
+
+
 @SETTINGS
 @given(programs())
 def test_renumber_is_idempotent(p: Program) -> None:
-    r = renumber(p)
-    assert renumber(r) == r
-    assert [v.id for v in r.vertices] == list(range(1, len(r) + 1))
+    r = _renumbered(p)
+    if r is not None:
+        assert renumber(r) == r
+        assert [v.id for v in r.vertices] == list(range(1, len(r) + 1))
 
 
 @SETTINGS
 @given(programs())
 def test_renumber_keeps_invalid_programs_invalid(p: Program) -> None:
-    """The printer promises that undefined targets are "left as written (the checker reports them)".
-
-    So renumbering must not make an invalid program valid: neither by letting a
-    dangling target fall onto a renumbered id, nor by dropping a duplicate.
-    """
-    assert bool(valid(renumber(p))) == bool(valid(p))
+    """Renumbering must not make an invalid program valid (an earlier version let a dangling
+    target fall onto a renumbered id, and dropped duplicates): it refuses those, and keeps an
+    unreachable vertex unreachable."""
+    r = _renumbered(p)
+    if r is not None:
+        assert bool(valid(r)) == bool(valid(p))
 
 
 def test_renumber_example() -> None:
