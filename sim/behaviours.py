@@ -150,23 +150,17 @@ class Navigate(_Motion):
         self.facing: Move | None = None
 
     def initialise(self) -> None:
-        from .planner import PlanError, goal_for, plan
+        from .planner import PlanError, plan_to
 
         super().initialise()
         self.facing = None
+        self.index = 0
         x, y, _ = self.robot.pose()
         try:
-            goal = goal_for(self.robot.world, self.landmark, (x, y))
-            path = plan(self.robot.world, (x, y), goal)
+            self.path = plan_to(self.robot.world, (x, y), self.landmark)
         except PlanError as err:
             self.feedback = str(err)
-            path = None
-        if path is None:
-            self.feedback = self.feedback or f"no path to {self.landmark}"
             self.path = []
-        else:
-            self.path = path
-        self.index = 0
 
     def update(self) -> Status:
         robot = self.robot

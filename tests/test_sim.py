@@ -182,3 +182,50 @@ def test_unknown_landmarks_are_static_errors_with_a_did_you_mean() -> None:
         go(program('do Navigate("crat") then 2', "end"))
     [d] = info.value.diagnostics
     assert d.code == "world.unknown_landmark" and "did you mean 'crate'?" in d.message
+
+
+OFFICE = load_world("office")
+
+
+def test_office_until_obstacle_stops_in_front_of_the_hallway_end() -> None:
+    report = go(program("do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 2", "end"), OFFICE)
+    assert report.status == "terminated"
+    front = report.pose["x"] + 0.176
+    assert 10.45 - front == pytest.approx(0.5, abs=0.06)  # the hallway_end wall's face is at x = 10.45
+    assert report.pose["y"] == pytest.approx(5.25, abs=0.1)  # eight 1 m legs, each aimed from its own start
+
+
+def test_office_navigate_to_the_kitchen_goes_through_its_doorway() -> None:
+    robot = SimRobot(OFFICE)
+    from interpreter.executor import Executor
+
+    try:
+        result = Executor(parse(program('do Navigate("kitchen") then 2', "end")), robot).run()
+        assert result.status == "terminated"
+        kitchen = OFFICE.find("kitchen")
+        door = OFFICE.find("kitchen door")
+        assert kitchen is not None and door is not None
+        from sim.geometry import distance_to
+
+        x, y, _ = robot.pose()
+        assert distance_to(OFFICE, kitchen, x, y) == 0.0  # arrived inside the kitchen
+        dx, dy = OFFICE.doorway_centre(door)  # type: ignore[arg-type]
+        crossing = [(px, py) for _, px, py, _ in robot.trajectory if abs(py - dy) < 0.05]
+        assert crossing and all(abs(px - dx) < door.width / 2 - 0.1 for px, _ in crossing)  # type: ignore[union-attr]
+    finally:
+        robot.close()
+
+
+def test_office_visible_in_view_and_hidden_by_a_wall() -> None:
+    robot = SimRobot(OFFICE)
+    try:
+        assert robot.sense(Call(name="Visible", args=("red cone",))) is True
+        assert robot.sense(Call(name="Visible", args=("crate",))) is False  # behind the office's north wall
+    finally:
+        robot.close()
+
+
+def test_office_navigate_somewhere_walled_off_fails_clearly() -> None:
+    report = go(program('do Navigate("storeroom") then 2', "end"), OFFICE)
+    assert report.status == "action_failed"
+    assert "no way from (1.50, 5.25) to 'storeroom'" in report.reason and "walled off" in report.reason
