@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -28,7 +29,8 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
                    help="say WORDS to the robot at simulated time T s (for Told conditions); repeatable")
     p.add_argument("--answers", default="", metavar="yes,no,...",
                    help="answers to Asked questions in order; after them, ask at the keyboard if there is one")
-    p.add_argument("--speak", action="store_true", help="speak Say lines with espeak-ng, if installed")
+    p.add_argument("--speak", action=argparse.BooleanOptionalAction, default=None,
+                   help="speak Say lines with espeak-ng (default: when it is installed and this is a terminal)")
     p.add_argument("--quiet", action="store_true", help="no live log, only the report")
     p.set_defaults(run=run)
 
@@ -78,9 +80,10 @@ def run(args: argparse.Namespace) -> int:
     if gui and not os.environ.get("DISPLAY"):
         print("igl run: no display here, so no pybullet window; running headless", file=sys.stderr)
         gui = False
+    speak = args.speak if args.speak is not None else bool(shutil.which("espeak-ng")) and sys.stdout.isatty()
     run_dir = default_run_dir(Path(name).stem if args.file != "-" else "stdin")
     options = RunOptions(budget=Budget(max_steps=args.max_steps, max_sim_time=args.max_time), run_dir=run_dir,
-                         rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=args.speak,
+                         rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=speak,
                          tells=_tells(args.tell))
     report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
                          source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
