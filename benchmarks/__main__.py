@@ -1,9 +1,9 @@
-"""`python -m benchmarks`: the language core's performance benchmarks (issue 2).
+"""`python -m benchmarks`: the language core's (issue 2) and the simulator's (issue 3) benchmarks.
 
-    python -m benchmarks                      everything: 1k..1M vertices, the lark reference, the machine
-    python -m benchmarks --quick              a short run (1k and 10k vertices, 100,000 machine steps)
+    python -m benchmarks                      everything: 1k..1M vertices, the lark reference, the machine, the sim
+    python -m benchmarks --quick              a short run (1k and 10k vertices, 100,000 machine steps, 20 s drives)
     python -m benchmarks --sizes 1000,10000   chosen sizes (leave out 1000000 to skip the slowest runs)
-    python -m benchmarks --only machine       one part: parse, lark, earlier, machine (comma separated)
+    python -m benchmarks --only machine       one part: parse, lark, earlier, machine, sim (comma separated)
     python -m benchmarks --markdown           tables as Markdown, for docs/benchmarks.md
 
 Progress goes to stderr and the tables to stdout.
@@ -20,11 +20,11 @@ from pathlib import Path
 
 from rich.console import Console
 
-from . import anchor, environment, machine, report
+from . import anchor, environment, machine, report, sim
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine")
+PARTS = ("parse", "lark", "earlier", "machine", "sim")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -59,10 +59,14 @@ def arguments(argv: Sequence[str] | None = None) -> argparse.Namespace:
                    help=f"sizes for the lark reference reader (default {DEFAULT_LARK_SIZES}; "
                         "from 100000 up, chain shape only: ~40 s each)")
     p.add_argument("--steps", type=int, default=None, help="abstract machine steps per case (default 1000000)")
-    p.add_argument("--repeat", type=int, default=None, help="abstract machine repeats, best taken (default 3)")
+    p.add_argument("--repeat", type=int, default=None,
+                   help="abstract machine and simulated run repeats, best taken (default 3)")
+    p.add_argument("--sim-time", type=float, default=None,
+                   help="simulated seconds of the camera-sensing drive (default 60; 20 with --quick)")
     p.add_argument("--only", type=_names(PARTS), default=list(PARTS), help=f"parts to run (default {','.join(PARTS)})")
     p.add_argument("--quick", action="store_true",
-                   help="short run: sizes 1000,10000; lark at 1000; 100000 machine steps, one repeat")
+                   help="short run: sizes 1000,10000; lark at 1000; 100000 machine steps, one repeat; "
+                        "20 s simulated drives and fewer sensing calls")
     p.add_argument("--no-gc", action="store_true", help="parse and check with the cyclic garbage collector off")
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--json", type=Path, default=None, help="also write every measurement to this JSON file")
@@ -71,6 +75,8 @@ def arguments(argv: Sequence[str] | None = None) -> argparse.Namespace:
     args.lark_sizes = args.lark_sizes or _sizes("1000" if args.quick else DEFAULT_LARK_SIZES)
     args.steps = args.steps or (100_000 if args.quick else 1_000_000)
     args.repeat = args.repeat or (1 if args.quick else 3)
+    args.sim_time = args.sim_time or (20.0 if args.quick else 60.0)
+    args.sense_calls = 50 if args.quick else 200
     return args
 
 
@@ -108,6 +114,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, report.machine(results), args.markdown)
         raw["machine"] = [{"case": r.case.name, "description": r.case.description, "steps": r.steps,
                            "seconds": r.seconds, "steps_per_s": r.steps_per_s} for r in results]
+    if "sim" in args.only:
+        runs = sim.run_all(args.sim_time, args.repeat, log)
+        report.show(out, sim.runs_table(runs), args.markdown)
+        costs = sim.sensing_costs(args.sense_calls, log)
+        report.show(out, sim.sensing_table(costs), args.markdown)
+        plans = sim.planning_costs(args.sense_calls, log)
+        report.show(out, sim.planning_table(plans), args.markdown)
+        raw["sim"] = {"runs": [{**asdict(r), "case": {"name": r.case.name, "world": r.case.world,
+                                                      "recorded": r.case.record}} for r in runs],
+                      "sensing": [asdict(c) for c in costs], "planning": [asdict(c) for c in plans]}
     if args.json is not None:
         args.json.write_text(json.dumps(raw, indent=2) + "\n")
     return 0
