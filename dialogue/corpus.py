@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from interpreter.diagnostics import Diagnostic, IGLError
 from interpreter.dynamics import Machine
@@ -127,3 +127,128 @@ def compare_program_case(path: Path) -> list[str]:
                 out.append(f"trace --input {bits}: actions differ:\n  - expected {trace.actions}\n"
                            f"  + actual   {actions}")
     return out
+
+
+# -- utterances: the labelled evaluation set of the English → graph translator ------------------
+#
+# `corpus/utterances/*.yaml` hold what a person says and what the translator must make of it.  The
+# expected programs follow these conventions exactly (each one fixes a single right answer):
+#
+#  * Units: metres, radians and seconds, rounded to 4 decimals; 1 ft = 0.3048 m, 1 in = 0.0254 m,
+#    1 yd = 0.9144 m, 1 minute = 60 s.
+#  * Forward / back d: Move(d, 0, 0, 0.5, 0.5), d < 0 to back up; sideways: Move(0, d, 0, ...), left +;
+#    turns: Move(0, 0, θ, ...), left +; "turn left/right" alone ±1.5708, "turn around" 3.1416,
+#    "spin" / "do a 360" 6.2832 (negative to the right).  "slowly": v = w = 0.2; "quickly": 0.7, 3.
+#  * Compass: Face(θ), east 0, north 1.5708, west 3.1416, south -1.5708, diagonals between; "turn
+#    east" is Face(0); "go east d" is Face then Move(d); "a picture facing north" is Face then Photo().
+#  * Photo(): take / send / snap a picture, photo or image; "and send it to me" is the same photo.
+#  * Navigate(x): go to / through, return to, come back to, approach, head to x.
+#  * DoUntil: forward until C is `do Move(1, 0, 0, 0.5, 0.5) until C`; turning until C steps
+#    ±0.2618 (no side given: +); "every d look for x" is `do Move(d, 0, 0, 0.5, 0.5) until Visible(x)`.
+#  * Conditions: see / spot / find / notice x → Visible(x); what no sensor can check → Asked("is the
+#    door open?"); reach / get to / arrive at / are at / next to x → Stop(0.5, x); within / N shy of /
+#    N away from x → Stop(N, x); the wall, an obstacle, something, can't move → Obstacle(0.5) (so
+#    "reach the wall" is Obstacle(0.5): the wall is never a landmark); "I say stop" → Told("stop").
+#  * If C then A otherwise B; with no otherwise the else edge goes to the next step (or the end);
+#    "if not C" / "unless C" / "if the door isn't open" put A on the else edge.  A new sentence, "after
+#    that" or "either way" after an if starts the next step.  "while C, A" is `if C then A else next`
+#    with A going back to the if; "while not C, A" puts A on the else edge.
+#  * Repeats are unrolled copies: "repeat that / do that N times" is N copies in all, "N more times"
+#    is N + 1, "again" / "once more" is 2; "that" is everything said before it in the utterance.
+#  * "go back to step K" is a `goto` vertex to the K-th step said; "start over" and "try again" go to
+#    step 1.  (Only cases whose steps before K are single vertices use "step K".)
+#  * stop / that's it / that's all / done / you're done: the task ends there.  Said last, it is the
+#    task's own end; said inside a branch, it is an `end` vertex of its own.
+#  * Say(x) keeps the person's words (without quotation marks); landmark names are the noun phrase
+#    without determiner or possessive, in lower case ("landmark one" → "landmark[1]"); with a world,
+#    its canonical name (office: "the box" → "crate", "the spade" → "shovel").
+#  * A whole utterance is a whole task: the last step goes to `end`.  Vertices are numbered by
+#    interpreter.printer.renumber (depth-first from the start, then-edge before else-edge).
+#  * A self-correction ("two meters, no, one meter", "or actually", "I mean", "make that") replaces
+#    what it corrects; fillers, politeness, transcript markers and stutters are not words of the task.
+
+UTTERANCE_CATEGORIES = (
+    "move", "turn", "compass", "photo", "navigate", "say", "wait", "until", "if", "while", "every", "repeat",
+    "goto", "end", "sequence", "pronoun", "selfcorrection", "noise", "numbers", "holes", "not_instruction",
+)
+
+
+class UtteranceCase(_Strict):
+    """One utterance and what the translator must make of it.
+
+    A `complete` case holds the expected program in canonical text (renumbered 1..n and printed by
+    `interpreter.printer.print_program`); a `needs_clarification` case holds regular expressions that
+    the translator's questions must match (`re.search`), one pattern for each question, in order; a
+    `not_understood` case holds neither.
+    """
+
+    text: str = Field(min_length=1, description="what the person said, transcript markers and all")
+    category: str = Field(description=f"one of: {', '.join(UTTERANCE_CATEGORIES)}")
+    world: str | None = Field(default=None, description="'office' when landmark names resolve against that "
+                              "world; None when a landmark is the noun phrase itself")
+    status: Literal["complete", "needs_clarification", "not_understood"]
+    program: str | None = Field(description="the expected program in canonical text; only for complete cases")
+    questions: list[str] = Field(default=[], description="regular expressions the questions must match, in order")
+    note: str = ""
+
+    @field_validator("category")
+    @classmethod
+    def _known_category(cls, category: str) -> str:
+        if category not in UTTERANCE_CATEGORIES:
+            raise ValueError(f"unknown category {category!r}; known: {', '.join(UTTERANCE_CATEGORIES)}")
+        return category
+
+    @field_validator("questions")
+    @classmethod
+    def _regular_expressions(cls, questions: list[str]) -> list[str]:
+        for i, pattern in enumerate(questions):
+            try:
+                re.compile(pattern)
+            except re.error as err:
+                raise ValueError(f"question {i} is not a regular expression: {err}") from None
+        return questions
+
+    @model_validator(mode="after")
+    def _fits_status(self) -> UtteranceCase:
+        if self.status == "complete" and self.program is None:
+            raise ValueError("a complete case needs the expected program")
+        if self.status != "complete" and self.program is not None:
+            raise ValueError(f"a {self.status} case has no program (program: null)")
+        if self.status == "needs_clarification" and not self.questions:
+            raise ValueError("a needs_clarification case needs at least one question pattern")
+        if self.status != "needs_clarification" and self.questions:
+            raise ValueError(f"a {self.status} case asks no questions (questions: [])")
+        return self
+
+
+class UtteranceSet(_Strict):
+    """A file of `corpus/utterances/*.yaml`."""
+
+    cases: list[UtteranceCase]
+
+
+def _field(loc: tuple[int | str, ...]) -> str:
+    """`case 3 (program)` rather than pydantic's `cases.3.program`."""
+    if len(loc) >= 2 and loc[0] == "cases" and isinstance(loc[1], int):
+        rest = ".".join(str(p) for p in loc[2:])
+        return f"case {loc[1]}" + (f" ({rest})" if rest else "")
+    return ".".join(str(p) for p in loc) or "top level"
+
+
+def load_utterances(path: Path) -> list[UtteranceCase]:
+    """The cases of one utterance file; CaseError names the file, the case (0-based) and the field."""
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise CaseError(f"{path}: cannot read: {err.strerror}") from None
+    except yaml.YAMLError as err:
+        raise CaseError(f"{path}: not YAML: {err}") from None
+    try:
+        return UtteranceSet.model_validate(data).cases
+    except ValidationError as err:
+        problems = "; ".join(f"{_field(e['loc'])}: {e['msg'].removeprefix('Value error, ')}" for e in err.errors())
+        raise CaseError(f"{path}: {problems}") from None
+
+
+def utterance_files(root: Path = CORPUS / "utterances") -> list[Path]:
+    return sorted(root.glob("*.yaml"))
