@@ -255,8 +255,8 @@ def sensing_costs(repeat: int, log: Callable[[str], None]) -> list[Cost]:
             _cost(f"camera render {cam.width}x{cam.height} (`render`)", repeat, camera_hz, lambda: render(scene)),
             _cost(f"small render {cam.width // 2}x{cam.height // 2} (for scale)", repeat, None,
                   lambda: render(scene, cam.width // 2, cam.height // 2)),
-            _cost(f"photo-size render {cam.width * 2}x{cam.height * 2}", max(5, repeat // 4), None,
-                  lambda: render(scene, cam.width * 2, cam.height * 2)),
+            _cost(f"photo-size render {cam.photo_width}x{cam.photo_height}", max(5, repeat // 4), None,
+                  lambda: render(scene, cam.photo_width, cam.photo_height)),
             _cost("segmentation pixel count (`pixels_of`)", repeat * 10, control_hz, lambda: pixels_of(frame, cone)),
             _cost('`Visible("red cone")` sense, frame cached', repeat * 10, control_hz,
                   lambda: robot.sense(visible)),
@@ -383,7 +383,7 @@ def sensing_table(costs: list[Cost]) -> Table:
               _f(each, ".2f"), "-" if each is None else f"{each / BUDGET_MS:.0%}")
     t.note = ("Median of the calls. Per sim s is how often a run pays the cost: renders at the camera's 10 Hz "
               "(while a Visible is sensed), pixel counts, ray fans and ticks at the 20 Hz control rate; a photo "
-              "(Photo action) renders once at twice the camera's size. The Visible sense counts the pixels of a "
+              "(Photo action) renders once at the photo size of the robot's data file. The Visible sense counts the pixels of a "
               "frame already rendered this camera period.")
     return t
 

@@ -50,8 +50,8 @@ def print_program(program: Program) -> str:
     return "\n".join(lines) + "\n"
 
 
-def renumber(program: Program) -> Program:
-    """Vertices renumbered 1..n in depth-first order from the start, then-edge before else-edge.
+def renumbering(program: Program) -> dict[int, int]:
+    """Old id → new id for `renumber`: 1..n depth-first from the start, then-edge before else-edge.
 
     Vertices the start cannot reach keep their source order after the rest.
     A program with a duplicate id or a target that names no vertex cannot be
@@ -72,7 +72,7 @@ def renumber(program: Program) -> Program:
     stack = [program.start.id]
     while stack:
         n = stack.pop()
-        if n in seen or n not in by_id:
+        if n in seen:
             continue
         seen.add(n)
         order.append(n)
@@ -81,19 +81,27 @@ def renumber(program: Program) -> Program:
         if v.id not in seen:
             seen.add(v.id)
             order.append(v.id)
-    new_id = {old: i for i, old in enumerate(order, start=1)}
+    return {old: i for i, old in enumerate(order, start=1)}
 
-    def move(n: int) -> int:
-        return new_id.get(n, n)
+
+def relabel(program: Program, new_id: dict[int, int]) -> Program:
+    """The program with ids and targets mapped through `new_id`, vertices in the new order."""
 
     def content(c: Do | DoUntil | If | GoTo | End) -> Do | DoUntil | If | GoTo | End:
         if isinstance(c, Do | DoUntil):
-            return c.model_copy(update={"then": move(c.then)})
+            return c.model_copy(update={"then": new_id[c.then]})
         if isinstance(c, If):
-            return c.model_copy(update={"then": move(c.then), "orelse": move(c.orelse)})
+            return c.model_copy(update={"then": new_id[c.then], "orelse": new_id[c.orelse]})
         if isinstance(c, GoTo):
-            return c.model_copy(update={"target": move(c.target)})
+            return c.model_copy(update={"target": new_id[c.target]})
         return c
 
-    vertices = tuple(Vertex(id=new_id[old], content=content(by_id[old].content)) for old in order)
-    return Program(vertices=vertices)
+    vertices = sorted((Vertex(id=new_id[v.id], content=content(v.content)) for v in program.vertices),
+                      key=lambda v: v.id)
+    start = next(v for v in vertices if v.id == new_id[program.start.id])
+    return Program(vertices=(start, *(v for v in vertices if v is not start)))
+
+
+def renumber(program: Program) -> Program:
+    """Vertices renumbered 1..n in depth-first order from the start, then-edge before else-edge."""
+    return relabel(program, renumbering(program))

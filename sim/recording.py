@@ -217,7 +217,10 @@ class Recorder:
     recordings in one process (tests, a chat that runs twice) stay apart.
     """
 
-    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 4.0,
+    def _logged_motion_at(self) -> float:
+        return self._next_pose - 1.0 / self.pose_hz
+
+    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 4.0, pose_hz: float = 10.0,
                  spawn: bool = False, name: str = "igl run") -> None:
         if camera_hz < 0:
             raise ValueError("camera_hz must be at least 0 (0 records no camera images)")
@@ -234,6 +237,8 @@ class Recorder:
         self._target: str | None = None
         self._last_point: tuple[float, float] | None = None
         self._next_frame = 0.0
+        self._next_pose = 0.0
+        self.pose_hz = pose_hz
         self._said = self._heard = self._photos = 0
         self.counts: dict[str, int] = {"ticks": 0, "frames": 0, "segments": 0}
 
@@ -305,6 +310,7 @@ class Recorder:
             self._last_point = (x, y)
             self._log_pose(robot)
             self._next_frame = robot.time
+            self._next_pose = robot.time + 1.0 / self.pose_hz  # attach logged the pose at this time
             self._log_camera(robot)
             self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
         robot.tick_listeners.append(self.on_tick)
@@ -401,6 +407,8 @@ class Recorder:
             self.rec.set_time(TIMELINE, duration=event.time)
             if isinstance(event, VertexEntered):
                 self._vertex = event.vertex
+                if self._robot is not None and self._target is not None:
+                    self._log_distance(self._robot)  # the old target's last distance, before the plot moves on
                 self._target = target_landmark(self.world, event.content)
                 if isinstance(event.content, End):
                     self._log_highlight(event.vertex, _DONE)
@@ -445,11 +453,11 @@ class Recorder:
             self._now = robot.time
             self.counts["ticks"] += 1
             self.rec.set_time(TIMELINE, duration=robot.time)
-            self._log_pose(robot)
-            v, w = robot.applied
-            self.rec.log("plots/speed/linear", rr.Scalars(v))
-            self.rec.log("plots/speed/angular", rr.Scalars(w))
-            self._log_distance(robot)
+            if robot.time + 1e-9 >= self._next_pose:
+                # Pose, trail and plots at `pose_hz`, not every control tick: rerun's per-call cost
+                # would otherwise cost more than the physics.
+                self._log_motion(robot)
+                self._next_pose = (math.floor(robot.time * self.pose_hz + 1e-6) + 1) / self.pose_hz
             for t, text in robot.said[self._said:]:
                 self._text("log/speech", f"robot says: “{text}”", "INFO", t)
             for t, text in robot.heard[self._heard:]:
@@ -473,6 +481,9 @@ class Recorder:
         with self._lock:
             if not self._closed:
                 self._closed = True
+                if self._robot is not None and self._robot.time > self._logged_motion_at():
+                    self.rec.set_time(TIMELINE, duration=self._robot.time)
+                    self._log_motion(self._robot)  # where the run ended, whatever the pose rate
                 if self._robot is not None and self.on_tick in self._robot.tick_listeners:
                     self._robot.tick_listeners.remove(self.on_tick)
                 try:
@@ -502,6 +513,13 @@ class Recorder:
         colours, radii = self.graph.highlight(vertex, colour)
         self.rec.log("graph", rr.GraphNodes.from_fields(colors=colours, radii=radii))
 
+    def _log_motion(self, robot: SimRobot) -> None:
+        self._log_pose(robot)
+        v, w = robot.applied
+        self.rec.log("plots/speed/linear", rr.Scalars(v))
+        self.rec.log("plots/speed/angular", rr.Scalars(w))
+        self._log_distance(robot)
+
     def _log_pose(self, robot: SimRobot) -> None:
         x, y, yaw = robot.pose()
         self.rec.log("world/robot", rr.Transform3D(
@@ -526,9 +544,10 @@ class Recorder:
     def _log_camera(self, robot: SimRobot) -> None:
         if self.camera_hz <= 0 or robot.time + 1e-9 < self._next_frame:
             return
-        # Render here rather than through robot.frame(): that caches the frame the robot's own
-        # sensing uses, and a recorded run must sense exactly what an unrecorded one does.
-        frame = render(robot.scene, time=robot.time)
+        # Reuse the frame the robot rendered for its own sensing in this very tick; otherwise render
+        # here, not through robot.frame(), which would cache a frame and change what the robot senses.
+        frame = robot.last_frame if robot.last_frame is not None and robot.last_frame.time == robot.time \
+            else render(robot.scene, time=robot.time)
         self.rec.log("world/robot/camera/image", rr.Image(frame.rgb))
         self.rec.log("world/robot/camera/segmentation",
                      rr.SegmentationImage((frame.segmentation + 1).astype(np.uint16)))

@@ -170,6 +170,11 @@ class SimRobot:
         self.scene.robot.drive(av, aw)
 
     # -- perception ----------------------------------------------------------------
+    @property
+    def last_frame(self) -> Frame | None:
+        """The latest sensing frame, without rendering one."""
+        return self._frame
+
     def frame(self) -> Frame:
         """The camera image, rendered at most `camera_hz` times a simulated second."""
         if self._frame is None or self.time - self._frame.time >= self.camera_period - 1e-9:
@@ -181,8 +186,8 @@ class SimRobot:
         x, y, yaw = self.pose()
         cam = self.dims.camera
         if isinstance(item, Body | Marker):
-            if distance_to(self.world, item, x, y) > cam.visible_max_range:
-                return False
+            if distance_to(self.world, item, x, y) > cam.visible_max_range or not self._in_view(item, x, y, yaw):
+                return False  # no need to render what the camera cannot have in its field of view
             body = self.scene.landmark_ids[item.name]
             return pixels_of(self.frame(), body) >= cam.visible_min_pixels
         if isinstance(item, Place):
@@ -194,6 +199,17 @@ class SimRobot:
                     and in_line_of_sight(self.scene, (cx, cy, 0.5)))
         return False
 
+    def _in_view(self, item: Body | Marker, x: float, y: float, yaw: float) -> bool:
+        """Whether any part of the item's footprint is within the camera's horizontal field of view."""
+        cx, cy = item.pose.x, item.pose.y
+        reach = math.hypot(item.size[0], item.size[1]) / 2
+        distance = math.hypot(cx - x, cy - y)
+        if distance <= reach + self.dims.base.radius:
+            return True
+        half_width = math.asin(min(1.0, reach / distance))
+        bearing = abs(wrap(math.atan2(cy - y, cx - x) - yaw))
+        return bearing - half_width <= self.dims.camera.horizontal_fov / 2 + 0.05
+
     def take_photo(self) -> str:
         pose = self.pose()
         path = None
@@ -203,7 +219,7 @@ class SimRobot:
             self.photo_dir.mkdir(parents=True, exist_ok=True)
             path = self.photo_dir / f"photo-{len(self.photos) + 1:03d}.png"
             cam = self.dims.camera
-            frame = render(self.scene, cam.width * 2, cam.height * 2, self.time)
+            frame = render(self.scene, cam.photo_width, cam.photo_height, self.time)
             Image.fromarray(np.ascontiguousarray(frame.rgb)).save(path)
         self.photos.append(Photo(self.time, path, pose))
         return f"saved {path}" if path else "taken"

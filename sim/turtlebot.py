@@ -59,6 +59,8 @@ class CameraDims(_Model):
     fov: float = Field(gt=0, lt=180, description="vertical field of view, degrees")
     width: int = Field(gt=0)
     height: int = Field(gt=0)
+    photo_width: int = Field(gt=0)
+    photo_height: int = Field(gt=0)
     mount_height: float
     mount_forward: float
     tilt: float

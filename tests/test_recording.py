@@ -18,6 +18,7 @@ from rerun.chunk import RrdReader
 from interpreter.describe import vertex_label
 from interpreter.executor import Budget, Executor, RunResult
 from interpreter.syntax import parse
+from sim.turtlebot import turtlebot2
 from sim.recording import Recorder
 from sim.robot import SimRobot
 from sim.world import WORLDS, World, load_world
@@ -180,7 +181,8 @@ def test_the_active_vertex_is_highlighted_as_time_passes(short: Run) -> None:
 def test_the_last_logged_pose_is_the_robots_pose(short: Run) -> None:
     robot = short.data["/world/robot"]
     translations = robot.column("Transform3D:translation")
-    assert len(translations) == short.robot.ticks + 1  # the start, then one per tick
+    logged = math.floor(short.result.sim_time * 10 + 1e-6) + 1  # at 10 Hz from t = 0 ...
+    assert len(translations) in (1 + logged, 2 + logged)  # ... after the start, and the end if off the grid
     x, y, yaw = short.pose
     last = translations[-1][0]
     assert math.hypot(last[0] - x, last[1] - y) < 0.01
@@ -191,7 +193,7 @@ def test_the_last_logged_pose_is_the_robots_pose(short: Run) -> None:
 def test_the_trajectory_is_logged_a_segment_per_tick_not_whole_each_time(short: Run) -> None:
     trail = short.data["/world/trajectory"]
     strips = trail.column("LineStrips3D:strips")
-    ticks = short.robot.ticks
+    ticks = math.ceil(short.result.sim_time * 10 - 1e-6)  # segments at the 10 Hz pose rate
     assert len(strips) == ticks
     assert all(len(s) == 1 and len(s[0]) == 2 for s in strips)
     assert sum(len(p) for s in strips for p in s) == 2 * ticks  # linear in the run, not quadratic
@@ -228,13 +230,13 @@ def test_the_text_log_has_actions_conditions_and_speech(short: Run) -> None:
 
 def test_speed_and_distance_to_the_named_landmark_are_plotted(short: Run) -> None:
     speed = short.data["/plots/speed/linear"].column("Scalars:scalars")
-    assert len(speed) == short.robot.ticks and max(s[0] for s in speed) > 0.3
+    assert abs(len(speed) - short.result.sim_time * 10) <= 2 and max(s[0] for s in speed) > 0.3
     distance = [d[0] for d in short.data[f"/plots/distance/{part('landmark[1]')}"].column("Scalars:scalars")]
     assert distance[0] == pytest.approx(1.5 - 0.15, abs=0.01)  # from the start to the marker's rim
     assert distance[-1] <= 0.1  # Stop(0.1, "landmark[1]") held there
     assert all(b <= a + 1e-3 for a, b in itertools.pairwise(distance))  # driving straight at it
     crate = short.data["/plots/distance/crate"].column("Scalars:scalars")
-    assert len(crate) == 1  # vertex 2 looked at the crate once; vertex 3 names no landmark
+    assert 1 <= len(crate) <= 2  # vertex 2 looked at the crate (and its last value as it left); vertex 3 names none
     assert short.data["/plots/speed/linear"].static["SeriesLines:names"] == ["forward speed (m/s)"]
 
 
@@ -245,7 +247,8 @@ def test_camera_frames_come_at_the_asked_rate_with_their_segmentation(short: Run
     assert times == pytest.approx([i * 0.25 for i in range(len(times))])
     assert len(times) == math.floor(short.result.sim_time * 4) + 1
     fmt = images.column("Image:format")[0][0]
-    assert (fmt["width"], fmt["height"]) == (160, 120)
+    cam = turtlebot2().camera
+    assert (fmt["width"], fmt["height"]) == (cam.width, cam.height)
     seg = short.data["/world/robot/camera/segmentation"]
     assert seg.times("SegmentationImage:buffer") == times
     classes = {c["class_id"]: c["class_description"]["info"]["label"]
@@ -253,8 +256,8 @@ def test_camera_frames_come_at_the_asked_rate_with_their_segmentation(short: Run
     assert {"nothing", "the floor", "the robot", "crate", "landmark[1]"} <= set(classes.values())
     crate = next(k for k, v in classes.items() if v == "crate")
     masks = [np.frombuffer(bytes(buf), dtype=np.uint16) for buf in seg.values("SegmentationImage:buffer")]
-    assert all(m.size == 160 * 120 for m in masks)
-    assert any(np.count_nonzero(m == crate) > 30 for m in masks)  # it saw the crate, as Visible("crate") said
+    assert all(m.size == cam.width * cam.height for m in masks)
+    assert any(np.count_nonzero(m == crate) >= cam.visible_min_pixels for m in masks)  # it saw the crate
 
     slow = record(tmp_path / "slow.rrd", SHORT, camera_hz=1.0)
     assert len(slow.data["/world/robot/camera/image"].times("Image:buffer")) == 4  # 0, 1, 2, 3 s
@@ -350,7 +353,7 @@ def test_a_minute_of_driving_makes_a_modest_file(tmp_path: Path, capsys: pytest.
         print(f"\n60 s of driving: {size / 1e6:.2f} MB, {summary(run.data)}")
     assert size < 20e6
     assert len(run.data["/world/robot/camera/image"].rows) == 241  # 4 Hz for 60 s, and the start
-    assert len(run.data["/world/trajectory"].column("LineStrips3D:strips")) == 1200
+    assert len(run.data["/world/trajectory"].column("LineStrips3D:strips")) == 600  # 10 Hz for 60 s
 
 
 def summary(data: dict[str, Entity]) -> str:

@@ -112,7 +112,7 @@ def test_visible_from_the_camera_and_hidden_by_a_wall() -> None:
         # From the start, facing east: the crate is in view; the shovel is behind the screen wall.
         assert robot.sense(Call(name="Visible", args=("crate",))) is True
         assert robot.sense(Call(name="Visible", args=("shovel",))) is False
-        assert robot.frame().segmentation.shape == (120, 160)
+        assert robot.frame().segmentation.shape == (72, 96)
     finally:
         robot.close()
     # Facing away from the crate it is not visible either.

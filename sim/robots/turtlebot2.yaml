@@ -25,12 +25,14 @@ limits:
   max_angular_acceleration: 4.0  # rad/s^2
 camera:
   fov: 60              # degrees, vertical field of view
-  width: 160           # pixels
-  height: 120          # pixels
+  width: 96            # pixels of the sensing image (segmentation for Visible; kept small: it is rendered in software)
+  height: 72           # pixels
+  photo_width: 320     # pixels of a Photo()
+  photo_height: 240
   mount_height: 0.45   # m above the floor
   mount_forward: 0.16  # m ahead of the centre (the deck's front edge)
   tilt: -12            # degrees (negative looks down)
   near: 0.05           # m
   far: 8.0             # m
-  visible_min_pixels: 30     # a landmark is Visible when it covers at least this many pixels
+  visible_min_pixels: 12     # a landmark is Visible when it covers at least this many pixels (~0.2% of the image)
   visible_max_range: 6.0     # m, and is at most this far away
