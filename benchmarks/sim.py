@@ -383,8 +383,8 @@ def sensing_table(costs: list[Cost]) -> Table:
               _f(each, ".2f"), "-" if each is None else f"{each / BUDGET_MS:.0%}")
     t.note = ("Median of the calls. Per sim s is how often a run pays the cost: renders at the camera's 10 Hz "
               "(while a Visible is sensed), pixel counts, ray fans and ticks at the 20 Hz control rate; a photo "
-              "(Photo action) renders once at the photo size of the robot's data file. The Visible sense counts the pixels of a "
-              "frame already rendered this camera period.")
+              "(Photo action) renders once at the photo size of the robot's data file. The Visible sense counts "
+              "the pixels of a frame already rendered this camera period.")
     return t
 
 

@@ -18,9 +18,9 @@ from rerun.chunk import RrdReader
 from interpreter.describe import vertex_label
 from interpreter.executor import Budget, Executor, RunResult
 from interpreter.syntax import parse
-from sim.turtlebot import turtlebot2
 from sim.recording import Recorder
 from sim.robot import SimRobot
+from sim.turtlebot import turtlebot2
 from sim.world import WORLDS, World, load_world
 
 ROOM = World.model_validate({
