@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from . import run_command
+from . import run_command, translate_command
 
 if TYPE_CHECKING:
     from interpreter.signature import Signature
@@ -32,6 +32,7 @@ EXAMPLES = {
     "worlds": "igl worlds",
     "world": "igl world show office --png office-map.png\n  igl world show my-world.yaml",
     "run": run_command.EXAMPLE,
+    "translate": translate_command.EXAMPLE,
 }
 
 
@@ -94,6 +95,7 @@ def _parser() -> argparse.ArgumentParser:
     show.set_defaults(run=_world_show)
 
     run_command.register(command)
+    translate_command.register(command)
     return top
 
 

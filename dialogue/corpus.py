@@ -252,3 +252,23 @@ def load_utterances(path: Path) -> list[UtteranceCase]:
 
 def utterance_files(root: Path = CORPUS / "utterances") -> list[Path]:
     return sorted(root.glob("*.yaml"))
+
+
+def compare_utterance_case(case: UtteranceCase) -> list[str]:
+    """Every difference between what the translator makes of `case.text` and what the case expects."""
+    from graphbuilder.translate import translate
+    from sim.world import load_world
+
+    world = load_world(case.world) if case.world else None
+    result = translate(case.text, world)
+    out: list[str] = []
+    if result.status != case.status:
+        out.append(f"status: expected {case.status}, got {result.status}")
+    if case.program is not None and result.text != case.program:
+        out.append("program differs:\n  - expected " + case.program.replace("\n", "\n              ")
+                   + "\n  + actual   " + (result.text or "None").replace("\n", "\n              "))
+    questions = result.questions
+    for i, pattern in enumerate(case.questions):
+        if i >= len(questions) or re.search(pattern, questions[i]) is None:
+            out.append(f"question {i + 1}: expected /{pattern}/, got {questions[i] if i < len(questions) else None!r}")
+    return out

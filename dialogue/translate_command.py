@@ -1,0 +1,79 @@
+"""`igl translate`: spoken-style English to an instruction graph, or the questions it needs answered.
+
+Exit codes: 0 complete, 3 needs clarification, 4 not understood, 2 usage, 1 internal error.
+With `--jsonl -` it reads one utterance a line from stdin and writes one JSON
+object a line, loading the language model once: this is how whole corpora
+are measured.  A line that makes the builder fail is reported as an
+`"error"` object and the run goes on.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable
+
+EXAMPLE = ('igl translate "go forward until you see the crate then take a picture"\n'
+           '  igl translate --world office --json "go to the kitchen and say good morning"\n'
+           "  cut -f2 utterances.tsv | igl translate --jsonl -")
+EXIT = {"complete": 0, "needs_clarification": 3, "not_understood": 4}
+
+
+def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
+    p = command("translate", "Turn what a person says into an instruction graph, or say what is missing.")
+    p.add_argument("text", nargs="*", metavar="TEXT", help="the utterance (a whole task)")
+    p.add_argument("--world", metavar="NAME", help="resolve landmark names against a world (office, coffee, a file)")
+    p.add_argument("--json", action="store_true", help="print one JSON object: status, program, questions, assumptions")
+    p.add_argument("--jsonl", metavar="FILE", help="read one utterance a line from FILE ('-' for stdin), "
+                   "write one JSON object a line")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from graphbuilder.translate import translate
+
+    world = None
+    if args.world:
+        from sim.world import load_world
+
+        world = load_world(args.world)
+    if args.jsonl:
+        return _jsonl(args.jsonl, world)
+    text = " ".join(args.text)
+    if not text.strip():
+        raise SystemExit("igl translate: say something, e.g. igl translate \"turn left then take a picture\"")
+    result = translate(text, world)
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))
+    elif result.status == "complete":
+        sys.stdout.write(result.text or "")
+        for note in result.assumptions:
+            print(f"# assumed: {note}", file=sys.stderr)
+    elif result.status == "needs_clarification":
+        for question in result.questions:
+            print(question)
+    else:
+        print("That is not an instruction I can follow.")
+        for note in result.assumptions:
+            print(f"({note})")
+    return EXIT[result.status]
+
+
+def _jsonl(path: str, world: object) -> int:
+    from graphbuilder.translate import translate
+
+    stream = sys.stdin if path == "-" else open(path, encoding="utf-8", errors="replace")  # noqa: SIM115
+    try:
+        for number, line in enumerate(stream, start=1):
+            text = line.rstrip("\n")
+            try:
+                out = translate(text, world).to_json()
+            except Exception as err:  # one bad line must not end a corpus run; it is reported as data
+                out = {"status": "error", "line": number, "error": f"{type(err).__name__}: {err}"}
+            print(json.dumps(out, ensure_ascii=False), flush=False)
+    finally:
+        if stream is not sys.stdin:
+            stream.close()
+    sys.stdout.flush()
+    return 0

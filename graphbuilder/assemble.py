@@ -1,0 +1,306 @@
+"""Steps into an instruction graph, and the holes where the teacher left something out.
+
+The graph is built back to front, so every vertex knows where it goes next
+when it is made: the task's `end` first, then each step pointing at the one
+after it.  Branches rejoin at the next step; a `while` is an If whose body
+leads back to it; repeats are unrolled copies (the language has no counters);
+"go back to step K" is a goto resolved once every step has its first vertex.
+Finally the vertices are renumbered 1..n depth-first, as `igl fmt --canonical`
+does, so that equal tasks give equal programs.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict
+
+from interpreter.ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from interpreter.printer import relabel, renumbering
+
+from .frames import Action, Condition, Reading, Step
+
+ABILITIES = "I can move, turn, face a direction, go to a place, say something, take a picture and wait."
+
+HoleKind = Literal["missing_parameter", "missing_else", "next_step", "unknown_landmark", "unknown_verb",
+                   "ambiguous_step", "bad_step"]
+Expects = Literal["distance_or_condition", "distance", "direction", "heading", "landmark", "instruction", "text",
+                  "duration", "step", "steps"]
+PRIORITY = {"unknown_verb": 0, "unknown_landmark": 1, "bad_step": 2, "ambiguous_step": 2, "missing_parameter": 3,
+            "missing_else": 4, "next_step": 5}
+
+
+class Hole(BaseModel):
+    """Something the builder needs from the teacher, at a vertex of the partial graph."""
+
+    model_config = ConfigDict(frozen=True)
+
+    vertex: int
+    kind: HoleKind
+    question: str
+    expects: Expects
+    parameter: str | None = None
+    choices: tuple[str, ...] = ()
+
+
+@dataclass
+class _Vertex:
+    kind: str
+    call: Call | None = None
+    cond: Call | None = None
+    then: Any = None  # a label, or ("step", index) until resolved
+    orelse: Any = None
+
+
+@dataclass
+class Assembly:
+    program: Program
+    holes: list[Hole]
+    assumptions: list[str]
+    step_entries: list[int] = field(default_factory=list)  # first vertex of each step, after renumbering
+
+
+class _Builder:
+    def __init__(self, world: Any) -> None:
+        self.world = world
+        self.vertices: dict[int, _Vertex] = {}
+        self.holes: list[tuple[int, Hole]] = []
+        self.assumptions: list[str] = []
+        self.entries: list[int] = []
+        self.end = 0
+
+    def new(self, vertex: _Vertex) -> int:
+        label = len(self.vertices) + 1
+        self.vertices[label] = vertex
+        return label
+
+    def hole(self, label: int, kind: HoleKind, question: str, expects: Expects, parameter: str | None = None,
+             choices: tuple[str, ...] = ()) -> None:
+        self.holes.append((label, Hole(vertex=label, kind=kind, question=question, expects=expects,
+                                       parameter=parameter, choices=choices)))
+
+    # -- steps -----------------------------------------------------------------------------
+    def block(self, steps: list[Step], after: Any, top: bool = False) -> Any:
+        """The entry of `steps` run in order, then `after`."""
+        entry = after
+        for index in range(len(steps) - 1, -1, -1):
+            entry = self.step(steps[index], entry)
+            if top:
+                self.entries[index] = entry
+        return entry
+
+    def step(self, step: Step, after: Any) -> Any:
+        if step.kind == "actions":
+            entry = after
+            for action in reversed(step.actions):
+                entry = self.action(action, entry)
+            return entry
+        if step.kind == "end":
+            return self.end
+        if step.kind == "goto":
+            return self.new(_Vertex("goto", then=("goto", step.target, step.words)))
+        if step.kind == "if":
+            assert step.condition is not None
+            then_entry = self.block(step.then, after)
+            else_entry = self.block(step.orelse, after) if step.orelse is not None else after
+            if step.orelse is None:
+                self.assumptions.append(f"if not {self._says(step.condition)}: go on with the next step")
+            if step.condition.negated:
+                then_entry, else_entry = else_entry, then_entry
+            label = self.new(_Vertex("if", cond=self.condition(step.condition), then=then_entry,
+                                     orelse=else_entry))
+            self._check_condition(label, step.condition)
+            return label
+        if step.kind == "while":
+            assert step.condition is not None
+            label = self.new(_Vertex("if", cond=self.condition(step.condition)))
+            body = self.block(step.then, label)
+            loop, leave = (body, after) if not step.condition.negated else (after, body)
+            self.vertices[label].then, self.vertices[label].orelse = loop, leave
+            self._check_condition(label, step.condition)
+            return label
+        raise AssertionError(step.kind)  # repeats are unrolled before building
+
+    def action(self, action: Action, after: Any) -> int:
+        call = self.call(action)
+        if action.until is not None:
+            label = self.new(_Vertex("do_until", call=call, cond=self.condition(action.until), then=after))
+            self._check_condition(label, action.until)
+        else:
+            label = self.new(_Vertex("do", call=call, then=after))
+        self._action_holes(label, action)
+        return label
+
+    def call(self, a: Action) -> Call:
+        if a.kind == "move":
+            return Call(name="Move", args=(a.dx, a.dy, 0.0, a.v, a.w))
+        if a.kind == "turn":
+            return Call(name="Move", args=(0.0, 0.0, a.dtheta or 1.5708, a.v, a.w))
+        if a.kind == "face":
+            return Call(name="Face", args=(a.heading if a.heading is not None else 0.0,))
+        if a.kind == "photo":
+            return Call(name="Photo")
+        if a.kind == "navigate":
+            return Call(name="Navigate", args=(a.landmark or a.mention.lower(),))
+        if a.kind == "say":
+            return Call(name="Say", args=(a.text,))
+        if a.kind == "wait":
+            return Call(name="Wait", args=(a.seconds or 1.0,))
+        return Call(name="Wait", args=(0.0,))  # "unable": a placeholder the hole replaces
+
+    def condition(self, c: Condition) -> Call:
+        if c.kind == "visible":
+            return Call(name="Visible", args=(c.landmark or c.mention.lower(),))
+        if c.kind == "stop":
+            return Call(name="Stop", args=(c.distance, c.landmark or c.mention.lower()))
+        if c.kind == "obstacle":
+            return Call(name="Obstacle", args=(0.5,))
+        if c.kind == "told":
+            return Call(name="Told", args=(c.text,))
+        return Call(name="Asked", args=(c.text,))
+
+    def _says(self, c: Condition) -> str:
+        if c.kind == "visible":
+            return f"I see the {c.landmark or c.mention}"
+        if c.kind == "stop":
+            return f"I am at the {c.landmark or c.mention}"
+        if c.kind == "obstacle":
+            return "something is in the way"
+        if c.kind == "told":
+            return f"you say {c.text}"
+        return f"the answer to {c.text!r} is yes"
+
+    # -- holes ------------------------------------------------------------------------------
+    def _unknown(self, label: int, mention: str) -> None:
+        if self.world is None:
+            return
+        from interpreter.signature import did_you_mean
+
+        known = [lm.name for lm in self.world.landmarks] + [d.name for d in self.world.doorways]
+        phrase = mention.lower()
+        for article in ("the ", "a ", "an ", "my ", "your "):
+            phrase = phrase.removeprefix(article)
+        suggestion = did_you_mean(phrase, known)
+        question = f"I don't know a {phrase} here. " + (f"Did you mean the {suggestion}? " if suggestion else "") + \
+            f"I know: {', '.join(known)}."
+        self.hole(label, "unknown_landmark", question, "landmark", parameter=phrase, choices=tuple(known))
+
+    def _check_condition(self, label: int, c: Condition) -> None:
+        if c.kind in ("visible", "stop") and c.landmark is None and self.world is not None:
+            self._unknown(label, c.mention)
+
+    def _action_holes(self, label: int, a: Action) -> None:
+        if a.kind == "unable":
+            verb = a.words.split()[0] if a.words else "do that"
+            self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
+        elif a.kind == "navigate" and a.landmark is None and self.world is not None:
+            self._unknown(label, a.mention)
+        elif a.missing == "distance":
+            way = "forward" if a.dx > 0 else "back" if a.dx < 0 else "to the left" if a.dy > 0 else "to the right"
+            self.hole(label, "missing_parameter", f"How far should I move {way}, or until what?",
+                      "distance_or_condition", parameter="distance")
+        elif a.missing == "direction":
+            angle = f" {round(abs(a.dtheta) * 57.29578)} degrees" if a.dtheta else ""
+            self.hole(label, "missing_parameter", f"Which way should I turn{angle}, left or right?", "direction",
+                      parameter="direction", choices=("left", "right"))
+        elif a.missing == "heading":
+            self.hole(label, "missing_parameter", "Which way should I face: north, south, east or west?", "heading",
+                      parameter="heading", choices=("north", "south", "east", "west"))
+        elif a.missing == "text":
+            self.hole(label, "missing_parameter", "What should I say?", "text", parameter="text")
+        elif a.missing == "duration":
+            self.hole(label, "missing_parameter", "How long should I wait?", "duration", parameter="seconds")
+
+    # -- finishing -----------------------------------------------------------------------------
+    def finish(self, entry: Any, steps: list[Step]) -> Assembly:
+        resolved: dict[int, int] = {}
+        for label, v in self.vertices.items():
+            if v.kind == "goto":
+                _, target, words = v.then
+                index = len(steps) if target is None else (0 if target == "start" else
+                                                           self._goto_index(label, target, words, steps))
+                resolved[label] = self.entries[index] if 0 <= index < len(self.entries) else self.end
+        for label, v in self.vertices.items():
+            if v.kind == "goto":
+                v.then = resolved[label]
+        vertices = []
+        for label, v in self.vertices.items():
+            content: Do | DoUntil | If | GoTo | End
+            if v.kind == "do":
+                assert v.call is not None
+                content = Do(action=v.call, then=v.then)
+            elif v.kind == "do_until":
+                assert v.call is not None and v.cond is not None
+                content = DoUntil(action=v.call, until=v.cond, then=v.then)
+            elif v.kind == "if":
+                assert v.cond is not None
+                content = If(condition=v.cond, then=v.then, orelse=v.orelse)
+            elif v.kind == "goto":
+                content = GoTo(target=v.then)
+            else:
+                content = End()
+            vertices.append(Vertex(id=label, content=content))
+        start = next(v for v in vertices if v.id == entry)
+        program = Program(vertices=(start, *(v for v in vertices if v is not start)))
+        # Only what the start reaches is the task (words after "stop" are dropped).
+        mapping = renumbering(program)
+        reachable = _reachable(program)
+        program = relabel(Program(vertices=tuple(v for v in program.vertices if v.id in reachable)),
+                          {k: v for k, v in mapping.items() if k in reachable})
+        holes = sorted((h.model_copy(update={"vertex": mapping[label]}) for label, h in self.holes
+                        if label in reachable), key=lambda h: (PRIORITY[h.kind], h.vertex))
+        entries = [mapping.get(e, 0) for e in self.entries]
+        return Assembly(program, holes, self.assumptions, entries)
+
+    def _goto_index(self, label: int, target: int | str, words: str, steps: list[Step]) -> int:
+        if target == "previous":
+            here = next((i for i, e in enumerate(self.entries) if e == label), len(steps))
+            return max(here - 1, 0)
+        assert isinstance(target, int)
+        if not 1 <= target <= len(steps):
+            self.hole(label, "bad_step", f"There is no step {target}: the task has {len(steps)} steps. "
+                      "Which step should I go back to?", "step", parameter="step")
+            return 0
+        return target - 1
+
+
+def _reachable(program: Program) -> set[int]:
+    by_id = {v.id: v for v in program.vertices}
+    seen: set[int] = set()
+    stack = [program.start.id]
+    while stack:
+        n = stack.pop()
+        if n in seen or n not in by_id:
+            continue
+        seen.add(n)
+        stack.extend(by_id[n].content.targets())
+    return seen
+
+
+def unroll(steps: list[Step]) -> list[Step]:
+    """`repeat that N times` and friends become copies of the step before them."""
+    out: list[Step] = []
+    for step in steps:
+        if step.kind == "repeat":
+            previous = next((s for s in reversed(out) if s.kind in ("actions", "if", "while")), None)
+            if previous is not None:
+                out.extend(copy.deepcopy(previous) for _ in range(step.count))
+            continue
+        if step.kind in ("if", "while"):
+            step.then = unroll(step.then)
+            if step.orelse is not None:
+                step.orelse = unroll(step.orelse)
+        out.append(step)
+    return out
+
+
+def assemble(reading: Reading, world: Any = None) -> Assembly:
+    """A whole task: the last step goes to `end`; an if without an otherwise falls through."""
+    steps = unroll(reading.steps)
+    builder = _Builder(world)
+    builder.end = builder.new(_Vertex("end"))
+    builder.entries = [0] * len(steps)
+    entry = builder.block(steps, builder.end, top=True)
+    return builder.finish(entry, steps)

@@ -1,0 +1,664 @@
+"""From a parsed Doc to steps: clauses, then a frame for each (an action, a condition, a control word).
+
+The small English model misparses many spoken imperatives (a turn verb read as
+a noun, "if you see X take a picture" with X as the subject of "take"), so no
+single arc is trusted: a clause's verb is found by the lexicon among its
+tokens (whatever their tag), its objects by the landmark spans, its numbers by
+the quantity spans, and the parse is used where it is reliable — sentence
+boundaries, noun phrases, what a preposition governs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+from spacy.tokens import Doc, Span, Token
+
+from .lexicon import lexicon
+
+CONNECTIVES = (("and", "then"), ("after", "that"), ("and", "after", "that"), ("then",), ("next",),
+               ("afterwards",), ("afterward",), ("finally",), ("lastly",), ("first",), ("and", "finally"),
+               ("once", "that", "is", "done"), ("when", "you", "are", "done"), ("after", "which"))
+CONDITION_MARKERS = {"until": "until", "till": "until", "til": "until", "if": "if", "when": "if",
+                     "whenever": "if", "once": "if", "while": "while", "unless": "unless", "as": "while"}
+ELSE_MARKERS = (("otherwise",), ("else",), ("or", "else"), ("if", "not"), ("if", "you", "do", "not"),
+                ("if", "you", "don't"), ("if", "you", "can't"), ("if", "it", "is", "not"), ("if", "it", "isn't"),
+                ("if", "there", "is", "not"), ("if", "there", "isn't"), ("if", "not", ",",))
+REFERENCE_WORDS = {"it", "there", "them", "that", "him", "her", "this"}
+
+
+@dataclass
+class Condition:
+    kind: Literal["visible", "stop", "obstacle", "told", "asked"]
+    landmark: str | None = None  # canonical name (None: unknown in the world)
+    mention: str = ""  # the words the teacher used for it
+    distance: float = 0.5
+    text: str = ""  # Told's word or Asked's question
+    negated: bool = False
+
+
+@dataclass
+class Action:
+    kind: Literal["move", "turn", "face", "photo", "navigate", "say", "wait", "unable", "search"]
+    dx: float = 0.0
+    dy: float = 0.0
+    dtheta: float = 0.0
+    v: float = 0.5
+    w: float = 0.5
+    heading: float | None = None  # Face, or a compass leg before a move
+    landmark: str | None = None
+    mention: str = ""
+    text: str = ""
+    seconds: float = 0.0
+    missing: str | None = None  # "distance", "direction", "text", "duration", "place", "heading"
+    until: Condition | None = None
+    words: str = ""
+
+
+@dataclass
+class Step:
+    kind: Literal["actions", "if", "while", "repeat", "goto", "end"]
+    actions: list[Action] = field(default_factory=list)
+    condition: Condition | None = None
+    then: list[Step] = field(default_factory=list)
+    orelse: list[Step] | None = None
+    count: int = 0  # repeat: how many copies of the previous step to add
+    target: int | Literal["start", "previous"] | None = None  # goto: a step number, or a word
+    words: str = ""
+
+
+@dataclass
+class Reading:
+    steps: list[Step]
+    unknown_verbs: list[str] = field(default_factory=list)
+    unknown_landmarks: list[tuple[str, Action | Condition]] = field(default_factory=list)
+
+
+# -- clauses -----------------------------------------------------------------------------
+def _match(words: list[str], i: int, phrases: tuple[tuple[str, ...], ...]) -> tuple[str, ...] | None:
+    return next((p for p in sorted(phrases, key=len, reverse=True) if tuple(words[i:i + len(p)]) == p), None)
+
+
+def _starts_step(words: list[str], i: int) -> bool:
+    """Whether a new step may begin at words[i] (after "and" or a comma)."""
+    lex = lexicon()
+    if i >= len(words):
+        return False
+    w = words[i]
+    return (lex.verb_kind(w) is not None or w in lex.photo_verbs or w in lex.unable or w in CONDITION_MARKERS
+            or _match(words, i, ELSE_MARKERS) is not None or w in ("repeat", "do", "stop", "start", "try",
+                                                                    "then", "keep")
+            or (w in ("make",) and i + 2 < len(words) and words[i + 2] in ("turn", "left", "right")))
+
+
+def clauses(doc: Doc) -> list[Span]:
+    """The utterance cut into steps at sentences and connectives ("then", "and then", "after that", …).
+
+    A comma or "and" cuts only where a new step begins; the words of `say …`
+    are never cut except by a sentence end or "then".
+    """
+    words = [t.lower_ for t in doc]
+    cuts: list[tuple[int, int]] = []  # (start of removed words, end of removed words)
+    i = 0
+    in_say = False
+    while i < len(words):
+        w = words[i]
+        if w in (".", "!", "?", ";") or (i > 0 and doc[i].is_sent_start and not in_say):
+            cuts.append((i, i + 1) if doc[i].is_punct else (i, i))
+            in_say = False
+            i += 1
+            continue
+        conn = _match(words, i, CONNECTIVES)
+        if conn is not None and not (conn == ("first",) and i > 0 and words[i - 1] not in (",", "and")):
+            if conn == ("then",) and _inside_if(words, i):
+                i += 1
+                continue
+            start = i - 1 if i > 0 and words[i - 1] == "," else i
+            cuts.append((start, i + len(conn)))
+            in_say = False
+            i += len(conn)
+            continue
+        if in_say:
+            i += 1
+            continue
+        if i > 0 and words[i - 1] != "," and w in ("otherwise", "else") and _match(words, i, ELSE_MARKERS):
+            cuts.append((i, i))  # "… take a picture otherwise turn left": the else starts here
+            i += 1
+            continue
+        if w in ("say", "announce", "shout", "yell") or (w == "tell" and i + 1 < len(words)):
+            in_say = True
+        elif (w == "," and _starts_step(words, i + 1)) or (w == "and" and _starts_step(words, i + 1)):
+            cuts.append((i, i + 1))
+        elif w == "," and i + 1 < len(words) and words[i + 1] == "and" and _starts_step(words, i + 2):
+            cuts.append((i, i + 2))
+            i += 2
+            continue
+        i += 1
+    spans: list[Span] = []
+    strong: list[bool] = []
+    pos = 0
+    for start, end in [*cuts, (len(doc), len(doc))]:
+        if start > pos:
+            spans.append(doc[pos:start])
+            strong.append(not spans[:-1] or _strong_cut(words, pos))
+        pos = max(pos, end)
+    kept = [(s, k) for s, k in zip(spans, strong, strict=True) if any(not t.is_punct for t in s)]
+    _STRENGTH.clear()
+    _STRENGTH.update({(s.start, s.end): k for s, k in kept})
+    return [s for s, _ in kept]
+
+
+_STRENGTH: dict[tuple[int, int], bool] = {}
+
+
+def _strong_cut(words: list[str], pos: int) -> bool:
+    """Whether the cut before words[pos] was a sentence end or a connective ("then", "after that"), not a
+    comma or "and": a strong cut closes an open if/while/otherwise body."""
+    j = pos - 1
+    while j >= 0 and words[j] in (",",):
+        j -= 1
+    if j < 0:
+        return True
+    if words[j] in (".", "!", "?", ";"):
+        return True
+    return any(tuple(words[j - len(c) + 1:j + 1]) == c for c in CONNECTIVES if c not in (("first",),))
+
+
+def _inside_if(words: list[str], i: int) -> bool:
+    """ "if you see X then take a picture": that "then" belongs to the if."""
+    j = i - 1
+    while j >= 0 and words[j] not in (".", "!", "?", ";", "then", ","):
+        if words[j] in ("if", "when", "whenever", "once"):
+            return True
+        j -= 1
+    return False
+
+
+# -- frames --------------------------------------------------------------------------------
+class Reader:
+    """Reads clauses into steps, remembering the last landmark for "it" and "there"."""
+
+    def __init__(self, doc: Doc, world: object | None) -> None:
+        self.doc = doc
+        self.world = world
+        self.last_landmark: tuple[str | None, str] | None = None
+        self.unknown_verbs: list[str] = []
+        self.unknown_landmarks: list[tuple[str, Action | Condition]] = []
+        self.open: list[Step] | None = None  # the if/while/otherwise body that weak clauses still add to
+        self.top: list[Step] = []
+        self.every: float | None = None  # "every two meters, …": the leg length for the next look-for
+
+    def read(self) -> Reading:
+        steps = self.top
+        for clause in clauses(self.doc):
+            if _STRENGTH.get((clause.start, clause.end), True):
+                self.open = None
+            self._clause(clause, steps if self.open is None else self.open)
+        return Reading(steps, self.unknown_verbs, self.unknown_landmarks)
+
+    # -- a clause ---------------------------------------------------------------------------
+    def _clause(self, clause: Span, steps: list[Step]) -> None:
+        words = [t.lower_ for t in clause]
+        while words and words[0] in (",", "and", "so", "also", "now"):
+            clause, words = clause[1:], words[1:]
+        if not words:
+            return
+        text = " ".join(words)
+        lex = lexicon()
+        if text.strip(" ,.!") in lex.end_phrases or (words[0] == "stop" and len(words) <= 2
+                                                     and all(w in ("stop", "there", "now", ",") for w in words)):
+            steps.append(Step("end", words=text))
+            return
+        if words[0] == "stop" and len(words) > 1 and (words[1] in CONDITION_MARKERS or words[1] in ("at", "in")):
+            self._stop_when(clause[1:], steps)
+            return
+        else_marker = _match(words, 0, ELSE_MARKERS)
+        if else_marker is not None:
+            body = clause[len(else_marker):]
+            while len(body) and body[0].lower_ in (",", "then"):
+                body = body[1:]
+            last_if = next((s for s in reversed(self.top) if s.kind == "if"), None)
+            if last_if is not None:
+                if last_if.orelse is None:
+                    last_if.orelse = []
+                self.open = last_if.orelse
+                if len(body):
+                    self._clause(body, last_if.orelse)
+                return
+        marker = CONDITION_MARKERS.get(words[0])
+        if words[0] == "as" and not (len(words) > 2 and words[1:3] == ["long", "as"]):
+            marker = None
+        if marker in ("if", "unless", "while"):
+            self._conditional(clause, marker, steps)
+            return
+        if marker == "until" and steps and steps[-1].kind == "actions" and steps[-1].actions:
+            steps[-1].actions[-1].until = self._condition(clause[1:])
+            return
+        control = self._control(words)
+        if control is not None:
+            steps.append(control)
+            return
+        if words[0] == "every" and len(words) > 1:
+            legs = [q for q in self.doc.spans["quantities"] if clause.start <= q.start < clause.end
+                    and q._.quantity[0] == "length"]
+            if legs:
+                self.every = round(legs[0]._.quantity[1], 4)
+                rest = clause[legs[0].end - clause.start:]
+                if any(not t.is_punct for t in rest):
+                    self._clause(rest, steps)
+                return
+        actions = self._actions(clause)
+        if actions:
+            steps.append(Step("actions", actions=actions, words=text))
+
+    def _stop_when(self, rest: Span, steps: list[Step]) -> None:
+        """ "go forward and stop when you see the crate": the move becomes a DoUntil."""
+        words = [t.lower_ for t in rest]
+        body = rest[1:] if words and words[0] in CONDITION_MARKERS else rest
+        condition = self._condition(body) if words and words[0] in CONDITION_MARKERS else \
+            self._reach(rest[1:] if words and words[0] in ("at", "in") else rest)
+        last = steps[-1] if steps else None
+        if last is not None and last.kind == "actions" and last.actions and last.actions[-1].until is None:
+            last.actions[-1].until = condition
+            if last.actions[-1].missing == "distance":
+                last.actions[-1].missing = None
+        else:
+            steps.append(Step("end", words="stop"))
+
+    def _conditional(self, clause: Span, marker: str, steps: list[Step]) -> None:
+        words = [t.lower_ for t in clause]
+        if marker == "while" and words[:3] == ["as", "long", "as"]:
+            clause, words = clause[3:], words[3:]
+        else:
+            clause, words = clause[1:], words[1:]
+        cond_end = self._condition_end(clause)
+        condition = self._condition(clause[:cond_end])
+        if marker == "unless":
+            condition.negated = not condition.negated
+        body_span = clause[cond_end:]
+        body: list[Step] = []
+        kind: Literal["if", "while"] = "while" if marker == "while" else "if"
+        step = Step(kind, condition=condition, then=body, words=" ".join(words))
+        steps.append(step)
+        if len(body_span):
+            self._clause(body_span, body)
+        self.open = body
+
+    def _condition_end(self, clause: Span) -> int:
+        """Where a condition ends and the action it guards begins (in the same clause)."""
+        words = [t.lower_ for t in clause]
+        lex = lexicon()
+        landmarks = [s for s in self.doc.spans["landmarks"] if clause.start <= s.start < clause.end]
+        for i, w in enumerate(words):
+            if w in (",", "then"):
+                return i + 1 if w in (",", "then") else i
+        # after the first landmark that follows a condition verb, an action verb starts the body
+        start = 0
+        if landmarks:
+            start = landmarks[0].end - clause.start
+        for i in range(max(start, 1), len(words)):
+            if (lex.verb_kind(words[i]) is not None and words[i] not in ("get", "come", "keep", "hold", "stay",
+                                                                          "stop", "look", "check", "find"))\
+                    or (words[i] in lex.photo_verbs and i + 2 < len(words) + 1 \
+                    and any(x in lex.photo_nouns for x in words[i:i + 4])):
+                return i
+        return len(words)
+
+    # -- conditions ---------------------------------------------------------------------------
+    def _condition(self, span: Span) -> Condition:
+        words = [t.lower_ for t in span if t.lower_ not in (",", "then")]
+        lex = lexicon()
+        negated = False
+        for neg in (("do", "not"), ("don't",), ("dont",), ("can", "not"), ("can't",), ("cannot",), ("not",),
+                    ("doesn't",), ("isn't",), ("aren't",)):
+            if any(tuple(words[i:i + len(neg)]) == neg for i in range(len(words))):
+                negated = True
+                break
+        # the person's word: "until I say stop", "until I tell you to stop"
+        for i, w in enumerate(words):
+            if (w in ("say", "says", "tell", "shout", "yell") and words[:1] in (["i"], ["someone"], ["you"])) or \
+                    (w in ("say", "tell") and i > 0 and words[i - 1] == "i"):
+                rest = [x for x in words[i + 1:] if x not in ("you", "to", "so", "it", '"', "'")]
+                return Condition("told", text=rest[0] if rest else "stop")
+        if any(w in ("move", "go") for w in words) and negated and ("anymore" in words or "further" in words
+                                                                   or "forward" in words or "farther" in words):
+            return Condition("obstacle")
+        if "stuck" in words or "blocked" in words:
+            return Condition("obstacle")
+        if any(w in lex.blocked for w in words) and not any(w in lex.see for w in words[:1]) and (
+                not self._landmark_in(span)
+                or all(w in lex.blocked or w not in self._landmark_words(span) for w in words)):
+            return Condition("obstacle", negated=negated and any(w in lex.see for w in words))
+        within = self._within(span)
+        if within is not None:
+            return within
+        if any(w in lex.see or (w.endswith("s") and w[:-1] in lex.see) for w in words):
+            mark = self._landmark_in(span)
+            if mark is not None:
+                name, mention = mark
+                return Condition("visible", landmark=name, mention=mention, negated=negated)
+        reaching = any(w in lex.reach or w in ("get", "arrive", "at", "to", "next", "reached", "reaching")
+                       or w.rstrip("es") in lex.reach for w in words)
+        if reaching:
+            mark = self._landmark_in(span)
+            if mark is not None:
+                name, mention = mark
+                if name in lex.blocked or (mention.split()[-1:] and mention.split()[-1] in lex.blocked):
+                    return Condition("obstacle")
+                return Condition("stop", landmark=name, mention=mention, negated=negated)
+        return Condition("asked", text=_question(words), negated=False)
+
+    def _reach(self, span: Span) -> Condition:
+        """ "stop at the door": being there, or the wall ahead."""
+        lex = lexicon()
+        mark = self._landmark_in(span)
+        if mark is None:
+            return Condition("obstacle") if any(t.lower_ in lex.blocked for t in span) else \
+                Condition("asked", text=_question([t.lower_ for t in span]))
+        name, mention = mark
+        if name in lex.blocked or (mention.split()[-1:] and mention.split()[-1] in lex.blocked):
+            return Condition("obstacle")
+        return Condition("stop", landmark=name, mention=mention)
+
+    def _within(self, span: Span) -> Condition | None:
+        words = [t.lower_ for t in span]
+        quantities = [q for q in self.doc.spans["quantities"] if span.start <= q.start < span.end
+                      and q._.quantity[0] == "length"]
+        if quantities and any(w in ("within", "shy", "away", "from", "of", "short") for w in words):
+            mark = self._landmark_in(span)
+            if mark is not None:
+                name, mention = mark
+                return Condition("stop", landmark=name, mention=mention, distance=round(quantities[0]._.quantity[1], 4))
+        return None
+
+    # -- landmarks -------------------------------------------------------------------------------
+    def _landmark_words(self, span: Span) -> set[str]:
+        out: set[str] = set()
+        for s in self.doc.spans["landmarks"]:
+            if span.start <= s.start < span.end:
+                out.update(t.lower_ for t in s)
+        return out
+
+    def _landmark_in(self, span: Span, after: int | None = None) -> tuple[str | None, str] | None:
+        """The first landmark mentioned in `span` (after token index `after`): (canonical name, words)."""
+        for s in self.doc.spans["landmarks"]:
+            if span.start <= s.start < span.end and (after is None or s.start > after):
+                self.last_landmark = (s._.landmark, s.text)
+                return s._.landmark, s.text
+        for t in span:
+            if t.lower_ in REFERENCE_WORDS and (after is None or t.i > after) and self.last_landmark is not None \
+                    and t.lower_ != "that":
+                return self.last_landmark
+        return None
+
+    # -- control words ------------------------------------------------------------------------------
+    def _control(self, words: list[str]) -> Step | None:
+        text = " ".join(words)
+        numbers = [float(w) for w in words if _is_number(w)]
+        if words[0] in ("repeat", "do") or "again" in words or "times" in words or "time" in words \
+                or text in ("twice", "once more", "one more time"):
+            if "again" in words and words[0] == "try":
+                return Step("goto", target="previous", words=text)
+            more = "more" in words or "again" in words or "additional" in words
+            if "twice" in words:
+                count = 2
+            elif "thrice" in words:
+                count = 3
+            elif numbers and ("times" in words or "time" in words):
+                count = int(numbers[0])
+            elif "again" in words or words == ["repeat"] or (words[:2] in (["repeat", "that"], ["repeat", "it"]) \
+                    and len(words) <= 3) or "once" in words:
+                count, more = 1, True
+            else:
+                return None
+            if words[0] not in ("repeat", "do") and not ("times" in words or "twice" in words or "again" in words
+                                                           or "time" in words):
+                return None
+            if words[0] == "do" and len(words) > 1 and words[1] not in ("that", "it", "this", "the", "again",
+                                                                         "twice", "thrice"):
+                return None
+            return Step("repeat", count=count if more else max(count - 1, 0), words=text)
+        if text in ("start over", "start again", "start from the beginning", "begin again", "go back to the start",
+                    "go back to the beginning", "start over again", "from the top", "do it all again",
+                    "do everything again", "start all over"):
+            return Step("goto", target="start", words=text)
+        if text in ("try again", "try that again", "try it again"):
+            return Step("goto", target="previous", words=text)
+        if "step" in words and (words[:3] in (["go", "back", "to"], ["return", "to", "step"]) or words[0] in ("goto",)
+                                or words[:2] in (["back", "to"], ["jump", "to"], ["repeat", "from"])):
+            k = words.index("step")
+            nxt = words[k + 1] if k + 1 < len(words) else ""
+            prev = words[k - 1] if k > 0 else ""
+            from .numbers import ORDINALS
+
+            if _is_number(nxt):
+                return Step("goto", target=int(float(nxt)), words=text)
+            if prev in ORDINALS:
+                return Step("goto", target=ORDINALS[prev], words=text)
+        return None
+
+    # -- actions -------------------------------------------------------------------------------------
+    def _actions(self, clause: Span) -> list[Action]:
+        lex = lexicon()
+        words = [t.lower_ for t in clause]
+        lemmas = [t.lemma_.lower() for t in clause]
+        text = clause.text
+        # until/when inside the clause belongs to the action
+        until_at = next((i for i, w in enumerate(words) if w in ("until", "till", "til")
+                         or (w in ("when", "once") and i > 0)), None)
+        body = clause[:until_at] if until_at is not None else clause
+        until = self._condition(clause[until_at + 1:]) if until_at is not None else None
+        bwords = words[: len(body)]
+        blemmas = lemmas[: len(body)]
+        # the verb: "keep going" reads as "go"
+        kind, verb_at = self._verb(bwords, blemmas)
+        quantities = [q for q in self.doc.spans["quantities"] if body.start <= q.start < body.end]
+        lengths = [q._.quantity[1] for q in quantities if q._.quantity[0] == "length"]
+        angles = [q._.quantity[1] for q in quantities if q._.quantity[0] == "angle"]
+        times = [q._.quantity[1] for q in quantities if q._.quantity[0] == "time"]
+        directions = [d for d in (lex.direction(w) for w in bwords) if d is not None]
+        compass = [lex.compass[w] for w in bwords if w in lex.compass]
+        v = w = 0.5
+        if any(x in ("slowly", "slow", "carefully", "gently") for x in bwords):
+            v = w = 0.2
+        if any(x in ("quickly", "fast", "quick", "rapidly", "speedily") for x in bwords):
+            v, w = 0.7, 3.0
+        if kind is None:
+            if any(x in lex.unable for x in bwords[:2]):
+                self.unknown_verbs.append(next(x for x in bwords[:2] if x in lex.unable))
+                return [Action("unable", words=text)]
+            if lengths or (directions and directions[0] in ("forward", "back")):
+                kind = "move"
+            elif angles or directions:
+                kind = "turn"
+            elif compass:
+                kind = "face"
+            else:
+                if bwords and clause[0].pos_ == "VERB" and clause[0].dep_ == "ROOT" and len(bwords) <= 4 \
+                        and bwords[0] not in ("is", "are", "was", "there", "it", "i", "you", "we"):
+                    self.unknown_verbs.append(bwords[0])
+                    return [Action("unable", words=text)]
+                return []
+        action: Action
+        if kind == "photo":
+            actions: list[Action] = []
+            if compass:
+                actions.append(Action("face", heading=compass[0], words=text))
+            actions.append(Action("photo", words=text))
+            return actions
+        if kind == "say":
+            said = self._say_text(clause, verb_at)
+            if bwords[verb_at] == "ask" and said.lower().startswith("for "):
+                said = f"Can I get {said[4:]} please?"  # "ask for a coffee", as the paper's robot does
+            return [Action("say", text=said, words=text, missing=None if said else "text")]
+        if kind == "wait":
+            if times:
+                return [Action("wait", seconds=round(times[0], 4), until=until, words=text)]
+            if until is not None:
+                return [Action("wait", seconds=1.0, until=until, words=text)]
+            return [Action("wait", missing="duration", words=text)]
+        if kind == "search":
+            mark = self._landmark_in(body, after=body.start + verb_at)
+            sign = -1.0 if "right" in directions else 1.0
+            if mark is not None:
+                cond = Condition("visible", landmark=mark[0], mention=mark[1])
+                if self.every is not None:  # "every two meters look for x": drive legs until it is seen
+                    leg, self.every = self.every, None
+                    return [Action("move", dx=leg, v=v, w=w, until=cond, words=text)]
+                return [Action("turn", dtheta=sign * 0.2618, v=v, w=w, until=cond, words=text)]
+            if "around" in directions:
+                return [Action("turn", dtheta=6.2832, v=v, w=w, words=text)]
+            if directions and directions[0] in ("left", "right"):
+                return [Action("turn", dtheta=sign * 1.5708, v=v, w=w, words=text)]
+            return [Action("turn", missing="direction", v=v, w=w, words=text)]
+        if kind == "face" or (kind == "turn" and compass and not angles):
+            if compass:
+                return [Action("face", heading=compass[0], words=text)]
+            mark = self._landmark_in(body, after=body.start + verb_at)
+            if mark is not None:
+                cond = Condition("visible", landmark=mark[0], mention=mark[1])
+                return [Action("turn", dtheta=0.2618, v=v, w=w, until=cond, words=text)]
+            if directions and directions[0] in ("left", "right", "around", "back"):
+                kind = "turn"
+            else:
+                return [Action("face", missing="heading", words=text)]
+        if kind == "turn":
+            sign = {"left": 1.0, "right": -1.0}.get(next((d for d in directions if d in ("left", "right")), ""), 0.0)
+            spin = any(x in ("spin", "spins", "spinning", "360") for x in bwords) or \
+                (bwords[:2] == ["do", "a"] and "360" in bwords)
+            if until is not None:
+                return [Action("turn", dtheta=(sign or 1.0) * 0.2618, v=v, w=w, until=until, words=text)]
+            if angles:
+                theta = angles[0]
+                if sign == 0.0:
+                    if "around" in directions and not any(d in ("left", "right") for d in directions):
+                        return [Action("turn", dtheta=round(theta, 4), v=v, w=w, words=text)]
+                    return [Action("turn", dtheta=round(theta, 4), v=v, w=w, missing="direction", words=text)]
+                return [Action("turn", dtheta=round(sign * theta, 4), v=v, w=w, words=text)]
+            if spin or "360" in bwords:
+                return [Action("turn", dtheta=(sign or 1.0) * 6.2832, v=v, w=w, words=text)]
+            if "around" in directions or "back" in directions:
+                return [Action("turn", dtheta=(-1.0 if sign < 0 else 1.0) * 3.1416, v=v, w=w, words=text)]
+            if sign:
+                return [Action("turn", dtheta=sign * 1.5708, v=v, w=w, words=text)]
+            return [Action("turn", missing="direction", v=v, w=w, words=text)]
+        # move (and navigate)
+        target = self._target(body, verb_at)
+        if target is not None:
+            name, mention = target
+            if name in lex.blocked or (mention.split()[-1:] and mention.split()[-1] in lex.blocked):
+                return [Action("move", dx=1.0, v=v, w=w, until=Condition("obstacle"), words=text)]
+            action = Action("navigate", landmark=name, mention=mention, until=until, words=text)
+            if name is None:
+                self.unknown_landmarks.append((mention, action))
+            return [action]
+        back = "back" in directions or bwords[:1] == ["back"] or "reverse" in bwords or "backwards" in bwords
+        side = next((d for d in directions if d in ("left", "right")), None)
+        actions = []
+        if compass:
+            actions.append(Action("face", heading=compass[0], words=text))
+        if lengths:
+            d = round(lengths[0], 4)
+            if side is not None and not back:
+                action = Action("move", dy=d if side == "left" else -d, v=v, w=w, until=until, words=text)
+            else:
+                action = Action("move", dx=-d if back else d, v=v, w=w, until=until, words=text)
+        elif until is not None:
+            action = Action("move", dx=-1.0 if back else 1.0, v=v, w=w, until=until, words=text)
+        elif side is not None and not back:
+            action = Action("move", dy=1.0 if side == "left" else -1.0, v=v, w=w, missing="distance", words=text)
+        else:
+            action = Action("move", dx=-1.0 if back else 1.0, v=v, w=w, missing="distance", words=text)
+        actions.append(action)
+        return actions
+
+    def _verb(self, words: list[str], lemmas: list[str]) -> tuple[str | None, int]:
+        lex = lexicon()
+        for i, (w, lemma) in enumerate(zip(words, lemmas, strict=True)):
+            if w in lex.photo_verbs and any(x in lex.photo_nouns for x in words[i + 1:i + 5]):
+                return "photo", i
+            if w in lex.photo_nouns and w in ("photograph", "snap") and i == 0:
+                return "photo", i
+            if w in ("keep", "continue") and i + 1 < len(words) and words[i + 1].endswith("ing"):
+                inner = lex.verb_kind(lemmas[i + 1]) or lex.verb_kind(words[i + 1][:-3])
+                if inner is not None:
+                    return ("search" if inner == "look" else inner), i + 1
+            if w == "make" and i + 2 < len(words) and "turn" in words[i + 1:i + 4]:
+                return "turn", i
+            if w in ("do", "doing") and i + 2 < len(words) and "360" in words[i + 1:i + 3]:
+                return "turn", i
+            kind = lex.verb_kind(w) or lex.verb_kind(lemma)
+            if kind is not None:
+                if kind == "look":
+                    if i + 1 < len(words) and words[i + 1] in ("for", "at", "around", "left", "right"):
+                        return "search", i
+                    continue
+                if kind == "move" and w in ("get",) and not (i + 1 < len(words) and words[i + 1] in ("to", "back")):
+                    continue
+                return kind, i
+            if w in lex.unable and i <= 1:
+                return None, i
+        return None, 0
+
+    def _target(self, body: Span, verb_at: int) -> tuple[str | None, str] | None:
+        """ "go to the kitchen", "head toward it", "return to landmark 2", "approach the crate"."""
+        words = [t.lower_ for t in body]
+        if verb_at < len(words) and words[verb_at] in ("approach", "navigate", "follow", "return"):
+            mark = self._landmark_in(body, after=body.start + verb_at)
+            if mark is not None:
+                return mark
+        for i, w in enumerate(words):
+            if w in ("to", "toward", "towards", "through", "into", "thru") and i >= verb_at:
+                nxt = words[i + 1:i + 2]
+                if nxt and (nxt[0] in ("your", "the") and i + 2 < len(words)
+                            and lexicon().direction(words[i + 2]) is not None):
+                    continue  # "to your right", "to the left"
+                mark = self._landmark_in(body, after=body.start + i)
+                if mark is not None:
+                    return mark
+        return None
+
+    @staticmethod
+    def _say_text(clause: Span, verb_at: int) -> str:
+        words = clause[verb_at + 1:]
+        text = words.text.strip()
+        for lead in ("out loud ", "aloud ", "the words ", "that ", ": "):
+            if text.lower().startswith(lead):
+                text = text[len(lead):]
+        return text.strip(" \"'“”:,.")
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
+
+
+def _question(words: list[str]) -> str:
+    """What no sensor can check, as a yes/no question: "the door is open" → "is the door open?"."""
+    words = [w for w in words if w not in (",", ".", "?")]
+    for aux in ("is", "are", "was", "were", "can", "should", "will"):
+        if aux in words:
+            k = words.index(aux)
+            subject = words[:k]
+            if subject == ["it's"]:
+                subject = ["it"]
+            rest = words[k + 1:]
+            if subject:
+                return " ".join([aux, *subject, *rest]) + "?"
+    if words and words[0].endswith("'s"):
+        return " ".join(["is", words[0][:-2], *words[1:]]) + "?"
+    if words[:1] == ["there's"]:
+        return " ".join(["is", "there", *words[1:]]) + "?"
+    return " ".join(words) + "?"
+
+
+def read_doc(doc: Doc, world: object | None = None) -> Reading:
+    return Reader(doc, world).read()
+
+
+def token_text(t: Token) -> str:
+    return t.text

@@ -1,0 +1,129 @@
+# The words the graph builder knows, as data (validated by graphbuilder/lexicon.py).
+# Lower case; multi-word entries are matched as phrases.
+
+# Spoken-style noise, dropped before parsing.
+fillers: [uh, uhh, uhm, um, umm, umm, er, erm, hmm, mm, ah, oh, like, okay, ok, alright, so, robot, please,
+          well, now, just, maybe, kindly, yeah, yep, right]
+filler_phrases:
+  - can you
+  - could you
+  - would you
+  - will you
+  - can you please
+  - i need you to
+  - i want you to
+  - i'd like you to
+  - i would like you to
+  - go ahead and
+  - you can
+  - you should
+  - you need to
+  - i need you
+  - let's
+  - let us
+  - try to
+  - see if you can
+  - see if you could
+  - for me
+  - if you could
+  - if you can
+  - i think
+  - all right
+  - now i want you to
+# "right" is also a direction: it is only a filler at the very start ("right, go forward").
+start_only_fillers: [right, and, alright, so, okay, ok, now]
+
+# Transcript markers (regular expressions), removed.
+markers:
+  - '<[^<>]*>'
+  - '\[[^\[\]]*\]'
+  - '\(\([^()]*\)\)'
+  - '\bx{3,}\b'
+
+# Action verbs (lemmas or surface forms) and what they are.
+verbs:
+  move: [go, move, drive, walk, roll, travel, proceed, continue, advance, head, come, creep, scoot, inch, keep, get, pull, step, run, back, reverse, return, navigate, approach, follow]
+  turn: [turn, rotate, spin, pivot, swivel, swing, veer, yaw]
+  face: [face, point, orient]
+  photo: [photograph, snap, capture, shoot]
+  say: [say, tell, announce, speak, shout, yell, ask, greet]
+  wait: [wait, pause, stay, hold, sit, idle, rest]
+  look: [look, check, search, scan, explore]
+# Nouns that make "take/get/send a ___" a photo.
+photo_nouns: [picture, pictures, photo, photos, image, images, pic, pics, snapshot, shot, photograph, snap]
+photo_verbs: [take, get, send, snap, grab, capture, shoot, make]
+
+# Verbs a person might use that the robot cannot do (answered with what it can do).
+unable: [dance, jump, fly, swim, sing, climb, eat, drink, cook, open, close, pick, grab, lift, carry, bring, fetch, throw, push, kick, clean, sweep, vacuum, wash, sleep, call, text, email, draw, write, read, play, knock]
+
+directions:
+  forward: [forward, forwards, ahead, straight, up, onward, onwards, further, farther, front]
+  back: [back, backward, backwards, reverse, behind]
+  left: [left]
+  right: [right]
+  around: [around, round]
+
+compass:
+  east: 0.0
+  north: 1.5708
+  west: 3.1416
+  south: -1.5708
+  northeast: 0.7854
+  north-east: 0.7854
+  northwest: 2.3562
+  north-west: 2.3562
+  southwest: -2.3562
+  south-west: -2.3562
+  southeast: -0.7854
+  south-east: -0.7854
+
+# Units: what they measure and their factor to metres, radians or seconds.
+units:
+  feet: [length, 0.3048]
+  foot: [length, 0.3048]
+  ft: [length, 0.3048]
+  inch: [length, 0.0254]
+  inches: [length, 0.0254]
+  in: [length, 0.0254]
+  yard: [length, 0.9144]
+  yards: [length, 0.9144]
+  yd: [length, 0.9144]
+  yds: [length, 0.9144]
+  meter: [length, 1.0]
+  meters: [length, 1.0]
+  metre: [length, 1.0]
+  metres: [length, 1.0]
+  m: [length, 1.0]
+  centimeter: [length, 0.01]
+  centimeters: [length, 0.01]
+  centimetre: [length, 0.01]
+  centimetres: [length, 0.01]
+  cm: [length, 0.01]
+  step: [length, 0.5]
+  steps: [length, 0.5]
+  degree: [angle, 0.017453292519943295]
+  degrees: [angle, 0.017453292519943295]
+  deg: [angle, 0.017453292519943295]
+  "°": [angle, 0.017453292519943295]
+  radian: [angle, 1.0]
+  radians: [angle, 1.0]
+  rad: [angle, 1.0]
+  second: [time, 1.0]
+  seconds: [time, 1.0]
+  sec: [time, 1.0]
+  secs: [time, 1.0]
+  s: [time, 1.0]
+  minute: [time, 60.0]
+  minutes: [time, 60.0]
+  min: [time, 60.0]
+  mins: [time, 60.0]
+
+# Condition verbs.
+see: [see, spot, find, notice, detect, spy, view, recognize, recognise, sight, observe]
+reach: [reach, arrive, hit, meet]
+blocked: [wall, obstacle, something, anything, obstruction, barrier]
+
+# Words that end the task.
+end_phrases: ["that's it", "that's all", "that is it", "that is all", "that's everything", "done", "i'm done",
+              "we're done", "then stop", "and stop", "stop", "stop there", "finish", "the end", "end", "nothing else",
+              "that will be all", "that'll be all", "that's all for now", "you're done"]

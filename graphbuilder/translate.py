@@ -1,0 +1,82 @@
+"""`translate`: an utterance, read as a whole task, into a program or the questions to ask.
+
+The result says one of three things: the task is complete (here is the
+program), it needs clarification (here is the partial graph and what is
+missing, most important first), or the words are not an instruction at all
+("okay", "um there was cones"), which is an honest answer, not a made-up
+program.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict
+
+from interpreter.ast import Program
+from interpreter.printer import print_program
+from interpreter.signature import turtlebot
+from interpreter.statics import check
+
+from .assemble import Hole, assemble
+from .frames import read_doc
+from .pipeline import load_pipeline
+
+Status = Literal["complete", "needs_clarification", "not_understood"]
+MAX_CHARS = 2000  # a paste longer than this is not one spoken instruction
+
+
+class Translation(BaseModel):
+    model_config = ConfigDict(frozen=True, arbitrary_types_allowed=True)
+
+    status: Status
+    program: Program | None  # the complete program, or None
+    partial: Program | None  # what was understood, holes and all
+    holes: tuple[Hole, ...] = ()
+    assumptions: tuple[str, ...] = ()
+    normalised: str = ""  # the words after normalisation, for debugging and the chat
+
+    @property
+    def questions(self) -> list[str]:
+        return [h.question for h in self.holes]
+
+    @property
+    def text(self) -> str | None:
+        return print_program(self.program) if self.program is not None else None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"status": self.status, "program": self.text, "questions": self.questions,
+                "assumptions": list(self.assumptions)}
+
+
+def parse_utterance(text: str, world: Any = None) -> Any:
+    nlp = load_pipeline()
+    nlp.get_pipe("igl_landmarks").use_world(world)  # type: ignore[attr-defined]
+    return nlp(text)
+
+
+def translate(text: str, world: Any = None) -> Translation:
+    """Read `text` as a whole task in `world` (a sim.world.World, or None to take landmark names as said)."""
+    cleaned = "".join(ch if ch.isprintable() or ch in "\n\t" else " " for ch in text)
+    if len(cleaned) > MAX_CHARS:
+        return Translation(status="not_understood", program=None, partial=None,
+                           assumptions=(f"that is {len(cleaned)} characters: too long for one instruction; "
+                                        "say it a step or a few at a time",))
+    if "P(" in cleaned and "V(" in cleaned:
+        return Translation(status="not_understood", program=None, partial=None,
+                           assumptions=("that looks like a program, not an instruction: "
+                                        "`igl check` and `igl run` take programs",))
+    doc = parse_utterance(cleaned, world)
+    reading = read_doc(doc, world)
+    normalised = doc.text
+    if not reading.steps:
+        return Translation(status="not_understood", program=None, partial=None, normalised=normalised)
+    built = assemble(reading, world)
+    assumptions = list(built.assumptions)
+    for d in check(built.program, turtlebot()).diagnostics:
+        assumptions.append(d.message)
+    if built.holes:
+        return Translation(status="needs_clarification", program=None, partial=built.program, holes=tuple(built.holes),
+                           assumptions=tuple(assumptions), normalised=normalised)
+    return Translation(status="complete", program=built.program, partial=built.program,
+                       assumptions=tuple(assumptions), normalised=normalised)
