@@ -44,7 +44,8 @@ def _tells(items: list[str]) -> list[tuple[float, str]]:
                 raise ValueError
             out.append((float(at), words.strip()))
         except ValueError:
-            raise SystemExit(f"igl run: --tell {item!r}: write it as SECONDS:WORDS, e.g. --tell 12:stop") from None
+            print(f"igl run: --tell {item!r}: write it as SECONDS:WORDS, e.g. --tell 12:stop", file=sys.stderr)
+            raise SystemExit(2) from None
     return out
 
 

@@ -42,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
         return _jsonl(args.jsonl, world)
     text = " ".join(args.text)
     if not text.strip():
-        raise SystemExit("igl translate: say something, e.g. igl translate \"turn left then take a picture\"")
+        print('igl translate: say something, e.g. igl translate "turn left then take a picture"', file=sys.stderr)
+        raise SystemExit(2)
     result = translate(text, world)
     if args.json:
         print(json.dumps(result.to_json(), indent=2, ensure_ascii=False))

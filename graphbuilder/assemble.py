@@ -98,7 +98,7 @@ class _Builder:
                 entry = self.action(action, entry)
             return entry
         if step.kind == "end":
-            return self.end
+            return self.new(_Vertex("end"))  # "stop" where it is said; the task's own end may go unused
         if step.kind == "goto":
             return self.new(_Vertex("goto", then=("goto", step.target, step.words)))
         if step.kind == "if":
@@ -284,9 +284,12 @@ def unroll(steps: list[Step]) -> list[Step]:
     out: list[Step] = []
     for step in steps:
         if step.kind == "repeat":
-            previous = next((s for s in reversed(out) if s.kind in ("actions", "if", "while")), None)
-            if previous is not None:
-                out.extend(copy.deepcopy(previous) for _ in range(step.count))
+            if step.scope == "all":  # "repeat that": everything said before it
+                body = [s for s in out if s.kind in ("actions", "if", "while")]
+            else:
+                body = [s for s in out[-1:] if s.kind in ("actions", "if", "while")]
+            for _ in range(step.count):
+                out.extend(copy.deepcopy(body))
             continue
         if step.kind in ("if", "while"):
             step.then = unroll(step.then)

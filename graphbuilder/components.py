@@ -143,8 +143,10 @@ def make_numbers(nlp: Language, name: str) -> Numbers:
 
 
 # -- self-corrections ----------------------------------------------------------------
-_CORRECTION_MARKERS = (("or", "actually"), ("no", "wait"), ("i", "mean"), ("no",), ("actually",), ("sorry",),
+_CORRECTION_MARKERS = (("or", "actually", "no"), ("or", "actually"), ("actually", "no"), ("no", "wait"),
+                       ("scratch", "that"), ("or", "rather"), ("i", "mean"), ("no",), ("actually",), ("sorry",),
                        ("rather",), ("make", "that"), ("make", "it"), ("correction",))
+_DETERMINERS = ("the", "a", "an", "my", "your", "this", "that")
 
 
 class Corrections:
@@ -187,7 +189,7 @@ class Corrections:
         nxt = lower[i + len(marker)] if i + len(marker) < len(lower) else ""
         if marker == ("no",):
             return prev == "," or nxt == ","
-        if marker in (("actually",), ("sorry",), ("rather",), ("correction",)):
+        if marker in (("actually",), ("sorry",), ("rather",), ("correction",), ("scratch", "that")):
             return prev == "," or nxt == ","
         if marker in (("make", "that"), ("make", "it")):
             return prev == "," and (i + 2) in numbers
@@ -234,6 +236,12 @@ class Corrections:
             if dirs:
                 k = dirs[-1]
                 return before[:k] + rep + before[k + 1:]
+        if lex.verb_kind(rep_l[0]) is None and rep_l[0] not in lex.photo_verbs:
+            # "go to the kitchen, I mean the lab": the later noun phrase replaces the last one
+            anchors = [k for k, w in enumerate(before_l) if w in _DETERMINERS] if rep_l[0] in _DETERMINERS \
+                else [k for k, w in enumerate(before_l) if w == rep_l[0]]
+            if anchors:
+                return before[:anchors[-1]] + rep
         return rep
 
     @staticmethod
@@ -277,12 +285,16 @@ class Quantities:
                 j = i + 1
                 if j < len(doc) and doc[j].text == "-":
                     j += 1
+                if j + 2 < len(doc) and doc[j].lower_ == "of" and doc[j + 1].lower_ in ("a", "an") \
+                        and doc[j + 2].lower_ in lex.units:
+                    j += 2  # "a quarter of a meter"
                 if j < len(doc) and doc[j].lower_ in lex.units:
                     kind, factor = lex.units[doc[j].lower_]
-                    span = Span(doc, i, j + 1, label=kind)
-                    span._.quantity = (kind, value * factor)
+                    end, total = _and_a_half(doc, j + 1, value)
+                    span = Span(doc, i, end, label=kind)
+                    span._.quantity = (kind, total * factor)
                     spans.append(span)
-                    i = j + 1
+                    i = end
                     continue
                 if j < len(doc) and doc[j].lower_ in ("turn", "turns", "rotation", "rotations", "circle", "circles",
                                                       "revolution", "revolutions"):
@@ -301,14 +313,22 @@ class Quantities:
             if tok.lower_ in ("a", "an", "one") and i + 1 < len(doc) and doc[i + 1].lower_ in lex.units \
                     and doc[i + 1].lower_ not in ("in", "m", "s", "min"):
                 kind, factor = lex.units[doc[i + 1].lower_]
-                span = Span(doc, i, i + 2, label=kind)
-                span._.quantity = (kind, factor)
+                end, total = _and_a_half(doc, i + 2, 1.0)
+                span = Span(doc, i, end, label=kind)
+                span._.quantity = (kind, total * factor)
                 spans.append(span)
-                i += 2
+                i = end
                 continue
             i += 1
         doc.spans["quantities"] = spans
         return doc
+
+
+def _and_a_half(doc: Doc, j: int, value: float) -> tuple[int, float]:
+    """ "a foot and a half" (the numbers component has made "a half" 0.5): the end and the total."""
+    if j + 1 < len(doc) and doc[j].lower_ == "and" and doc[j + 1]._.number is not None and doc[j + 1]._.number < 1:
+        return j + 2, value + float(doc[j + 1]._.number)
+    return j, value
 
 
 @Language.factory("igl_quantities")
@@ -423,7 +443,8 @@ def _noun_phrases(doc: Doc) -> list[tuple[int, int]]:
                                or doc[start].pos_ == "NUM"):
             start += 1
         while end > start and (doc[end - 1].lower_ in lex.units or doc[end - 1].like_num
-                               or doc[end - 1].lower_ in lex.directions.get("left", ()) or doc[end - 1].is_punct):
+                               or doc[end - 1].lower_ in lex.directions.get("left", ()) or doc[end - 1].is_punct
+                               or doc[end - 1].lower_ in ("stop", "then", "too", "please")):
             end -= 1
         if start < end and doc[end - 1].pos_ not in ("PRON", "NUM"):
             out.append((start, end))

@@ -19,7 +19,8 @@ from .lexicon import lexicon
 
 CONNECTIVES = (("and", "then"), ("after", "that"), ("and", "after", "that"), ("then",), ("next",),
                ("afterwards",), ("afterward",), ("finally",), ("lastly",), ("first",), ("and", "finally"),
-               ("once", "that", "is", "done"), ("when", "you", "are", "done"), ("after", "which"))
+               ("once", "that", "is", "done"), ("when", "you", "are", "done"), ("after", "which"),
+               ("either", "way"), ("in", "any", "case"), ("after", "this"), ("and", "next"))
 CONDITION_MARKERS = {"until": "until", "till": "until", "til": "until", "if": "if", "when": "if",
                      "whenever": "if", "once": "if", "while": "while", "unless": "unless", "as": "while"}
 ELSE_MARKERS = (("otherwise",), ("else",), ("or", "else"), ("if", "not"), ("if", "you", "do", "not"),
@@ -63,7 +64,8 @@ class Step:
     condition: Condition | None = None
     then: list[Step] = field(default_factory=list)
     orelse: list[Step] | None = None
-    count: int = 0  # repeat: how many copies of the previous step to add
+    count: int = 0  # repeat: how many copies to add
+    scope: Literal["all", "last"] = "all"  # repeat: everything said before ("repeat that"), or the last step
     target: int | Literal["start", "previous"] | None = None  # goto: a step number, or a word
     words: str = ""
 
@@ -110,6 +112,9 @@ def clauses(doc: Doc) -> list[Span]:
             i += 1
             continue
         conn = _match(words, i, CONNECTIVES)
+        if conn in (("next",), ("and", "next")) and not (_starts_step(words, i + len(conn))
+                                                          or words[i + len(conn):i + len(conn) + 1] == [","]):
+            conn = None  # "next to the crate" is a place, not a connective
         if conn is not None and not (conn == ("first",) and i > 0 and words[i - 1] not in (",", "and")):
             if conn == ("then",) and _inside_if(words, i):
                 i += 1
@@ -119,11 +124,18 @@ def clauses(doc: Doc) -> list[Span]:
             in_say = False
             i += len(conn)
             continue
-        if in_say:
+        if i > 0 and w in ("otherwise", "else") and _match(words, i, ELSE_MARKERS):
+            cuts.append((i - 1, i) if words[i - 1] == "," else (i, i))  # "… otherwise turn left": the else
+            in_say = False
             i += 1
             continue
-        if i > 0 and words[i - 1] != "," and w in ("otherwise", "else") and _match(words, i, ELSE_MARKERS):
-            cuts.append((i, i))  # "… take a picture otherwise turn left": the else starts here
+        if in_say and w == "and" and i + 1 < len(words) and words[i + 1] in ("that's", "then", "stop", "done",
+                                                                              "after", "finally", "that"):
+            cuts.append((i, i + 1))  # "say goodbye and that's the end"
+            in_say = False
+            i += 1
+            continue
+        if in_say:
             i += 1
             continue
         if w in ("say", "announce", "shout", "yell") or (w == "tell" and i + 1 < len(words)):
@@ -239,6 +251,19 @@ class Reader:
         if control is not None:
             steps.append(control)
             return
+        times = _trailing_count(words)
+        if times is not None:  # "turn right twice", "say hello three times": that step, that often
+            size, count = times
+            self._clause(clause[:len(words) - size], steps)
+            steps.append(Step("repeat", count=count - 1, scope="last", words=text))
+            return
+        if words[0] in ("to", "into", "through", "toward", "towards") and steps and steps[-1].kind == "actions" \
+                and steps[-1].actions and steps[-1].actions[-1].kind == "navigate":
+            mark = self._landmark_in(clause)  # "drive to the kitchen and then to the lab"
+            if mark is not None:
+                steps.append(Step("actions", actions=[Action("navigate", landmark=mark[0], mention=mark[1],
+                                                              words=text)], words=text))
+                return
         if words[0] == "every" and len(words) > 1:
             legs = [q for q in self.doc.spans["quantities"] if clause.start <= q.start < clause.end
                     and q._.quantity[0] == "length"]
@@ -286,28 +311,37 @@ class Reader:
         self.open = body
 
     def _condition_end(self, clause: Span) -> int:
-        """Where a condition ends and the action it guards begins (in the same clause)."""
+        """Where a condition ends and the action it guards begins (in the same clause).
+
+        After the condition's object (its first landmark), an action verb starts the body ("if you see
+        the shovel take a picture"); otherwise a comma or "then" does.
+        """
         words = [t.lower_ for t in clause]
         lex = lexicon()
         landmarks = [s for s in self.doc.spans["landmarks"] if clause.start <= s.start < clause.end]
-        for i, w in enumerate(words):
+        start = landmarks[0].end - clause.start if landmarks else 1
+        for i in range(1, len(words)):
+            w = words[i]
             if w in (",", "then"):
-                return i + 1 if w in (",", "then") else i
-        # after the first landmark that follows a condition verb, an action verb starts the body
-        start = 0
-        if landmarks:
-            start = landmarks[0].end - clause.start
-        for i in range(max(start, 1), len(words)):
-            if (lex.verb_kind(words[i]) is not None and words[i] not in ("get", "come", "keep", "hold", "stay",
-                                                                          "stop", "look", "check", "find"))\
-                    or (words[i] in lex.photo_verbs and i + 2 < len(words) + 1 \
-                    and any(x in lex.photo_nouns for x in words[i:i + 4])):
+                return i + 1
+            if i < start:
+                continue
+            prev = words[i - 1]
+            if prev in ("to", "can", "not", "n't", "'t", "will", "'ll") and lex.verb_kind(w) == "move":
+                continue  # "if you can go", "until I tell you to go": still the condition
+            if w == "stop" and (i + 1 == len(words) or words[i + 1] in (",", ".", "there")):
+                return i  # "if you see the crate stop, otherwise …"
+            acting = lex.verb_kind(w) is not None and w not in ("get", "come", "keep", "hold", "stay", "stop", "look",
+                                                               "check", "find", "see", "reach")
+            photo = w in lex.photo_verbs and any(x in lex.photo_nouns for x in words[i:i + 4])
+            if acting or photo:
                 return i
         return len(words)
 
     # -- conditions ---------------------------------------------------------------------------
     def _condition(self, span: Span) -> Condition:
-        words = [t.lower_ for t in span if t.lower_ not in (",", "then")]
+        words = [{"n't": "not", "ca": "can", "wo": "will", "'re": "are", "'m": "am"}.get(t.lower_, t.lower_)
+                 for t in span if t.lower_ not in (",", "then")]
         lex = lexicon()
         negated = False
         for neg in (("do", "not"), ("don't",), ("dont",), ("can", "not"), ("can't",), ("cannot",), ("not",),
@@ -326,6 +360,9 @@ class Reader:
             return Condition("obstacle")
         if "stuck" in words or "blocked" in words:
             return Condition("obstacle")
+        if ("nothing" in words and any(w in ("front", "ahead", "way") for w in words)) or \
+                ("clear" in words and any(w in ("way", "path", "road") for w in words)):
+            return Condition("obstacle", negated=True)  # "if there is nothing in front of you"
         if any(w in lex.blocked for w in words) and not any(w in lex.see for w in words[:1]) and (
                 not self._landmark_in(span)
                 or all(w in lex.blocked or w not in self._landmark_words(span) for w in words)):
@@ -347,7 +384,10 @@ class Reader:
                 if name in lex.blocked or (mention.split()[-1:] and mention.split()[-1] in lex.blocked):
                     return Condition("obstacle")
                 return Condition("stop", landmark=name, mention=mention, negated=negated)
-        return Condition("asked", text=_question(words), negated=False)
+        mark = self._landmark_in(span)  # "if the door is open go through it": "it" is the door
+        if negated:
+            words = [w for w in words if w not in ("not", "don't", "doesn't", "isn't", "aren't")]
+        return Condition("asked", text=_question(words), negated=negated, mention=mark[1] if mark else "")
 
     def _reach(self, span: Span) -> Condition:
         """ "stop at the door": being there, or the wall ahead."""
@@ -396,8 +436,10 @@ class Reader:
     def _control(self, words: list[str]) -> Step | None:
         text = " ".join(words)
         numbers = [float(w) for w in words if _is_number(w)]
-        if words[0] in ("repeat", "do") or "again" in words or "times" in words or "time" in words \
-                or text in ("twice", "once more", "one more time"):
+        starts = words[0] in ("repeat", "do", "again", "once", "twice", "thrice", "and") or _is_number(words[0]) \
+            or words[:2] in (["one", "more"], ["all", "over"])
+        if starts and ("repeat" in words or "again" in words or "times" in words or "time" in words
+                       or words[0] in ("twice", "thrice") or text in ("once more", "one more time")):
             if "again" in words and words[0] == "try":
                 return Step("goto", target="previous", words=text)
             more = "more" in words or "again" in words or "additional" in words
@@ -416,7 +458,8 @@ class Reader:
                                                            or "time" in words):
                 return None
             if words[0] == "do" and len(words) > 1 and words[1] not in ("that", "it", "this", "the", "again",
-                                                                         "twice", "thrice"):
+                                                                         "twice", "thrice", "all", "everything",
+                                                                         "those", "these"):
                 return None
             return Step("repeat", count=count if more else max(count - 1, 0), words=text)
         if text in ("start over", "start again", "start from the beginning", "begin again", "go back to the start",
@@ -458,7 +501,7 @@ class Reader:
         angles = [q._.quantity[1] for q in quantities if q._.quantity[0] == "angle"]
         times = [q._.quantity[1] for q in quantities if q._.quantity[0] == "time"]
         directions = [d for d in (lex.direction(w) for w in bwords) if d is not None]
-        compass = [lex.compass[w] for w in bwords if w in lex.compass]
+        compass = _compass(bwords)
         v = w = 0.5
         if any(x in ("slowly", "slow", "carefully", "gently") for x in bwords):
             v = w = 0.2
@@ -536,6 +579,10 @@ class Reader:
                         return [Action("turn", dtheta=round(theta, 4), v=v, w=w, words=text)]
                     return [Action("turn", dtheta=round(theta, 4), v=v, w=w, missing="direction", words=text)]
                 return [Action("turn", dtheta=round(sign * theta, 4), v=v, w=w, words=text)]
+            bare = next((float(x) for x in bwords if x in ("90", "180", "270")), None)
+            if bare is not None and not spin:  # "do a one eighty"
+                return [Action("turn", dtheta=round((sign or 1.0) * bare * 0.017453292519943295, 4), v=v, w=w,
+                               words=text)]
             if spin or "360" in bwords:
                 return [Action("turn", dtheta=(sign or 1.0) * 6.2832, v=v, w=w, words=text)]
             if "around" in directions or "back" in directions:
@@ -586,8 +633,9 @@ class Reader:
                     return ("search" if inner == "look" else inner), i + 1
             if w == "make" and i + 2 < len(words) and "turn" in words[i + 1:i + 4]:
                 return "turn", i
-            if w in ("do", "doing") and i + 2 < len(words) and "360" in words[i + 1:i + 3]:
-                return "turn", i
+            if w in ("do", "doing", "pull", "make") and any(x in ("90", "180", "270", "360")
+                                                            for x in words[i + 1:i + 3]):
+                return "turn", i  # "do a 360", "pull a one eighty"
             kind = lex.verb_kind(w) or lex.verb_kind(lemma)
             if kind is not None:
                 if kind == "look":
@@ -627,6 +675,36 @@ class Reader:
             if text.lower().startswith(lead):
                 text = text[len(lead):]
         return text.strip(" \"'“”:,.")
+
+
+def _compass(words: list[str]) -> list[float]:
+    """Compass headings said, the diagonals as one ("south-west", "south west", "south - west")."""
+    lex = lexicon()
+    out: list[float] = []
+    i = 0
+    while i < len(words):
+        w = words[i]
+        if w in ("north", "south") and i + 1 < len(words):
+            j = i + 2 if words[i + 1] == "-" and i + 2 < len(words) else i + 1
+            if words[j] in ("east", "west"):
+                out.append(lex.compass[f"{w}-{words[j]}"])
+                i = j + 1
+                continue
+        if w in lex.compass:
+            out.append(lex.compass[w])
+        i += 1
+    return out
+
+
+def _trailing_count(words: list[str]) -> tuple[int, int] | None:
+    """ "… twice" → (1, 2); "… three times" → (2, 3): how many words, and how many times in all."""
+    if len(words) < 2 or words[0] in ("repeat", "do"):
+        return None
+    if words[-1] in ("twice", "thrice"):
+        return 1, 2 if words[-1] == "twice" else 3
+    if words[-1] == "times" and _is_number(words[-2]) and words[-3:-2] != ["more"]:
+        return 2, int(float(words[-2]))
+    return None
 
 
 def _is_number(word: str) -> bool:

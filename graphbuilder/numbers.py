@@ -92,6 +92,9 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
         return 2.0, j
     elif w == "point" and i + 1 < len(words) and words[i + 1] in ONES:
         value, j = 0.0, i
+    elif w in ("one", "two", "three") and i + 1 < len(words) and words[i + 1] in TENS \
+            and prev in ("a", "the", "turn", "spin", "do", "full", "make"):
+        return ONES[w] * 100 + TENS[words[i + 1]], i + 2  # "do a one eighty", "turn three sixty"
     else:
         if w == "one" and prev in _ONE_PRONOUN:
             return None

@@ -1,0 +1,121 @@
+"""The graph builder's pieces: numbers, the spaCy components, holes, and `igl translate`."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from graphbuilder.numbers import read_number
+from graphbuilder.pipeline import load_pipeline
+from graphbuilder.translate import translate
+from sim.world import load_world
+
+IGL = str(Path(sys.executable).with_name("igl"))
+
+
+def numbers(text: str) -> list[float | str]:
+    words, out, i = text.split(), [], 0
+    while i < len(words):
+        found = read_number(words, i)
+        if found is None:
+            out.append(words[i])
+            i += 1
+        else:
+            out.append(found[0])
+            i = found[1]
+    return out
+
+
+@pytest.mark.parametrize(("text", "value"), [
+    ("three hundred and sixty", [360.0]), ("a hundred eighty", [180.0]), ("two point five", [2.5]),
+    ("half a meter", [0.5, "meter"]), ("one and a half", [1.5]), ("twenty five", [25.0]),
+    ("a couple of feet", [2.0, "feet"]), ("two thousand and five", [2005.0]), ("the red one", ["the", "red", "one"]),
+    ("3.5 m", [3.5, "m"]), ("two three", [2.0, 3.0]),
+])
+def test_numbers_as_people_say_them(text: str, value: list[float | str]) -> None:
+    assert numbers(text) == value
+
+
+def test_the_pipeline_is_spacy_with_our_components_in_order() -> None:
+    nlp = load_pipeline()
+    assert nlp.pipe_names[:3] == ["igl_normalise", "igl_numbers", "igl_corrections"]
+    assert nlp.pipe_names[-2:] == ["igl_quantities", "igl_landmarks"]
+    assert "parser" in nlp.pipe_names and "ner" not in nlp.pipe_names
+    assert load_pipeline() is nlp  # loaded once
+
+
+@pytest.mark.parametrize(("said", "clean"), [
+    ("uh go forward <pause 1.09> um three feet [noise]", "go forward 3 feet"),
+    ("can you please turn turn left", "turn left"),
+    ("I need you to tu- turn around", "turn around"),
+    ("okay so robot take a picture xxx", "take a picture"),
+    ("go back two meters, no, one meter", "go back 1 meter"),
+    ("turn left, or actually right", "turn right"),
+])
+def test_spoken_style_normalisation(said: str, clean: str) -> None:
+    assert load_pipeline()(said).text.strip() == clean
+
+
+def test_quantities_carry_si_values() -> None:
+    doc = load_pipeline()("go three feet then turn ninety degrees and wait two minutes")
+    assert [(s.text, s._.quantity[0], round(s._.quantity[1], 4)) for s in doc.spans["quantities"]] == [
+        ("3 feet", "length", 0.9144), ("90 degrees", "angle", 1.5708), ("2 minutes", "time", 120.0)]
+
+
+def test_landmarks_with_a_world_use_its_names_and_aliases() -> None:
+    office = load_world("office")
+    result = translate("go to the red traffic cone then approach the box", office)
+    assert result.text is not None and 'Navigate("red cone")' in result.text and 'Navigate("crate")' in result.text
+
+
+def test_unknown_landmark_and_unknown_verb_are_holes_with_questions() -> None:
+    office = load_world("office")
+    sofa = translate("go to the sofa", office)
+    assert sofa.status == "needs_clarification"
+    [hole] = sofa.holes
+    assert hole.kind == "unknown_landmark" and hole.expects == "landmark"
+    assert hole.question.startswith("I don't know a sofa here. I know: barista, coffee machine")
+    dance = translate("dance")
+    assert dance.holes[0].question == ("I can't dance. I can move, turn, face a direction, go to a place, "
+                                       "say something, take a picture and wait.")
+
+
+def test_missing_parameters_are_holes_at_their_vertex() -> None:
+    result = translate("take a picture then move forward")
+    assert result.status == "needs_clarification" and result.program is None
+    [hole] = result.holes
+    assert hole.vertex == 2 and hole.expects == "distance_or_condition"
+    assert hole.question == "How far should I move forward, or until what?"
+    assert result.partial is not None and len(result.partial) == 3
+
+
+@pytest.mark.parametrize("text", ["okay", "um there was cones", "", "   ", "🙂🙂", "yes"])
+def test_what_is_not_an_instruction_is_said_so(text: str) -> None:
+    assert translate(text).status == "not_understood"
+
+
+def test_a_pasted_program_or_a_huge_paste_is_not_an_instruction() -> None:
+    assert translate('P(V(1, do Say("hi") then 2), V(2, end)::nil)').status == "not_understood"
+    huge = translate("go forward " * 2000)
+    assert huge.status == "not_understood" and "too long" in huge.assumptions[0]
+
+
+def test_igl_translate_exit_codes_and_json() -> None:
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run([IGL, "translate", *args], capture_output=True, text=True, timeout=120, check=False)
+
+    done = run("go forward until you see the crate then take a picture")
+    assert done.returncode == 0
+    assert done.stdout == ('P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("crate") then 2),\n'
+                           'V(2, do Photo() then 3)\n::V(3, end)\n::nil)\n')
+    done = run("--json", "move forward")
+    assert done.returncode == 3
+    assert json.loads(done.stdout) == {"status": "needs_clarification", "program": None,
+                                       "questions": ["How far should I move forward, or until what?"],
+                                       "assumptions": []}
+    assert run("okay").returncode == 4
+    assert run().returncode == 2
