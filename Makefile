@@ -14,13 +14,17 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	@touch $(STAMP)
 
-# Until the chat exists (issue 5), `make chat` runs the seed's get-coffee
-# program end to end through what exists: check, canonical print, trace.
+# Until the chat exists (issue 5), `make chat` runs what exists end to end on the default
+# (office) world: an instruction in English -> `igl translate` -> a program -> `igl run` in the
+# simulator, with a rerun recording; then the seed's get-coffee program in its own world.
+SAY ?= uh go to the kitchen and take a picture of the barista, then come back to the hallway and say I'm back
 chat: $(STAMP)
-	@echo "The teaching chat is not built yet; running the get-coffee program through the language tools."
-	$(BIN)/igl check corpus/programs/getcoffee.ig
-	$(BIN)/igl fmt corpus/programs/getcoffee.ig
-	$(BIN)/igl trace corpus/programs/getcoffee.ig --input 1,1,1
+	@echo "The teaching chat is not built yet (issue 5); running what exists, end to end."
+	@mkdir -p runs
+	$(BIN)/igl translate --world office "$(SAY)" > runs/chat-demo.ig
+	@cat runs/chat-demo.ig
+	$(BIN)/igl run runs/chat-demo.ig --world office
+	$(BIN)/igl run corpus/programs/getcoffee.ig --world coffee --quiet
 
 test: $(STAMP)
 	$(BIN)/ruff check .
