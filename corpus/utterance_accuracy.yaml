@@ -1,24 +1,24 @@
 # Accuracy floors for tests/test_translate_corpus.py: a category may not fall below its floor.
 # Measured with the builder as committed; raise a floor when the builder improves.
 floors:
-  compass: 0.95   # 20/21
-  end: 0.85   # 12/14
-  every: 0.30   # 3/10
-  goto: 0.66   # 8/12
-  holes: 0.96   # 26/27
+  compass: 1.00   # all
+  end: 1.00   # all
+  every: 1.00   # all
+  goto: 1.00   # all
+  holes: 1.00   # all
   if: 1.00   # 19/19
   move: 1.00   # 30/30
-  navigate: 0.96   # 25/26
+  navigate: 1.00   # all
   noise: 1.00   # 28/28
-  not_instruction: 0.90   # 18/20
+  not_instruction: 1.00   # all
   numbers: 1.00   # 26/26
   photo: 1.00   # 12/12
-  pronoun: 0.75   # 9/12
-  repeat: 0.92   # 12/13
-  say: 0.90   # 10/11
+  pronoun: 1.00   # all
+  repeat: 1.00   # all
+  say: 1.00   # all
   selfcorrection: 1.00   # 16/16
-  sequence: 0.94   # 16/17
-  turn: 0.91   # 22/24
-  until: 0.95   # 23/24
+  sequence: 1.00   # all
+  turn: 1.00   # all
+  until: 1.00   # all
   wait: 1.00   # 12/12
-  while: 0.90   # 9/10
+  while: 1.00   # all

@@ -190,6 +190,10 @@ class _Builder:
     def _check_condition(self, label: int, c: Condition) -> None:
         if c.kind in ("visible", "stop") and c.landmark is None and self.world is not None:
             self._unknown(label, c.mention)
+        if c.kind == "asked" and not c.text.strip(" ?"):
+            self.hole(label, "missing_parameter", "Until what? Tell me what should make me stop "
+                      "(for example: until you see the crate, until you reach the wall).", "distance_or_condition",
+                      parameter="condition")
 
     def _action_holes(self, label: int, a: Action) -> None:
         if a.kind == "unable":

@@ -68,8 +68,13 @@ class Normaliser:
         lower = [w.lower() for w in words]
         keep = [True] * len(words)
         in_quote = False
+        saying = False
         i = 0
         while i < len(lower):
+            if lower[i] in ("say", "tell", "announce", "shout", "yell"):
+                saying = True
+            elif lower[i] in (".", "!", "?", ";", "then"):
+                saying = False
             if lower[i] == '"':
                 in_quote = not in_quote
             if in_quote:
@@ -92,8 +97,9 @@ class Normaliser:
                 keep[i] = False
             elif w.endswith("-") and len(w) > 1 and i + 1 < len(lower) and lower[i + 1].startswith(w[:-1]):
                 keep[i] = False  # "tu- turn"
-            elif i + 1 < len(lower) and lower[i + 1] == w and w.isalpha() and w not in ("that", "had"):
-                keep[i] = False  # "go go forward"
+            elif i + 1 < len(lower) and lower[i + 1] == w and w.isalpha() and w not in ("that", "had") \
+                    and not saying:
+                keep[i] = False  # "go go forward" (but "say beep beep" keeps its words)
             i += 1
         # a trailing comma or "and" left alone by removals
         while keep and any(keep) and lower[max(i for i, k in enumerate(keep) if k)] in (",", "and"):
@@ -285,6 +291,9 @@ class Quantities:
                 j = i + 1
                 if j < len(doc) and doc[j].text == "-":
                     j += 1
+                if j + 1 < len(doc) and doc[j].lower_ in ("more", "additional", "extra", "further") \
+                        and doc[j + 1].lower_ in lex.units:
+                    j += 1  # "one more meter"
                 if j + 2 < len(doc) and doc[j].lower_ == "of" and doc[j + 1].lower_ in ("a", "an") \
                         and doc[j + 2].lower_ in lex.units:
                     j += 2  # "a quarter of a meter"
@@ -310,7 +319,15 @@ class Quantities:
                 spans.append(span)
                 i += 2
                 continue
-            if tok.lower_ in ("a", "an", "one") and i + 1 < len(doc) and doc[i + 1].lower_ in lex.units \
+            if tok.lower_ in lex.units and i > 0 and doc[i - 1].lower_ in ("every", "each", "per") \
+                    and tok.lower_ not in ("in", "m", "s", "min"):
+                kind, factor = lex.units[tok.lower_]
+                span = Span(doc, i, i + 1, label=kind)  # "every meter": one of them
+                span._.quantity = (kind, factor)
+                spans.append(span)
+                i += 1
+                continue
+            if tok.lower_ in ("a", "an", "one", "another") and i + 1 < len(doc) and doc[i + 1].lower_ in lex.units \
                     and doc[i + 1].lower_ not in ("in", "m", "s", "min"):
                 kind, factor = lex.units[doc[i + 1].lower_]
                 end, total = _and_a_half(doc, i + 2, 1.0)
@@ -440,7 +457,7 @@ def _noun_phrases(doc: Doc) -> list[tuple[int, int]]:
         chunks = []
     for start, end in chunks:
         while start < end and (doc[start].lower_ in _DROP or doc[start].like_num or doc[start].lower_ in lex.units
-                               or doc[start].pos_ == "NUM"):
+                               or doc[start].pos_ == "NUM" or doc[start].lower_ in ("then", "and", "now", ",")):
             start += 1
         while end > start and (doc[end - 1].lower_ in lex.units or doc[end - 1].like_num
                                or doc[end - 1].lower_ in lex.directions.get("left", ()) or doc[end - 1].is_punct
@@ -453,11 +470,11 @@ def _noun_phrases(doc: Doc) -> list[tuple[int, int]]:
         if tok.lower_ in ("the", "a", "an") and i + 1 < len(doc):
             j = i + 1
             while j < len(doc) and doc[j].pos_ in ("NOUN", "PROPN", "ADJ") and doc[j].lower_ not in lex.units \
-                    and lexicon().verb_kind(doc[j].lower_) is None:
+                    and lexicon().verb_kind(doc[j].lower_) is None and doc[j].lower_ not in ("stop", "then"):
                 j += 1
             if j > i + 1:
                 out.append((i + 1, j))
-    return sorted(set(out))
+    return sorted(set(out), key=lambda span: (span[0], -span[1]))  # the longest phrase at a place first
 
 
 @Language.factory("igl_landmarks")

@@ -90,7 +90,7 @@ def _starts_step(words: list[str], i: int) -> bool:
     w = words[i]
     return (lex.verb_kind(w) is not None or w in lex.photo_verbs or w in lex.unable or w in CONDITION_MARKERS
             or _match(words, i, ELSE_MARKERS) is not None or w in ("repeat", "do", "stop", "start", "try",
-                                                                    "then", "keep")
+                                                                    "then", "keep", "every")
             or (w in ("make",) and i + 2 < len(words) and words[i + 2] in ("turn", "left", "right")))
 
 
@@ -135,12 +135,20 @@ def clauses(doc: Doc) -> list[Span]:
             in_say = False
             i += 1
             continue
+        if in_say and w in (",", "and") and _starts_step(words, i + 1) and words[i + 1] not in ("then",):
+            cuts.append((i, i + 1))  # "say hello, go forward two meters": the say ends at the next step
+            in_say = False
+            i += 1
+            continue
         if in_say:
             i += 1
             continue
         if w in ("say", "announce", "shout", "yell") or (w == "tell" and i + 1 < len(words)):
             in_say = True
-        elif (w == "," and _starts_step(words, i + 1)) or (w == "and" and _starts_step(words, i + 1)):
+        elif w == "and" and i + 1 < len(words) and words[i + 1] == "face" and words[i - 1:i] == ["turn"] \
+                and (i == 1 or words[i - 2] in (",", ".", "then")):
+            cuts.append((i - 1, i + 1))  # "turn and face south" is one step: Face
+        elif w in (",", "and") and _starts_step(words, i + 1):
             cuts.append((i, i + 1))
         elif w == "," and i + 1 < len(words) and words[i + 1] == "and" and _starts_step(words, i + 2):
             cuts.append((i, i + 2))
@@ -218,8 +226,11 @@ class Reader:
             return
         text = " ".join(words)
         lex = lexicon()
-        if text.strip(" ,.!") in lex.end_phrases or (words[0] == "stop" and len(words) <= 2
-                                                     and all(w in ("stop", "there", "now", ",") for w in words)):
+        if words[0] in ("what", "where", "who", "why", "which", "whose", "how") and words[:2] != ["how", "about"]:
+            return  # a question to the robot, not an instruction
+        spoken = clause.text.lower().strip(" ,.!")  # "that's it" as written, not as tokens
+        bare_stop = words[0] == "stop" and len(words) <= 2 and all(w in ("stop", "there", "now", ",") for w in words)
+        if spoken in lex.end_phrases or text.strip(" ,.!") in lex.end_phrases or spoken == "you're done" or bare_stop:
             steps.append(Step("end", words=text))
             return
         if words[0] == "stop" and len(words) > 1 and (words[1] in CONDITION_MARKERS or words[1] in ("at", "in")):
@@ -257,21 +268,25 @@ class Reader:
             self._clause(clause[:len(words) - size], steps)
             steps.append(Step("repeat", count=count - 1, scope="last", words=text))
             return
-        if words[0] in ("to", "into", "through", "toward", "towards") and steps and steps[-1].kind == "actions" \
+        if words[0] in ("to", "into", "through", "toward", "towards", "the") and steps and steps[-1].kind == "actions" \
                 and steps[-1].actions and steps[-1].actions[-1].kind == "navigate":
             mark = self._landmark_in(clause)  # "drive to the kitchen and then to the lab"
             if mark is not None:
                 steps.append(Step("actions", actions=[Action("navigate", landmark=mark[0], mention=mark[1],
                                                               words=text)], words=text))
                 return
-        if words[0] == "every" and len(words) > 1:
-            legs = [q for q in self.doc.spans["quantities"] if clause.start <= q.start < clause.end
+        if "every" in words:
+            k = words.index("every")
+            legs = [q for q in self.doc.spans["quantities"] if q.start == clause.start + k + 1
                     and q._.quantity[0] == "length"]
-            if legs:
+            if legs:  # "every two meters look for x": legs of that length until x is seen
                 self.every = round(legs[0]._.quantity[1], 4)
-                rest = clause[legs[0].end - clause.start:]
-                if any(not t.is_punct for t in rest):
-                    self._clause(rest, steps)
+                if steps and steps[-1].kind == "actions" and steps[-1].actions and \
+                        steps[-1].actions[-1].missing == "distance":
+                    steps.pop()  # "go forward and every two meters …": the legs are the going forward
+                for part in (clause[:k], clause[legs[0].end - clause.start:]):
+                    if any(not t.is_punct and t.lower_ not in ("stop", "and") for t in part):
+                        self._clause(part, steps)
                 return
         actions = self._actions(clause)
         if actions:
@@ -304,6 +319,12 @@ class Reader:
         body_span = clause[cond_end:]
         body: list[Step] = []
         kind: Literal["if", "while"] = "while" if marker == "while" else "if"
+        if kind == "if" and not condition.negated and _already_holds(condition, steps):
+            # "go to the lab. when you get there take a picture": the previous step makes it true
+            if len(body_span):
+                self._clause(body_span, steps)
+            self.open = None
+            return
         step = Step(kind, condition=condition, then=body, words=" ".join(words))
         steps.append(step)
         if len(body_span):
@@ -320,10 +341,14 @@ class Reader:
         lex = lexicon()
         landmarks = [s for s in self.doc.spans["landmarks"] if clause.start <= s.start < clause.end]
         start = landmarks[0].end - clause.start if landmarks else 1
+        ends = {tuple(p.split()) for p in lex.end_phrases} | {("you", "are", "done"), ("you're", "done"),
+                                                               ("you", "'re", "done")}
         for i in range(1, len(words)):
             w = words[i]
             if w in (",", "then"):
                 return i + 1
+            if i >= start and tuple(words[i:]) in ends:
+                return i  # "if the door is closed you're done"
             if i < start:
                 continue
             prev = words[i - 1]
@@ -438,7 +463,7 @@ class Reader:
         numbers = [float(w) for w in words if _is_number(w)]
         starts = words[0] in ("repeat", "do", "again", "once", "twice", "thrice", "and") or _is_number(words[0]) \
             or words[:2] in (["one", "more"], ["all", "over"])
-        if starts and ("repeat" in words or "again" in words or "times" in words or "time" in words
+        if starts and ("repeat" in words or "again" in words or "times" in words or "time" in words or "once" in words
                        or words[0] in ("twice", "thrice") or text in ("once more", "one more time")):
             if "again" in words and words[0] == "try":
                 return Step("goto", target="previous", words=text)
@@ -471,6 +496,8 @@ class Reader:
         if "step" in words and (words[:3] in (["go", "back", "to"], ["return", "to", "step"]) or words[0] in ("goto",)
                                 or words[:2] in (["back", "to"], ["jump", "to"], ["repeat", "from"])):
             k = words.index("step")
+            if k + 1 < len(words) and words[k + 1] in ("number", "no", "#"):
+                k += 1
             nxt = words[k + 1] if k + 1 < len(words) else ""
             prev = words[k - 1] if k > 0 else ""
             from .numbers import ORDINALS
@@ -492,6 +519,8 @@ class Reader:
                          or (w in ("when", "once") and i > 0)), None)
         body = clause[:until_at] if until_at is not None else clause
         until = self._condition(clause[until_at + 1:]) if until_at is not None else None
+        if until is not None and not any(not t.is_punct for t in clause[until_at + 1:]):  # type: ignore[operator]
+            until = Condition("asked", text="")  # "go forward until": until what? (a hole)
         bwords = words[: len(body)]
         blemmas = lemmas[: len(body)]
         # the verb: "keep going" reads as "go"
@@ -639,7 +668,8 @@ class Reader:
             kind = lex.verb_kind(w) or lex.verb_kind(lemma)
             if kind is not None:
                 if kind == "look":
-                    if i + 1 < len(words) and words[i + 1] in ("for", "at", "around", "left", "right"):
+                    if i + 1 < len(words) and words[i + 1] in ("for", "at", "around", "left", "right", "if",
+                                                                "whether", "out"):
                         return "search", i
                     continue
                 if kind == "move" and w in ("get",) and not (i + 1 < len(words) and words[i + 1] in ("to", "back")):
@@ -660,8 +690,8 @@ class Reader:
             if w in ("to", "toward", "towards", "through", "into", "thru") and i >= verb_at:
                 nxt = words[i + 1:i + 2]
                 if nxt and (nxt[0] in ("your", "the") and i + 2 < len(words)
-                            and lexicon().direction(words[i + 2]) is not None):
-                    continue  # "to your right", "to the left"
+                            and lexicon().direction(words[i + 2]) in ("left", "right", "back")):
+                    continue  # "to your right", "to the left" (but "to the front desk" is a place)
                 mark = self._landmark_in(body, after=body.start + i)
                 if mark is not None:
                     return mark
@@ -675,6 +705,19 @@ class Reader:
             if text.lower().startswith(lead):
                 text = text[len(lead):]
         return text.strip(" \"'“”:,.")
+
+
+def _already_holds(condition: Condition, steps: list[Step]) -> bool:
+    """Whether the step before makes `condition` true when it ends (its until, or arriving where it went)."""
+    last = steps[-1] if steps else None
+    if last is None or last.kind != "actions" or not last.actions:
+        return False
+    action = last.actions[-1]
+    until = action.until
+    if until is not None and until.kind == condition.kind and until.landmark == condition.landmark:
+        return True
+    return action.kind == "navigate" and condition.kind in ("stop", "visible") and \
+        condition.landmark is not None and condition.landmark == action.landmark
 
 
 def _compass(words: list[str]) -> list[float]:

@@ -19,14 +19,15 @@ filler_phrases:
   - you should
   - you need to
   - i need you
+  - let me think
+  - let me see
+  - let me think about it
   - let's
   - let us
   - try to
   - see if you can
   - see if you could
   - for me
-  - if you could
-  - if you can
   - i think
   - all right
   - now i want you to
@@ -59,8 +60,8 @@ unable: [dance, jump, fly, swim, sing, climb, eat, drink, cook, open, close, pic
 directions:
   forward: [forward, forwards, ahead, straight, up, onward, onwards, further, farther, front]
   back: [back, backward, backwards, reverse, behind]
-  left: [left]
-  right: [right]
+  left: [left, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]
+  right: [right, clockwise]
   around: [around, round]
 
 compass:
