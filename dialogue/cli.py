@@ -310,6 +310,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SignatureError as err:
         print(f"igl: {err}", file=sys.stderr)
         return 1
+    except RuntimeError as err:
+        from graphbuilder.pipeline import ModelMissing
+
+        if not isinstance(err, ModelMissing):
+            raise
+        print(f"igl: {err}", file=sys.stderr)
+        return 1
     except WorldError as err:  # a broken world file: the file, the field, the reason
         print(f"igl: {err}", file=sys.stderr)
         return 1

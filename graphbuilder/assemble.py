@@ -63,8 +63,9 @@ class Assembly:
 
 
 class _Builder:
-    def __init__(self, world: Any) -> None:
+    def __init__(self, world: Any, whole_task: bool = True) -> None:
         self.world = world
+        self.whole_task = whole_task
         self.vertices: dict[int, _Vertex] = {}
         self.holes: list[tuple[int, Hole]] = []
         self.assumptions: list[str] = []
@@ -105,13 +106,16 @@ class _Builder:
             assert step.condition is not None
             then_entry = self.block(step.then, after)
             else_entry = self.block(step.orelse, after) if step.orelse is not None else after
-            if step.orelse is None:
+            if step.orelse is None and self.whole_task:
                 self.assumptions.append(f"if not {self._says(step.condition)}: go on with the next step")
             if step.condition.negated:
                 then_entry, else_entry = else_entry, then_entry
             label = self.new(_Vertex("if", cond=self.condition(step.condition), then=then_entry,
                                      orelse=else_entry))
             self._check_condition(label, step.condition)
+            if step.orelse is None and not self.whole_task:  # in a dialogue, the agent asks
+                self.hole(label, "missing_else", f"What should I do if {self._not(step.condition)}?", "steps",
+                          parameter="else")
             return label
         if step.kind == "while":
             assert step.condition is not None
@@ -160,6 +164,19 @@ class _Builder:
         if c.kind == "told":
             return Call(name="Told", args=(c.text,))
         return Call(name="Asked", args=(c.text,))
+
+    def _not(self, c: Condition) -> str:
+        """The condition not holding, as the agent asks about it: "I don't see the shovel"."""
+        name = c.landmark or c.mention
+        if c.kind == "visible":
+            return f"I don't see the {name}"
+        if c.kind == "stop":
+            return f"I am not at the {name}"
+        if c.kind == "obstacle":
+            return "nothing is in the way"
+        if c.kind == "told":
+            return f"you don't say {c.text}"
+        return f"the answer to {c.text!r} is no"
 
     def _says(self, c: Condition) -> str:
         if c.kind == "visible":
@@ -303,11 +320,19 @@ def unroll(steps: list[Step]) -> list[Step]:
     return out
 
 
-def assemble(reading: Reading, world: Any = None) -> Assembly:
-    """A whole task: the last step goes to `end`; an if without an otherwise falls through."""
+def assemble(reading: Reading, world: Any = None, whole_task: bool = True) -> Assembly:
+    """The graph of what was said.
+
+    As a whole task (`igl translate`), the last step goes to `end` and an if without an otherwise
+    falls through to the next step.  In a dialogue (`whole_task=False`) the same graph comes with
+    two more kinds of hole: what to do when an if's condition does not hold, and what comes after
+    the last step (at the `end` vertex, which the chat replaces when it is answered).
+    """
     steps = unroll(reading.steps)
-    builder = _Builder(world)
+    builder = _Builder(world, whole_task)
     builder.end = builder.new(_Vertex("end"))
+    if not whole_task and not any(s.kind == "end" for s in steps):
+        builder.hole(builder.end, "next_step", "What should I do next?", "steps", parameter="next")
     builder.entries = [0] * len(steps)
     entry = builder.block(steps, builder.end, top=True)
     return builder.finish(entry, steps)

@@ -17,8 +17,9 @@ import re
 from typing import Any
 
 from spacy.language import Language
-from spacy.matcher import PhraseMatcher
+from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
+from spacy.util import filter_spans
 
 from .lexicon import lexicon
 from .numbers import format_value, read_number
@@ -273,72 +274,58 @@ TURN_FRACTIONS = {"quarter": 1.5708, "half": 3.1416, "full": 6.2832, "whole": 6.
 
 
 class Quantities:
-    """Numbers with units as spans in `doc.spans["quantities"]`, `span._.quantity = (kind, SI value)`."""
+    """Numbers with units as spans in `doc.spans["quantities"]`, `span._.quantity = (kind, SI value)`.
+
+    Token patterns for spaCy's Matcher ("3 feet", "a quarter of a meter", "one more meter", "every
+    yard", "a quarter turn"); the longest match wins where they overlap.
+    """
+
+    AMBIGUOUS = ("in", "m", "s", "min")  # "a m", "every s": too likely to be something else
+    TURNS = ["turn", "turns", "rotation", "rotations", "circle", "circles", "revolution", "revolutions", "spin"]
+
+    def __init__(self, nlp: Language) -> None:
+        lex = lexicon()
+        units = sorted(lex.units)
+        safe = [u for u in units if u not in self.AMBIGUOUS]
+        number = {"TEXT": {"REGEX": r"^[+-]?(\d+(,\d{3})*(\.\d+)?|\.\d+)$"}}  # igl_numbers made words digits
+        self.matcher = Matcher(nlp.vocab)
+        self.matcher.add("number_unit", [
+            [number, {"ORTH": "-", "OP": "?"}, {"LOWER": {"IN": ["more", "additional", "extra", "further"]},
+                                                "OP": "?"}, {"LOWER": {"IN": units}}],
+            [number, {"LOWER": "of"}, {"LOWER": {"IN": ["a", "an"]}}, {"LOWER": {"IN": units}}],
+        ])
+        self.matcher.add("one_unit", [[{"LOWER": {"IN": ["a", "an", "one", "another"]}}, {"LOWER": {"IN": safe}}]])
+        self.matcher.add("every_unit", [[{"LOWER": {"IN": ["every", "each", "per"]}}, {"LOWER": {"IN": safe}}]])
+        self.matcher.add("number_turns", [[number, {"LOWER": {"IN": self.TURNS}}]])
+        self.matcher.add("fraction_turn", [[{"LOWER": {"IN": list(TURN_FRACTIONS)}}, {"LOWER": {"IN": self.TURNS}}]])
 
     def __call__(self, doc: Doc) -> Doc:
         lex = lexicon()
         spans: list[Span] = []
-        i = 0
-        while i < len(doc):
-            tok = doc[i]
-            value = tok._.number
-            if value is None and tok.like_num:
-                try:
-                    value = float(tok.text.replace(",", ""))
-                except ValueError:
-                    value = None
-            if value is not None:
-                j = i + 1
-                if j < len(doc) and doc[j].text == "-":
-                    j += 1
-                if j + 1 < len(doc) and doc[j].lower_ in ("more", "additional", "extra", "further") \
-                        and doc[j + 1].lower_ in lex.units:
-                    j += 1  # "one more meter"
-                if j + 2 < len(doc) and doc[j].lower_ == "of" and doc[j + 1].lower_ in ("a", "an") \
-                        and doc[j + 2].lower_ in lex.units:
-                    j += 2  # "a quarter of a meter"
-                if j < len(doc) and doc[j].lower_ in lex.units:
-                    kind, factor = lex.units[doc[j].lower_]
-                    end, total = _and_a_half(doc, j + 1, value)
-                    span = Span(doc, i, end, label=kind)
-                    span._.quantity = (kind, total * factor)
-                    spans.append(span)
-                    i = end
-                    continue
-                if j < len(doc) and doc[j].lower_ in ("turn", "turns", "rotation", "rotations", "circle", "circles",
-                                                      "revolution", "revolutions"):
-                    span = Span(doc, i, j + 1, label="angle")
-                    span._.quantity = ("angle", value * 6.2832)
-                    spans.append(span)
-                    i = j + 1
-                    continue
-            if tok.lower_ in TURN_FRACTIONS and i + 1 < len(doc) and doc[i + 1].lower_ in ("turn", "rotation",
-                                                                                         "circle", "spin"):
-                span = Span(doc, i, i + 2, label="angle")
-                span._.quantity = ("angle", TURN_FRACTIONS[tok.lower_])
-                spans.append(span)
-                i += 2
-                continue
-            if tok.lower_ in lex.units and i > 0 and doc[i - 1].lower_ in ("every", "each", "per") \
-                    and tok.lower_ not in ("in", "m", "s", "min"):
-                kind, factor = lex.units[tok.lower_]
-                span = Span(doc, i, i + 1, label=kind)  # "every meter": one of them
-                span._.quantity = (kind, factor)
-                spans.append(span)
-                i += 1
-                continue
-            if tok.lower_ in ("a", "an", "one", "another") and i + 1 < len(doc) and doc[i + 1].lower_ in lex.units \
-                    and doc[i + 1].lower_ not in ("in", "m", "s", "min"):
-                kind, factor = lex.units[doc[i + 1].lower_]
-                end, total = _and_a_half(doc, i + 2, 1.0)
-                span = Span(doc, i, end, label=kind)
-                span._.quantity = (kind, total * factor)
-                spans.append(span)
-                i = end
-                continue
-            i += 1
-        doc.spans["quantities"] = spans
+        for match_id, start, end in self.matcher(doc):
+            rule = doc.vocab.strings[match_id]
+            if rule in ("number_turns", "fraction_turn"):
+                first = doc[start]
+                value = TURN_FRACTIONS[first.lower_] if rule == "fraction_turn" else _value(first) * 6.2832
+                span = Span(doc, start, end, label="angle")
+                span._.quantity = ("angle", value)
+            else:
+                kind, factor = lex.units[doc[end - 1].lower_]
+                amount = 1.0 if rule in ("one_unit", "every_unit") else _value(doc[start])
+                if rule == "every_unit":
+                    start += 1  # the quantity is the unit; "every" is the builder's
+                end, amount = _and_a_half(doc, end, amount)
+                span = Span(doc, start, end, label=kind)
+                span._.quantity = (kind, amount * factor)
+            spans.append(span)
+        doc.spans["quantities"] = sorted(filter_spans(spans), key=lambda sp: sp.start)
         return doc
+
+
+def _value(tok: Token) -> float:
+    if tok._.number is not None:
+        return float(tok._.number)
+    return float(tok.text.replace(",", ""))
 
 
 def _and_a_half(doc: Doc, j: int, value: float) -> tuple[int, float]:
@@ -350,7 +337,7 @@ def _and_a_half(doc: Doc, j: int, value: float) -> tuple[int, float]:
 
 @Language.factory("igl_quantities")
 def make_quantities(nlp: Language, name: str) -> Quantities:
-    return Quantities()
+    return Quantities(nlp)
 
 
 # -- landmarks ----------------------------------------------------------------------------

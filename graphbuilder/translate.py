@@ -55,8 +55,12 @@ def parse_utterance(text: str, world: Any = None) -> Any:
     return nlp(text)
 
 
-def translate(text: str, world: Any = None) -> Translation:
-    """Read `text` as a whole task in `world` (a sim.world.World, or None to take landmark names as said)."""
+def translate(text: str, world: Any = None, *, whole_task: bool = True) -> Translation:
+    """Read `text` in `world` (a sim.world.World, or None to take landmark names as said).
+
+    `whole_task=False` reads it as one turn of a dialogue: the holes then include what to do
+    when an if's condition fails and what comes next.
+    """
     cleaned = "".join(ch if ch.isprintable() or ch in "\n\t" else " " for ch in text)
     if len(cleaned) > MAX_CHARS:
         return Translation(status="not_understood", program=None, partial=None,
@@ -71,7 +75,7 @@ def translate(text: str, world: Any = None) -> Translation:
     normalised = doc.text
     if not reading.steps:
         return Translation(status="not_understood", program=None, partial=None, normalised=normalised)
-    built = assemble(reading, world)
+    built = assemble(reading, world, whole_task)
     assumptions = list(built.assumptions)
     for d in check(built.program, turtlebot()).diagnostics:
         assumptions.append(d.message)
