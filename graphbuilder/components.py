@@ -281,7 +281,7 @@ class Quantities:
     """
 
     AMBIGUOUS = ("in", "m", "s", "min")  # "a m", "every s": too likely to be something else
-    TURNS = ["turn", "turns", "rotation", "rotations", "circle", "circles", "revolution", "revolutions", "spin"]
+    TURNS = ("turn", "turns", "rotation", "rotations", "circle", "circles", "revolution", "revolutions", "spin")
 
     def __init__(self, nlp: Language) -> None:
         lex = lexicon()
@@ -296,8 +296,9 @@ class Quantities:
         ])
         self.matcher.add("one_unit", [[{"LOWER": {"IN": ["a", "an", "one", "another"]}}, {"LOWER": {"IN": safe}}]])
         self.matcher.add("every_unit", [[{"LOWER": {"IN": ["every", "each", "per"]}}, {"LOWER": {"IN": safe}}]])
-        self.matcher.add("number_turns", [[number, {"LOWER": {"IN": self.TURNS}}]])
-        self.matcher.add("fraction_turn", [[{"LOWER": {"IN": list(TURN_FRACTIONS)}}, {"LOWER": {"IN": self.TURNS}}]])
+        turns = {"LOWER": {"IN": list(self.TURNS)}}
+        self.matcher.add("number_turns", [[number, turns]])
+        self.matcher.add("fraction_turn", [[{"LOWER": {"IN": list(TURN_FRACTIONS)}}, turns]])
 
     def __call__(self, doc: Doc) -> Doc:
         lex = lexicon()
