@@ -11,9 +11,9 @@ import re
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from interpreter.datafile import read_yaml
 from interpreter.diagnostics import Diagnostic, IGLError
 from interpreter.dynamics import Machine
 from interpreter.printer import format_call
@@ -63,10 +63,9 @@ class CaseError(Exception):
 
 
 def load_program_case(path: Path) -> ProgramCase:
+    data = read_yaml(path, CaseError, "case")
     try:
-        return ProgramCase.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
-    except yaml.YAMLError as err:
-        raise CaseError(f"{path}: not YAML: {err}") from None
+        return ProgramCase.model_validate(data)
     except ValidationError as err:
         problems = "; ".join(f"{'.'.join(str(p) for p in e['loc']) or 'top level'}: {e['msg']}"
                              for e in err.errors())
@@ -237,12 +236,7 @@ def _field(loc: tuple[int | str, ...]) -> str:
 
 def load_utterances(path: Path) -> list[UtteranceCase]:
     """The cases of one utterance file; CaseError names the file, the case (0-based) and the field."""
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise CaseError(f"{path}: cannot read: {err.strerror}") from None
-    except yaml.YAMLError as err:
-        raise CaseError(f"{path}: not YAML: {err}") from None
+    data = read_yaml(path, CaseError, "utterance file")
     try:
         return UtteranceSet.model_validate(data).cases
     except ValidationError as err:

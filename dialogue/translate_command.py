@@ -10,6 +10,7 @@ are measured.  A line that makes the builder fail is reported as an
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import sys
 from collections.abc import Callable
@@ -64,7 +65,9 @@ def run(args: argparse.Namespace) -> int:
 def _jsonl(path: str, world: object) -> int:
     from graphbuilder.translate import translate
 
-    stream = sys.stdin if path == "-" else open(path, encoding="utf-8", errors="replace")  # noqa: SIM115
+    # Undecodable bytes become U+FFFD rather than ending the run: a corpus is data, not always clean text.
+    stream = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace") if path == "-" \
+        else open(path, encoding="utf-8", errors="replace")  # noqa: SIM115
     try:
         for number, line in enumerate(stream, start=1):
             text = line.rstrip("\n")
@@ -74,7 +77,7 @@ def _jsonl(path: str, world: object) -> int:
                 out = {"status": "error", "line": number, "error": f"{type(err).__name__}: {err}"}
             print(json.dumps(out, ensure_ascii=False), flush=False)
     finally:
-        if stream is not sys.stdin:
+        if path != "-":
             stream.close()
     sys.stdout.flush()
     return 0

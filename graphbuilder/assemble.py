@@ -107,15 +107,15 @@ class _Builder:
             then_entry = self.block(step.then, after)
             else_entry = self.block(step.orelse, after) if step.orelse is not None else after
             if step.orelse is None and self.whole_task:
-                self.assumptions.append(f"if not {self._says(step.condition)}: go on with the next step")
+                self.assumptions.append(f"if not {self._phrase(step.condition)}: go on with the next step")
             if step.condition.negated:
                 then_entry, else_entry = else_entry, then_entry
             label = self.new(_Vertex("if", cond=self.condition(step.condition), then=then_entry,
                                      orelse=else_entry))
             self._check_condition(label, step.condition)
             if step.orelse is None and not self.whole_task:  # in a dialogue, the agent asks
-                self.hole(label, "missing_else", f"What should I do if {self._not(step.condition)}?", "steps",
-                          parameter="else")
+                question = f"What should I do if {self._phrase(step.condition, holds=False)}?"
+                self.hole(label, "missing_else", question, "steps", parameter="else")
             return label
         if step.kind == "while":
             assert step.condition is not None
@@ -165,29 +165,20 @@ class _Builder:
             return Call(name="Told", args=(c.text,))
         return Call(name="Asked", args=(c.text,))
 
-    def _not(self, c: Condition) -> str:
-        """The condition not holding, as the agent asks about it: "I don't see the shovel"."""
+    def _phrase(self, c: Condition, holds: bool = True) -> str:
+        """The condition in the agent's words, holding or not: "I see the shovel" / "I don't see the shovel"."""
         name = c.landmark or c.mention
         if c.kind == "visible":
-            return f"I don't see the {name}"
+            verb = "see" if holds else "don't see"
+            return f"I {verb} the {name}"
         if c.kind == "stop":
-            return f"I am not at the {name}"
+            return f"I am {'' if holds else 'not '}at the {name}"
         if c.kind == "obstacle":
-            return "nothing is in the way"
+            return "something is in the way" if holds else "nothing is in the way"
         if c.kind == "told":
-            return f"you don't say {c.text}"
-        return f"the answer to {c.text!r} is no"
-
-    def _says(self, c: Condition) -> str:
-        if c.kind == "visible":
-            return f"I see the {c.landmark or c.mention}"
-        if c.kind == "stop":
-            return f"I am at the {c.landmark or c.mention}"
-        if c.kind == "obstacle":
-            return "something is in the way"
-        if c.kind == "told":
-            return f"you say {c.text}"
-        return f"the answer to {c.text!r} is yes"
+            verb = "say" if holds else "don't say"
+            return f"you {verb} {c.text}"
+        return f"the answer to {c.text!r} is {'yes' if holds else 'no'}"
 
     # -- holes ------------------------------------------------------------------------------
     def _unknown(self, label: int, mention: str) -> None:

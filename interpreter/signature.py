@@ -13,8 +13,9 @@ from functools import cache
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from .datafile import read_yaml
 
 SIGNATURES = Path(__file__).with_name("signatures")
 
@@ -89,11 +90,9 @@ class SignatureError(Exception):
 
 def load_signature(path: str | Path) -> Signature:
     path = Path(path)
+    data = read_yaml(path, SignatureError, "signature")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
         return Signature.model_validate(data)
-    except (OSError, yaml.YAMLError) as err:
-        raise SignatureError(f"{path}: cannot read the signature: {err}") from None
     except ValidationError as err:
         problems = "; ".join(
             f"{'.'.join(str(p) for p in e['loc']) or 'top level'}: {e['msg']}" for e in err.errors())

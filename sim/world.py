@@ -15,7 +15,6 @@ from functools import cache
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-import yaml
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -26,6 +25,8 @@ from pydantic import (
     field_validator,
     model_validator,
 )
+
+from interpreter.datafile import read_yaml
 
 WORLDS = Path(__file__).with_name("worlds")
 
@@ -259,12 +260,7 @@ class WorldError(Exception):
 
 def load_world_file(path: str | Path) -> World:
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise WorldError(f"{path}: cannot read the world file: {err.strerror}") from None
-    except yaml.YAMLError as err:
-        raise WorldError(f"{path}: not valid YAML: {err}") from None
+    data = read_yaml(path, WorldError, "world file")
     try:
         return World.model_validate(data)
     except ValidationError as err:

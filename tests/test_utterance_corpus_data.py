@@ -162,7 +162,7 @@ def test_a_malformed_file_names_the_file_the_case_and_the_field(tmp_path: Path) 
     with pytest.raises(CaseError, match=r"bad\.yaml: case 0 \(category\): unknown category 'chat'"):
         load_utterances(path)
     path.write_text("cases: [\n")
-    with pytest.raises(CaseError, match=r"bad\.yaml: not YAML"):
+    with pytest.raises(CaseError, match=r"bad\.yaml: not valid YAML"):
         load_utterances(path)
 
 
