@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: chat test lint typecheck bench clean
+.PHONY: chat demo test bench clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -14,16 +14,17 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	@touch $(STAMP)
 
-# Until the chat exists (issue 5), `make chat` runs what exists end to end on the default
-# (office) world: an instruction in English -> `igl translate` -> a program -> `igl run` in the
-# simulator, with a rerun recording; then the seed's get-coffee program in its own world.
-SAY ?= uh go to the kitchen and take a picture of the barista, then come back to the hallway and say I'm back
+# The main job: teach the robot a task in conversation, in the default (office) world.
 chat: $(STAMP)
-	@echo "The teaching chat is not built yet (issue 5); running what exists, end to end."
+	$(BIN)/igl chat --world office
+
+# What runs end to end without a person: English -> igl translate -> igl run, then get-coffee.
+SAY ?= uh go to the kitchen and take a picture of the barista, then come back to the hallway and say I'm back
+demo: $(STAMP)
 	@mkdir -p runs
-	$(BIN)/igl translate --world office "$(SAY)" > runs/chat-demo.ig
-	@cat runs/chat-demo.ig
-	$(BIN)/igl run runs/chat-demo.ig --world office
+	$(BIN)/igl translate --world office "$(SAY)" > runs/demo.ig
+	@cat runs/demo.ig
+	$(BIN)/igl run runs/demo.ig --world office
 	$(BIN)/igl run corpus/programs/getcoffee.ig --world coffee --quiet
 
 test: $(STAMP)

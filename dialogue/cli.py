@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from . import run_command, translate_command
+from . import chat_command, run_command, translate_command
 
 if TYPE_CHECKING:
     from interpreter.signature import Signature
@@ -33,6 +33,8 @@ EXAMPLES = {
     "world": "igl world show office --png office-map.png\n  igl world show my-world.yaml",
     "run": run_command.EXAMPLE,
     "translate": translate_command.EXAMPLE,
+    "chat": chat_command.EXAMPLE,
+    "sessions": chat_command.EXAMPLES_SESSIONS,
 }
 
 
@@ -96,6 +98,7 @@ def _parser() -> argparse.ArgumentParser:
 
     run_command.register(command)
     translate_command.register(command)
+    chat_command.register(command)
     return top
 
 

@@ -1,0 +1,292 @@
+"""A teaching session: turns in, replies out, the task kept as the teacher's own words.
+
+The task is held as *segments*, the instructions the teacher gave, in order.
+Each change (an answer, a correction, a new step) edits the segments, and the
+whole task is translated again from them — so an answer is simply more words
+("move forward" + "two meters"), a correction is the builder's own
+self-correction ("…, no, left"), and a saved task used inside a new one is
+inlined by its words.  Holes come from the translation, one question at a
+time, the most important first.  Every state is kept on an undo stack.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from graphbuilder.assemble import ABILITIES, Hole
+from graphbuilder.translate import Translation, translate
+from interpreter.describe import vertex_label
+from interpreter.printer import print_program
+from interpreter.signature import turtlebot
+from interpreter.statics import check
+
+DONE = {"that's all", "that's it", "done", "then stop", "that is all", "that is it", "i'm done", "we're done",
+        "finished", "the end", "nothing else", "that's everything", "stop", "end"}
+NOTHING = {"nothing", "just continue", "continue", "no", "nothing else", "keep going", "do nothing", "never mind",
+           "carry on", "go on", "skip it", "nothing, just continue"}
+RUN = {"go", "run it", "do it", "try it", "run", "start", "go ahead", "run the task", "try it out", "execute"}
+PLAN = {"what's the plan", "what is the plan", "read it back", "read back", "what's the plan?", "plan",
+        "what have you got", "say it back", "repeat the plan", "what do you have"}
+SHOW = {"show me the program", "show the program", "show program", "program", "print the program"}
+ABILITY = {"what can you do", "what can you do?", "help", "what do you know", "abilities"}
+
+
+SAVE = re.compile(r"^(?:call this task|save this as|save it as|call it|name it|save this task as)\s+(.+)$")
+CORRECTION = re.compile(r"^(?:no|actually|sorry)[, ]+(?:i meant |i mean |make it |make that )?(.+)$")
+NUMBERISH = re.compile(r"\d|\b(one|two|three|four|five|six|seven|eight|nine|ten|half)\b")
+
+
+@dataclass
+class State:
+    segments: list[str] = field(default_factory=list)
+    finished: bool = False
+    quiet: set[str] = field(default_factory=set)  # questions the teacher answered with "nothing"
+
+
+@dataclass
+class Reply:
+    text: str
+    program: str | None = None
+    run: dict[str, Any] | None = None
+
+
+Runner = Callable[[str], dict[str, Any]]
+
+
+class Session:
+    """One teacher, one task at a time, in one world."""
+
+    def __init__(self, world: Any, library: Path, runner: Runner | None = None) -> None:
+        self.world = world
+        self.library = library
+        self.runner = runner
+        self.state = State()
+        self.undo_stack: list[State] = []
+        self.last: Translation | None = None
+
+    # -- the task ------------------------------------------------------------------
+    def text(self) -> str:
+        return ". ".join(s.rstrip(". ") for s in self.state.segments)
+
+    def translation(self) -> Translation | None:
+        if not self.state.segments:
+            return None
+        result = translate(self.text(), self.world, whole_task=self.state.finished)
+        return result
+
+    def open_holes(self, result: Translation | None) -> list[Hole]:
+        if result is None:
+            return []
+        return [h for h in result.holes if h.question not in self.state.quiet]
+
+    def program_text(self) -> str | None:
+        result = self.translation()
+        if result is None or result.partial is None:
+            return None
+        return print_program(result.partial)
+
+    # -- a turn ----------------------------------------------------------------------
+    def turn(self, said: str) -> Reply:
+        text = " ".join(said.replace("\x00", " ").split())
+        if not text or text.startswith("#"):
+            return Reply("I'm listening. Tell me what to do, one or more steps at a time.")
+        if len(text) > 2000:
+            return Reply(f"That is {len(text)} characters, too long for me to follow as one turn. "
+                         "Tell me a step or a few steps at a time.")
+        lower = text.lower().strip(" .!?")
+        if "P(" in text and "V(" in text:
+            return Reply("That looks like a program, not an instruction. I learn tasks from what you say; "
+                         "`igl check` and `igl run` take programs.")
+        if lower in ABILITY:
+            return Reply(self._abilities())
+        if lower in PLAN:
+            return Reply(self._plan())
+        if lower in SHOW:
+            program = self.program_text()
+            return Reply(program or "There is no program yet.", program=program)
+        if lower == "undo":
+            if not self.undo_stack:
+                return Reply("There is nothing to undo.")
+            self.state = self.undo_stack.pop()
+            return self._after_change("Undone.")
+        if lower in ("start over", "start again", "forget it", "clear"):
+            self._push()
+            self.state = State()
+            return Reply("Starting over. What should I do first?")
+        if lower in RUN:
+            return self._run()
+        saved = SAVE.match(lower)
+        if saved:
+            return self._save(saved.group(1))
+        deleted = re.match(r"^(?:delete|remove|drop) (?:step|segment) (\d+)$", lower)
+        if deleted:
+            return self._delete(int(deleted.group(1)))
+        correction = CORRECTION.match(lower)
+        if correction and self.state.segments:
+            marker = ", make it " if NUMBERISH.search(correction.group(1)) else ", no, "
+            return self._edit(len(self.state.segments) - 1, self.state.segments[-1] + marker + correction.group(1),
+                              "Changed.")
+        return self._answer_or_add(text, lower)
+
+    # -- answering and adding -------------------------------------------------------------
+    def _answer_or_add(self, text: str, lower: str) -> Reply:
+        current = self.translation()
+        holes = self.open_holes(current)
+        hole = holes[0] if holes else None
+        if hole is not None and hole.kind != "next_step":
+            index = self._segment_of(hole)
+            segment = self.state.segments[index]
+            if hole.kind == "missing_else":
+                if lower in NOTHING:
+                    self._push()
+                    self.state.quiet.add(hole.question)
+                    return self._after_change("All right, then I'll just go on.")
+                return self._edit(index, f"{segment}, otherwise {text}", "Got it.")
+            if hole.kind == "unknown_landmark" and hole.parameter:
+                new = re.sub(re.escape(hole.parameter), text.lower().removeprefix("the ").strip(), segment,
+                             flags=re.IGNORECASE)
+                return self._edit(index, new, "Got it.")
+            if hole.kind == "unknown_verb":
+                return self._edit(index, text, "Got it.")
+            if hole.kind == "bad_step":
+                return self._edit(index, re.sub(r"step \w+", f"step {text}", segment), "Got it.")
+            return self._edit(index, f"{segment} {text}", "Got it.")
+        # new steps, or the end of the task
+        if lower in DONE or lower.removeprefix("and ").removeprefix("then ") in DONE:
+            if not self.state.segments:
+                return Reply("There is nothing to finish yet. What should I do?")
+            self._push()
+            self.state.finished = True
+            return self._after_change("Done: that is the whole task.")
+        if lower.startswith(("and then ", "then ", "and ", "next ")):
+            text = re.sub(r"^(and then|then|and|next)\s+", "", text, flags=re.IGNORECASE)
+        library = self._library_text(lower)
+        probe = translate(library or text, self.world, whole_task=True)
+        if probe.status == "not_understood":
+            return Reply("That is not an instruction I can follow. " + ABILITIES)
+        self._push()
+        self.state.segments.append(library or text)
+        self.state.finished = False
+        return self._after_change(f"Using the task {lower!r}." if library else "OK.")
+
+    def _edit(self, index: int, new: str, ack: str) -> Reply:
+        self._push()
+        self.state.segments[index] = new
+        return self._after_change(ack)
+
+    def _delete(self, number: int) -> Reply:
+        if not 1 <= number <= len(self.state.segments):
+            return Reply(f"There is no step {number}; you have told me {len(self.state.segments)}.")
+        self._push()
+        gone = self.state.segments.pop(number - 1)
+        return self._after_change(f"Deleted {gone!r}.")
+
+    def _push(self) -> None:
+        self.undo_stack.append(copy.deepcopy(self.state))
+
+    def _segment_of(self, hole: Hole) -> int:
+        """The segment whose words brought `hole` in: the first prefix of segments that has it."""
+        for i in range(1, len(self.state.segments) + 1):
+            prefix = ". ".join(self.state.segments[:i])
+            result = translate(prefix, self.world, whole_task=True)
+            if any(h.question == hole.question for h in result.holes) or (
+                    hole.kind == "missing_else" and any(h.question == hole.question for h in
+                                                        translate(prefix, self.world, whole_task=False).holes)):
+                return i - 1
+        return len(self.state.segments) - 1
+
+    def _after_change(self, ack: str) -> Reply:
+        result = self.translation()
+        self.last = result
+        if result is None:
+            return Reply(f"{ack} What should I do first?")
+        holes = self.open_holes(result)
+        understood = self._summary(result)
+        warnings = [d.message for d in check(result.partial, turtlebot()).warnings] if result.partial else []
+        said = f"{ack} {understood}".strip()
+        if warnings:
+            said += " Note: " + "; ".join(warnings) + "."
+        if holes:
+            return Reply(f"{said} {holes[0].question}")
+        return Reply(f"{said} The task is complete; say \"go\" to try it, or tell me more.",
+                     program=print_program(result.partial) if result.partial else None)
+
+    def _summary(self, result: Translation) -> str:
+        if result.partial is None:
+            return ""
+        steps = [vertex_label(v).split(": ", 1)[1] for v in result.partial.vertices if v.content.kind != "end"]
+        if not steps:
+            return ""
+        return "So far: " + "; ".join(steps) + "."
+
+    # -- reading back, abilities, tasks ------------------------------------------------------
+    def _plan(self) -> str:
+        result = self.translation()
+        if result is None or result.partial is None:
+            return "There is no plan yet."
+        lines = []
+        for v in result.partial.vertices:
+            c = v.content
+            label = vertex_label(v).split(": ", 1)[1]
+            if c.kind == "if":
+                line = f"{v.id}. {label}: go to step {c.then}, otherwise step {c.orelse}"
+            elif c.kind == "do_until":
+                line = f"{v.id}. {label} (repeating until it holds), then step {c.then}"
+            elif c.kind == "goto":
+                line = f"{v.id}. go back to step {c.target}"
+            elif c.kind == "end":
+                line = f"{v.id}. end"
+            else:
+                line = f"{v.id}. {label}, then step {c.then}"
+            lines.append(line)
+        return "\n".join(lines)
+
+    def _abilities(self) -> str:
+        tasks = sorted(p.stem.replace("_", " ") for p in self.library.glob("*.ig"))
+        known = f" Tasks you taught me: {', '.join(tasks)}." if tasks else " You have not saved any tasks yet."
+        return ABILITIES + known
+
+    def _task_file(self, name: str) -> Path:
+        slug = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "task"
+        return self.library / f"{slug}.ig"
+
+    def _save(self, name: str) -> Reply:
+        name = name.strip(" .\"'")
+        result = self.translation()
+        if result is None or result.partial is None:
+            return Reply("There is nothing to save yet.")
+        program = translate(self.text(), self.world, whole_task=True)
+        if program.program is None:
+            return Reply(f"I can't save it yet: {self.open_holes(result)[0].question}")
+        self.library.mkdir(parents=True, exist_ok=True)
+        path = self._task_file(name)
+        path.write_text(print_program(program.program), encoding="utf-8")
+        path.with_suffix(".txt").write_text(self.text() + "\n", encoding="utf-8")
+        return Reply(f"Saved as {name!r} ({path}). Say {name!r} in another task to use it.")
+
+    def _library_text(self, lower: str) -> str | None:
+        """A saved task's words, when the teacher names it: "check the hallway"."""
+        path = self._task_file(lower).with_suffix(".txt")
+        if path.exists():
+            return path.read_text(encoding="utf-8").strip()
+        return None
+
+    def saved_tasks(self) -> dict[str, str]:
+        return {p.stem.replace("_", " "): p.read_text(encoding="utf-8") for p in sorted(self.library.glob("*.ig"))}
+
+    # -- running ---------------------------------------------------------------------------
+    def _run(self) -> Reply:
+        result = translate(self.text(), self.world, whole_task=True) if self.state.segments else None
+        if result is None or result.program is None:
+            holes = self.open_holes(self.translation())
+            return Reply("There is nothing to run yet." if result is None else
+                         f"I can't run it yet: {holes[0].question if holes else 'the task is not complete'}")
+        if self.runner is None:
+            return Reply("There is no simulator here to run it in.")
+        report = self.runner(print_program(result.program))
+        return Reply(str(report.get("text", "")), run=report)

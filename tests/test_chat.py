@@ -1,0 +1,134 @@
+"""`igl chat` through `--script`, as tests and corpora talk to it."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+IGL = str(Path(sys.executable).with_name("igl"))
+
+
+def chat(tmp_path: Path, *turns: str, extra: tuple[str, ...] = ()) -> dict[str, object]:
+    script = tmp_path / "script.txt"
+    script.write_text("\n".join(turns) + "\n", encoding="utf-8")
+    env = {**os.environ, "IGL_HOME": str(tmp_path / "home")}
+    done = subprocess.run([IGL, "chat", "--script", str(script), "--json", *extra], capture_output=True, text=True,
+                          env=env, cwd=tmp_path, timeout=300, check=False)
+    assert done.returncode == 0, done.stderr
+    assert "Traceback" not in done.stderr
+    data: dict[str, object] = json.loads(done.stdout)
+    return data
+
+
+def replies(data: dict[str, object]) -> list[str]:
+    return [t["reply"] for t in data["transcript"]]  # type: ignore[index, union-attr]
+
+
+def test_the_issues_first_session(tmp_path: Path) -> None:
+    data = chat(tmp_path, "go forward until you see the crate", "then take a picture", "that's all")
+    assert data["program"] == ('P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("crate") then 2),\n'
+                               'V(2, do Photo() then 3)\n::V(3, end)\n::nil)\n')
+    assert replies(data)[0].endswith("What should I do next?")
+
+
+def test_the_issues_second_session_asks_how_far(tmp_path: Path) -> None:
+    data = chat(tmp_path, "move forward", "two meters", "then turn left", "done")
+    assert replies(data)[0].endswith("How far should I move forward, or until what?")
+    assert data["program"] == ("P(V(1, do Move(2, 0, 0, 0.5, 0.5) then 2),\nV(2, do Move(0, 0, 1.5708, 0.5, 0.5) "
+                               "then 3)\n::V(3, end)\n::nil)\n")
+
+
+def test_an_if_without_otherwise_is_asked_about(tmp_path: Path) -> None:
+    data = chat(tmp_path, "if you see the shovel take a picture", "say sorry", "that's all")
+    assert "What should I do if I don't see the shovel?" in replies(data)[0]
+    program = str(data["program"])
+    assert 'if Visible("shovel") then 2 else' in program and 'Say("sorry")' in program
+    nothing = chat(tmp_path, "if you see the shovel take a picture", "nothing", "that's all")
+    assert "I'll just go on" in replies(nothing)[1]
+
+
+def test_an_unknown_landmark_is_asked_about_and_the_answer_names_it(tmp_path: Path) -> None:
+    data = chat(tmp_path, "go to the sofa", "the kitchen", "done")
+    assert replies(data)[0].startswith("OK.") and "I don't know a sofa here. I know: barista" in replies(data)[0]
+    assert data["program"] == 'P(V(1, do Navigate("kitchen") then 2),\nV(2, end)\n::nil)\n'
+
+
+def test_corrections(tmp_path: Path) -> None:
+    data = chat(tmp_path, "turn right", "no, I meant left", "move forward three feet", "actually make it ten feet",
+                "take a picture", "undo", "undo", "move forward one meter", "delete step 1", "that's all")
+    # two undos take back the photo and the ten feet; deleting step 1 removes the turn
+    assert data["program"] == ('P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),\nV(2, do Move(1, 0, 0, 0.5, 0.5) '
+                               'then 3)\n::V(3, end)\n::nil)\n')
+    assert "Turn 90° left" in replies(data)[1]
+    assert "Move 3.05 m" in replies(data)[3]  # ten feet
+    again = chat(tmp_path, "turn left", "start over", "wait five seconds", "done")
+    assert again["program"] == 'P(V(1, do Wait(5) then 2),\nV(2, end)\n::nil)\n'
+
+
+def test_reading_back_and_showing_the_program(tmp_path: Path) -> None:
+    data = chat(tmp_path, "if you see the crate take a picture otherwise turn left", "that's all", "what's the plan",
+                "show me the program")
+    plan = replies(data)[2]
+    assert plan.splitlines()[0] == "1. if see crate: go to step 2, otherwise step 4"
+    assert replies(data)[3].startswith('P(V(1, if Visible("crate") then 2 else 4)')
+
+
+def test_named_tasks_are_saved_reused_and_survive_restarts(tmp_path: Path) -> None:
+    first = chat(tmp_path, "go to the hallway and take a picture", "that's all", "call this task check the hallway")
+    assert "Saved as 'check the hallway'" in replies(first)[2]
+    assert (tmp_path / "home" / "tasks" / "check_the_hallway.ig").exists()
+    second = chat(tmp_path, "what can you do", "go to the kitchen", "check the hallway", "done")
+    assert "Tasks you taught me: check the hallway." in replies(second)[0]
+    assert second["program"] == ('P(V(1, do Navigate("kitchen") then 2),\nV(2, do Navigate("hallway") then 3)\n'
+                                 '::V(3, do Photo() then 4)\n::V(4, end)\n::nil)\n')
+    assert "check the hallway" in second["tasks"]  # type: ignore[operator]
+
+
+def test_running_reports_progress_and_the_recording(tmp_path: Path) -> None:
+    data = chat(tmp_path, "say hello", "that's all", "go")
+    [run] = data["runs"]  # type: ignore[misc]
+    assert run["status"] == "terminated" and run["said"] == ["hello"]  # type: ignore[index]
+    assert Path(run["recording"]).exists()  # type: ignore[index]
+
+
+@pytest.mark.parametrize("bad", ["", "   ", "asdf qwer zxcv", "🙂 🤖", "\x01\x02\x1b[31m", "x" * 10_000,
+                                 'P(V(1, do Say("hi") then 2), V(2, end)::nil)'])
+def test_bad_input_gets_a_helpful_reply_and_the_session_goes_on(tmp_path: Path, bad: str) -> None:
+    data = chat(tmp_path, bad, "turn left", "done")
+    assert data["program"] == 'P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),\nV(2, end)\n::nil)\n'
+
+
+def test_a_killed_session_resumes_intact(tmp_path: Path) -> None:
+    env = {**os.environ, "IGL_HOME": str(tmp_path / "home")}
+    child = subprocess.Popen([IGL, "chat", "--script", "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+    assert child.stdin is not None
+    for turn in ("move forward", "two meters", "then turn left"):
+        child.stdin.write(turn + "\n")
+        child.stdin.flush()
+    journal_dir = tmp_path / "home" / "sessions"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        journals = list(journal_dir.glob("*.jsonl")) if journal_dir.exists() else []
+        if journals and journals[0].read_text().count('"reply"') >= 3:
+            break
+        time.sleep(0.2)
+    child.send_signal(signal.SIGKILL)
+    child.wait(timeout=30)
+    script = tmp_path / "more.txt"
+    script.write_text("undo\nthen turn right\ndone\n")
+    done = subprocess.run([IGL, "chat", "--resume", "--script", str(script), "--json"], capture_output=True,
+                          text=True, env=env, cwd=tmp_path, timeout=300, check=False)
+    data = json.loads(done.stdout)
+    # the undo stack survived: undo removed "turn left", the rest is as it was
+    assert data["program"] == ("P(V(1, do Move(2, 0, 0, 0.5, 0.5) then 2),\nV(2, do Move(0, 0, -1.5708, 0.5, 0.5) "
+                               "then 3)\n::V(3, end)\n::nil)\n")
+    listing = subprocess.run([IGL, "sessions"], capture_output=True, text=True, env=env, check=False)
+    assert "'move forward'" in listing.stdout
