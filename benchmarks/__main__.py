@@ -1,9 +1,11 @@
-"""`python -m benchmarks`: the language core's (issue 2) and the simulator's (issue 3) benchmarks.
+"""`python -m benchmarks`: the language core's (issue 2), the simulator's (issue 3) and the graph builder's (issue 4).
 
     python -m benchmarks                      everything: 1k..1M vertices, the lark reference, the machine, the sim
     python -m benchmarks --quick              a short run (1k and 10k vertices, 100,000 machine steps, 20 s drives)
     python -m benchmarks --sizes 1000,10000   chosen sizes (leave out 1000000 to skip the slowest runs)
-    python -m benchmarks --only machine       one part: parse, lark, earlier, machine, sim (comma separated)
+    python -m benchmarks --only machine       one part: parse, lark, earlier, machine, sim, corpora, latency
+                                              (comma separated)
+    python -m benchmarks --only corpora       every line of the real corpora in ../shared/corpora
     python -m benchmarks --markdown           tables as Markdown, for docs/benchmarks.md
 
 Progress goes to stderr and the tables to stdout.
@@ -20,11 +22,11 @@ from pathlib import Path
 
 from rich.console import Console
 
-from . import anchor, environment, machine, report, sim
+from . import anchor, corpora, environment, machine, report, sim
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine", "sim")
+PARTS = ("parse", "lark", "earlier", "machine", "sim", "corpora", "latency")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -63,10 +65,16 @@ def arguments(argv: Sequence[str] | None = None) -> argparse.Namespace:
                    help="abstract machine and simulated run repeats, best taken (default 3)")
     p.add_argument("--sim-time", type=float, default=None,
                    help="simulated seconds of the camera-sensing drive (default 60; 20 with --quick)")
+    p.add_argument("--corpus-lines", type=int, default=None,
+                   help="corpora: lines drawn (seeded) from each corpus (default every line; 500 with --quick)")
+    p.add_argument("--latency-lines", type=int, default=None,
+                   help="latency: SCOUT lines timed (default 3000; 500 with --quick); HuRIC and SAIL get a third")
+    p.add_argument("--samples", type=Path, default=corpora.SAMPLES,
+                   help=f"corpora: where the samples of each status go (default {corpora.SAMPLES})")
     p.add_argument("--only", type=_names(PARTS), default=list(PARTS), help=f"parts to run (default {','.join(PARTS)})")
     p.add_argument("--quick", action="store_true",
                    help="short run: sizes 1000,10000; lark at 1000; 100000 machine steps, one repeat; "
-                        "20 s simulated drives and fewer sensing calls")
+                        "20 s simulated drives and fewer sensing calls; 500 lines a corpus, 2 cold starts each")
     p.add_argument("--no-gc", action="store_true", help="parse and check with the cyclic garbage collector off")
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--json", type=Path, default=None, help="also write every measurement to this JSON file")
@@ -77,6 +85,8 @@ def arguments(argv: Sequence[str] | None = None) -> argparse.Namespace:
     args.repeat = args.repeat or (1 if args.quick else 3)
     args.sim_time = args.sim_time or (20.0 if args.quick else 60.0)
     args.sense_calls = 50 if args.quick else 200
+    args.corpus_lines = args.corpus_lines or (500 if args.quick else None)
+    args.latency_lines = args.latency_lines or (500 if args.quick else 3000)
     return args
 
 
@@ -124,6 +134,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         raw["sim"] = {"runs": [{**asdict(r), "case": {"name": r.case.name, "world": r.case.world,
                                                       "recorded": r.case.record}} for r in runs],
                       "sensing": [asdict(c) for c in costs], "planning": [asdict(c) for c in plans]}
+    if "corpora" in args.only:
+        covered = corpora.run_all(args.corpus_lines, log, args.samples)
+        report.show(out, corpora.corpora_table(covered), args.markdown)
+        raw["corpora"] = [{"corpus": r.corpus.name, "lines": len(r.results), "wall_s": r.wall_s,
+                           "counts": dict(r.counts), "spoken": dict(r.spoken), "fails_check": len(r.invalid)}
+                          for r in covered]
+    if "latency" in args.only:
+        n = args.latency_lines
+        lat = corpora.latencies({"SCOUT": n, "HuRIC": max(1, n // 3), "SAIL": max(1, n // 3)}, log)
+        report.show(out, corpora.latency_table(lat), args.markdown)
+        starts = corpora.cold_starts(2 if args.quick else 5, log)
+        report.show(out, corpora.cold_table(starts), args.markdown)
+        imports = corpora.import_times()
+        report.show(out, corpora.import_table(imports), args.markdown)
+        raw["latency"] = {"translate": [{"corpus": r.corpus, "ms": r.ms, "slowest": r.slowest} for r in lat],
+                          "cold_start": [asdict(s) for s in starts], "imports": [asdict(i) for i in imports]}
     if args.json is not None:
         args.json.write_text(json.dumps(raw, indent=2) + "\n")
     return 0
