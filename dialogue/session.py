@@ -36,6 +36,10 @@ SHOW = {"show me the program", "show the program", "show program", "program", "p
 ABILITY = {"what can you do", "what can you do?", "help", "what do you know", "abilities"}
 
 
+EDIT = re.compile(
+    r"^(?:(?P<verb>delete|remove|drop) (?P<ref>.+?)(?P<rest>)"
+    r"|(?P<verb2>change) (?P<ref2>step \w+|.+?) to (?P<rest2>.+)"
+    r"|insert (?P<rest3>.+?) (?P<verb3>after|before) (?P<ref3>step \w+|.+))$")
 SAVE = re.compile(r"^(?:call this task|save this as|save it as|call it|name it|save this task as)\s+(.+)$")
 CORRECTION = re.compile(r"^(?:no|actually|sorry)[, ]+(?:i meant |i mean |make it |make that )?(.+)$")
 NUMBERISH = re.compile(r"\d|\b(one|two|three|four|five|six|seven|eight|nine|ten|half)\b")
@@ -68,6 +72,7 @@ class Session:
         self.state = State()
         self.undo_stack: list[State] = []
         self.last: Translation | None = None
+        self.pending: tuple[str, list[int], str] | None = None  # an edit waiting for "which step?"
 
     # -- the task ------------------------------------------------------------------
     def text(self) -> str:
@@ -123,9 +128,15 @@ class Session:
         saved = SAVE.match(lower)
         if saved:
             return self._save(saved.group(1))
-        deleted = re.match(r"^(?:delete|remove|drop) (?:step|segment) (\d+)$", lower)
-        if deleted:
-            return self._delete(int(deleted.group(1)))
+        if self.pending is not None:
+            reply = self._resolve_pending(lower)
+            if reply is not None:
+                return reply
+        edit = EDIT.match(lower)
+        if edit and self.state.segments:
+            g = edit.groupdict()
+            return self._step_edit(g["verb"] or g["verb2"] or g["verb3"], g["ref"] or g["ref2"] or g["ref3"],
+                                   g["rest2"] or g["rest3"] or "", text)
         correction = CORRECTION.match(lower)
         if correction and self.state.segments:
             marker = ", make it " if NUMBERISH.search(correction.group(1)) else ", no, "
@@ -179,12 +190,78 @@ class Session:
         self.state.segments[index] = new
         return self._after_change(ack)
 
-    def _delete(self, number: int) -> Reply:
-        if not 1 <= number <= len(self.state.segments):
-            return Reply(f"There is no step {number}; you have told me {len(self.state.segments)}.")
+    # -- editing by step ----------------------------------------------------------------------
+    def _vertex_segments(self) -> dict[int, int]:
+        """Which segment each read-back step (vertex id) came from, counting what each segment added."""
+        owner: dict[int, int] = {}
+        before = 0
+        for i in range(len(self.state.segments)):
+            result = translate(". ".join(self.state.segments[:i + 1]), self.world, whole_task=True)
+            vertices = [v for v in (result.partial.vertices if result.partial else ()) if v.content.kind != "end"]
+            for v in vertices[before:]:
+                owner[v.id] = i
+            before = len(vertices)
+        return owner
+
+    def _labels(self) -> dict[int, str]:
+        result = self.translation()
+        if result is None or result.partial is None:
+            return {}
+        return {v.id: vertex_label(v).split(": ", 1)[1] for v in result.partial.vertices if v.content.kind != "end"}
+
+    def _step_edit(self, verb: str, ref: str, rest: str, text: str) -> Reply:
+        labels = self._labels()
+        if not labels:
+            return Reply("There are no steps yet.")
+        number = _step_number(ref)
+        if number is None:  # "delete the left turn": find the step by what it does
+            words = [w for w in re.findall(r"[a-z0-9]+", ref.lower()) if w not in ("the", "step", "a", "one")]
+            matches = [n for n, label in labels.items() if words and all(
+                w in label.lower() or (w == "picture" and "photo" in label.lower()) for w in words)]
+            if not matches:
+                return Reply(f"I can't find a step like {ref!r}. " + self._plan())
+            if len(matches) > 1:
+                options = " or ".join(f"step {n} ({labels[n].lower()})" for n in matches)
+                self.pending = (verb, matches, rest)
+                return Reply(f"Do you mean {options}?")
+            number = matches[0]
+        if number not in labels:
+            return Reply(f"There is no step {number}. " + self._plan())
+        return self._apply_step_edit(verb, number, rest)
+
+    def _resolve_pending(self, lower: str) -> Reply | None:
+        assert self.pending is not None
+        verb, choices, rest = self.pending
+        ordinal = {"the first": 0, "first": 0, "the first one": 0, "the second": 1, "second": 1,
+                   "the second one": 1, "the last": -1, "the last one": -1, "last": -1}.get(lower)
+        if ordinal is not None and len(choices) > (ordinal if ordinal >= 0 else -ordinal - 1):
+            number: int | None = choices[ordinal]  # "the second one" of the steps offered
+        else:
+            number = _step_number(lower)
+        self.pending = None
+        if number is None or number not in choices:
+            return None  # not an answer to that: treat it as a new turn
+        return self._apply_step_edit(verb, number, rest)
+
+    def _apply_step_edit(self, verb: str, number: int, rest: str) -> Reply:
+        owner = self._vertex_segments()
+        index = owner.get(number)
+        if index is None:
+            return Reply(f"There is no step {number}.")
+        segment = self.state.segments[index]
+        shared = sorted(n for n, i in owner.items() if i == index)
+        whole = f" (it was part of {segment!r}, steps {shared[0]}-{shared[-1]})" if len(shared) > 1 else ""
         self._push()
-        gone = self.state.segments.pop(number - 1)
-        return self._after_change(f"Deleted {gone!r}.")
+        if verb in ("delete", "remove", "drop"):
+            self.state.segments.pop(index)
+            return self._after_change(f"Deleted step {number}{whole}.")
+        if verb == "change":
+            self.state.segments[index] = rest
+            return self._after_change(f"Changed step {number}{whole}.")
+        # insert … after/before step N
+        position = index + 1 if verb == "after" else index
+        self.state.segments.insert(position, rest)
+        return self._after_change(f"Inserted {rest!r} {verb} step {number}.")
 
     def _push(self) -> None:
         self.undo_stack.append(copy.deepcopy(self.state))
@@ -290,3 +367,18 @@ class Session:
             return Reply("There is no simulator here to run it in.")
         report = self.runner(print_program(result.program))
         return Reply(str(report.get("text", "")), run=report)
+
+
+def _step_number(ref: str) -> int | None:
+    """ "step 3", "3", "step three" → 3."""
+    from graphbuilder.numbers import ONES, ORDINALS
+
+    words = ref.lower().replace("#", " ").split()
+    for w in words:
+        if w.isdigit():
+            return int(w)
+        if w in ONES and w != "oh":
+            return ONES[w]
+        if w in ORDINALS:
+            return ORDINALS[w]
+    return None

@@ -66,8 +66,9 @@ def _jsonl(path: str, world: object) -> int:
     from graphbuilder.translate import translate
 
     # Undecodable bytes become U+FFFD rather than ending the run: a corpus is data, not always clean text.
-    stream = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace") if path == "-" \
-        else open(path, encoding="utf-8", errors="replace")  # noqa: SIM115
+    # newline="\n": a carriage return inside a line is part of it, not a line end (one answer a line).
+    stream = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace", newline="\n") if path == "-" \
+        else open(path, encoding="utf-8", errors="replace", newline="\n")  # noqa: SIM115
     try:
         for number, line in enumerate(stream, start=1):
             text = line.rstrip("\n")

@@ -205,7 +205,7 @@ class _Builder:
 
     def _action_holes(self, label: int, a: Action) -> None:
         if a.kind == "unable":
-            verb = a.words.split()[0] if a.words else "do that"
+            verb = a.text or (a.words.split()[0] if a.words else "do that")
             self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
         elif a.kind == "navigate" and a.landmark is None and self.world is not None:
             self._unknown(label, a.mention)

@@ -307,7 +307,12 @@ class Quantities:
             rule = doc.vocab.strings[match_id]
             if rule in ("number_turns", "fraction_turn"):
                 first = doc[start]
-                value = TURN_FRACTIONS[first.lower_] if rule == "fraction_turn" else _value(first) * 6.2832
+                if rule == "fraction_turn":
+                    value = TURN_FRACTIONS[first.lower_]
+                elif _value(first) > 10:  # "a 180 turn", "do a one eighty turn": degrees, not 180 turns
+                    value = _value(first) * 0.017453292519943295
+                else:
+                    value = _value(first) * 6.2832
                 span = Span(doc, start, end, label="angle")
                 span._.quantity = ("angle", value)
             else:

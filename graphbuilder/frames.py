@@ -228,6 +228,8 @@ class Reader:
         lex = lexicon()
         if words[0] in ("what", "where", "who", "why", "which", "whose", "how") and words[:2] != ["how", "about"]:
             return  # a question to the robot, not an instruction
+        if _describes(words):
+            return  # "there is an easel to your left", "is there a doorway on your left": not an instruction
         spoken = clause.text.lower().strip(" ,.!")  # "that's it" as written, not as tokens
         bare_stop = words[0] == "stop" and len(words) <= 2 and all(w in ("stop", "there", "now", ",") for w in words)
         if spoken in lex.end_phrases or text.strip(" ,.!") in lex.end_phrases or spoken == "you're done" or bare_stop:
@@ -536,6 +538,10 @@ class Reader:
             v = w = 0.2
         if any(x in ("quickly", "fast", "quick", "rapidly", "speedily") for x in bwords):
             v, w = 0.7, 3.0
+        if kind == "unable":
+            what = " ".join(bwords[verb_at:verb_at + 3]).strip(" ,.")
+            self.unknown_verbs.append(what)
+            return [Action("unable", text=what, words=text)]
         if kind is None:
             if any(x in lex.unable for x in bwords[:2]):
                 self.unknown_verbs.append(next(x for x in bwords[:2] if x in lex.unable))
@@ -662,6 +668,12 @@ class Reader:
                     return ("search" if inner == "look" else inner), i + 1
             if w == "make" and i + 2 < len(words) and "turn" in words[i + 1:i + 4]:
                 return "turn", i
+            if w == "turn" and (words[i + 1:i + 2] in (["on"], ["off"]) or (
+                    words[i + 1:i + 2] in (["it"], ["them"], ["this"], ["that"]) and words[i + 2:i + 3] in (["on"],
+                                                                                                      ["off"]))):
+                return "unable", i  # "turn it off" is not a turn, and not something it can do
+            if w == "tell" and i + 1 < len(words) and words[i + 1] in ("me", "us"):
+                return None, i  # "tell me what you see": a question, not something to say
             if w in ("do", "doing", "pull", "make") and any(x in ("90", "180", "270", "360")
                                                             for x in words[i + 1:i + 3]):
                 return "turn", i  # "do a 360", "pull a one eighty"
@@ -705,6 +717,19 @@ class Reader:
             if text.lower().startswith(lead):
                 text = text[len(lead):]
         return text.strip(" \"'“”:,.")
+
+
+def _describes(words: list[str]) -> bool:
+    """A description of the scene or a question about it, rather than something to do."""
+    first, second = words[0], (words[1] if len(words) > 1 else "")
+    if first in ("is", "are", "was", "were", "there", "there's", "it's", "that's", "this", "these", "those",
+                 "it", "they", "we", "he", "she", "looks", "seems", "am"):
+        return not (first == "that's" and second in ("it", "all", "everything"))
+    if first == "i" and second in ("see", "saw", "think", "can", "have", "don't", "do", "am", "'m", "found",
+                                   "notice", "believe", "guess", "will", "'ll", "was", "said"):
+        return True
+    return first in ("can", "could", "do", "does", "did") and second in ("i", "we", "you") and len(words) > 2 \
+        and words[2] in ("see", "have", "hear", "get")
 
 
 def _already_holds(condition: Condition, steps: list[Step]) -> bool:

@@ -153,8 +153,6 @@ def test_jsonl_writes_one_json_object_per_line() -> None:
     assert not failures, "\n".join(failures)
 
 
-@pytest.mark.xfail(strict=True, reason="since a25340d stdin is a TextIOWrapper with universal newlines: a \\r "
-                   "inside a line splits it (newline='\\n' would fix it; remove this marker with the fix)")
 def test_jsonl_carriage_return_does_not_split_a_line() -> None:
     out = jsonl_answers(["turn left", "a\rcarriage return inside a line", "turn right"])
     assert all(not answer_problems(json.loads(text)) for text in out)
