@@ -132,3 +132,15 @@ def test_a_killed_session_resumes_intact(tmp_path: Path) -> None:
                                "then 3)\n::V(3, end)\n::nil)\n")
     listing = subprocess.run([IGL, "sessions"], capture_output=True, text=True, env=env, check=False)
     assert "'move forward'" in listing.stdout
+
+
+def test_editing_steps_by_number_and_by_what_they_do(tmp_path: Path) -> None:
+    data = chat(tmp_path, "turn left", "take a picture", "turn left", "delete the left turn", "the second one",
+                "change step 1 to turn right", "insert wait two seconds after step 1", "go east three feet",
+                "delete step 4", "that's all")
+    said = replies(data)
+    assert said[3] == "Do you mean step 1 (turn 90° left) or step 3 (turn 90° left)?"
+    assert said[4].startswith("Deleted step 3.")
+    assert said[8].startswith("Deleted step 4 (it was part of 'go east three feet', steps 4-5).")
+    assert data["program"] == ("P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),\nV(2, do Wait(2) then 3)\n"
+                               "::V(3, do Photo() then 4)\n::V(4, end)\n::nil)\n")
