@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -103,9 +104,11 @@ def run(args: argparse.Namespace) -> int:
     folder.mkdir(parents=True, exist_ok=True)
     runs: list[dict[str, Any]] = []
     lines = _lines(args)
+    interjections: list[tuple[float, str]] = []  # "@12 stop, turn right instead": for the next run
 
-    def runner(program_text: str) -> dict[str, Any]:
-        report = _run_program(program_text, world, args.spawn, console, lines)
+    def runner(program_text: str, on_stop: Any) -> dict[str, Any]:
+        report = _run_program(program_text, world, args.spawn, console, lines, list(interjections), on_stop)
+        interjections.clear()
         runs.append(report)
         return report
 
@@ -116,8 +119,16 @@ def run(args: argparse.Namespace) -> int:
     if not args.resume:
         console.print(f"[bold]Teach me a task in the {world.name} world.[/] Say what to do; say \"that's all\" "
                       "when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
+    from sim.recording import TeachingView
+
+    view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
     with journal_path.open("a", encoding="utf-8") as journal:
         for said in lines:
+            timed = re.match(r"^@(\d+(?:\.\d+)?)\s+(.+)$", said.strip())
+            if timed:  # words for the next run, at a simulated time
+                interjections.append((float(timed.group(1)), timed.group(2)))
+                transcript.append({"user": said, "reply": f"(I'll hear that {timed.group(1)} s into the run.)"})
+                continue
             journal.write(json.dumps({"user": said}) + "\n")  # before the reply: a kill loses nothing
             journal.flush()
             os.fsync(journal.fileno())
@@ -131,13 +142,51 @@ def run(args: argparse.Namespace) -> int:
             journal.flush()
             transcript.append({"user": said, "reply": text})
             if not args.json or args.script is None:
-                console.print(f"[cyan]robot>[/] {text}")
+                _show(console, text)
+            now = session.translation()
+            view.show(now.partial if now is not None else None, said, text)
+    view.close()
     console.print(f"(session saved: {journal_path.stem}; continue it with igl chat --resume {journal_path.stem})")
     if args.json:
         result = translate_final(session)
         print(json.dumps({"transcript": transcript, "program": result, "tasks": session.saved_tasks(),
                           "runs": runs}, indent=2, ensure_ascii=False))
     return 0
+
+
+def _listens_for(content: Any, words: str) -> bool:
+    """Whether the vertex's condition is Told(w) for a word w that was said."""
+    from interpreter.ast import calls
+
+    said = words.lower().split()
+    return content is not None and any(c.name == "Told" and c.args and str(c.args[0]).lower() in said
+                                       for c in calls(content))
+
+
+def _show(console: Any, text: str) -> None:
+    """A reply for a person: programs with colours, plans as a table, the rest as it is."""
+    from rich.table import Table
+    from rich.text import Text
+
+    if text.startswith("P(V("):
+        styled = Text(text)
+        styled.highlight_regex(r"\b(P|V|nil|do|until|then|if|else|goto|end)\b", "bold magenta")
+        styled.highlight_regex(r"\b[A-Z][A-Za-z]*(?=\()", "bold cyan")
+        styled.highlight_regex(r'"(?:[^"\\]|\\.)*"', "green")
+        styled.highlight_regex(r"(?<![\w.])-?\d+(?:\.\d+)?(?:e[+-]?\d+)?", "yellow")
+        console.print(Text("robot> ", style="cyan") + styled)
+        return
+    lines = text.splitlines()
+    if len(lines) > 1 and all(re.match(r"^\d+\. ", line) for line in lines):
+        table = Table(title="The plan", show_header=True, header_style="bold")
+        table.add_column("step", justify="right")
+        table.add_column("what I do")
+        for line in lines:
+            number, _, rest = line.partition(". ")
+            table.add_row(number, rest)
+        console.print(table)
+        return
+    console.print(f"[cyan]robot>[/] {text}")
 
 
 def translate_final(session: Any) -> str | None:
@@ -174,34 +223,108 @@ def _resume(which: str, folder: Path, session: Any, transcript: list[dict[str, s
     return path
 
 
-def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines: Iterator[str]) -> dict[str, Any]:
+def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines: Iterator[str],
+                 interjections: list[tuple[float, str]], on_stop: Any) -> dict[str, Any]:
+    """Run the task on the simulated robot, saying what happens; the teacher may stop it and change a step.
+
+    A stop comes from Ctrl-C (then the next line says what to do instead) or, in a script, from a line
+    `@SECONDS words` said at that simulated time ("@12 stop, turn right instead").  Words said during
+    the run also feed `Told` conditions.  After a replacement the run goes on from the new step, with
+    the robot where it stopped.
+    """
     from interpreter.ast import Call
-    from interpreter.describe import action_label, condition_label
-    from interpreter.executor import ActionStarted, ConditionChanged, Event
+    from interpreter.describe import condition_label, content_label
+    from interpreter.executor import ActionStarted, Budget, ConditionChanged, Event, Executor, VertexEntered
     from interpreter.syntax import parse
-    from sim.run import RunOptions, default_run_dir, run_program
+    from sim.recording import Recorder
+    from sim.robot import SimRobot
+    from sim.run import default_run_dir
 
     def progress(event: Event) -> None:
-        if isinstance(event, ActionStarted):
-            if event.action.name == "Say":
-                console.print(f"  [green]step {event.vertex}:[/] I said: {event.action.args[0]}")
-            else:
-                console.print(f"  [green]step {event.vertex}:[/] {action_label(event.action).lower()}")
+        if isinstance(event, VertexEntered) and event.content.kind not in ("end", "goto", "if"):
+            console.print(f"  [green]step {event.vertex}:[/] {content_label(event.content).lower()}")
+        elif isinstance(event, ActionStarted) and event.action.name == "Say":
+            console.print(f"  [green]step {event.vertex}:[/] I said: {event.action.args[0]}")
         elif isinstance(event, ConditionChanged) and event.value:
             console.print(f"  [green]step {event.vertex}:[/] {condition_label(event.condition)}: yes")
 
     def oracle(condition: Call, vertex: int) -> bool | None:
         question = str(condition.args[0]) if condition.args else condition.name
         console.print(f"[cyan]robot>[/] {question[0].upper() + question[1:]} (yes/no)")
-        try:
-            answer = next(lines)
-        except StopIteration:
-            return False
+        answer = next(lines, "no")
         return answer.strip().lower().startswith(("y", "sure", "ok", "it is", "correct"))
 
     run_dir = default_run_dir("chat")
-    report = run_program(parse(program_text), world, RunOptions(run_dir=run_dir, spawn=spawn),
-                         listeners=[progress], oracle=oracle)
-    data = report.to_dict()
-    data["text"] = report.text()
-    return data
+    robot = SimRobot(world, photo_dir=run_dir / "photos")
+    stops: list[tuple[float, str]] = []
+    for at, words in interjections:
+        robot.tell_at(at, words)
+        if words.strip().lower().startswith("stop"):
+            stops.append((at, words))
+    reports: list[str] = []
+    recordings: list[str] = []
+    program, start = parse(program_text), None
+    wall0 = time.monotonic()
+    result = None
+    try:
+        for part in range(1, 10):
+            recorder = Recorder(run_dir / ("run.rrd" if part == 1 else f"run-{part}.rrd"), world, program,
+                                spawn=spawn, name=f"igl chat run {part}")
+            recorder.attach(robot)
+            executor = Executor(program, robot, oracle=oracle, budget=Budget(max_sim_time=robot.time + 300.0),
+                                listeners=[recorder.on_event, progress])
+            stop_words: list[str] = []
+            current: list[Any] = [None]  # the vertex's content now: is it listening for "stop"?
+
+            def follow(event: Event, current: list[Any] = current) -> None:
+                if isinstance(event, VertexEntered):
+                    current[0] = event.content
+
+            executor.add_listener(follow)
+
+            def hear(r: Any, executor: Executor = executor, stop_words: list[str] = stop_words,
+                     current: list[Any] = current) -> None:
+                while stops and stops[0][0] <= r.time + 1e-9:
+                    words = stops.pop(0)[1]
+                    if _listens_for(current[0], words):
+                        continue  # "until I say stop": the word answers the task, it does not stop the run
+                    stop_words.append(words)
+                    executor.request_stop("the teacher said stop")
+
+            robot.tick_listeners.append(hear)
+            result = executor.run(start)
+            robot.tick_listeners.remove(hear)
+            recordings.append(str(recorder.close()))
+            reports.append(result.summary())
+            if result.status != "interrupted":
+                break
+            if not stop_words:  # Ctrl-C: ask what to do instead
+                console.print(f"[cyan]robot>[/] Stopped at step {result.vertex}. What should I do instead? "
+                              "(or \"nothing\")")
+                stop_words.append("stop " + next(lines, "nothing"))
+            words = stop_words[-1]
+            if words.lower().split()[-1:] == ["nothing"]:
+                break
+            changed = on_stop(result.vertex, words)
+            if changed is None:
+                console.print(f"[cyan]robot>[/] Stopped at step {result.vertex}.")
+                break
+            program_text, start = changed
+            program = parse(program_text)
+            now = re.sub(r"^\W*stop\W*|\s*\binstead\b\W*$", "", words, flags=re.IGNORECASE)
+            console.print(f"[cyan]robot>[/] Stopped at step {result.vertex}; step {start} is now {now!r}. "
+                          "Going on from there.")
+    finally:
+        robot.close()
+    assert result is not None
+    x, y, yaw = robot.trajectory[-1][1:]
+    said = [s for _, s in robot.said]
+    text = (f"{'; then '.join(reports)}. Simulated {robot.time:.1f} s in {time.monotonic() - wall0:.1f} s, "
+            f"drove {robot.distance:.2f} m, said: {', '.join(repr(s) for s in said) or 'nothing'}, "
+            f"{len(robot.photos)} photo(s). Recording: {recordings[0]}"
+            + (f" (and {len(recordings) - 1} more after changes)" if len(recordings) > 1 else "")
+            + f" — open it with: rerun {recordings[0]}")
+    return {"status": result.status, "vertex": result.vertex, "summary": "; then ".join(reports),
+            "sim_time_s": round(robot.time, 3), "said": said, "photos": [str(p.path) for p in robot.photos],
+            "pose": {"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)}, "recording": recordings[0],
+            "recordings": recordings, "program": program_text, "text": text}

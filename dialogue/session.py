@@ -59,7 +59,10 @@ class Reply:
     run: dict[str, Any] | None = None
 
 
-Runner = Callable[[str], dict[str, Any]]
+StopHandler = Callable[[int, str], "tuple[str, int] | None"]
+"""Called when the teacher stops a run at a vertex with words such as "stop, turn right instead":
+the new program text and the vertex to go on from, or None to leave the run stopped."""
+Runner = Callable[[str, StopHandler], dict[str, Any]]
 
 
 class Session:
@@ -365,8 +368,27 @@ class Session:
                          f"I can't run it yet: {holes[0].question if holes else 'the task is not complete'}")
         if self.runner is None:
             return Reply("There is no simulator here to run it in.")
-        report = self.runner(print_program(result.program))
+        report = self.runner(print_program(result.program), self.replace_running_step)
         return Reply(str(report.get("text", "")), run=report)
+
+    def replace_running_step(self, vertex: int, words: str) -> tuple[str, int] | None:
+        """ "stop — turn right instead" during a run: replace the step at `vertex`, go on from there."""
+        replacement = re.sub(r"^\W*stop\W*", "", words.strip(), flags=re.IGNORECASE)
+        replacement = re.sub(r"\s*\binstead\b\W*$", "", replacement, flags=re.IGNORECASE).strip(" ,.;:-—–")
+        if not replacement:
+            return None
+        owner = self._vertex_segments()
+        index = owner.get(vertex)
+        if index is None:
+            return None
+        self._push()
+        self.state.segments[index] = replacement
+        result = translate(self.text(), self.world, whole_task=True)
+        if result.program is None:
+            self.state = self.undo_stack.pop()
+            return None
+        starts = [v for v, i in self._vertex_segments().items() if i == index]
+        return print_program(result.program), min(starts)
 
 
 def _step_number(ref: str) -> int | None:

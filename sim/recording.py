@@ -587,3 +587,54 @@ def _landmark(lm: Body | Marker | Place) -> rr.Boxes3D | rr.Cylinders3D | rr.Ell
 
 
 __all__ = ["TIMELINE", "GraphLayout", "Recorder", "target_landmark"]
+
+
+class TeachingView:
+    """The graph as it is being taught, one state per chat turn, on a `turn` timeline.
+
+    The chat calls `show` after every change; the viewer (spawned, or later on
+    the file) steps through the turns and sees the task grow vertex by vertex.
+    """
+
+    def __init__(self, path: Path, *, spawn: bool = False, name: str = "igl chat") -> None:
+        self.path = Path(path).absolute()
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.rec = rr.RecordingStream("igl-chat")
+        self.rec.set_log_time_enabled(False)
+        self.turns = 0
+        if spawn:
+            try:
+                self.rec.spawn(connect=False)
+                self.rec.set_sinks(rr.FileSink(str(self.path)), rr.GrpcSink())
+            except Exception as err:  # no viewer here: the file still shows the teaching afterwards
+                warnings.warn(f"could not spawn the rerun viewer ({err}); writing {self.path} only",
+                              RuntimeWarning, stacklevel=2)
+                self.rec.save(self.path)
+        else:
+            self.rec.save(self.path)
+        self.rec.send_blueprint(rrb.Blueprint(rrb.Horizontal(
+            rrb.GraphView(origin="task", name="The task as taught"),
+            rrb.TextLogView(origin="chat", name="Chat"))), make_active=True, make_default=True)
+        self.rec.send_recording_name(name)
+
+    def show(self, program: Program | None, said: str, reply: str) -> None:
+        self.turns += 1
+        self.rec.set_time("turn", sequence=self.turns)
+        self.rec.log("chat", rr.TextLog(f"teacher: {said}"))
+        self.rec.log("chat", rr.TextLog(f"robot: {reply}"))
+        if program is None:
+            self.rec.log("task", rr.GraphNodes([], labels=[]), rr.GraphEdges([], graph_type="directed"))
+            return
+        g = GraphLayout(program)
+        colours, radii = g.highlight(None)
+        self.rec.log("task", rr.GraphNodes(g.node_ids, labels=g.labels, positions=g.positions, colors=colours,
+                                           radii=radii, show_labels=True),
+                     rr.GraphEdges(g.edges, graph_type="directed"))
+
+    def close(self) -> Path:
+        try:
+            self.rec.flush(timeout_sec=10.0)
+        except RuntimeError as err:
+            warnings.warn(f"rerun: {err}", RuntimeWarning, stacklevel=2)
+        self.rec.disconnect()
+        return self.path

@@ -144,3 +144,38 @@ def test_editing_steps_by_number_and_by_what_they_do(tmp_path: Path) -> None:
     assert said[8].startswith("Deleted step 4 (it was part of 'go east three feet', steps 4-5).")
     assert data["program"] == ("P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),\nV(2, do Wait(2) then 3)\n"
                                "::V(3, do Photo() then 4)\n::V(4, end)\n::nil)\n")
+
+
+def test_stopping_a_run_and_replacing_the_step_goes_on_from_there(tmp_path: Path) -> None:
+    data = chat(tmp_path, "spin until you see the blue cone", "then take a picture", "that's all",
+                "@3 stop, turn right instead", "go", "show me the program")
+    [run] = data["runs"]  # type: ignore[misc]
+    assert run["summary"] == "interrupted at vertex 1: the teacher said stop; then terminated at vertex 3"  # type: ignore[index]
+    assert len(run["photos"]) == 1 and len(run["recordings"]) == 2  # type: ignore[index, arg-type]
+    # it had turned left for 3 s, then turned right 90° from where it stopped, not from the start
+    assert -1.5708 < run["pose"]["heading"] < 0  # type: ignore[index]
+    # the task itself changed: step 1 is the right turn now
+    assert data["program"] == ("P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),\nV(2, do Photo() then 3)\n"
+                               "::V(3, end)\n::nil)\n")
+
+
+def test_words_during_a_run_feed_told_and_questions_are_asked(tmp_path: Path) -> None:
+    data = chat(tmp_path, "turn left until I say stop", "if the door is open say it is open", "say closed",
+                "that's all", "@2 stop", "go", "yes")
+    [run] = data["runs"]  # type: ignore[misc]
+    assert run["status"] == "terminated" and run["said"] == ["it is open"]  # type: ignore[index]
+    assert 2.0 <= run["sim_time_s"] <= 4.0  # type: ignore[index, operator]
+
+
+def test_the_graph_is_shown_as_it_is_taught(tmp_path: Path) -> None:
+    from rerun.chunk import RrdReader
+
+    chat(tmp_path, "turn left", "then take a picture", "that's all")
+    [view] = (tmp_path / "home" / "sessions").glob("*.rrd")
+    reader = RrdReader(view)
+    counts = []
+    for chunk in reader.stream(store=reader.recordings()[0]):
+        if chunk.entity_path == "/task" and "turn" in chunk.timeline_names:
+            batch = chunk.to_record_batch()
+            counts += [len(ids) for ids in batch.column("GraphNodes:node_ids").to_pylist()]
+    assert counts == [2, 3, 3]  # turn + end; + photo; the same three when it is done
