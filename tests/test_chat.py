@@ -179,3 +179,18 @@ def test_the_graph_is_shown_as_it_is_taught(tmp_path: Path) -> None:
             batch = chunk.to_record_batch()
             counts += [len(ids) for ids in batch.column("GraphNodes:node_ids").to_pylist()]
     assert counts == [2, 3, 3]  # turn + end; + photo; the same three when it is done
+
+
+def test_every_kind_of_hole_is_asked_and_filled(tmp_path: Path) -> None:
+    data = chat(tmp_path, "turn", "left", "dance", "take a picture", "wait", "five seconds", "say", "hello there",
+                "face", "north", "go back to step 9", "1", "that's all")
+    said = replies(data)
+    assert said[0].endswith("Which way should I turn, left or right?")
+    assert "I can't dance. I can move, turn" in said[2]
+    assert said[4].endswith("How long should I wait?")
+    assert said[6].endswith("What should I say?")
+    assert said[8].endswith("Which way should I face: north, south, east or west?")
+    assert "There is no step 9" in said[10]
+    assert data["program"] == ("P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),\nV(2, do Photo() then 3)\n"
+                               '::V(3, do Wait(5) then 4)\n::V(4, do Say("hello there") then 5)\n'
+                               "::V(5, do Face(1.5708) then 6)\n::V(6, goto 1)\n::nil)\n")
