@@ -11,6 +11,7 @@ time, the most important first.  Every state is kept on an undo stack.
 
 from __future__ import annotations
 
+import collections
 import copy
 import re
 from collections.abc import Callable
@@ -195,15 +196,31 @@ class Session:
 
     # -- editing by step ----------------------------------------------------------------------
     def _vertex_segments(self) -> dict[int, int]:
-        """Which segment each read-back step (vertex id) came from, counting what each segment added."""
+        """Which segment each read-back step (vertex id) came from.
+
+        Each prefix of the segments is translated; what a segment adds is the steps (by what they do)
+        its prefix has more of than the one before.  Those are claimed, in segment order, from the
+        whole task's vertices with the same label, so branches (whose vertices the canonical
+        numbering puts out of order) are mapped right.
+        """
+        whole = translate(self.text(), self.world, whole_task=True).partial
+        if whole is None:
+            return {}
+        pool: dict[str, list[int]] = {}
+        for v in whole.vertices:
+            if v.content.kind != "end":
+                pool.setdefault(_label(v), []).append(v.id)
         owner: dict[int, int] = {}
-        before = 0
+        before: collections.Counter[str] = collections.Counter()
         for i in range(len(self.state.segments)):
-            result = translate(". ".join(self.state.segments[:i + 1]), self.world, whole_task=True)
-            vertices = [v for v in (result.partial.vertices if result.partial else ()) if v.content.kind != "end"]
-            for v in vertices[before:]:
-                owner[v.id] = i
-            before = len(vertices)
+            prefix = translate(". ".join(self.state.segments[:i + 1]), self.world, whole_task=True).partial
+            counts = collections.Counter(_label(v) for v in (prefix.vertices if prefix else ())
+                                         if v.content.kind != "end")
+            for label, count in counts.items():
+                for _ in range(count - before[label]):
+                    if pool.get(label):
+                        owner[pool[label].pop(0)] = i
+            before = counts
         return owner
 
     def _labels(self) -> dict[int, str]:
@@ -253,17 +270,29 @@ class Session:
             return Reply(f"There is no step {number}.")
         segment = self.state.segments[index]
         shared = sorted(n for n, i in owner.items() if i == index)
-        whole = f" (it was part of {segment!r}, steps {shared[0]}-{shared[-1]})" if len(shared) > 1 else ""
+        clause = translate(self.text(), self.world, whole_task=True).sources.get(number, "")
+        words = translate(segment, self.world, whole_task=True).normalised
+        inside = len(shared) > 1 and clause and clause in words  # edit that clause, not the whole instruction
+        whole = f" (it was part of {segment!r}, steps {shared[0]}-{shared[-1]})" if len(shared) > 1 and not inside \
+            else ""
         self._push()
         if verb in ("delete", "remove", "drop"):
-            self.state.segments.pop(index)
+            if inside:
+                kept = re.sub(r"(?:,?\s*\b(?:and then|then|and|otherwise|else)\b)?\s*" + re.escape(clause), "", words,
+                              count=1)
+                self.state.segments[index] = kept.strip(" ,")
+            else:
+                self.state.segments.pop(index)
             return self._after_change(f"Deleted step {number}{whole}.")
         if verb == "change":
-            self.state.segments[index] = rest
+            self.state.segments[index] = words.replace(clause, rest, 1) if inside else rest
             return self._after_change(f"Changed step {number}{whole}.")
         # insert … after/before step N
-        position = index + 1 if verb == "after" else index
-        self.state.segments.insert(position, rest)
+        if inside:
+            joined = f"{clause} then {rest}" if verb == "after" else f"{rest} then {clause}"
+            self.state.segments[index] = words.replace(clause, joined, 1)
+        else:
+            self.state.segments.insert(index + 1 if verb == "after" else index, rest)
         return self._after_change(f"Inserted {rest!r} {verb} step {number}.")
 
     def _push(self) -> None:
@@ -404,3 +433,7 @@ def _step_number(ref: str) -> int | None:
         if w in ORDINALS:
             return ORDINALS[w]
     return None
+
+
+def _label(vertex: Any) -> str:
+    return str(vertex_label(vertex).split(": ", 1)[1])

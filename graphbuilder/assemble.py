@@ -60,6 +60,7 @@ class Assembly:
     holes: list[Hole]
     assumptions: list[str]
     step_entries: list[int] = field(default_factory=list)  # first vertex of each step, after renumbering
+    sources: dict[int, str] = field(default_factory=dict)  # vertex id -> the words (normalised) it came from
 
 
 class _Builder:
@@ -71,6 +72,7 @@ class _Builder:
         self.assumptions: list[str] = []
         self.entries: list[int] = []
         self.end = 0
+        self.sources: dict[int, str] = {}
 
     def new(self, vertex: _Vertex) -> int:
         label = len(self.vertices) + 1
@@ -134,6 +136,7 @@ class _Builder:
             self._check_condition(label, action.until)
         else:
             label = self.new(_Vertex("do", call=call, then=after))
+        self.sources[label] = action.words
         self._action_holes(label, action)
         return label
 
@@ -264,7 +267,8 @@ class _Builder:
         holes = sorted((h.model_copy(update={"vertex": mapping[label]}) for label, h in self.holes
                         if label in reachable), key=lambda h: (PRIORITY[h.kind], h.vertex))
         entries = [mapping.get(e, 0) for e in self.entries]
-        return Assembly(program, holes, self.assumptions, entries)
+        sources = {mapping[k]: v for k, v in self.sources.items() if k in reachable}
+        return Assembly(program, holes, self.assumptions, entries, sources)
 
     def _goto_index(self, label: int, target: int | str, words: str, steps: list[Step]) -> int:
         if target == "previous":

@@ -35,6 +35,7 @@ class Translation(BaseModel):
     holes: tuple[Hole, ...] = ()
     assumptions: tuple[str, ...] = ()
     normalised: str = ""  # the words after normalisation, for debugging and the chat
+    sources: dict[int, str] = {}  # vertex id -> the normalised words of the clause it came from
 
     @property
     def questions(self) -> list[str]:
@@ -81,6 +82,6 @@ def translate(text: str, world: Any = None, *, whole_task: bool = True) -> Trans
         assumptions.append(d.message)
     if built.holes:
         return Translation(status="needs_clarification", program=None, partial=built.program, holes=tuple(built.holes),
-                           assumptions=tuple(assumptions), normalised=normalised)
+                           assumptions=tuple(assumptions), normalised=normalised, sources=built.sources)
     return Translation(status="complete", program=built.program, partial=built.program,
-                       assumptions=tuple(assumptions), normalised=normalised)
+                       assumptions=tuple(assumptions), normalised=normalised, sources=built.sources)

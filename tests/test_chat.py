@@ -141,7 +141,7 @@ def test_editing_steps_by_number_and_by_what_they_do(tmp_path: Path) -> None:
     said = replies(data)
     assert said[3] == "Do you mean step 1 (turn 90° left) or step 3 (turn 90° left)?"
     assert said[4].startswith("Deleted step 3.")
-    assert said[8].startswith("Deleted step 4 (it was part of 'go east three feet', steps 4-5).")
+    assert said[8].startswith("Deleted step 4.")  # "go east three feet" was steps 4-5, one instruction
     assert data["program"] == ("P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),\nV(2, do Wait(2) then 3)\n"
                                "::V(3, do Photo() then 4)\n::V(4, end)\n::nil)\n")
 
@@ -194,3 +194,12 @@ def test_every_kind_of_hole_is_asked_and_filled(tmp_path: Path) -> None:
     assert data["program"] == ("P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),\nV(2, do Photo() then 3)\n"
                                '::V(3, do Wait(5) then 4)\n::V(4, do Say("hello there") then 5)\n'
                                "::V(5, do Face(1.5708) then 6)\n::V(6, goto 1)\n::nil)\n")
+
+
+def test_step_numbers_follow_the_read_back_even_with_branches(tmp_path: Path) -> None:
+    data = chat(tmp_path, "if you see the crate take a picture otherwise turn left", "then say hi",
+                "what's the plan", "delete step 3", "change step 4 to turn right", "that's all")
+    plan = replies(data)[2].splitlines()
+    assert plan[2] == '3. Say "hi", then step 4' and plan[4] == "5. Turn 90° left, then step 3"
+    assert data["program"] == ('P(V(1, if Visible("crate") then 2 else 4),\nV(2, do Photo() then 3)\n'
+                               "::V(3, end)\n::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)\n::nil)\n")
