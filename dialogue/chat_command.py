@@ -57,6 +57,9 @@ def _journal_dir() -> Path:
 def list_sessions(args: argparse.Namespace) -> int:
     folder = _journal_dir()
     journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime) if folder.exists() else []
+    tasks = sorted((home() / "tasks").glob("*.ig")) if (home() / "tasks").exists() else []
+    if tasks:
+        print("Saved tasks: " + ", ".join(t.stem.replace("_", " ") for t in tasks))
     if not journals:
         print("No sessions yet. Start one with: igl chat")
         return 0

@@ -131,7 +131,7 @@ def test_a_killed_session_resumes_intact(tmp_path: Path) -> None:
     assert data["program"] == ("P(V(1, do Move(2, 0, 0, 0.5, 0.5) then 2),\nV(2, do Move(0, 0, -1.5708, 0.5, 0.5) "
                                "then 3)\n::V(3, end)\n::nil)\n")
     listing = subprocess.run([IGL, "sessions"], capture_output=True, text=True, env=env, check=False)
-    assert "'move forward'" in listing.stdout
+    assert "'move forward'" in listing.stdout and "6 turns" in listing.stdout  # 3, killed, then 3 more
 
 
 def test_editing_steps_by_number_and_by_what_they_do(tmp_path: Path) -> None:
