@@ -16,6 +16,7 @@ import re
 import sys
 import time
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -94,9 +95,68 @@ def _lines(args: argparse.Namespace) -> Iterator[str]:
             return
 
 
+@dataclass
+class Conversation:
+    """A session with its world, and what it said and ran: what `igl chat` and the corpus runner share."""
+
+    session: Any
+    transcript: list[dict[str, str]] = field(default_factory=list)
+    runs: list[dict[str, Any]] = field(default_factory=list)
+
+
+def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, spawn: bool = False,
+             journal_path: Path | None = None, view: Any = None, show: bool = True,
+             conversation: Conversation | None = None) -> Conversation:
+    """The teacher's turns through a session; each journalled before its reply when there is a journal."""
+    from .session import Session
+
+    interjections: list[tuple[float, str]] = []  # "@12 stop, turn right instead": for the next run
+
+    def runner(program_text: str, on_stop: Any) -> dict[str, Any]:
+        report = _run_program(program_text, world, spawn, console, lines, list(interjections), on_stop)
+        interjections.clear()
+        talk.runs.append(report)
+        return report
+
+    talk = conversation or Conversation(Session(world, library, runner))
+    talk.session.runner = runner
+    journal = journal_path.open("a", encoding="utf-8") if journal_path is not None else None
+    try:
+        for said in lines:
+            timed = re.match(r"^@(\d+(?:\.\d+)?)\s+(.+)$", said.strip())
+            if timed:  # words for the next run, at a simulated time
+                interjections.append((float(timed.group(1)), timed.group(2)))
+                talk.transcript.append({"user": said, "reply": f"(I'll hear that {timed.group(1)} s into the run.)"})
+                continue
+            if journal is not None:
+                journal.write(json.dumps({"user": said}) + "\n")  # before the reply: a kill loses nothing
+                journal.flush()
+                os.fsync(journal.fileno())
+            try:
+                text = talk.session.turn(said).text
+            except Exception as err:  # an internal error is logged and the session goes on
+                if journal is not None:
+                    journal.write(json.dumps({"error": f"{type(err).__name__}: {err}"}) + "\n")
+                text = "Sorry, something went wrong on my side; I have noted it. Please go on."
+            if journal is not None:
+                journal.write(json.dumps({"reply": text}) + "\n")
+                journal.flush()
+            talk.transcript.append({"user": said, "reply": text})
+            if show:
+                _show(console, text)
+            if view is not None:
+                now = talk.session.translation()
+                view.show(now.partial if now is not None else None, said, text)
+    finally:
+        if journal is not None:
+            journal.close()
+    return talk
+
+
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
+    from sim.recording import TeachingView
     from sim.world import load_world
 
     from .session import Session
@@ -105,55 +165,23 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(args.world)
     folder = _journal_dir()
     folder.mkdir(parents=True, exist_ok=True)
-    runs: list[dict[str, Any]] = []
     lines = _lines(args)
-    interjections: list[tuple[float, str]] = []  # "@12 stop, turn right instead": for the next run
-
-    def runner(program_text: str, on_stop: Any) -> dict[str, Any]:
-        report = _run_program(program_text, world, args.spawn, console, lines, list(interjections), on_stop)
-        interjections.clear()
-        runs.append(report)
-        return report
-
-    session = Session(world, home() / "tasks", runner)
-    transcript: list[dict[str, str]] = []
-    journal_path = _resume(args.resume, folder, session, transcript, console) if args.resume else \
+    talk = Conversation(Session(world, home() / "tasks"))
+    journal_path = _resume(args.resume, folder, talk.session, talk.transcript, console) if args.resume else \
         folder / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.jsonl"
     if not args.resume:
         console.print(f"[bold]Teach me a task in the {world.name} world.[/] Say what to do; say \"that's all\" "
                       "when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
-    from sim.recording import TeachingView
-
     view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
-    with journal_path.open("a", encoding="utf-8") as journal:
-        for said in lines:
-            timed = re.match(r"^@(\d+(?:\.\d+)?)\s+(.+)$", said.strip())
-            if timed:  # words for the next run, at a simulated time
-                interjections.append((float(timed.group(1)), timed.group(2)))
-                transcript.append({"user": said, "reply": f"(I'll hear that {timed.group(1)} s into the run.)"})
-                continue
-            journal.write(json.dumps({"user": said}) + "\n")  # before the reply: a kill loses nothing
-            journal.flush()
-            os.fsync(journal.fileno())
-            try:
-                reply = session.turn(said)
-                text = reply.text
-            except Exception as err:  # an internal error is logged and the session goes on
-                journal.write(json.dumps({"error": f"{type(err).__name__}: {err}"}) + "\n")
-                text = "Sorry, something went wrong on my side; I have noted it. Please go on."
-            journal.write(json.dumps({"reply": text}) + "\n")
-            journal.flush()
-            transcript.append({"user": said, "reply": text})
-            if not args.json or args.script is None:
-                _show(console, text)
-            now = session.translation()
-            view.show(now.partial if now is not None else None, said, text)
-    view.close()
+    try:
+        converse(world, home() / "tasks", lines, console, spawn=args.spawn, journal_path=journal_path, view=view,
+                 show=not args.json or args.script is None, conversation=talk)
+    finally:
+        view.close()
     console.print(f"(session saved: {journal_path.stem}; continue it with igl chat --resume {journal_path.stem})")
     if args.json:
-        result = translate_final(session)
-        print(json.dumps({"transcript": transcript, "program": result, "tasks": session.saved_tasks(),
-                          "runs": runs}, indent=2, ensure_ascii=False))
+        print(json.dumps({"transcript": talk.transcript, "program": translate_final(talk.session),
+                          "tasks": talk.session.saved_tasks(), "runs": talk.runs}, indent=2, ensure_ascii=False))
     return 0
 
 

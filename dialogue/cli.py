@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from . import chat_command, run_command, translate_command
+from . import chat_command, corpus_command, run_command, translate_command
 
 if TYPE_CHECKING:
     from interpreter.signature import Signature
@@ -35,6 +35,7 @@ EXAMPLES = {
     "translate": translate_command.EXAMPLE,
     "chat": chat_command.EXAMPLE,
     "sessions": chat_command.EXAMPLES_SESSIONS,
+    "corpus": corpus_command.EXAMPLE,
 }
 
 
@@ -99,6 +100,7 @@ def _parser() -> argparse.ArgumentParser:
     run_command.register(command)
     translate_command.register(command)
     chat_command.register(command)
+    corpus_command.register(command)
     return top
 
 

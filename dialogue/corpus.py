@@ -50,12 +50,70 @@ class ExpectedTrace(_Strict):
     actions: list[str] | None = Field(default=None, description="the actions done, in order, as printed")
 
 
+class Near(_Strict):
+    """Where the robot must end: within `within` metres of a landmark (its nearest point) or a point."""
+
+    landmark: str | None = None
+    point: tuple[float, float] | None = None
+    within: float = Field(default=0.5, gt=0)
+
+    @model_validator(mode="after")
+    def _one(self) -> Near:
+        if (self.landmark is None) == (self.point is None):
+            raise ValueError("give a landmark or a point, not both and not neither")
+        return self
+
+
+class ExpectedRun(_Strict):
+    """How a run in the simulator must end."""
+
+    world: str = "office"
+    status: Literal["terminated", "budget", "action_failed", "interrupted"] = "terminated"
+    vertex: int | None = None
+    said: list[str] | None = None
+    photos: int | None = None
+    near: Near | None = None
+    tells: list[tuple[float, str]] = Field(default_factory=list, description="(simulated seconds, words) for Told")
+    answers: list[bool] = Field(default_factory=list, description="answers to Asked questions, in order")
+    max_time: float = 300.0
+
+
 class ProgramCase(_Strict):
     about: str
     program: str = Field(description="the .ig file, relative to this file")
     tags: list[str] = []
     check: ExpectedCheck = ExpectedCheck()
     traces: list[ExpectedTrace] = []
+    run: ExpectedRun | None = None
+
+
+class ExpectedReply(_Strict):
+    turn: int = Field(ge=1, description="the teacher's turn it answers, counted from 1")
+    match: str = Field(description="a regular expression the reply must match (re.search)")
+
+
+class DialogueCase(_Strict):
+    """A teaching conversation and what must come out of it."""
+
+    name: str
+    tags: list[str] = Field(min_length=1)
+    world: str = "office"
+    turns: list[str] = Field(min_length=1, description="the teacher's turns; '@T words' is said T s into the next run")
+    replies: list[ExpectedReply] = []
+    program: str | None = Field(default=None, description="the final canonical program; null: none is complete")
+    tasks: list[str] | None = Field(default=None, description="names of the saved tasks after the dialogue")
+    run: ExpectedRun | None = Field(default=None, description="the outcome of the last run (a turn 'go')")
+
+    @model_validator(mode="after")
+    def _sound(self) -> DialogueCase:
+        for r in self.replies:
+            if r.turn > len(self.turns):
+                raise ValueError(f"replies: turn {r.turn} is past the last turn ({len(self.turns)})")
+            try:
+                re.compile(r.match)
+            except re.error as err:
+                raise ValueError(f"replies: /{r.match}/ is not a regular expression: {err}") from None
+        return self
 
 
 class CaseError(Exception):
@@ -266,3 +324,16 @@ def compare_utterance_case(case: UtteranceCase) -> list[str]:
         if i >= len(questions) or re.search(pattern, questions[i]) is None:
             out.append(f"question {i + 1}: expected /{pattern}/, got {questions[i] if i < len(questions) else None!r}")
     return out
+
+
+def load_dialogue(path: Path) -> DialogueCase:
+    data = read_yaml(path, CaseError, "dialogue")
+    try:
+        return DialogueCase.model_validate(data)
+    except ValidationError as err:
+        problems = "; ".join(f"{_field(e['loc'])}: {e['msg'].removeprefix('Value error, ')}" for e in err.errors())
+        raise CaseError(f"{path}: {problems}") from None
+
+
+def dialogue_files(root: Path = CORPUS / "dialogues") -> list[Path]:
+    return sorted(root.glob("*.yaml"))

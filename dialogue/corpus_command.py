@@ -1,0 +1,102 @@
+"""`igl corpus`: run the regression corpus (dialogues and programs), report by tag, diff every failure."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+from collections.abc import Callable
+from pathlib import Path
+
+EXAMPLE = ("igl corpus                       # everything, on all cores\n"
+           "  igl corpus --tag hole_else -k shovel --jobs 1\n"
+           "  igl corpus corpus/dialogues/teach_crate_photo.yaml --update   # rewrite it from what happens")
+
+
+def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
+    p = command("corpus", "Run the regression corpus: teaching dialogues and programs, checked against their data.")
+    p.add_argument("paths", nargs="*", metavar="PATH", help="case files or folders (default: corpus/)")
+    p.add_argument("-k", dest="keyword", metavar="EXPR", help="only cases whose name or file contains EXPR")
+    p.add_argument("--tag", action="append", default=[], help="only cases with this tag (repeatable)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N", help="processes (default: cores)")
+    p.add_argument("--json", type=Path, metavar="FILE", help="write the results as JSON")
+    p.add_argument("--junit", type=Path, metavar="FILE", help="write the results as JUnit XML")
+    p.add_argument("--update", action="store_true", help="rewrite failing dialogues' expectations from what happens")
+    p.set_defaults(run=run)
+
+
+def _select(args: argparse.Namespace) -> list[Path]:
+    from .corpus import CORPUS, load_dialogue, load_program_case
+    from .corpus_runner import all_cases
+
+    paths: list[Path] = []
+    for given in args.paths or [str(CORPUS)]:
+        p = Path(given)
+        if p.is_dir():
+            paths += all_cases(p) if (p / "dialogues").exists() or (p / "programs").exists() else \
+                sorted(p.glob("*.yaml"))
+        elif p.exists():
+            paths.append(p)
+        else:
+            raise SystemExit(f"igl corpus: there is no case file or folder {given!r}")
+    if args.keyword:
+        paths = [p for p in paths if args.keyword.lower() in p.stem.lower()]
+    if args.tag:
+        def tags(p: Path) -> list[str]:
+            try:
+                return (load_dialogue(p) if p.parent.name == "dialogues" else load_program_case(p)).tags
+            except Exception:
+                return []
+
+        paths = [p for p in paths if set(args.tag) & set(tags(p))]
+    return paths
+
+
+def run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.table import Table
+
+    from .corpus_runner import CaseResult, run_cases, to_json, to_junit, update
+
+    console = Console(highlight=False)
+    paths = _select(args)
+    if not paths:
+        console.print("No cases match.")
+        return 1
+    with Progress(TextColumn("corpus"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TextColumn("{task.fields[last]}"), console=console, transient=True) as bar:
+        task = bar.add_task("cases", total=len(paths), last="")
+
+        def tick(r: CaseResult) -> None:
+            bar.update(task, advance=1, last=("ok " if r.passed else "FAIL ") + r.name)
+
+        results = run_cases(paths, jobs=max(1, args.jobs), progress=tick)
+    by_tag: dict[str, list[CaseResult]] = {}
+    for r in results:
+        for tag in r.tags or ["untagged"]:
+            by_tag.setdefault(tag, []).append(r)
+    table = Table(title=f"igl corpus: {len(results)} cases", header_style="bold")
+    for column in ("tag", "cases", "passed", "failed"):
+        table.add_column(column, justify="left" if column == "tag" else "right")
+    for tag in sorted(by_tag):
+        rs = by_tag[tag]
+        failed = sum(not r.passed for r in rs)
+        table.add_row(tag, str(len(rs)), str(len(rs) - failed), f"[red]{failed}[/]" if failed else "0")
+    console.print(table)
+    failures = [r for r in results if not r.passed]
+    for r in failures:
+        console.print(f"\n[bold red]FAIL[/] {r.kind} {r.name!r} ({r.path})")
+        for d in r.differences:
+            console.print(d, markup=False)
+    if args.update:
+        changed = [r.path for r in failures if update(r)]
+        console.print(f"\nUpdated {len(changed)} case file(s) from what happened; review them with git diff.")
+    passed = len(results) - len(failures)
+    seconds = sum(r.seconds for r in results)
+    console.print(f"\n{passed} passed, {len(failures)} failed ({seconds:.1f} s of case time, {args.jobs} job(s))")
+    if args.json:
+        args.json.write_text(json.dumps(to_json(results), indent=2, ensure_ascii=False), encoding="utf-8")
+    if args.junit:
+        args.junit.write_text(to_junit(results), encoding="utf-8")
+    return 1 if failures else 0
