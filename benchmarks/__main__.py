@@ -6,6 +6,7 @@
     python -m benchmarks --only machine       one part: parse, lark, earlier, machine, sim, corpora, latency
                                               (comma separated)
     python -m benchmarks --only corpora       every line of the real corpora in ../shared/corpora
+    python -m benchmarks --only corpus        the regression corpus (igl corpus) with 1 and 2 jobs
     python -m benchmarks --markdown           tables as Markdown, for docs/benchmarks.md
 
 Progress goes to stderr and the tables to stdout.
@@ -22,11 +23,11 @@ from pathlib import Path
 
 from rich.console import Console
 
-from . import anchor, corpora, environment, machine, report, sim
+from . import anchor, corpora, corpus_run, environment, machine, report, sim
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine", "sim", "corpora", "latency")
+PARTS = ("parse", "lark", "earlier", "machine", "sim", "corpora", "latency", "corpus")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -150,6 +151,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, corpora.import_table(imports), args.markdown)
         raw["latency"] = {"translate": [{"corpus": r.corpus, "ms": r.ms, "slowest": r.slowest} for r in lat],
                           "cold_start": [asdict(s) for s in starts], "imports": [asdict(i) for i in imports]}
+    if "corpus" in args.only:
+        corpus_runs = corpus_run.run_all([1, 2], log)
+        report.show(out, corpus_run.corpus_table(corpus_runs), args.markdown)
+        raw["corpus"] = [{"jobs": r.jobs, "cases": r.cases, "passed": r.passed, "wall_s": r.wall_s}
+                         for r in corpus_runs]
     if args.json is not None:
         args.json.write_text(json.dumps(raw, indent=2) + "\n")
     return 0
