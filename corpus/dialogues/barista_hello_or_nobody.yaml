@@ -1,0 +1,14 @@
+name: barista hello or nobody
+tags: [if, visible, say]
+world: office
+turns:
+  - "if you see the barista say hello, otherwise say nobody is here"
+  - "done"
+replies:
+  - {turn: 1, match: 'if see barista; Say "hello"; Say "nobody is here"'}
+program: |
+  P(V(1, if Visible("barista") then 2 else 4),
+  V(2, do Say("hello") then 3)
+  ::V(3, end)
+  ::V(4, do Say("nobody is here") then 3)
+  ::nil)

@@ -1,0 +1,13 @@
+name: hello or wait and start over
+tags: [if, visible, goto, say, wait]
+world: office
+turns:
+  - "if you see the barista, say hello. if not, wait ten seconds and start over."
+  - "done"
+program: |
+  P(V(1, if Visible("barista") then 2 else 4),
+  V(2, do Say("hello") then 3)
+  ::V(3, end)
+  ::V(4, do Wait(10) then 5)
+  ::V(5, goto 1)
+  ::nil)

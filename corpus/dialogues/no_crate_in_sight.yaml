@@ -1,0 +1,24 @@
+# From the start the crate is hidden by the office wall: Visible is false and the else branch runs.
+name: no crate in sight
+tags: [if, visible, say, photo, run]
+world: office
+turns:
+  - "if you see the crate take a picture"
+  - "otherwise say no crate here"
+  - "done"
+  - "go"
+replies:
+  - {turn: 1, match: 'What should I do if I don''t see the crate\?'}
+  - {turn: 2, match: 'Got it\.'}
+program: |
+  P(V(1, if Visible("crate") then 2 else 4),
+  V(2, do Photo() then 3)
+  ::V(3, end)
+  ::V(4, do Say("no crate here") then 3)
+  ::nil)
+run:
+  world: office
+  status: terminated
+  vertex: 3
+  said: ["no crate here"]
+  photos: 0

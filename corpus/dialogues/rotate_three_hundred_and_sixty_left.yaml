@@ -1,0 +1,12 @@
+name: rotate three hundred and sixty left
+tags: [do, turn, numbers, feet_degrees]
+world: office
+turns:
+  - "rotate three hundred and sixty degrees to your left"
+  - "done"
+replies:
+  - {turn: 1, match: 'Turn 360° left'}
+program: |
+  P(V(1, do Move(0, 0, 6.2832, 0.5, 0.5) then 2),
+  V(2, end)
+  ::nil)

@@ -1,0 +1,12 @@
+name: turn around
+tags: [do, turn]
+world: office
+turns:
+  - "turn around"
+  - "done"
+replies:
+  - {turn: 1, match: 'Turn 180° left'}
+program: |
+  P(V(1, do Move(0, 0, 3.1416, 0.5, 0.5) then 2),
+  V(2, end)
+  ::nil)

@@ -1,0 +1,11 @@
+name: turn left until the crate shows
+tags: [while, visible, turn]
+world: office
+turns:
+  - "while you don't see the crate, turn left twenty degrees"
+  - "done"
+program: |
+  P(V(1, if Visible("crate") then 2 else 3),
+  V(2, end)
+  ::V(3, do Move(0, 0, 0.3491, 0.5, 0.5) then 1)
+  ::nil)
