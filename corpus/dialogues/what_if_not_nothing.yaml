@@ -1,0 +1,14 @@
+name: what if not nothing
+tags: [hole_else, if, visible, photo]
+world: office
+turns:
+  - "if you see the shovel take a picture"
+  - "nothing"
+  - "that's all"
+replies:
+  - {turn: 2, match: 'All right, then I''ll just go on\.'}
+program: |
+  P(V(1, if Visible("shovel") then 2 else 3),
+  V(2, do Photo() then 3)
+  ::V(3, end)
+  ::nil)
