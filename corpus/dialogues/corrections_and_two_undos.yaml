@@ -1,0 +1,26 @@
+# tests/test_chat.py: two undos take back the photo and the ten feet; deleting step 1 removes the turn.
+name: corrections and two undos
+tags: [correction, make_it, undo, delete_step, turn, move, photo]
+world: office
+turns:
+  - "turn right"
+  - "no, I meant left"
+  - "move forward three feet"
+  - "actually make it ten feet"
+  - "take a picture"
+  - "undo"
+  - "undo"
+  - "move forward one meter"
+  - "delete step 1"
+  - "that's all"
+replies:
+  - {turn: 2, match: 'Turn 90° left'}
+  - {turn: 4, match: 'Move 3\.05 m'}
+  - {turn: 6, match: 'Undone\. So far: Turn 90° left; Move 3\.05 m\.'}
+  - {turn: 7, match: 'Undone\. So far: Turn 90° left; Move 0\.91 m\.'}
+  - {turn: 9, match: 'Deleted step 1\. So far: Move 0\.91 m; Move 1 m\.'}
+program: |
+  P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),
+  V(2, do Move(1, 0, 0, 0.5, 0.5) then 3)
+  ::V(3, end)
+  ::nil)

@@ -1,0 +1,13 @@
+name: make it forty five degrees
+tags: [make_it, correction, turn, feet_degrees]
+world: office
+turns:
+  - "turn left ninety degrees"
+  - "actually make it forty five degrees"
+  - "done"
+replies:
+  - {turn: 2, match: 'Changed\. So far: Turn 45° left\.'}
+program: |
+  P(V(1, do Move(0, 0, 0.7854, 0.5, 0.5) then 2),
+  V(2, end)
+  ::nil)

@@ -1,0 +1,18 @@
+# tests/test_chat.py: reading back and showing the program.
+name: plan with a branch
+tags: [read_back, show_program, if, visible, photo, turn]
+world: office
+turns:
+  - "if you see the crate take a picture otherwise turn left"
+  - "that's all"
+  - "what's the plan"
+  - "show me the program"
+replies:
+  - {turn: 3, match: '^1\. if see crate: go to step 2, otherwise step 4\n'}
+  - {turn: 4, match: '^P\(V\(1, if Visible\("crate"\) then 2 else 4\)'}
+program: |
+  P(V(1, if Visible("crate") then 2 else 4),
+  V(2, do Photo() then 3)
+  ::V(3, end)
+  ::V(4, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
+  ::nil)

@@ -1,0 +1,15 @@
+name: undo start over
+tags: [undo, start_over, navigate]
+world: office
+turns:
+  - "go to the lab"
+  - "start over"
+  - "undo"
+  - "done"
+replies:
+  - {turn: 2, match: 'Starting over\. What should I do first\?'}
+  - {turn: 3, match: 'Undone\. So far: Go to lab\.'}
+program: |
+  P(V(1, do Navigate("lab") then 2),
+  V(2, end)
+  ::nil)

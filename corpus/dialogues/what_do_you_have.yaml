@@ -1,0 +1,15 @@
+name: what do you have
+tags: [read_back, navigate, say]
+world: office
+turns:
+  - "go to the charging dock"
+  - "say I am home"
+  - "what do you have"
+  - "done"
+replies:
+  - {turn: 3, match: '^1\. Go to charging dock, then step 2\n2\. Say "I am home", then step 3\n3\. end$'}
+program: |
+  P(V(1, do Navigate("charging dock") then 2),
+  V(2, do Say("I am home") then 3)
+  ::V(3, end)
+  ::nil)
