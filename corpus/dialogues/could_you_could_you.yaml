@@ -1,0 +1,12 @@
+name: could you could you
+tags: [noise, turn]
+world: office
+turns:
+  - "could you uh could you turn around"
+  - "done"
+replies:
+  - {turn: 1, match: 'Turn 180° left'}
+program: |
+  P(V(1, do Move(0, 0, 3.1416, 0.5, 0.5) then 2),
+  V(2, end)
+  ::nil)

@@ -1,0 +1,12 @@
+name: emoji after a photo
+tags: [bad_input, photo]
+world: office
+turns:
+  - "take a picture 📸"
+  - "done"
+replies:
+  - {turn: 1, match: 'OK\. So far: Photo\.'}
+program: |
+  P(V(1, do Photo() then 2),
+  V(2, end)
+  ::nil)

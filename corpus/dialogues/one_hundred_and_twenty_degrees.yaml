@@ -1,0 +1,12 @@
+name: one hundred and twenty degrees
+tags: [numbers, turn, feet_degrees]
+world: office
+turns:
+  - "turn right one hundred and twenty degrees"
+  - "done"
+replies:
+  - {turn: 1, match: 'Turn 120° right'}
+program: |
+  P(V(1, do Move(0, 0, -2.0944, 0.5, 0.5) then 2),
+  V(2, end)
+  ::nil)

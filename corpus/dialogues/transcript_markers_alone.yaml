@@ -1,0 +1,17 @@
+name: transcript markers alone
+tags: [bad_input, noise, turn]
+world: office
+turns:
+  - "<no speech>"
+  - "[noise]"
+  - "<X: okay>"
+  - "turn right"
+  - "done"
+replies:
+  - {turn: 1, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
+  - {turn: 2, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
+  - {turn: 3, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
+program: |
+  P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),
+  V(2, end)
+  ::nil)

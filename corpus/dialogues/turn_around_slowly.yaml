@@ -1,0 +1,12 @@
+name: turn around slowly
+tags: [do, turn]
+world: office
+turns:
+  - "turn around slowly"
+  - "done"
+replies:
+  - {turn: 1, match: 'Turn 180° left'}
+program: |
+  P(V(1, do Move(0, 0, 3.1416, 0.2, 0.2) then 2),
+  V(2, end)
+  ::nil)
