@@ -1,6 +1,6 @@
 about: The get-coffee program of Benson & Aldrich, verbatim (the seed of the project).
 program: getcoffee.ig
-tags: [seed, do, do_until, if, end]
+tags: [seed, do, do_until, if, end, run]
 traces:
   - input: [true, true, true]
     ends: terminated
@@ -23,3 +23,10 @@ traces:
   - input: [false, false, true]
     ends: waiting
     vertex: 2
+run:
+  world: coffee
+  status: terminated
+  vertex: 8
+  said: ["Can I get a coffee please?"]
+  photos: 0
+  near: {point: [7.7, 4.0], within: 0.3}
