@@ -101,7 +101,10 @@ class Session:
 
     # -- a turn ----------------------------------------------------------------------
     def turn(self, said: str) -> Reply:
-        text = " ".join(said.replace("\x00", " ").split())
+        cleaned = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[@-_]", " ", said)  # terminal escape sequences
+        text = " ".join("".join(ch if ch.isprintable() else " " for ch in cleaned).split())
+        if not text and said.replace("\x00", " ").strip():
+            return Reply("That is not an instruction I can follow. " + ABILITIES)  # only control characters
         if not text or text.startswith("#"):
             return Reply("I'm listening. Tell me what to do, one or more steps at a time.")
         if len(text) > 2000:
@@ -137,7 +140,9 @@ class Session:
             if reply is not None:
                 return reply
         edit = EDIT.match(lower)
-        if edit and self.state.segments:
+        if edit and not self.state.segments:
+            return Reply("There are no steps yet to change. Tell me what to do first.")
+        if edit:
             g = edit.groupdict()
             return self._step_edit(g["verb"] or g["verb2"] or g["verb3"], g["ref"] or g["ref2"] or g["ref3"],
                                    g["rest2"] or g["rest3"] or "", text)
@@ -153,6 +158,14 @@ class Session:
         current = self.translation()
         holes = self.open_holes(current)
         hole = holes[0] if holes else None
+        finishing = lower in DONE or lower.removeprefix("and ").removeprefix("then ") in DONE
+        if hole is not None and hole.kind == "missing_else" and finishing:
+            self._push()  # "that's all" while asked what to do otherwise: nothing otherwise, and the task ends
+            self.state.quiet.add(hole.question)
+            self.state.finished = True
+            return self._after_change("All right: nothing otherwise, and that is the whole task.")
+        if hole is not None and hole.kind != "next_step" and finishing:
+            return Reply(f"Before we finish I need to know: {hole.question}")
         if hole is not None and hole.kind != "next_step":
             index = self._segment_of(hole)
             segment = self.state.segments[index]

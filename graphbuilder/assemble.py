@@ -116,7 +116,9 @@ class _Builder:
                                      orelse=else_entry))
             self._check_condition(label, step.condition)
             if step.orelse is None and not self.whole_task:  # in a dialogue, the agent asks
-                question = f"What should I do if {self._phrase(step.condition, holds=False)}?"
+                # the else edge is taken when the condition as said does not hold: for "if you don't
+                # see X" that is when it is seen
+                question = f"What should I do if {self._phrase(step.condition, holds=step.condition.negated)}?"
                 self.hole(label, "missing_else", question, "steps", parameter="else")
             return label
         if step.kind == "while":

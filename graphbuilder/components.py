@@ -74,7 +74,7 @@ class Normaliser:
         while i < len(lower):
             if lower[i] in ("say", "tell", "announce", "shout", "yell"):
                 saying = True
-            elif lower[i] in (".", "!", "?", ";", "then"):
+            elif lower[i] in (".", "!", "?", ";", "then", ",", "and"):
                 saying = False
             if lower[i] == '"':
                 in_quote = not in_quote
@@ -88,6 +88,9 @@ class Normaliser:
                 i += len(phrase)
                 continue
             w = lower[i]
+            if saying and w not in ("then",) and lower[i - 1] != "say":
+                i += 1  # the words to say are the person's own: no filler is dropped from them
+                continue
             at_start = not any(keep[:i]) or lower[i - 1] in (",", ".", "!", "?", ";")
             nxt = lower[i + 1] if i + 1 < len(lower) else ""
             if w == "right":
@@ -125,8 +128,15 @@ class Numbers:
         out_s: list[bool] = []
         values: dict[int, float] = {}
         i = 0
+        saying = False
         while i < len(words):
+            if lower[i] in ("say", "announce", "shout", "yell"):
+                saying = True
+            elif lower[i] in (".", "!", "?", ";", "then", ",", "and"):
+                saying = False
             found = read_number(lower, i) if lower[i] not in ('"',) else None
+            if found is not None and saying and not (found[1] < len(lower) and lower[found[1]] in ("times", "more")):
+                found = None  # "say one coffee": the person's words, unless it counts ("say hello three times")
             if found is not None and found[1] > i:
                 value, j = found
                 values[len(out_w)] = value

@@ -106,6 +106,9 @@ def clauses(doc: Doc) -> list[Span]:
     in_say = False
     while i < len(words):
         w = words[i]
+        if in_say and w in ("?", "!") and (i + 1 == len(words) or words[i + 1] in ("then", "and", ".", '"')):
+            i += 1  # "say can I get a coffee please?": the question mark is part of what is said
+            continue
         if w in (".", "!", "?", ";") or (i > 0 and doc[i].is_sent_start and not in_say):
             cuts.append((i, i + 1) if doc[i].is_punct else (i, i))
             in_say = False

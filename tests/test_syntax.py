@@ -114,10 +114,17 @@ def test_keywords_are_not_call_names() -> None:
     assert "unexpected" in error_of("P(V(1, do end() then 2), V(2, end)::nil)").diagnostics[0].message
 
 
-def test_the_fast_path_and_lark_agree_on_the_seed_programs() -> None:
+def test_the_fast_path_and_lark_agree_on_the_corpus_programs() -> None:
     for path in PROGRAMS.glob("*.ig"):
         text = path.read_text()
-        fast, ref = parse_source(text), parse_with_lark(text)
+        try:
+            ref = parse_with_lark(text)
+        except IGLError as err:  # a program with a syntax error: both readers give lark's error
+            with pytest.raises(IGLError) as fast_err:
+                parse_source(text)
+            assert fast_err.value.render() == err.render()
+            continue
+        fast = parse_source(text)
         assert fast.program == ref.program
         assert list(fast.source_map.offsets) == list(ref.source_map.offsets)
 
