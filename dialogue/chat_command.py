@@ -120,9 +120,19 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
 
     talk = conversation or Conversation(Session(world, library, runner))
     talk.session.runner = runner
+    consumed: list[str] = []  # lines a run took as answers to its questions: turns of their own
+    source = lines
+
+    def answers() -> Iterator[str]:
+        for line in source:
+            consumed.append(line)
+            yield line
+
+    lines = answers()
     journal = journal_path.open("a", encoding="utf-8") if journal_path is not None else None
     try:
         for said in lines:
+            del consumed[:-1]  # this turn itself; what a run reads after it are answers
             timed = re.match(r"^@(\d+(?:\.\d+)?)\s+(.+)$", said.strip())
             if timed:  # words for the next run, at a simulated time
                 interjections.append((float(timed.group(1)), timed.group(2)))
@@ -142,6 +152,8 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 journal.write(json.dumps({"reply": text}) + "\n")
                 journal.flush()
             talk.transcript.append({"user": said, "reply": text})
+            talk.transcript += [{"user": a, "reply": "(the answer to my question during the run)"}
+                                for a in consumed[1:]]
             if show:
                 _show(console, text)
             if view is not None:

@@ -217,6 +217,8 @@ def update(result: CaseResult) -> bool:
     import yaml
 
     path = Path(result.path)
+    if result.kind == "program":
+        return _update_program(path, result)
     if result.kind != "dialogue" or not result.actual:
         return False
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
@@ -228,6 +230,43 @@ def update(result: CaseResult) -> bool:
                        and re.search(r["match"], replies[r["turn"] - 1]) else
                        {"turn": r["turn"], "match": re.escape(replies[r["turn"] - 1][:60])}
                        for r in data.get("replies", []) if r["turn"] - 1 < len(replies)]
+    run = result.actual.get("run")
+    if data.get("run") and run:
+        data["run"].update({k: run[k] for k in ("status", "vertex", "said") if k in data["run"]})
+        if "photos" in data["run"]:
+            data["run"]["photos"] = len(run["photos"])
+    path.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=120), encoding="utf-8")
+    return True
+
+
+def _update_program(path: Path, result: CaseResult) -> bool:
+    """A program case's check result and run outcome, rewritten from what happens."""
+    import yaml
+
+    from interpreter.diagnostics import IGLError
+    from interpreter.signature import turtlebot
+    from interpreter.statics import check
+    from interpreter.syntax import parse_source
+
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    source = path.parent / data["program"]
+    text = source.read_text(encoding="utf-8")
+    try:
+        parsed = parse_source(text, str(source))
+        diagnostics = check(parsed.program, turtlebot(), parsed.source_map).diagnostics
+    except IGLError as err:
+        diagnostics = err.diagnostics
+
+    def entry(d: Any) -> dict[str, Any]:
+        out = {"code": d.code, "message": re.escape(d.message)}
+        if d.position is not None:
+            out.update(line=d.position.line, column=d.position.column)
+        if d.vertex is not None:
+            out["vertex"] = d.vertex
+        return out
+
+    data["check"] = {"errors": [entry(d) for d in diagnostics if d.severity == "error"],
+                     "warnings": [entry(d) for d in diagnostics if d.severity == "warning"]}
     run = result.actual.get("run")
     if data.get("run") and run:
         data["run"].update({k: run[k] for k in ("status", "vertex", "said") if k in data["run"]})

@@ -101,3 +101,18 @@ def test_junit_escapes_what_it_quotes() -> None:
     case = next(ElementTree.fromstring(xml).iter("testcase"))
     assert case.get("name") == 'a "quoted" <case>'
     assert case.find("failure").text == "expected <a> & got 'b'"  # type: ignore[union-attr]
+
+
+def test_update_rewrites_a_program_cases_check_result(tmp_path: Path) -> None:
+    folder = tmp_path / "programs"
+    folder.mkdir()
+    shutil.copy(ROOT / "corpus" / "programs" / "missing_vertex.ig", folder / "missing_vertex.ig")
+    case = yaml.safe_load((ROOT / "corpus" / "programs" / "missing_vertex.yaml").read_text())
+    case["check"]["errors"][0]["column"] = 99
+    (folder / "missing_vertex.yaml").write_text(yaml.safe_dump(case))
+    path = folder / "missing_vertex.yaml"
+    assert not run_case(str(path)).passed
+    subprocess.run([IGL, "corpus", str(path), "--update", "--jobs", "1"], capture_output=True, timeout=300,
+                   check=False)
+    assert run_case(str(path)).passed
+    assert yaml.safe_load(path.read_text())["check"]["errors"][0]["column"] == 36
