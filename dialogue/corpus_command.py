@@ -21,7 +21,8 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N", help="processes (default: cores)")
     p.add_argument("--json", type=Path, metavar="FILE", help="write the results as JSON")
     p.add_argument("--junit", type=Path, metavar="FILE", help="write the results as JUnit XML")
-    p.add_argument("--update", action="store_true", help="rewrite failing cases' expectations from what happens (review with git diff)")
+    p.add_argument("--update", action="store_true",
+                   help="rewrite failing cases' expectations from what happens (review with git diff)")
     p.set_defaults(run=run)
 
 
