@@ -230,13 +230,7 @@ def update(result: CaseResult) -> bool:
                        and re.search(r["match"], replies[r["turn"] - 1]) else
                        {"turn": r["turn"], "match": re.escape(replies[r["turn"] - 1][:60])}
                        for r in data.get("replies", []) if r["turn"] - 1 < len(replies)]
-    run = result.actual.get("run")
-    if data.get("run") and run:
-        data["run"].update({k: run[k] for k in ("status", "vertex", "said") if k in data["run"]})
-        if "photos" in data["run"]:
-            data["run"]["photos"] = len(run["photos"])
-    path.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=120), encoding="utf-8")
-    return True
+    return _write_with_run(path, data, result)
 
 
 def _update_program(path: Path, result: CaseResult) -> bool:
@@ -267,6 +261,13 @@ def _update_program(path: Path, result: CaseResult) -> bool:
 
     data["check"] = {"errors": [entry(d) for d in diagnostics if d.severity == "error"],
                      "warnings": [entry(d) for d in diagnostics if d.severity == "warning"]}
+    return _write_with_run(path, data, result)
+
+
+def _write_with_run(path: Path, data: dict[str, Any], result: CaseResult) -> bool:
+    """The case's data with its run outcome (where it expects one) as it happened, written back."""
+    import yaml
+
     run = result.actual.get("run")
     if data.get("run") and run:
         data["run"].update({k: run[k] for k in ("status", "vertex", "said") if k in data["run"]})
