@@ -192,7 +192,7 @@ def run(args: argparse.Namespace) -> int:
         view.close()
     console.print(f"(session saved: {journal_path.stem}; continue it with igl chat --resume {journal_path.stem})")
     if args.json:
-        print(json.dumps({"transcript": talk.transcript, "program": translate_final(talk.session),
+        print(json.dumps({"transcript": talk.transcript, "program": talk.session.final_program_text(),
                           "tasks": talk.session.saved_tasks(), "runs": talk.runs}, indent=2, ensure_ascii=False))
     return 0
 
@@ -230,16 +230,6 @@ def _show(console: Any, text: str) -> None:
         console.print(table)
         return
     console.print(f"[cyan]robot>[/] {text}")
-
-
-def translate_final(session: Any) -> str | None:
-    from graphbuilder.translate import translate
-    from interpreter.printer import print_program
-
-    if not session.state.segments:
-        return None
-    result = translate(session.text(), session.world, whole_task=True)
-    return print_program(result.program) if result.program is not None else None
 
 
 def _resume(which: str, folder: Path, session: Any, transcript: list[dict[str, str]], console: Any) -> Path:

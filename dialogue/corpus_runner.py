@@ -85,8 +85,6 @@ def compare_run(expected: ExpectedRun, report: dict[str, Any], world: Any) -> li
 def run_dialogue(path: Path) -> CaseResult:
     from rich.console import Console
 
-    from graphbuilder.translate import translate
-    from interpreter.printer import print_program
     from sim.world import load_world
 
     from .chat_command import converse
@@ -98,8 +96,7 @@ def run_dialogue(path: Path) -> CaseResult:
         console = Console(file=io.StringIO(), width=200)
         talk = converse(world, Path(home) / "tasks", _lines_of(case.turns), console, show=False)
         session = talk.session
-        final = translate(session.text(), world, whole_task=True) if session.state.segments else None
-        program = print_program(final.program) if final is not None and final.program is not None else None
+        program = session.final_program_text()
         tasks = sorted(session.saved_tasks())
     replies = [t["reply"] for t in talk.transcript]
     out = _compare_dialogue(case, replies, program, tasks, talk.runs, world)

@@ -77,16 +77,34 @@ class Session:
         self.undo_stack: list[State] = []
         self.last: Translation | None = None
         self.pending: tuple[str, list[int], str] | None = None  # an edit waiting for "which step?"
+        self._memo: dict[tuple[str, bool], Translation] = {}
 
     # -- the task ------------------------------------------------------------------
     def text(self) -> str:
         return ". ".join(s.rstrip(". ") for s in self.state.segments)
 
+    def _translate(self, text: str, whole_task: bool = True) -> Translation:
+        """`translate`, remembered: a turn reads the same words (the task, its prefixes) several times."""
+        key = (text, whole_task)
+        if key not in self._memo:
+            if len(self._memo) > 256:
+                self._memo.clear()
+            self._memo[key] = translate(text, self.world, whole_task=whole_task)
+        return self._memo[key]
+
     def translation(self) -> Translation | None:
+        """The task as taught so far, with the dialogue's holes (what if not, what next) until it is finished."""
         if not self.state.segments:
             return None
-        result = translate(self.text(), self.world, whole_task=self.state.finished)
-        return result
+        return self._translate(self.text(), whole_task=self.state.finished)
+
+    def whole(self) -> Translation | None:
+        """The task read as a whole (the last step ends it), as it is run and saved."""
+        return self._translate(self.text()) if self.state.segments else None
+
+    def final_program_text(self) -> str | None:
+        result = self.whole()
+        return print_program(result.program) if result is not None and result.program is not None else None
 
     def open_holes(self, result: Translation | None) -> list[Hole]:
         if result is None:
@@ -194,7 +212,7 @@ class Session:
         if lower.startswith(("and then ", "then ", "and ", "next ")):
             text = re.sub(r"^(and then|then|and|next)\s+", "", text, flags=re.IGNORECASE)
         library = self._library_text(lower)
-        probe = translate(library or text, self.world, whole_task=True)
+        probe = self._translate(library or text)
         if probe.status == "not_understood":
             return Reply("That is not an instruction I can follow. " + ABILITIES)
         self._push()
@@ -216,7 +234,8 @@ class Session:
         whole task's vertices with the same label, so branches (whose vertices the canonical
         numbering puts out of order) are mapped right.
         """
-        whole = translate(self.text(), self.world, whole_task=True).partial
+        result = self.whole()
+        whole = result.partial if result is not None else None
         if whole is None:
             return {}
         pool: dict[str, list[int]] = {}
@@ -226,7 +245,7 @@ class Session:
         owner: dict[int, int] = {}
         before: collections.Counter[str] = collections.Counter()
         for i in range(len(self.state.segments)):
-            prefix = translate(". ".join(self.state.segments[:i + 1]), self.world, whole_task=True).partial
+            prefix = self._translate(". ".join(self.state.segments[:i + 1])).partial
             counts = collections.Counter(_label(v) for v in (prefix.vertices if prefix else ())
                                          if v.content.kind != "end")
             for label, count in counts.items():
@@ -283,8 +302,9 @@ class Session:
             return Reply(f"There is no step {number}.")
         segment = self.state.segments[index]
         shared = sorted(n for n, i in owner.items() if i == index)
-        clause = translate(self.text(), self.world, whole_task=True).sources.get(number, "")
-        words = translate(segment, self.world, whole_task=True).normalised
+        task = self.whole()
+        clause = task.sources.get(number, "") if task is not None else ""
+        words = self._translate(segment).normalised
         inside = len(shared) > 1 and clause and clause in words  # edit that clause, not the whole instruction
         whole = f" (it was part of {segment!r}, steps {shared[0]}-{shared[-1]})" if len(shared) > 1 and not inside \
             else ""
@@ -315,10 +335,10 @@ class Session:
         """The segment whose words brought `hole` in: the first prefix of segments that has it."""
         for i in range(1, len(self.state.segments) + 1):
             prefix = ". ".join(self.state.segments[:i])
-            result = translate(prefix, self.world, whole_task=True)
+            result = self._translate(prefix)
             if any(h.question == hole.question for h in result.holes) or (
                     hole.kind == "missing_else" and any(h.question == hole.question for h in
-                                                        translate(prefix, self.world, whole_task=False).holes)):
+                                                        self._translate(prefix, whole_task=False).holes)):
                 return i - 1
         return len(self.state.segments) - 1
 
@@ -382,12 +402,12 @@ class Session:
         result = self.translation()
         if result is None or result.partial is None:
             return Reply("There is nothing to save yet.")
-        program = translate(self.text(), self.world, whole_task=True)
-        if program.program is None:
+        program = self.final_program_text()
+        if program is None:
             return Reply(f"I can't save it yet: {self.open_holes(result)[0].question}")
         self.library.mkdir(parents=True, exist_ok=True)
         path = self._task_file(name)
-        path.write_text(print_program(program.program), encoding="utf-8")
+        path.write_text(program, encoding="utf-8")
         path.with_suffix(".txt").write_text(self.text() + "\n", encoding="utf-8")
         return Reply(f"Saved as {name!r} ({path}). Say {name!r} in another task to use it.")
 
@@ -403,14 +423,14 @@ class Session:
 
     # -- running ---------------------------------------------------------------------------
     def _run(self) -> Reply:
-        result = translate(self.text(), self.world, whole_task=True) if self.state.segments else None
-        if result is None or result.program is None:
+        program = self.final_program_text()
+        if program is None:
             holes = self.open_holes(self.translation())
-            return Reply("There is nothing to run yet." if result is None else
+            return Reply("There is nothing to run yet." if not self.state.segments else
                          f"I can't run it yet: {holes[0].question if holes else 'the task is not complete'}")
         if self.runner is None:
             return Reply("There is no simulator here to run it in.")
-        report = self.runner(print_program(result.program), self.replace_running_step)
+        report = self.runner(program, self.replace_running_step)
         return Reply(str(report.get("text", "")), run=report)
 
     def replace_running_step(self, vertex: int, words: str) -> tuple[str, int] | None:
@@ -425,12 +445,12 @@ class Session:
             return None
         self._push()
         self.state.segments[index] = replacement
-        result = translate(self.text(), self.world, whole_task=True)
-        if result.program is None:
+        program = self.final_program_text()
+        if program is None:
             self.state = self.undo_stack.pop()
             return None
         starts = [v for v, i in self._vertex_segments().items() if i == index]
-        return print_program(result.program), min(starts)
+        return program, min(starts)
 
 
 def _step_number(ref: str) -> int | None:
