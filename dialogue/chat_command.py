@@ -243,6 +243,7 @@ def _resume(which: str, folder: Path, session: Any, transcript: list[dict[str, s
         if not path.exists():
             raise SystemExit(f"igl chat: there is no session {which!r} (see: igl sessions)")
     runner, session.runner = session.runner, None  # replaying does not run the simulator again
+    session.replaying = True  # nor write the task library: what was saved then is not written over now
     for line in path.read_text(encoding="utf-8").splitlines():
         if not line.strip():
             continue
@@ -251,8 +252,8 @@ def _resume(which: str, folder: Path, session: Any, transcript: list[dict[str, s
             reply = session.turn(entry["user"])
             transcript.append({"user": entry["user"], "reply": reply.text})
     session.runner = runner
-    console.print(f"Resumed {path.stem}: {len(transcript)} turns. "
-                  + (session._after_change("Where we were:").text if session.state.segments else ""))
+    session.replaying = False
+    console.print(f"Resumed {path.stem}: {len(transcript)} turns. " + session.where_we_are())
     return path
 
 

@@ -1,56 +1,41 @@
-"""A teaching session: turns in, replies out, the task kept as the teacher's own words.
+"""A teaching session: turns in, replies out, the task kept as an instruction graph (`task.Task`).
 
-The task is held as *segments*, the instructions the teacher gave, in order.
-Each change (an answer, a correction, a new step) edits the segments, and the
-whole task is translated again from them — so an answer is simply more words
-("move forward" + "two meters"), a correction is the builder's own
-self-correction ("…, no, left"), and a saved task used inside a new one is
-inlined by its words.  Holes come from the translation, one question at a
-time, the most important first.  Every state is kept on an undo stack.
+One place reads the words (`understand` and the pipeline's dialogue-act scores), one place
+owns the state (the `Task`, with an undo stack of whole states), and this module decides
+what to do and says exactly what it did: "Added step 3: turn 90° right.", "Deleted step 2
+(take a photo).", "Changed step 1: move forward 0.91 m → move forward 1.22 m."  When the
+act or the step meant is unclear it asks, and changes nothing until it is answered.
 """
 
 from __future__ import annotations
 
-import collections
-import copy
+import json
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from graphbuilder.assemble import ABILITIES, Hole
-from graphbuilder.translate import Translation, translate
-from interpreter.describe import vertex_label
+from graphbuilder.assemble import ABILITIES
+from graphbuilder.translate import Translation, read_turn
+from interpreter.ast import Do, DoUntil, End, GoTo, If, Program
+from interpreter.edit import Fragment
+from interpreter.outline import Item, Outline, outline
 from interpreter.printer import print_program
 from interpreter.signature import turtlebot
 from interpreter.statics import check
+from interpreter.syntax import parse
 
-DONE = {"that's all", "that's it", "done", "then stop", "that is all", "that is it", "i'm done", "we're done",
-        "finished", "the end", "nothing else", "that's everything", "stop", "end"}
-NOTHING = {"nothing", "just continue", "continue", "no", "nothing else", "keep going", "do nothing", "never mind",
-           "carry on", "go on", "skip it", "nothing, just continue"}
-RUN = {"go", "run it", "do it", "try it", "run", "start", "go ahead", "run the task", "try it out", "execute"}
-PLAN = {"what's the plan", "what is the plan", "read it back", "read back", "what's the plan?", "plan",
-        "what have you got", "say it back", "repeat the plan", "what do you have"}
-SHOW = {"show me the program", "show the program", "show program", "program", "print the program"}
-ABILITY = {"what can you do", "what can you do?", "help", "what do you know", "abilities"}
+from . import wording
+from .references import Reference, read_reference, resolve, words_of
+from .task import Open, Taught, Task, fragment_of, inline_fragment, with_argument
+from .understand import (DESTRUCTIVE, QUERY, REPEAT, SURE, Edit, Reading, clean_name, correction_payload,
+                         means_nothing, read_shape, strip)
 
-
-EDIT = re.compile(
-    r"^(?:(?P<verb>delete|remove|drop) (?P<ref>.+?)(?P<rest>)"
-    r"|(?P<verb2>change) (?P<ref2>step \w+|.+?) to (?P<rest2>.+)"
-    r"|insert (?P<rest3>.+?) (?P<verb3>after|before) (?P<ref3>step \w+|.+))$")
-SAVE = re.compile(r"^(?:call this task|save this as|save it as|call it|name it|save this task as)\s+(.+)$")
-CORRECTION = re.compile(r"^(?:no|actually|sorry)[, ]+(?:i meant |i mean |make it |make that )?(.+)$")
-NUMBERISH = re.compile(r"\d|\b(one|two|three|four|five|six|seven|eight|nine|ten|half)\b")
-
-
-@dataclass
-class State:
-    segments: list[str] = field(default_factory=list)
-    finished: bool = False
-    quiet: set[str] = field(default_factory=set)  # questions the teacher answered with "nothing"
+MAX_TURN = 2000  # characters in one turn: a paste longer than this is not something said
+RUN = {"go", "run", "run it", "do it", "try it", "start", "execute"}
+META = {"undo", "restart", "finish", "run", "readback", "show", "save", "help", "query_task", "use_task"}
+WHAT_NEXT = "What should I do next?"
 
 
 @dataclass
@@ -60,374 +45,923 @@ class Reply:
     run: dict[str, Any] | None = None
 
 
+@dataclass
+class Option:
+    """One way to take an unclear turn, offered back to the teacher."""
+
+    label: str  # "step 2 (take a photo)", "undo the last change"
+    keywords: set[str]
+    number: int | None
+    act: Callable[[], Reply]
+
+
+@dataclass
+class Pending:
+    """A question the robot asked that is not a hole of the task: which step, or which act."""
+
+    question: str
+    options: list[Option]
+    on_yes: Callable[[], Reply] | None = None  # a yes/no question
+
+
 StopHandler = Callable[[int, str], "tuple[str, int] | None"]
 """Called when the teacher stops a run at a vertex with words such as "stop, turn right instead":
 the new program text and the vertex to go on from, or None to leave the run stopped."""
 Runner = Callable[[str, StopHandler], dict[str, Any]]
 
 
+@dataclass
+class _Change:
+    before: Task
+    said: str  # how it was said back, for "Undone: …"
+
+
+@dataclass
 class Session:
     """One teacher, one task at a time, in one world."""
 
-    def __init__(self, world: Any, library: Path, runner: Runner | None = None) -> None:
-        self.world = world
-        self.library = library
-        self.runner = runner
-        self.state = State()
-        self.undo_stack: list[State] = []
-        self.last: Translation | None = None
-        self.pending: tuple[str, list[int], str] | None = None  # an edit waiting for "which step?"
-        self._memo: dict[tuple[str, bool], Translation] = {}
+    world: Any
+    library: Path
+    runner: Runner | None = None
+    replaying: bool = False  # resuming from a journal: read the turns again, write nothing to the library
+    task: Task = field(default_factory=Task)
+    history: list[_Change] = field(default_factory=list)
+    pending: Pending | None = None
+    turns: int = 0
+    last_reading: Reading | None = None
 
-    # -- the task ------------------------------------------------------------------
-    def text(self) -> str:
-        return ". ".join(s.rstrip(". ") for s in self.state.segments)
-
-    def _translate(self, text: str, whole_task: bool = True) -> Translation:
-        """`translate`, remembered: a turn reads the same words (the task, its prefixes) several times."""
-        key = (text, whole_task)
-        if key not in self._memo:
-            if len(self._memo) > 256:
-                self._memo.clear()
-            self._memo[key] = translate(text, self.world, whole_task=whole_task)
-        return self._memo[key]
-
-    def translation(self) -> Translation | None:
-        """The task as taught so far, with the dialogue's holes (what if not, what next) until it is finished."""
-        if not self.state.segments:
-            return None
-        return self._translate(self.text(), whole_task=self.state.finished)
-
-    def whole(self) -> Translation | None:
-        """The task read as a whole (the last step ends it), as it is run and saved."""
-        return self._translate(self.text()) if self.state.segments else None
-
+    # -- the task, for the chat, the corpus and runs ------------------------------------------
     def final_program_text(self) -> str | None:
-        result = self.whole()
-        return print_program(result.program) if result is not None and result.program is not None else None
-
-    def open_holes(self, result: Translation | None) -> list[Hole]:
-        if result is None:
-            return []
-        return [h for h in result.holes if h.question not in self.state.quiet]
-
-    def program_text(self) -> str | None:
-        result = self.translation()
-        if result is None or result.partial is None:
+        """The task as it runs and is saved: None while empty or while a question is open."""
+        if self.task.empty or self.task.holes:
             return None
-        return print_program(result.partial)
+        return self.task.program_text()
 
-    # -- a turn ----------------------------------------------------------------------
+    def partial_program(self) -> Program | None:
+        return None if self.task.empty else self.task.canonical()[0]
+
+    def saved_tasks(self) -> dict[str, str]:
+        if not self.library.exists():
+            return {}
+        return {self._name_of(p): p.read_text(encoding="utf-8") for p in sorted(self.library.glob("*.ig"))}
+
+    def where_we_are(self) -> str:
+        return self._next_question(self._plan_line())
+
+    # -- a turn ----------------------------------------------------------------------------
     def turn(self, said: str) -> Reply:
+        self.turns += 1
         cleaned = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[@-_]", " ", said)  # terminal escape sequences
         text = " ".join("".join(ch if ch.isprintable() else " " for ch in cleaned).split())
         if not text and said.replace("\x00", " ").strip():
             return Reply("That is not an instruction I can follow. " + ABILITIES)  # only control characters
         if not text or text.startswith("#"):
             return Reply("I'm listening. Tell me what to do, one or more steps at a time.")
-        if len(text) > 2000:
+        if len(text) > MAX_TURN:
             return Reply(f"That is {len(text)} characters, too long for me to follow as one turn. "
                          "Tell me a step or a few steps at a time.")
-        lower = text.lower().strip(" .!?")
         if "P(" in text and "V(" in text:
             return Reply("That looks like a program, not an instruction. I learn tasks from what you say; "
                          "`igl check` and `igl run` take programs.")
-        if lower in ABILITY:
-            return Reply(self._abilities())
-        if lower in PLAN:
-            return Reply(self._plan())
-        if lower in SHOW:
-            program = self.program_text()
-            return Reply(program or "There is no program yet.", program=program)
-        if lower == "undo":
-            if not self.undo_stack:
-                return Reply("There is nothing to undo.")
-            self.state = self.undo_stack.pop()
-            return self._after_change("Undone.")
-        if lower in ("start over", "start again", "forget it", "clear"):
-            self._push()
-            self.state = State()
-            return Reply("Starting over. What should I do first?")
-        if lower in RUN:
-            return self._run()
-        saved = SAVE.match(lower)
-        if saved:
-            return self._save(saved.group(1))
         if self.pending is not None:
-            reply = self._resolve_pending(lower)
-            if reply is not None:
-                return reply
-        edit = EDIT.match(lower)
-        if edit and not self.state.segments:
-            return Reply("There are no steps yet to change. Tell me what to do first.")
-        if edit:
-            g = edit.groupdict()
-            return self._step_edit(g["verb"] or g["verb2"] or g["verb3"], g["ref"] or g["ref2"] or g["ref3"],
-                                   g["rest2"] or g["rest3"] or "", text)
-        correction = CORRECTION.match(lower)
-        if correction and self.state.segments:
-            marker = ", make it " if NUMBERISH.search(correction.group(1)) else ", no, "
-            return self._edit(len(self.state.segments) - 1, self.state.segments[-1] + marker + correction.group(1),
-                              "Changed.")
-        return self._answer_or_add(text, lower)
+            pending, self.pending = self.pending, None
+            chosen = self._choose(pending, text)
+            if chosen is not None:
+                return chosen
+        translation, scores = read_turn(text, self.world, whole_task=False, acts=True)
+        reading = self._understand(text, translation, scores)
+        self.last_reading = reading
+        return self._act(reading, text, translation)
 
-    # -- answering and adding -------------------------------------------------------------
-    def _answer_or_add(self, text: str, lower: str) -> Reply:
-        current = self.translation()
-        holes = self.open_holes(current)
-        hole = holes[0] if holes else None
-        finishing = lower in DONE or lower.removeprefix("and ").removeprefix("then ") in DONE
-        if hole is not None and hole.kind == "missing_else" and finishing:
-            self._push()  # "that's all" while asked what to do otherwise: nothing otherwise, and the task ends
-            self.state.quiet.add(hole.question)
-            self.state.finished = True
-            return self._after_change("All right: nothing otherwise, and that is the whole task.")
-        if hole is not None and hole.kind != "next_step" and finishing:
-            return Reply(f"Before we finish I need to know: {hole.question}")
-        if hole is not None and hole.kind != "next_step":
-            index = self._segment_of(hole)
-            segment = self.state.segments[index]
-            if hole.kind == "missing_else":
-                if lower in NOTHING:
-                    self._push()
-                    self.state.quiet.add(hole.question)
-                    return self._after_change("All right, then I'll just go on.")
-                return self._edit(index, f"{segment}, otherwise {text}", "Got it.")
-            if hole.kind == "unknown_landmark" and hole.parameter:
-                new = re.sub(re.escape(hole.parameter), text.lower().removeprefix("the ").strip(), segment,
-                             flags=re.IGNORECASE)
-                return self._edit(index, new, "Got it.")
-            if hole.kind == "unknown_verb":
-                return self._edit(index, text, "Got it.")
-            if hole.kind == "bad_step":
-                return self._edit(index, re.sub(r"step \w+", f"step {text}", segment), "Got it.")
-            return self._edit(index, f"{segment} {text}", "Got it.")
-        # new steps, or the end of the task
-        if lower in DONE or lower.removeprefix("and ").removeprefix("then ") in DONE:
-            if not self.state.segments:
-                return Reply("There is nothing to finish yet. What should I do?")
-            self._push()
-            self.state.finished = True
-            return self._after_change("Done: that is the whole task.")
-        if lower.startswith(("and then ", "then ", "and ", "next ")):
-            text = re.sub(r"^(and then|then|and|next)\s+", "", text, flags=re.IGNORECASE)
-        library = self._library_text(lower)
-        probe = self._translate(library or text)
-        if probe.status == "not_understood":
-            return Reply("That is not an instruction I can follow. " + ABILITIES)
-        self._push()
-        self.state.segments.append(library or text)
-        self.state.finished = False
-        return self._after_change(f"Using the task {lower!r}." if library else "OK.")
+    # -- understanding ---------------------------------------------------------------------------
+    def _understand(self, text: str, translation: Translation, scores: dict[str, float]) -> Reading:
+        top, score = max(scores.items(), key=lambda kv: kv[1]) if scores else ("instruction", 0.0)
+        bare = strip(text)
+        shape, edit, _, name, _ = read_shape(text)
+        if shape == "save":
+            return Reading("save", 1.0, scores, name=name)
+        saved = self._saved_names()
+        query = QUERY.match(bare)
+        if query and clean_name(query.group("name")) in saved:
+            return Reading("query_task", 1.0, scores, name=clean_name(query.group("name")))
+        mention = self._mentioned_task(bare, saved)
+        if mention and shape not in ("delete", "replace", "insert", "move"):
+            return Reading("use_task", 1.0, scores, name=mention)
+        if shape and edit is not None and not self.task.empty and self._reference_names_a_step(edit):
+            return Reading(shape, 1.0, scores, edit=edit)
+        if bare in RUN:
+            return Reading("run", 1.0, scores)
+        if bare in ("undo", "undo that", "undo it", "undo last", "undo the last one"):
+            return Reading("undo", 1.0, scores)
+        hole = self.task.first_hole()
+        if hole is not None and (top in ("answer", "instruction", "no", "correct") or score < SURE) and \
+                top not in META | {"delete", "replace", "insert", "move"} | ({"smalltalk"} if score >= SURE else set()):
+            return Reading("answer", score, scores, payload=text)
+        if top in ("repeat",) or (REPEAT.search(bare) and not translation.partial and top != "use_task"):
+            from .understand import _count
 
-    def _edit(self, index: int, new: str, ack: str) -> Reply:
-        self._push()
-        self.state.segments[index] = new
-        return self._after_change(ack)
+            return Reading("repeat", max(score, 0.5), scores, count=_count(bare))
+        if top == "correct" or (top == "answer" and not self.task.empty):
+            return Reading("correct" if top == "correct" else "answer", score, scores,
+                           payload=correction_payload(text))
+        if top in ("delete", "replace", "insert", "move") and edit is None:
+            if translation.partial is not None and translation.status != "not_understood" and score < 0.9:
+                return Reading("instruction", score, scores)  # no edit's shape, and it reads as steps
+            return Reading(top, score, scores, edit=Edit(top, bare))
+        if top in ("delete", "replace", "insert", "move") and edit is not None:
+            return Reading(top if top == shape else shape, score, scores, edit=edit)
+        if top == "instruction" or (translation.partial is not None and score < SURE and top not in META):
+            return Reading("instruction", score, scores)
+        return Reading(top, score, scores, name=name)
 
-    # -- editing by step ----------------------------------------------------------------------
-    def _vertex_segments(self) -> dict[int, int]:
-        """Which segment each read-back step (vertex id) came from.
+    def _reference_names_a_step(self, edit: Edit) -> bool:
+        if edit.verb == "insert" and not edit.new:
+            return True  # "before the photo, face north": the split is found against the task
+        if edit.verb == "insert" and edit.position == "start":
+            return True
+        ref = read_reference(edit.ref)
+        return not ref.empty and ref.words != ("everything",)
 
-        Each prefix of the segments is translated; what a segment adds is the steps (by what they do)
-        its prefix has more of than the one before.  Those are claimed, in segment order, from the
-        whole task's vertices with the same label, so branches (whose vertices the canonical
-        numbering puts out of order) are mapped right.
-        """
-        result = self.whole()
-        whole = result.partial if result is not None else None
-        if whole is None:
-            return {}
-        pool: dict[str, list[int]] = {}
-        for v in whole.vertices:
-            if v.content.kind != "end":
-                pool.setdefault(_label(v), []).append(v.id)
-        owner: dict[int, int] = {}
-        before: collections.Counter[str] = collections.Counter()
-        for i in range(len(self.state.segments)):
-            prefix = self._translate(". ".join(self.state.segments[:i + 1])).partial
-            counts = collections.Counter(_label(v) for v in (prefix.vertices if prefix else ())
-                                         if v.content.kind != "end")
-            for label, count in counts.items():
-                for _ in range(count - before[label]):
-                    if pool.get(label):
-                        owner[pool[label].pop(0)] = i
-            before = counts
-        return owner
+    # -- acting --------------------------------------------------------------------------------
+    def _act(self, reading: Reading, text: str, translation: Translation) -> Reply:
+        act = reading.act
+        if act in DESTRUCTIVE and reading.score < SURE and act not in ("correct",) and reading.edit is None:
+            return self._ask_which_act(reading, text, translation)
+        handler = {
+            "instruction": lambda: self._instruction(text, translation),
+            "answer": lambda: self._answer(text, translation, reading),
+            "correct": lambda: self._correct(reading.payload or correction_payload(text), text),
+            "undo": self._undo,
+            "delete": lambda: self._edit(reading.edit or Edit("delete", strip(text))),
+            "replace": lambda: self._edit(reading.edit or Edit("replace", strip(text))),
+            "insert": lambda: self._edit(reading.edit or Edit("insert", strip(text))),
+            "move": lambda: self._edit(reading.edit or Edit("move", strip(text))),
+            "restart": lambda: self._restart(text),
+            "finish": self._finish,
+            "run": self._run,
+            "readback": lambda: Reply(self._plan()),
+            "show": self._show,
+            "save": lambda: self._save(reading.name),
+            "use_task": lambda: self._use(reading.name, text),
+            "query_task": lambda: self._query(reading.name or clean_name(strip(text))),
+            "repeat": lambda: self._repeat(reading.count or 1),
+            "help": lambda: Reply(self._abilities()),
+            "yes": lambda: self._remind("Yes to what?" if self.task.empty else "OK."),
+            "no": lambda: self._remind("OK, nothing changed."),
+            "smalltalk": lambda: self._smalltalk(text),
+            "not_instruction": lambda: self._not_instruction(text, translation),
+        }.get(act)
+        if handler is None:
+            return self._not_instruction(text, translation)
+        return handler()
 
-    def _labels(self) -> dict[int, str]:
-        result = self.translation()
-        if result is None or result.partial is None:
-            return {}
-        return {v.id: vertex_label(v).split(": ", 1)[1] for v in result.partial.vertices if v.content.kind != "end"}
+    def _ask_which_act(self, reading: Reading, text: str, translation: Translation) -> Reply:
+        """The classifier leans to a change but is not sure: offer the readings, change nothing."""
+        first = reading.act
+        second, _ = reading.runner_up()
+        options = [self._option_for(first, text, translation)]
+        if second and second != first:
+            options.append(self._option_for(second, text, translation))
+        options = [o for o in options if o is not None]
+        if not options:
+            return self._not_instruction(text, translation)
+        labels = " or ".join(o.label for o in options)
+        question = f"Should I {labels}?" if len(options) > 1 else f"Should I {options[0].label}?"
+        self.pending = Pending(question, options, on_yes=options[0].act if len(options) == 1 else None)
+        return Reply(question)
 
-    def _step_edit(self, verb: str, ref: str, rest: str, text: str) -> Reply:
-        labels = self._labels()
-        if not labels:
-            return Reply("There are no steps yet.")
-        number = _step_number(ref)
-        if number is None:  # "delete the left turn": find the step by what it does
-            words = [w for w in re.findall(r"[a-z0-9]+", ref.lower()) if w not in ("the", "step", "a", "one")]
-            matches = [n for n, label in labels.items() if words and all(
-                w in label.lower() or (w == "picture" and "photo" in label.lower()) for w in words)]
-            if not matches:
-                return Reply(f"I can't find a step like {ref!r}. " + self._plan())
-            if len(matches) > 1:
-                options = " or ".join(f"step {n} ({labels[n].lower()})" for n in matches)
-                self.pending = (verb, matches, rest)
-                return Reply(f"Do you mean {options}?")
-            number = matches[0]
-        if number not in labels:
-            return Reply(f"There is no step {number}. " + self._plan())
-        return self._apply_step_edit(verb, number, rest)
-
-    def _resolve_pending(self, lower: str) -> Reply | None:
-        assert self.pending is not None
-        verb, choices, rest = self.pending
-        ordinal = {"the first": 0, "first": 0, "the first one": 0, "the second": 1, "second": 1,
-                   "the second one": 1, "the last": -1, "the last one": -1, "last": -1}.get(lower)
-        if ordinal is not None and len(choices) > (ordinal if ordinal >= 0 else -ordinal - 1):
-            number: int | None = choices[ordinal]  # "the second one" of the steps offered
-        else:
-            number = _step_number(lower)
-        self.pending = None
-        if number is None or number not in choices:
-            return None  # not an answer to that: treat it as a new turn
-        return self._apply_step_edit(verb, number, rest)
-
-    def _apply_step_edit(self, verb: str, number: int, rest: str) -> Reply:
-        owner = self._vertex_segments()
-        index = owner.get(number)
-        if index is None:
-            return Reply(f"There is no step {number}.")
-        segment = self.state.segments[index]
-        shared = sorted(n for n, i in owner.items() if i == index)
-        task = self.whole()
-        clause = task.sources.get(number, "") if task is not None else ""
-        words = self._translate(segment).normalised
-        inside = len(shared) > 1 and clause and clause in words  # edit that clause, not the whole instruction
-        whole = f" (it was part of {segment!r}, steps {shared[0]}-{shared[-1]})" if len(shared) > 1 and not inside \
-            else ""
-        self._push()
-        if verb in ("delete", "remove", "drop"):
-            if inside:
-                kept = re.sub(r"(?:,?\s*\b(?:and then|then|and|otherwise|else)\b)?\s*" + re.escape(clause), "", words,
-                              count=1)
-                self.state.segments[index] = kept.strip(" ,")
-            else:
-                self.state.segments.pop(index)
-            return self._after_change(f"Deleted step {number}{whole}.")
-        if verb == "change":
-            self.state.segments[index] = words.replace(clause, rest, 1) if inside else rest
-            return self._after_change(f"Changed step {number}{whole}.")
-        # insert … after/before step N
-        if inside:
-            joined = f"{clause} then {rest}" if verb == "after" else f"{rest} then {clause}"
-            self.state.segments[index] = words.replace(clause, joined, 1)
-        else:
-            self.state.segments.insert(index + 1 if verb == "after" else index, rest)
-        return self._after_change(f"Inserted {rest!r} {verb} step {number}.")
-
-    def _push(self) -> None:
-        self.undo_stack.append(copy.deepcopy(self.state))
-
-    def _segment_of(self, hole: Hole) -> int:
-        """The segment whose words brought `hole` in: the first prefix of segments that has it."""
-        for i in range(1, len(self.state.segments) + 1):
-            prefix = ". ".join(self.state.segments[:i])
-            result = self._translate(prefix)
-            if any(h.question == hole.question for h in result.holes) or (
-                    hole.kind == "missing_else" and any(h.question == hole.question for h in
-                                                        self._translate(prefix, whole_task=False).holes)):
-                return i - 1
-        return len(self.state.segments) - 1
-
-    def _after_change(self, ack: str) -> Reply:
-        result = self.translation()
-        self.last = result
-        if result is None:
-            return Reply(f"{ack} What should I do first?")
-        holes = self.open_holes(result)
-        understood = self._summary(result)
-        warnings = [d.message for d in check(result.partial, turtlebot()).warnings] if result.partial else []
-        said = f"{ack} {understood}".strip()
-        if warnings:
-            said += " Note: " + "; ".join(warnings) + "."
-        if holes:
-            return Reply(f"{said} {holes[0].question}")
-        return Reply(f"{said} The task is complete; say \"go\" to try it, or tell me more.",
-                     program=print_program(result.partial) if result.partial else None)
-
-    def _summary(self, result: Translation) -> str:
-        if result.partial is None:
-            return ""
-        steps = [vertex_label(v).split(": ", 1)[1] for v in result.partial.vertices if v.content.kind != "end"]
-        if not steps:
-            return ""
-        return "So far: " + "; ".join(steps) + "."
-
-    # -- reading back, abilities, tasks ------------------------------------------------------
-    def _plan(self) -> str:
-        result = self.translation()
-        if result is None or result.partial is None:
-            return "There is no plan yet."
-        lines = []
-        for v in result.partial.vertices:
-            c = v.content
-            label = vertex_label(v).split(": ", 1)[1]
-            if c.kind == "if":
-                line = f"{v.id}. {label}: go to step {c.then}, otherwise step {c.orelse}"
-            elif c.kind == "do_until":
-                line = f"{v.id}. {label} (repeating until it holds), then step {c.then}"
-            elif c.kind == "goto":
-                line = f"{v.id}. go back to step {c.target}"
-            elif c.kind == "end":
-                line = f"{v.id}. end"
-            else:
-                line = f"{v.id}. {label}, then step {c.then}"
-            lines.append(line)
-        return "\n".join(lines)
-
-    def _abilities(self) -> str:
-        tasks = sorted(p.stem.replace("_", " ") for p in self.library.glob("*.ig"))
-        known = f" Tasks you taught me: {', '.join(tasks)}." if tasks else " You have not saved any tasks yet."
-        return ABILITIES + known
-
-    def _task_file(self, name: str) -> Path:
-        slug = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "task"
-        return self.library / f"{slug}.ig"
-
-    def _save(self, name: str) -> Reply:
-        name = name.strip(" .\"'")
-        result = self.translation()
-        if result is None or result.partial is None:
-            return Reply("There is nothing to save yet.")
-        program = self.final_program_text()
-        if program is None:
-            return Reply(f"I can't save it yet: {self.open_holes(result)[0].question}")
-        self.library.mkdir(parents=True, exist_ok=True)
-        path = self._task_file(name)
-        path.write_text(program, encoding="utf-8")
-        path.with_suffix(".txt").write_text(self.text() + "\n", encoding="utf-8")
-        return Reply(f"Saved as {name!r} ({path}). Say {name!r} in another task to use it.")
-
-    def _library_text(self, lower: str) -> str | None:
-        """A saved task's words, when the teacher names it: "check the hallway"."""
-        path = self._task_file(lower).with_suffix(".txt")
-        if path.exists():
-            return path.read_text(encoding="utf-8").strip()
+    def _option_for(self, act: str, text: str, translation: Translation) -> Option | None:
+        last = self.history[-1].said if self.history else ""
+        if act == "undo":
+            return Option(f"undo the last change ({_lower(last)})" if last else "undo the last change",
+                          {"undo", "back"}, None, self._undo) if self.history else None
+        if act == "restart":
+            return Option("start over with an empty task", {"start", "over", "restart", "empty", "new"}, None,
+                          lambda: self._restart(text))
+        if act == "instruction" and translation.partial is not None:
+            steps = wording.summary(outline(_graph_of(translation)).items, {}, lambda v: None)
+            return Option(f"add {steps}", {"add", "step", "new"} | set(words_of(steps)), None,
+                          lambda: self._instruction(text, translation))
+        if act == "correct" and self.task.last is not None:
+            return Option("change the last step", {"change", "correct", "last"}, None,
+                          lambda: self._correct(correction_payload(text), text))
+        if act in ("delete", "replace", "insert", "move"):
+            return Option(f"{act} a step", {act}, None, lambda: self._edit(Edit(act, strip(text))))
+        if act == "finish":
+            return Option("finish the task", {"finish", "done", "end"}, None, self._finish)
+        if act == "smalltalk" or act == "no" or act == "not_instruction":
+            return Option("wait a moment", {"wait", "nothing", "moment", "neither"}, None,
+                          lambda: self._remind("OK, nothing changed."))
         return None
 
-    def saved_tasks(self) -> dict[str, str]:
-        return {p.stem.replace("_", " "): p.read_text(encoding="utf-8") for p in sorted(self.library.glob("*.ig"))}
+    def _choose(self, pending: Pending, text: str) -> Reply | None:
+        """The answer to the robot's own question (which step, which act), or None: then it is a new turn."""
+        bare = strip(text)
+        words = set(words_of(bare))
+        if re.match(r"^(?:no+|nope|nah|neither|none|none of them|never ?mind|cancel|forget it|leave it|"
+                    r"nothing|don't|no thanks)\b", bare) and not any(o.number is not None and str(o.number) in words
+                                                                     for o in pending.options):
+            if pending.on_yes is not None or re.match(r"^(?:neither|none|never ?mind|cancel|forget it|leave it|"
+                                                      r"nothing)", bare) or bare in ("no", "nope", "nah"):
+                return self._remind("OK, nothing changed.")
+        if pending.on_yes is not None and re.match(r"^(?:y|yes|yeah|yep|yup|sure|ok|okay|correct|right|"
+                                                   r"please do|do it|go ahead|that's right|exactly|absolutely|"
+                                                   r"of course|definitely|affirmative|mhm|uh huh)\b", bare):
+            return pending.on_yes()
+        ref = read_reference(bare)
+        numbered = [o for o in pending.options if o.number is not None]
+        if ref.number is not None and numbered and not ref.words:
+            picked = [o for o in numbered if o.number == ref.number]
+            if not picked and 1 <= ref.number <= len(numbered) and not re.search(r"\bstep\b", bare):
+                picked = [numbered[ref.number - 1]]  # "the second one" of the steps offered
+            if picked:
+                return picked[0].act()
+        if ref.ordinal is not None and not ref.words:
+            index = ref.ordinal - 1 if ref.ordinal > 0 else ref.ordinal
+            if -len(pending.options) <= index < len(pending.options):
+                return pending.options[index].act()
+        fitting = [o for o in pending.options if words and (set(ref.words) or words) <= o.keywords]
+        if not fitting:
+            fitting = [o for o in pending.options if set(ref.words) & o.keywords]
+        if len(fitting) == 1:
+            return fitting[0].act()
+        if ref.ordinal is not None and len(fitting) > 1:
+            index = ref.ordinal - 1 if ref.ordinal > 0 else ref.ordinal
+            if -len(fitting) <= index < len(fitting):
+                return fitting[index].act()
+        if len(fitting) > 1:
+            self.pending = pending
+            return Reply(f"Which one? {pending.question}")
+        return None
 
-    # -- running ---------------------------------------------------------------------------
+    # -- changes and how they are said back --------------------------------------------------
+    def _push(self, said: str) -> None:
+        self.history.append(_Change(self.task.copy(), said))
+
+    def _commit(self, said: str, before: Task) -> None:
+        self.history.append(_Change(before, said))
+
+    def _next_question(self, said: str) -> str:
+        hole = self.task.first_hole()
+        if hole is not None:
+            return f"{said} {hole.question}".strip()
+        if self.task.finished:
+            return f"{said} The task is complete; say \"go\" to try it, or tell me more.".strip()
+        if self.task.empty:
+            return f"{said} What should I do first?".strip()
+        if not self.task.open_end_reachable():
+            return f"{said} The task never goes past its last step, so it is complete; say \"go\" to try it.".strip()
+        return f"{said} {WHAT_NEXT}".strip()
+
+    def _remind(self, said: str) -> Reply:
+        return Reply(self._next_question(said))
+
+    def _numbers(self) -> Outline:
+        return self.task.outline()
+
+    def _describe(self, vertex: int, numbers: dict[int, int] | None = None) -> str:
+        c = self.task.graph.vertices.get(vertex)
+        if isinstance(c, GoTo):
+            return f"go back to step {(numbers or self._numbers().numbers).get(c.target, '?')}"
+        if isinstance(c, If) and self.task.graph.loops_back(vertex):
+            o = self._numbers()
+            item = next((i for i in o.steps() if i.vertex == vertex), None)
+            if item is not None:
+                return wording.item_line(item, o.numbers, self.task.missing)
+        return wording.content(c, self.task.missing(vertex))
+
+    def _steps_line(self, vertices: list[int], o: Outline) -> tuple[str, str]:
+        """ "step 3" / "steps 3-5" and the steps in words, for vertices just added."""
+        numbers = sorted(o.numbers[v] for v in vertices if v in o.numbers)
+        if not numbers:
+            return "", ""
+        items = [i for i in o.steps() if i.vertex in set(vertices)]
+        top = [i for i in items if not any(i in (p.then + p.orelse) for p in items)]
+        text = wording.summary(top, o.numbers, self.task.missing)
+        where = f"step {numbers[0]}" if len(numbers) == 1 else f"steps {numbers[0]}-{numbers[-1]}"
+        return where, text
+
+    # -- new steps ---------------------------------------------------------------------------------
+    def _instruction(self, text: str, translation: Translation, *, said_prefix: str = "") -> Reply:
+        built = fragment_of(translation)
+        if built is None or translation.status == "not_understood":
+            return self._not_instruction(text, translation)
+        if not self.task.open_end_reachable() and not self.task.empty:
+            return Reply(f"The task never goes past step {self.task.size} (it ends or loops there), so I can't "
+                         "add after it. Say where, for example: insert … before step 2.")
+        before = self.task.copy()
+        fragment, program = built
+        ids = self.task.graph.splice_at_end(self.task.end, fragment)
+        self.task.adopt(translation, ids, self.turns, text)
+        self._resolve_gotos(translation, ids, before)
+        added = [ids[v.id] for v in program.vertices if v.id in ids]
+        self.task.last = Taught(_words_for_rereading(text), added, ids.get(fragment.entry, self.task.end))
+        self.task.finished = False
+        self.pending = None
+        return self._said_added(added, before, said_prefix)
+
+    def _said_added(self, added: list[int], before: Task, prefix: str = "", when: str = "") -> Reply:
+        o = self._numbers()
+        where, steps = self._steps_line(added, o)
+        said = f"{prefix}Added {where}{when}: {_end(steps)}" if where else f"{prefix}Nothing to add."
+        self._commit(_first_sentence(said), before)
+        return Reply(self._next_question(said))
+
+    def _resolve_gotos(self, translation: Translation, ids: dict[int, int], before: Task) -> None:
+        """ "go back to step 2" means the task's step 2 (as read back), not the second step of this turn."""
+        if not translation.gotos:
+            return
+        numbers = before.outline().numbers
+        by_number = {n: v for v, n in numbers.items()}
+        for old, target in translation.gotos.items():
+            vertex = ids.get(old)
+            if vertex is None:
+                continue
+            self.task.holes = [h for h in self.task.holes if not (h.vertex == vertex and h.kind == "bad_step")]
+            if target == "start":
+                goal = before.graph.start if not before.empty else None
+            elif isinstance(target, int):
+                goal = by_number.get(target)
+                if goal is None and target > before.size:
+                    goal = None
+            else:
+                continue
+            if goal is None:
+                if isinstance(target, int) and target > before.size:
+                    here = self.task.outline().numbers
+                    local = {n: v for v, n in here.items()}
+                    if target in local:
+                        goal = local[target]
+                if goal is None:
+                    self.task.holes.append(Open(vertex, "bad_step", f"There is no step {target}: the task has "
+                                                f"{self.task.size} steps. Which step should I go back to?", "step",
+                                                "step"))
+                    continue
+            self.task.graph.vertices[vertex] = GoTo(target=goal)
+
+    # -- answers -------------------------------------------------------------------------------------
+    def _answer(self, text: str, translation: Translation, reading: Reading) -> Reply:
+        hole = self.task.first_hole()
+        if hole is None:
+            if self.task.empty:
+                return self._instruction(text, translation) if translation.partial is not None else \
+                    self._not_instruction(text, translation)
+            if translation.partial is not None and reading.scores.get("instruction", 0) > 0.2:
+                return self._instruction(text, translation)
+            return self._correct(correction_payload(text), text)
+        bare = strip(text)
+        finishing = (reading.scores.get("finish", 0.0) >= SURE)
+        if hole.kind == "missing_else":
+            if means_nothing(text) or finishing or bare in ("no", "nope", "nah"):
+                return self._else_nothing(hole, finish=finishing)
+            return self._else_steps(hole, text, translation)
+        if finishing:
+            return Reply(f"Before we finish I need to know: {hole.question}")
+        if hole.kind == "unknown_landmark":
+            return self._answer_landmark(hole, text)
+        if hole.kind == "unknown_verb":
+            if means_nothing(text) or bare in ("skip", "skip it", "forget it", "never mind"):
+                return self._delete_vertex(hole.vertex, self._numbers())
+            if translation.partial is None:
+                return Reply(f"I still can't follow that. {hole.question}")
+            return self._replace_vertex(hole.vertex, text, translation, verb="Step {n} is now")
+        if hole.kind == "bad_step":
+            ref = read_reference(bare)
+            number = ref.number
+            by_number = {n: v for v, n in self._numbers().numbers.items()}
+            if number is None or number not in by_number:
+                return Reply(f"Sorry, which step? {hole.question}")
+            before = self.task.copy()
+            self.task.graph.vertices[hole.vertex] = GoTo(target=by_number[number])
+            self.task.holes.remove(hole)
+            said = f"Step {self._numbers().numbers.get(hole.vertex, '?')} is now: go back to step {number}."
+            self._commit(said, before)
+            return Reply(self._next_question(said))
+        return self._answer_parameter(hole, text)
+
+    def _answer_parameter(self, hole: Open, text: str) -> Reply:
+        """ "How far?" — "um about three meters I guess": the step's own words read again with the answer."""
+        words = self.task.origin.get(hole.vertex, "")
+        answer = _answer_words(text)
+        if not answer:
+            return Reply(f"Sorry, I didn't catch that. {hole.question}")
+        joined = f"{words} {answer}" if not (hole.parameter == "condition") else f"{words} until {answer}"
+        translation = _read(joined, self.world)
+        fixed = translation.partial is not None and not any(
+            h.kind == hole.kind and h.parameter == hole.parameter for h in translation.holes)
+        if not fixed and hole.parameter == "distance" and not re.search(r"\d", translation.normalised):
+            joined = f"{words} until {answer}"
+            translation = _read(joined, self.world)
+            fixed = translation.partial is not None and not any(
+                h.kind == hole.kind and h.parameter == hole.parameter for h in translation.holes)
+        if not fixed:
+            return Reply(f"Sorry, I didn't get that as an answer. {hole.question}")
+        return self._replace_vertex(hole.vertex, joined, translation, verb="Step {n} is now")
+
+    def _answer_landmark(self, hole: Open, text: str) -> Reply:
+        name = self._landmark_in(text)
+        if name is None:
+            return Reply(f"I don't know that one either. {hole.question}")
+        before = self.task.copy()
+        old = hole.parameter or ""
+        content = self.task.graph.vertices[hole.vertex]
+        changed = with_argument(content, old, name)
+        if changed == content:  # the step holds the name as the builder wrote it
+            for call in (getattr(content, "action", None), getattr(content, "until", None),
+                         getattr(content, "condition", None)):
+                for arg in (call.args if call is not None else ()):
+                    if isinstance(arg, str) and old and old.split()[-1] in arg.lower():
+                        changed = with_argument(content, arg, name)
+        self.task.graph.vertices[hole.vertex] = changed
+        self.task.holes = [h for h in self.task.holes if h is not hole]
+        n = self._numbers().numbers.get(hole.vertex, "?")
+        said = f"Step {n} is now: {self._describe(hole.vertex)}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _else_nothing(self, hole: Open, finish: bool = False) -> Reply:
+        before = self.task.copy()
+        self.task.holes = [h for h in self.task.holes if h is not hole]
+        content = self.task.graph.vertices[hole.vertex]
+        assert isinstance(content, If)
+        holds = hole.edge == "then"
+        said = f"All right: if {wording.condition(content.condition, holds)}, I'll just go on."
+        if finish:
+            self.task.finished = True
+            said = f"All right: nothing otherwise, and that is the whole task ({_count_steps(self.task.size)})."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _else_steps(self, hole: Open, text: str, translation: Translation) -> Reply:
+        built = fragment_of(translation)
+        if built is None or translation.status == "not_understood":
+            return Reply(f"Sorry, I didn't get that. {hole.question} (or say \"nothing\")")
+        before = self.task.copy()
+        fragment, program = built
+        ids = self.task.graph.set_edge(hole.vertex, hole.edge or "orelse", fragment)
+        self.task.holes = [h for h in self.task.holes if h is not hole]
+        self.task.adopt(translation, ids, self.turns, text)
+        content = before.graph.vertices[hole.vertex]
+        assert isinstance(content, If)
+        added = [ids[v.id] for v in program.vertices if v.id in ids]
+        self.task.last = Taught(_words_for_rereading(text), added, ids.get(fragment.entry, 0))
+        when = f" (if {wording.condition(content.condition, hole.edge == 'then')})"
+        return self._said_added(added, before, when=when)
+
+    # -- corrections of the last step -------------------------------------------------------------
+    def _correct(self, payload: str, text: str) -> Reply:
+        last = self.task.last
+        if last is None or any(v not in self.task.graph.vertices for v in last.vertices):
+            if self.task.empty:
+                return self._remind("There is nothing to correct yet.")
+            vertex = self._last_step()
+            if vertex is None:
+                return self._remind("There is nothing to correct yet.")
+            last = Taught(self.task.origin.get(vertex, ""), [vertex], vertex)
+        if not payload:
+            return Reply("What should I change it to?")
+        new_words = self._corrected_words(last, payload)
+        if new_words is None:
+            return Reply(f"I'm not sure what to change. The last step is: {self._describe(last.vertices[-1])}. "
+                         "Tell me the new step or value.")
+        translation = _read(new_words, self.world)
+        if translation.partial is None:
+            return Reply(f"I didn't understand {payload!r} as a change of {self._describe(last.vertices[-1])}. "
+                         "Tell me the new step or value.")
+        if not _has_verb(payload) and _kinds(self.task.graph.vertices.get(v) for v in last.vertices) != \
+                _kinds(v.content for v in translation.partial.vertices):
+            # a value alone ("four feet") that would turn a step into another kind of step: ask first
+            def go() -> Reply:
+                return self._replace_taught(last, new_words, translation)
+
+            question = (f"Should I change {self._describe(last.vertices[-1])} to "
+                        f"{wording.summary(outline(_graph_of(translation)).items, {}, lambda v: None)}?")
+            self.pending = Pending(question, [], on_yes=go)
+            return Reply(question)
+        return self._replace_taught(last, new_words, translation)
+
+    def _corrected_words(self, last: Taught, payload: str) -> str | None:
+        """The last instruction's words with the correction said the way the builder reads self-corrections."""
+        content = self.task.graph.vertices.get(last.vertices[-1])
+        p = payload.strip()
+        if re.fullmatch(r"(?:the )?(?:other|opposite) (?:way|direction|side)|the other one", p) or p == "other way":
+            flipped = _flip(content)
+            if flipped is None and not p.endswith("one"):
+                return None
+            if flipped is not None:
+                p = flipped
+        m = re.fullmatch(r"(?:the )?other (?P<noun>[\w ]+)", p)
+        if m and self.world is not None:
+            noun = m.group("noun")
+            used = {a.lower() for v in last.vertices for c in _calls(self.task.graph.vertices.get(v))
+                    for a in c.args if isinstance(a, str)}
+            names = [lm.name for lm in self.world.landmarks if noun in lm.name and lm.name.lower() not in used]
+            if len(names) == 1:
+                p = f"the {names[0]}"
+        p = re.sub(r"^(?:a |an )?(left|right)(?: one| turn)?$", r"\1", p)
+        marker = ", make it " if re.search(r"\d|\b(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty|"
+                                           r"forty|fifty|sixty|ninety|half|hundred)\b", p) and \
+            not re.search(r"\b(?:go|turn|take|say|wait|face|move|drive)\b", p) else ", no, "
+        return f"{last.words}{marker}{p}"
+
+    def _replace_taught(self, last: Taught, new_words: str, translation: Translation, verb: str = "Changed") -> Reply:
+        built = fragment_of(translation)
+        assert built is not None
+        fragment, program = built
+        o = self._numbers()
+        old_steps = [(o.numbers.get(v, 0), self._describe(v, o.numbers)) for v in last.vertices]
+        before = self.task.copy()
+        graph = self.task.graph
+        old = set(last.vertices)
+        exits = {t for v in old for t in graph.vertices[v].targets() if t not in old}
+        after = exits.pop() if len(exits) == 1 else self.task.end
+        entering = [k for k in graph.predecessors(last.entry) if k not in old]
+        was_start = graph.start == last.entry
+        ids = graph.add(fragment, after)
+        entry = ids.get(fragment.entry, after)
+        for k in entering:
+            from interpreter.edit import retarget
+
+            graph.vertices[k] = retarget(graph.vertices[k], last.entry, entry)
+        if was_start:
+            graph.start = entry
+        for v in old:
+            graph.vertices.pop(v, None)
+        gone = old | graph.collect(keep=self.task.end)
+        self.task.forget(gone)
+        self.task.adopt(translation, ids, self.turns, new_words)
+        added = [ids[v.id] for v in program.vertices if v.id in ids]
+        self.task.last = Taught(new_words, added, entry)
+        o2 = self._numbers()
+        new_steps = [(o2.numbers.get(v, 0), self._describe(v, o2.numbers)) for v in added]
+        if [s for _, s in old_steps] == [s for _, s in new_steps]:
+            self.task = before
+            return Reply(f"That gives the same step(s) as before ({'; '.join(s for _, s in old_steps)}), so I "
+                         "changed nothing. What should be different?")
+        said = _diff(verb, old_steps, new_steps)
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _last_step(self) -> int | None:
+        steps = self._numbers().steps()
+        return steps[-1].vertex if steps else None
+
+    # -- edits by reference -------------------------------------------------------------------------
+    def _edit(self, edit: Edit) -> Reply:
+        if self.task.empty:
+            return Reply("There are no steps yet to change. Tell me what to do first.")
+        o = self._numbers()
+        steps = [(i.number, i.content) for i in o.steps() if i.number]
+        if edit.verb == "insert" and not edit.new and edit.position != "start":
+            return self._insert_split(edit, o, steps)
+        if edit.verb == "insert" and edit.position == "start":
+            return self._insert(edit.new, o.steps()[0].vertex, "before", o)
+        if edit.verb == "move" and edit.position == "swap":
+            return self._swap(edit, o, steps)
+        if re.fullmatch(r"(?:it all|all of it|everything|the whole thing|all the steps|all steps|the lot|"
+                        r"the whole task|all)", edit.ref.strip()):
+            return self._restart("start over")
+        ref = read_reference(edit.ref)
+        if ref.empty:
+            if edit.verb == "delete" and self.history:
+                return self._ask_which_act(Reading("undo", 0.5, {"undo": 0.5, "delete": 0.4}), edit.ref,
+                                           Translation(status="not_understood", program=None, partial=None))
+            return Reply(f"Which step? {self._short_plan(o)}")
+        numbers = resolve(ref, steps)
+        known = {n for n, _ in steps}
+        if not numbers:
+            return Reply(f"I can't find a step like {edit.ref!r}, so I changed nothing. {self._short_plan(o)}")
+        missing = [n for n in numbers if n not in known]
+        if missing:
+            return Reply(f"There is no step {missing[0]}: the task has {len(known)} steps, so I changed nothing. "
+                         f"{self._short_plan(o)}")
+        by_number = {i.number: i for i in o.steps() if i.number}
+        if len(numbers) > 1:
+            options = [Option(f"step {n} ({self._describe(by_number[n].vertex, o.numbers)})",
+                              set(words_of(self._describe(by_number[n].vertex, o.numbers))) | {str(n)}, n,
+                              _bind(self._apply_edit, edit, by_number[n].vertex)) for n in numbers]
+            question = "Do you mean " + " or ".join(opt.label for opt in options) + "?"
+            self.pending = Pending(question, options)
+            return Reply(question)
+        return self._apply_edit(edit, by_number[numbers[0]].vertex)
+
+    def _apply_edit(self, edit: Edit, vertex: int) -> Reply:
+        o = self._numbers()
+        if edit.verb == "delete":
+            return self._delete_vertex(vertex, o)
+        if edit.verb == "replace":
+            return self._replace_step(vertex, edit.new, o)
+        if edit.verb == "insert":
+            position = edit.position
+            if position == "between":
+                position = "after"
+            return self._insert(edit.new, vertex, position, o)
+        if edit.verb == "move":
+            return self._move(vertex, edit, o)
+        return Reply("I don't know how to do that to a step.")
+
+    def _delete_vertex(self, vertex: int, o: Outline) -> Reply:
+        n = o.numbers.get(vertex, "?")
+        description = self._describe(vertex, o.numbers)
+        before = self.task.copy()
+        gone = self.task.graph.delete(vertex, self.task.end)
+        self.task.forget(gone)
+        extra = f", with the {len(gone) - 1} steps inside it" if len(gone) > 2 else \
+            (", with the step inside it" if len(gone) == 2 and isinstance(before.graph.vertices[vertex], If) else "")
+        said = f"Deleted step {n} ({description}{extra})."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _replace_step(self, vertex: int, new: str, o: Outline) -> Reply:
+        content = self.task.graph.vertices[vertex]
+        new = re.sub(r"^(?:a |an )?(left|right)(?: one| turn)?$", r"turn \1", new.strip()) \
+            if isinstance(content, Do) and _is_turn(content) else new
+        translation = _read(new, self.world)
+        is_instruction = translation.partial is not None and _has_verb(new)
+        if not is_instruction:  # "change the wait to ten seconds": the step's own words, corrected
+            words = self.task.origin.get(vertex) or wording.content(content)
+            last = Taught(words, [vertex], vertex)
+            corrected = self._corrected_words(last, correction_payload(new) or new)
+            if corrected is None:
+                return Reply(f"I didn't understand {new!r} as a step. What should step {o.numbers.get(vertex)} be?")
+            retranslated = _read(corrected, self.world)
+            if retranslated.partial is None:
+                return Reply(f"I didn't understand {new!r} as a step. What should step {o.numbers.get(vertex)} be?")
+            return self._replace_taught(last, corrected, retranslated)
+        if isinstance(content, Do | DoUntil):
+            return self._replace_vertex(vertex, new, translation, verb="Replaced")
+        # an if or a loop: the whole block goes, the new steps take its place
+        last = Taught(self.task.origin.get(vertex, ""), sorted(self.task.graph.block(vertex)[0]) if
+                      isinstance(content, If) else [vertex], vertex)
+        return self._replace_taught(last, new, translation, verb="Replaced")
+
+    def _replace_vertex(self, vertex: int, words: str, translation: Translation, verb: str) -> Reply:
+        built = fragment_of(translation)
+        if built is None:
+            return Reply("I didn't understand that as a step.")
+        o = self._numbers()
+        n = o.numbers.get(vertex, 0)
+        old = self._describe(vertex, o.numbers)
+        before = self.task.copy()
+        fragment, program = built
+        ids = self.task.graph.replace(vertex, fragment)
+        self.task.forget({vertex})
+        self.task.adopt(translation, ids, self.turns, words)
+        added = [ids[v.id] for v in program.vertices if v.id in ids]
+        self.task.last = Taught(_words_for_rereading(words), added, ids.get(fragment.entry, 0))
+        o2 = self._numbers()
+        where, steps = self._steps_line(added, o2)
+        if verb.startswith("Step"):
+            said = f"{verb.format(n=n)}: {steps}."
+        else:
+            said = f"{verb} step {n}: {old} → {steps}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _insert(self, new: str, vertex: int, position: str, o: Outline) -> Reply:
+        translation = _read(new, self.world)
+        built = fragment_of(translation)
+        if built is None or translation.status == "not_understood" or not _has_verb(new):
+            return Reply(f"I didn't understand {new!r} as a step to put in, so I changed nothing.")
+        n = o.numbers.get(vertex, 0)
+        before = self.task.copy()
+        fragment, program = built
+        content = self.task.graph.vertices[vertex]
+        graph = self.task.graph
+        if position == "after":
+            if isinstance(content, Do | DoUntil):
+                ids = graph.insert_after(vertex, fragment)
+            else:  # after an if or a loop: where it goes on
+                block, after = graph.block(vertex) if isinstance(content, If) else ({vertex}, None)
+                ids = graph.insert_before(after if after is not None else self.task.end, fragment)
+        else:
+            ids = graph.insert_before(vertex, fragment)
+        self.task.adopt(translation, ids, self.turns, new)
+        added = [ids[v.id] for v in program.vertices if v.id in ids]
+        self.task.last = Taught(_words_for_rereading(new), added, ids.get(fragment.entry, 0))
+        _, steps = self._steps_line(added, self._numbers())
+        said = f"Inserted {'after' if position == 'after' else 'before'} step {n}: {steps}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _insert_split(self, edit: Edit, o: Outline, steps: list[tuple[int, Any]]) -> Reply:
+        """ "ahead of the turn(,) say ready": the reference is the shortest start that names a step."""
+        rest = edit.ref
+        parts = [p.strip() for p in rest.split(",", 1)] if "," in rest else []
+        candidates: list[tuple[str, str]] = [(parts[0], parts[1])] if len(parts) == 2 and parts[1] else []
+        tokens = rest.replace(",", " ").split()
+        for k in range(1, len(tokens)):
+            candidates.append((" ".join(tokens[:k]), " ".join(tokens[k:])))
+        by_number = {i.number: i for i in o.steps() if i.number}
+        for ref_words, new in candidates:
+            ref = read_reference(ref_words)
+            if ref.empty or not _has_verb(new):
+                continue
+            numbers = resolve(ref, steps)
+            if not numbers or any(n not in by_number for n in numbers):
+                continue
+            position = edit.position
+            if position == "between" and len(numbers) >= 2:
+                return self._insert(new, by_number[numbers[0]].vertex, "after", o)
+            if len(numbers) > 1:
+                options = [Option(f"step {n} ({self._describe(by_number[n].vertex, o.numbers)})",
+                                  set(words_of(self._describe(by_number[n].vertex, o.numbers))) | {str(n)}, n,
+                                  _bind(self._apply_edit, Edit("insert", ref_words, new, position),
+                                        by_number[n].vertex)) for n in numbers]
+                question = f"{position.capitalize()} which step: " + " or ".join(opt.label for opt in options) + "?"
+                self.pending = Pending(question, options)
+                return Reply(question)
+            return self._insert(new, by_number[numbers[0]].vertex, "after" if position == "between" else position, o)
+        return Reply(f"I couldn't tell which step you mean or what to put there, so I changed nothing. "
+                     f"{self._short_plan(o)}")
+
+    def _move(self, vertex: int, edit: Edit, o: Outline) -> Reply:
+        content = self.task.graph.vertices[vertex]
+        if not isinstance(content, Do | DoUntil):
+            return Reply("I can only move a single action, not an if or a loop with its steps.")
+        n = o.numbers.get(vertex, 0)
+        description = self._describe(vertex, o.numbers)
+        target: int | None = None
+        position = edit.position
+        if position in ("before", "after") and edit.ref2:
+            steps = [(i.number, i.content) for i in o.steps() if i.number]
+            numbers = resolve(read_reference(edit.ref2), steps)
+            by_number = {i.number: i.vertex for i in o.steps() if i.number}
+            numbers = [m for m in numbers if m != n]
+            if len(numbers) != 1 or numbers[0] not in by_number:
+                return Reply(f"{position.capitalize()} which step? {self._short_plan(o)}")
+            target = by_number[numbers[0]]
+            where = f"{position} step {numbers[0]}"
+        elif position == "start":
+            where = "to the start"
+        elif position == "end":
+            where = "to the end"
+        else:
+            return Reply(f"Where should step {n} go? (say: to the start, to the end, before step 3 …)")
+        before = self.task.copy()
+        graph = self.task.graph
+        words = self.task.origin.get(vertex, "")
+        turn = self.task.turn_of.get(vertex, self.turns)
+        holes = self.task.open_at(vertex)
+        gone = graph.delete(vertex, self.task.end)
+        self.task.forget(gone)
+        single = Fragment.single(content, content.then)
+        if position == "start":
+            ids = graph.insert_before(graph.start, single)
+        elif position == "end":
+            ids = graph.splice_at_end(self.task.end, single)
+        elif position == "before":
+            assert target is not None
+            ids = graph.insert_before(target, single)
+        else:
+            assert target is not None
+            t = graph.vertices[target]
+            ids = graph.insert_after(target, single) if isinstance(t, Do | DoUntil) else \
+                graph.insert_before(graph.block(target)[1] or self.task.end, single)
+        new_id = ids[0]
+        self.task.origin[new_id] = words
+        self.task.turn_of[new_id] = turn
+        self.task.holes += [Open(new_id, h.kind, h.question, h.expects, h.parameter, h.edge, h.choices) for h in holes]
+        said = f"Moved step {n} ({description}) {where}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _swap(self, edit: Edit, o: Outline, steps: list[tuple[int, Any]]) -> Reply:
+        by_number = {i.number: i.vertex for i in o.steps() if i.number}
+        a = resolve(read_reference(edit.ref), steps)
+        b = resolve(read_reference(edit.ref2), steps)
+        if len(a) != 1 or len(b) != 1 or a == b or a[0] not in by_number or b[0] not in by_number:
+            return Reply(f"Which two steps should I swap? {self._short_plan(o)}")
+        va, vb = by_number[a[0]], by_number[b[0]]
+        ca, cb = self.task.graph.vertices[va], self.task.graph.vertices[vb]
+        if not isinstance(ca, Do | DoUntil) or not isinstance(cb, Do | DoUntil):
+            return Reply("I can only swap two single actions.")
+        before = self.task.copy()
+        da, db = self._describe(va, o.numbers), self._describe(vb, o.numbers)
+        self.task.graph.vertices[va] = cb.model_copy(update={"then": ca.then}) if isinstance(cb, Do) else \
+            DoUntil(action=cb.action, until=cb.until, then=ca.then)
+        self.task.graph.vertices[vb] = ca.model_copy(update={"then": cb.then}) if isinstance(ca, Do) else \
+            DoUntil(action=ca.action, until=ca.until, then=cb.then)
+        if isinstance(cb, Do) and isinstance(ca, DoUntil):
+            self.task.graph.vertices[va] = Do(action=cb.action, then=ca.then)
+        if isinstance(ca, Do) and isinstance(cb, DoUntil):
+            self.task.graph.vertices[vb] = Do(action=ca.action, then=cb.then)
+        oa, ob = self.task.origin.get(va, ""), self.task.origin.get(vb, "")
+        self.task.origin[va], self.task.origin[vb] = ob, oa
+        said = f"Swapped step {a[0]} ({da}) and step {b[0]} ({db})."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _repeat(self, count: int) -> Reply:
+        """ "and again", "three more of those": the last instruction's steps, added again at the end."""
+        last = self.task.last
+        if last is None or not last.words:
+            return self._remind("There is nothing to repeat yet.")
+        if count > 50:
+            return Reply(f"{count} more times is more than I will add in one go; say a smaller number.")
+        if not self.task.open_end_reachable():
+            return Reply("The task never goes past its last step, so I can't add after it.")
+        saved = self._load(last.words) if last.words in self._saved_names() else None
+        before = self.task.copy()
+        added: list[int] = []
+        round_ids: list[int] = []
+        for _ in range(count):
+            if saved is not None:
+                ids = self.task.graph.splice_at_end(self.task.end, inline_fragment(saved))
+                round_ids = list(ids.values())
+                added += round_ids
+                continue
+            translation = _read(last.words, self.world)
+            built = fragment_of(translation)
+            if built is None:
+                return Reply("I can't repeat that.")
+            ids = self.task.graph.splice_at_end(self.task.end, built[0])
+            self.task.adopt(translation, ids, self.turns, last.words)
+            round_ids = [ids[v.id] for v in built[1].vertices if v.id in ids]
+            added += round_ids
+        self.task.last = Taught(last.words, round_ids, round_ids[0] if round_ids else self.task.end)
+        return self._said_added(added, before)
+
+    # -- session moves -----------------------------------------------------------------------------
+    def _undo(self) -> Reply:
+        if not self.history:
+            return self._remind("There is nothing to undo.")
+        change = self.history.pop()
+        self.task = change.before
+        self.pending = None
+        return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}."))
+
+    def _restart(self, text: str) -> Reply:
+        new = bool(re.search(r"\b(?:new|different|another|next|other|fresh|second)\b", text.lower()))
+        unsaved = not self.task.empty
+        self._push("started over" if not new else "started a new task")
+        self.task = Task()
+        self.pending = None
+        said = "Started a new task." if new else "Started over; the task is empty."
+        if unsaved:
+            said += " The one before was not saved; say \"undo\" to get it back."
+        return Reply(f"{said} What should I do first?")
+
+    def _finish(self) -> Reply:
+        if self.task.empty:
+            return self._remind("There is nothing to finish yet.")
+        hole = self.task.first_hole()
+        if hole is not None and hole.kind == "missing_else":
+            return self._else_nothing(hole, finish=True)
+        if hole is not None:
+            return Reply(f"Before we finish I need to know: {hole.question}")
+        question = self._checker_question()
+        if question is not None:
+            return question
+        before = self.task.copy()
+        self.task.finished = True
+        said = f"Done: that is the whole task ({_count_steps(self.task.size)})."
+        self._commit(said, before)
+        notes = self._checker_notes()
+        return Reply(f"{said}{notes} Say \"go\" to try it, or tell me more.", program=self.task.program_text())
+
+    def _checker_question(self, then: Callable[[], Reply] | None = None) -> Reply | None:
+        """The statics' warnings, put to the teacher as questions (a loop with no way out)."""
+        report = check(self.task.canonical()[0], turtlebot())
+        _, mapping = self.task.canonical()
+        back = {new: old for old, new in mapping.items()}
+        numbers = self._numbers().numbers
+        for d in report.warnings:
+            if d.code != "loop.never_ends" or d.message in self.task.confirmed:
+                continue
+            vertex = back.get(d.vertex or 0)
+            n = numbers.get(vertex or 0, d.vertex)
+            message = d.message
+
+            def yes(message: str = message) -> Reply:
+                self.task.confirmed.add(message)
+                return then() if then is not None else self._finish()
+
+            question = f"Step {n} repeats forever unless you tell me to stop — is that what you want?"
+            self.pending = Pending(question, [], on_yes=yes)
+            return Reply(question)
+        return None
+
+    def _checker_notes(self) -> str:
+        notes = []
+        numbers = self._numbers().numbers
+        for v, c in self.task.graph.vertices.items():
+            for call in _calls(c):
+                if call.name == "Asked" and call.args:
+                    notes.append(f"at step {numbers.get(v, '?')} I can't tell by myself whether "
+                                 f"{str(call.args[0]).rstrip('?')}, so I will ask you then")
+        return (" Note: " + "; ".join(notes) + ".") if notes else ""
+
     def _run(self) -> Reply:
-        program = self.final_program_text()
-        if program is None:
-            holes = self.open_holes(self.translation())
-            return Reply("There is nothing to run yet." if not self.state.segments else
-                         f"I can't run it yet: {holes[0].question if holes else 'the task is not complete'}")
+        if self.task.empty:
+            return Reply("There is nothing to run yet. What should I do?")
+        hole = self.task.first_hole()
+        if hole is not None:
+            return Reply(f"I can't run it yet: {hole.question}")
+        question = self._checker_question(then=self._run)
+        if question is not None:
+            return question
+        program = self.task.program_text()
         if self.runner is None:
             return Reply("There is no simulator here to run it in.")
         report = self.runner(program, self.replace_running_step)
@@ -439,34 +973,327 @@ class Session:
         replacement = re.sub(r"\s*\binstead\b\W*$", "", replacement, flags=re.IGNORECASE).strip(" ,.;:-—–")
         if not replacement:
             return None
-        owner = self._vertex_segments()
-        index = owner.get(vertex)
-        if index is None:
+        _, mapping = self.task.canonical()
+        back = {new: old for old, new in mapping.items()}
+        target = back.get(vertex)
+        if target is None or not isinstance(self.task.graph.vertices.get(target), Do | DoUntil):
             return None
-        self._push()
-        self.state.segments[index] = replacement
-        program = self.final_program_text()
+        translation = _read(replacement, self.world)
+        if translation.partial is None or translation.holes and any(h.kind != "next_step" for h in translation.holes):
+            return None
+        reply = self._replace_vertex(target, replacement, translation, verb="Replaced")
+        if self.final_program_text() is None:
+            self._undo()
+            return None
+        entry = self.task.last.entry if self.task.last is not None else None
+        _, mapping = self.task.canonical()
+        del reply
+        return self.task.program_text(), mapping.get(entry or 0, 1)
+
+    def _show(self) -> Reply:
+        if self.task.empty:
+            return Reply("There is no program yet.")
+        program = self.task.program_text()
+        return Reply(program, program=program)
+
+    # -- reading back ----------------------------------------------------------------------------
+    def _plan(self) -> str:
+        if self.task.empty:
+            return "There is no plan yet. What should I do first?"
+        return wording.read_back(self._numbers(), self.task.missing, self.task.else_open)
+
+    def _plan_line(self) -> str:
+        if self.task.empty:
+            return ""
+        o = self._numbers()
+        return f"So far: {wording.summary(o.items, o.numbers, self.task.missing)}."
+
+    def _short_plan(self, o: Outline) -> str:
+        steps = [i for i in o.steps() if i.number]
+        shown = steps[:12]
+        text = "; ".join(f"{i.number}. {wording.item_line(i, o.numbers, self.task.missing)}" for i in shown)
+        return f"The steps are: {text}{' …' if len(steps) > len(shown) else ''}."
+
+    def _abilities(self) -> str:
+        tasks = sorted(self._saved_names())
+        known = f" Tasks you taught me: {', '.join(tasks)}." if tasks else " You have not saved any tasks yet."
+        return (ABILITIES + known + " You can also say: undo, delete/change/insert a step, what's the plan, "
+                "show me the program, call this task NAME, that's all, go.")
+
+    def _smalltalk(self, text: str) -> Reply:
+        t = text.lower()
+        if re.search(r"\b(?:thank|thanks|cheers|ta|appreciate)\b", t):
+            return self._remind("You're welcome.")
+        if re.search(r"\b(?:hi|hello|hey|morning|afternoon|evening|howdy|yo)\b", t):
+            return self._remind("Hello!")
+        if re.search(r"\b(?:good|great|nice|well done|awesome|perfect|brilliant|cool|excellent)\b", t):
+            return self._remind("Thanks!")
+        return self._remind("OK.")
+
+    def _not_instruction(self, text: str, translation: Translation) -> Reply:
+        if text.rstrip().endswith("?"):
+            return self._remind("I can't answer questions about the world yet, only learn tasks.")
+        return self._remind("That is not an instruction I can follow, so I changed nothing. " + ABILITIES)
+
+    # -- saved tasks --------------------------------------------------------------------------------
+    def _task_file(self, name: str) -> Path:
+        slug = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "task"
+        return self.library / f"{slug}.ig"
+
+    def _name_of(self, path: Path) -> str:
+        meta = path.with_suffix(".json")
+        if meta.exists():
+            try:
+                return str(json.loads(meta.read_text(encoding="utf-8"))["name"])
+            except (ValueError, KeyError):
+                pass
+        return path.stem.replace("_", " ")
+
+    def _saved_names(self) -> dict[str, Path]:
+        if not self.library.exists():
+            return {}
+        return {self._name_of(p).lower(): p for p in self.library.glob("*.ig")}
+
+    def _mentioned_task(self, bare: str, saved: dict[str, Path]) -> str | None:
+        for name in sorted(saved, key=len, reverse=True):
+            if re.search(r"(?:^|\b)(?:the )?" + re.escape(name) + r"(?:\b|$)", bare):
+                return name
+        return None
+
+    def _save(self, name: str) -> Reply:
+        name = clean_name(name)
+        if not name:
+            self.pending = Pending("What should I call it?", [], on_yes=None)
+            self.pending.options = [Option("name", set(), None, lambda: Reply(""))]
+            self.pending = None
+            return Reply("What should I call it? Say: call this task NAME.")
+        if self.task.empty:
+            return Reply("There is nothing to save yet.")
+        hole = self.task.first_hole()
+        if hole is not None:
+            return Reply(f"I can't save it yet: {hole.question}")
+        program = self.task.program_text()
+        path = self._task_file(name)
+        steps = _count_steps(self.task.size)
+        if not self.replaying:
+            self.library.mkdir(parents=True, exist_ok=True)
+            path.write_text(program, encoding="utf-8")
+            path.with_suffix(".json").write_text(json.dumps({"name": name}), encoding="utf-8")
+        note = ""
+        ordinary = _read(name, self.world)
+        if ordinary.partial is not None and ordinary.status != "not_understood":
+            note = f" Note: {name!r} is also something I understand on its own; in a task it will now mean yours."
+        self._push(f"saved {name!r} and started a new task")
+        self.task = Task()
+        return Reply(f"Saved {name!r} ({steps}, {path}) and started a new task.{note} "
+                     f"Use it by name, for example: \"then do {name}\". What should I do first?")
+
+    def _load(self, name: str) -> Program | None:
+        path = self._saved_names().get(name.lower())
+        if path is None:
+            return None
+        try:
+            return parse(path.read_text(encoding="utf-8"))
+        except Exception:
+            return None
+
+    def _use(self, name: str, text: str) -> Reply:
+        program = self._load(name)
         if program is None:
-            self.state = self.undo_stack.pop()
-            return None
-        starts = [v for v, i in self._vertex_segments().items() if i == index]
-        return program, min(starts)
+            return Reply(f"I can't read the task {name!r} from the library.")
+        bare = strip(text)
+        m = re.search(r"(?:\bthe )?" + re.escape(name), bare)
+        head, tail = (bare[:m.start()], bare[m.end():]) if m else ("", "")
+        before_words = _content_words(head)
+        after_words = _content_words(tail)
+        if not self.task.open_end_reachable() and not self.task.empty:
+            return Reply("The task never goes past its last step, so I can't add after it.")
+        before = self.task.copy()
+        added: list[int] = []
+        for part in (before_words, None, after_words):
+            if part is None:
+                ids = self.task.graph.splice_at_end(self.task.end, inline_fragment(program))
+                for old, new in ids.items():
+                    self.task.origin[new] = name
+                    self.task.turn_of[new] = self.turns
+                added += list(ids.values())
+            elif part:
+                translation = _read(part, self.world)
+                built = fragment_of(translation)
+                if built is not None and translation.status != "not_understood":
+                    ids = self.task.graph.splice_at_end(self.task.end, built[0])
+                    self.task.adopt(translation, ids, self.turns, part)
+                    added += [ids[v.id] for v in built[1].vertices if v.id in ids]
+        self.task.last = Taught(name, added, added[0] if added else self.task.end)
+        self.task.finished = False
+        o = self._numbers()
+        where, steps = self._steps_line(added, o)
+        said = f"Using your task {name!r}: added {where}: {steps}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
+
+    def _query(self, name: str) -> Reply:
+        program = self._load(name)
+        if program is None:
+            return Reply(f"I don't have a task called {name!r}. " + self._abilities())
+        from interpreter.edit import Graph
+
+        graph = Graph.of(program)
+        ends = [v.id for v in program.vertices if isinstance(v.content, End)]
+        text = wording.read_back(outline(graph, ends[0] if len(ends) == 1 else None), lambda v: None,
+                                 lambda v: False)
+        return self._remind(f"{name!r} is:\n{text}\n")
+
+    def _landmark_in(self, text: str) -> str | None:
+        if self.world is None:
+            words = strip(text).removeprefix("the ")
+            return words or None
+        t = " " + " ".join(words_of(text)) + " "
+        best: tuple[int, str] | None = None
+        for lm in list(self.world.landmarks) + list(getattr(self.world, "doorways", [])):
+            names = [lm.name, *getattr(lm, "aliases", [])]
+            for n in names:
+                at = t.rfind(" " + n.lower() + " ")
+                if at >= 0 and (best is None or at > best[0]):
+                    best = (at, lm.name)
+        return best[1] if best else None
+
+    # -- the recording's view of the task ---------------------------------------------------------
+    def translation(self) -> Any:
+        """For the teaching view: an object with `.partial`, the task as a program."""
+        return _Partial(self.partial_program())
 
 
-def _step_number(ref: str) -> int | None:
-    """ "step 3", "3", "step three" → 3."""
-    from graphbuilder.numbers import ONES, ORDINALS
+@dataclass
+class _Partial:
+    partial: Program | None
 
-    words = ref.lower().replace("#", " ").split()
-    for w in words:
-        if w.isdigit():
-            return int(w)
-        if w in ONES and w != "oh":
-            return ONES[w]
-        if w in ORDINALS:
-            return ORDINALS[w]
+
+def _bind(f: Callable[[Edit, int], Reply], edit: Edit, vertex: int) -> Callable[[], Reply]:
+    return lambda: f(edit, vertex)
+
+
+def _read(words: str, world: Any) -> Translation:
+    return read_turn(words, world, whole_task=False)[0]
+
+
+def _graph_of(translation: Translation) -> Any:
+    from interpreter.edit import Graph
+
+    assert translation.partial is not None
+    return Graph.of(translation.partial)
+
+
+def _calls(content: Any) -> list[Any]:
+    out = []
+    for name in ("action", "until", "condition"):
+        call = getattr(content, name, None)
+        if call is not None:
+            out.append(call)
+    return out
+
+
+def _kinds(contents: Any) -> list[str]:
+    """The kinds of step (Move, Say, if …) in order, to tell a changed value from a changed step."""
+    out = []
+    for c in contents:
+        if isinstance(c, Do | DoUntil) and c.action.name == "Move":
+            out.append("turn" if _is_turn(Do(action=c.action, then=0)) else "move")
+        elif isinstance(c, Do | DoUntil):
+            out.append(c.action.name)
+        elif isinstance(c, If):
+            out.append("if")
+    return out
+
+
+def _is_turn(content: Do) -> bool:
+    a = content.action.args
+    return content.action.name == "Move" and len(a) == 5 and a[2] != 0 and a[0] == 0 and a[1] == 0
+
+
+def _flip(content: Any) -> str | None:
+    """The opposite direction of a turn or a move, in words."""
+    if not isinstance(content, Do | DoUntil) or content.action.name != "Move":
+        return None
+    dx, dy, dtheta = (float(x) for x in content.action.args[:3])  # type: ignore[arg-type]
+    if dtheta:
+        return "right" if dtheta > 0 else "left"
+    if dy:
+        return "right" if dy > 0 else "left"
+    if dx:
+        return "backwards" if dx > 0 else "forward"
     return None
 
 
-def _label(vertex: Any) -> str:
-    return str(vertex_label(vertex).split(": ", 1)[1])
+VERBISH = re.compile(r"\b(?:go|move|drive|turn|rotate|spin|take|snap|photograph|say|tell|announce|wait|pause|face|"
+                     r"head|back|reverse|come|return|navigate|stop|look|shout|greet|ask|hold|stay|walk|roll|"
+                     r"travel|proceed|continue|keep|get|grab|shoot|capture|sit|rest|point|pivot|veer|advance|"
+                     r"do|if|when|until|while|repeat|speak|yell|creep|inch|scoot|swing|hang|hook|make)\b")
+
+
+def _has_verb(words: str) -> bool:
+    return bool(VERBISH.search(words.lower()))
+
+
+def _content_words(text: str) -> str:
+    """What is left of an instruction around a saved task's name, if it is more than connectives."""
+    t = re.sub(r"\b(?:and|then|after that|afterwards|do|run|again|once more|please|the|routine|task|next|"
+               r"finally|also|one more time|with|by|finish|start|begin|followed by|go through|perform|execute)\b",
+               " ", text)
+    t = re.sub(r"[,.;!?]", " ", t).strip()
+    return text.strip(" ,.;") if t and _has_verb(text) else ""
+
+
+def _words_for_rereading(text: str) -> str:
+    return re.sub(r"^(?:and then|then|and|next|after that)\s+", "", text.strip(), flags=re.IGNORECASE)
+
+
+HEDGES = re.compile(r"\b(?:i guess|i think|i suppose|i reckon|maybe|perhaps|probably|roughly|approximately|about|"
+                    r"around|or so|ish|let's say|lets say|say|like|sorry|um+|uh+|er+m?|hmm+|just|please|thanks|"
+                    r"make it|how about|go with|i'd say|i would say|should be|it's|it is|i meant|i mean|"
+                    r"no|yeah|yes|ok|okay|well|so)\b", re.IGNORECASE)
+
+
+def _answer_words(text: str) -> str:
+    """An answer without hedges and politeness: "um about three meters I guess" → "three meters"."""
+    t = " ".join(text.replace("—", ",").replace("–", ",").split())
+    m = re.match(r"^(?P<new>.+?),? not (?:the )?[\w ]+$", t, flags=re.IGNORECASE)
+    if m:
+        t = m.group("new")
+    cleaned = HEDGES.sub(" ", t)
+    cleaned = re.sub(r"[,!?.]+", " ", cleaned)
+    return " ".join(cleaned.split())
+
+
+def _diff(verb: str, old: list[tuple[int, str]], new: list[tuple[int, str]]) -> str:
+    """ "Changed step 2: move forward 0.91 m → move forward 1.22 m." — only the steps that differ."""
+    i = 0
+    while i < min(len(old), len(new)) and old[i][1] == new[i][1]:
+        i += 1
+    j = 0
+    while j < min(len(old), len(new)) - i and old[-1 - j][1] == new[-1 - j][1]:
+        j += 1
+    o = old[i:len(old) - j] or old
+    n = new[i:len(new) - j] or new
+    number = (n[0][0] if n else 0) or (o[0][0] if o else 0)
+    return f"{verb} step {number}: {'; '.join(s for _, s in o)} → {'; '.join(s for _, s in n)}."
+
+
+def _end(text: str) -> str:
+    """A sentence's end: a full stop unless it already ends with a question ("— how far?")."""
+    return text if text.endswith(("?", ".", "!")) else text + "."
+
+
+def _count_steps(n: int) -> str:
+    return f"{n} step" + ("s" if n != 1 else "")
+
+
+def _first_sentence(text: str) -> str:
+    return text.split(". ")[0].rstrip(".") + "."
+
+
+def _lower(text: str) -> str:
+    return text[:1].lower() + text[1:]
+
+
+__all__ = ["Item", "Reference", "Reply", "Session"]

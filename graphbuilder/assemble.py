@@ -61,6 +61,7 @@ class Assembly:
     assumptions: list[str]
     step_entries: list[int] = field(default_factory=list)  # first vertex of each step, after renumbering
     sources: dict[int, str] = field(default_factory=dict)  # vertex id -> the words (normalised) it came from
+    gotos: dict[int, int | str | None] = field(default_factory=dict)  # goto vertex -> the step it was told to go to
 
 
 class _Builder:
@@ -233,9 +234,12 @@ class _Builder:
     # -- finishing -----------------------------------------------------------------------------
     def finish(self, entry: Any, steps: list[Step]) -> Assembly:
         resolved: dict[int, int] = {}
+        told: dict[int, int | str | None] = {}
         for label, v in self.vertices.items():
             if v.kind == "goto":
                 _, target, words = v.then
+                told[label] = target
+                self.sources[label] = words
                 index = len(steps) if target is None else (0 if target == "start" else
                                                            self._goto_index(label, target, words, steps))
                 resolved[label] = self.entries[index] if 0 <= index < len(self.entries) else self.end
@@ -270,7 +274,8 @@ class _Builder:
                         if label in reachable), key=lambda h: (PRIORITY[h.kind], h.vertex))
         entries = [mapping.get(e, 0) for e in self.entries]
         sources = {mapping[k]: v for k, v in self.sources.items() if k in reachable}
-        return Assembly(program, holes, self.assumptions, entries, sources)
+        gotos = {mapping[k]: v for k, v in told.items() if k in reachable}
+        return Assembly(program, holes, self.assumptions, entries, sources, gotos)
 
     def _goto_index(self, label: int, target: int | str, words: str, steps: list[Step]) -> int:
         if target == "previous":

@@ -36,6 +36,7 @@ class Translation(BaseModel):
     assumptions: tuple[str, ...] = ()
     normalised: str = ""  # the words after normalisation, for debugging and the chat
     sources: dict[int, str] = {}  # vertex id -> the normalised words of the clause it came from
+    gotos: dict[int, int | str | None] = {}  # goto vertex -> the step it was told to go to ("start", a number)
 
     @property
     def questions(self) -> list[str]:
@@ -50,10 +51,16 @@ class Translation(BaseModel):
                 "assumptions": list(self.assumptions)}
 
 
-def parse_utterance(text: str, world: Any = None) -> Any:
+def parse_utterance(text: str, world: Any = None, *, acts: bool = False) -> Any:
+    """The Doc of `text`; with `acts`, its `doc.cats` score each dialogue act (the chat's turns)."""
     nlp = load_pipeline()
     nlp.get_pipe("igl_landmarks").use_world(world)  # type: ignore[attr-defined]
-    return nlp(text)
+    doc = nlp(text, disable=[] if acts else ["igl_dialogue_act"])
+    if acts:
+        from .acts import act_scores
+
+        doc.cats = act_scores(doc)
+    return doc
 
 
 def translate(text: str, world: Any = None, *, whole_task: bool = True) -> Translation:
@@ -62,26 +69,32 @@ def translate(text: str, world: Any = None, *, whole_task: bool = True) -> Trans
     `whole_task=False` reads it as one turn of a dialogue: the holes then include what to do
     when an if's condition fails and what comes next.
     """
+    return read_turn(text, world, whole_task=whole_task)[0]
+
+
+def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
+              acts: bool = False) -> tuple[Translation, dict[str, float]]:
+    """`translate`, and with `acts` the dialogue-act scores of the same words, from one pass of the pipeline."""
     cleaned = "".join(ch if ch.isprintable() or ch in "\n\t" else " " for ch in text)
     if len(cleaned) > MAX_CHARS:
         return Translation(status="not_understood", program=None, partial=None,
                            assumptions=(f"that is {len(cleaned)} characters: too long for one instruction; "
-                                        "say it a step or a few at a time",))
+                                        "say it a step or a few at a time",)), {}
     if "P(" in cleaned and "V(" in cleaned:
         return Translation(status="not_understood", program=None, partial=None,
                            assumptions=("that looks like a program, not an instruction: "
-                                        "`igl check` and `igl run` take programs",))
-    doc = parse_utterance(cleaned, world)
+                                        "`igl check` and `igl run` take programs",)), {}
+    doc = parse_utterance(cleaned, world, acts=acts)
     reading = read_doc(doc, world)
     normalised = doc.text
     if not reading.steps:
-        return Translation(status="not_understood", program=None, partial=None, normalised=normalised)
+        return Translation(status="not_understood", program=None, partial=None, normalised=normalised), doc.cats
     built = assemble(reading, world, whole_task)
     assumptions = list(built.assumptions)
     for d in check(built.program, turtlebot()).diagnostics:
         assumptions.append(d.message)
     if built.holes:
         return Translation(status="needs_clarification", program=None, partial=built.program, holes=tuple(built.holes),
-                           assumptions=tuple(assumptions), normalised=normalised, sources=built.sources)
+                           assumptions=tuple(assumptions), normalised=normalised, sources=built.sources, gotos=built.gotos), doc.cats
     return Translation(status="complete", program=built.program, partial=built.program,
-                       assumptions=tuple(assumptions), normalised=normalised, sources=built.sources)
+                       assumptions=tuple(assumptions), normalised=normalised, sources=built.sources, gotos=built.gotos), doc.cats

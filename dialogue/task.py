@@ -1,0 +1,189 @@
+"""The task being taught: the instruction graph itself, with where each vertex came from and what is still open.
+
+This is the dialogue's state (Meriçli et al.: the graph is the state).  A turn's words are
+translated on their own and the fragment is spliced in where the task is open (`end`);
+an answer or a correction re-reads only the words of the step it belongs to and replaces
+that step.  Nothing re-reads the whole task, so a turn costs the same at step 5 and at
+step 500.  A `Task` is copied whole onto the undo stack (its contents are frozen, so a copy
+is a few dictionaries).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from graphbuilder.assemble import PRIORITY
+from graphbuilder.translate import Translation
+from interpreter.ast import Call, Content, Do, DoUntil, End, GoTo, If, Program
+from interpreter.edit import Fragment, Graph
+from interpreter.outline import Outline, outline
+from interpreter.printer import print_program, renumber, renumbering
+
+
+@dataclass(frozen=True)
+class Open:
+    """A question the task still has, at one of its vertices."""
+
+    vertex: int
+    kind: str  # the builder's hole kinds: missing_parameter, missing_else, unknown_landmark, unknown_verb, bad_step
+    question: str
+    expects: str
+    parameter: str | None = None
+    edge: str | None = None  # missing_else: the edge of the if that is its "otherwise" ("then" or "orelse")
+    choices: tuple[str, ...] = ()
+
+
+@dataclass
+class Taught:
+    """What one instruction turn added: its words (for a correction to re-read) and its vertices."""
+
+    words: str
+    vertices: list[int]
+    entry: int
+
+
+@dataclass
+class Task:
+    graph: Graph = field(default_factory=Graph.empty)
+    end: int = 1  # the task's open end: new steps go here
+    holes: list[Open] = field(default_factory=list)
+    origin: dict[int, str] = field(default_factory=dict)  # vertex → the words of the clause it came from
+    turn_of: dict[int, int] = field(default_factory=dict)  # vertex → the turn that made it
+    finished: bool = False
+    last: Taught | None = None
+    confirmed: set[str] = field(default_factory=set)  # checker questions the teacher has said yes to
+
+    def copy(self) -> Task:
+        return Task(self.graph.copy(), self.end, list(self.holes), dict(self.origin), dict(self.turn_of),
+                    self.finished, self.last, set(self.confirmed))
+
+    # -- reading ------------------------------------------------------------------------
+    @property
+    def size(self) -> int:
+        """How many steps: every vertex but the open end (the graph keeps nothing unreachable)."""
+        return len(self.graph.vertices) - (1 if self.end in self.graph.vertices else 0)
+
+    @property
+    def empty(self) -> bool:
+        return self.size == 0
+
+    def open_at(self, vertex: int) -> list[Open]:
+        return [h for h in self.holes if h.vertex == vertex]
+
+    def first_hole(self) -> Open | None:
+        return min(self.holes, key=lambda h: (PRIORITY.get(h.kind, 9), h.vertex), default=None)
+
+    def missing(self, vertex: int) -> str | None:
+        """What the step at `vertex` still lacks, for its description ("how far?")."""
+        for h in self.open_at(vertex):
+            if h.kind == "missing_parameter":
+                return h.parameter
+        return None
+
+    def else_open(self, vertex: int) -> bool:
+        return any(h.kind == "missing_else" for h in self.open_at(vertex))
+
+    def outline(self) -> Outline:
+        return outline(self.graph, self.end)
+
+    def open_end_reachable(self) -> bool:
+        return self.end in self.graph.reachable()
+
+    def program(self) -> Program:
+        return self.graph.program()
+
+    def canonical(self) -> tuple[Program, dict[int, int]]:
+        program = self.program()
+        return renumber(program), renumbering(program)
+
+    def program_text(self) -> str:
+        return print_program(self.canonical()[0])
+
+    # -- changing ---------------------------------------------------------------------------
+    def forget(self, vertices: set[int]) -> None:
+        """What the task knows about vertices that are gone."""
+        self.holes = [h for h in self.holes if h.vertex not in vertices]
+        for k in vertices:
+            self.origin.pop(k, None)
+            self.turn_of.pop(k, None)
+        if self.last is not None and any(k in vertices for k in self.last.vertices):
+            self.last = None
+
+    def adopt(self, translation: Translation, ids: dict[int, int], turn: int, words: str,
+              graph_before: Graph | None = None) -> None:
+        """The origin and the open questions of a fragment just added under `ids` (fragment id → task id)."""
+        for old, new in ids.items():
+            self.origin[new] = translation.sources.get(old, words)
+            self.turn_of[new] = turn
+        for h in translation.holes:
+            if h.kind == "next_step" or h.vertex not in ids:
+                continue
+            edge = None
+            if h.kind == "missing_else":
+                edge = otherwise_edge(self.graph, ids[h.vertex])
+            self.holes.append(Open(ids[h.vertex], h.kind, h.question, h.expects, h.parameter, edge, h.choices))
+
+
+def otherwise_edge(graph: Graph, vertex: int) -> str:
+    """The edge of an if that the teacher has not filled: the one that goes straight on to where the branches meet."""
+    content = graph.vertices[vertex]
+    assert isinstance(content, If)
+    if content.then == content.orelse:
+        return "orelse"
+    # the filled branch reaches the other edge's target (the join); the unfilled one is that target
+    return "orelse" if content.orelse in graph.reachable(content.then) else "then"
+
+
+def fragment_of(translation: Translation) -> tuple[Fragment, Program] | None:
+    """A turn's translation as a fragment: its `next step` end is the way out, into the task."""
+    program = translation.partial
+    if program is None:
+        return None
+    exit_vertex = next((h.vertex for h in translation.holes if h.kind == "next_step"), None)
+    return Fragment.of(program, exit_vertex), program
+
+
+def inline_fragment(program: Program) -> Fragment:
+    """A saved task as a fragment of another: each of its `end`s goes on with the task it is used in."""
+    ends = {v.id for v in program.vertices if isinstance(v.content, End)}
+    way_out = max(v.id for v in program.vertices) + 1
+    vertices: dict[int, Content] = {}
+    for v in program.vertices:
+        if v.id in ends:
+            continue
+        c = v.content
+        for e in ends:
+            from interpreter.edit import retarget
+
+            c = retarget(c, e, way_out)
+        vertices[v.id] = c
+    start = program.start.id if program.start.id not in ends else way_out
+    return Fragment(vertices, start, way_out)
+
+
+def calls_of(content: Content) -> list[Call]:
+    if isinstance(content, Do):
+        return [content.action]
+    if isinstance(content, DoUntil):
+        return [content.action, content.until]
+    if isinstance(content, If):
+        return [content.condition]
+    return []
+
+
+def with_argument(content: Content, old: str, new: str) -> Content:
+    """The content with a string argument `old` (say, an unknown landmark) made `new`."""
+    def swap(call: Call) -> Call:
+        args = tuple(new if isinstance(a, str) and a.lower() == old.lower() else a for a in call.args)
+        return call.model_copy(update={"args": args})
+
+    if isinstance(content, Do):
+        return content.model_copy(update={"action": swap(content.action)})
+    if isinstance(content, DoUntil):
+        return content.model_copy(update={"action": swap(content.action), "until": swap(content.until)})
+    if isinstance(content, If):
+        return content.model_copy(update={"condition": swap(content.condition)})
+    return content
+
+
+__all__ = ["GoTo", "Open", "Taught", "Task", "fragment_of", "inline_fragment", "otherwise_edge", "with_argument"]

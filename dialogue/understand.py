@@ -1,0 +1,228 @@
+"""What a turn is, as language: the dialogue act and its arguments (which step, what new words, where).
+
+Rasa's split, kept small: this module reads a turn (the classifier's scores from the
+pipeline, and rules over the words for what a classifier cannot give: the step a phrase
+points at, the new step, before or after); `session.py` holds the task and decides.  The
+rules read the *shape* of a turn ("VERB REF for NEW", "before REF, NEW", "NEW, not OLD"),
+not lists of whole sentences, so a rewording with other words in the slots still reads.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+# Acts that change the task: below this confidence, with no rule to back it, the chat asks first.
+DESTRUCTIVE = {"undo", "delete", "replace", "insert", "move", "restart", "correct"}
+SURE = 0.6
+
+LEADING = re.compile(r"^(?:(?:uh+|um+|uhm|er+m?|hmm+|mm+|ok(?:ay)?|so|well|right(?=,)|alright|all right|hey|oh|like|"
+                     r"yeah|please|robot|and|now|just|then|can you|could you|would you|will you|"
+                     r"could you please|can you please|i want you to|i'd like you to|i need you to|let's|"
+                     r"go ahead and|ok so|okay so)\b[\s,]*)+")
+TRAILING = re.compile(r"(?:[\s,]*\b(?:please|thanks|thank you|cheers|ta|mate|for me|if you can|if you could|"
+                      r"if you don't mind|would you|ok|okay|then)\b)+[\s.!?]*$|[\s.!?]+$")
+POSITION = r"(?P<pos>before|after|ahead of|in front of|prior to|following|right after|right before|just after|" \
+           r"just before|between)"
+NUMBER_WORDS = {"once": 1, "twice": 2, "thrice": 3, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+                "seven": 7, "eight": 8, "nine": 9, "ten": 10, "a couple": 2, "couple": 2, "a few": 3}
+NOTHING = re.compile(r"^(?:no+|nope|nah|nothing|none|no thanks|nothing at all|nothing special|nothing else|"
+                     r"just (?:carry on|continue|go on|keep going|move on|skip it)|carry on|continue|keep going|"
+                     r"go on|move on|skip(?: it| that)?|never ?mind|do nothing|don't do anything|nothing,? just .*|"
+                     r"nah,? .*|no,? (?:just )?(?:carry on|continue|keep going|nothing).*|"
+                     r"(?:just )?(?:carry|go) on (?:as (?:normal|usual|before)|with the (?:rest|task))|"
+                     r"(?:just )?ignore (?:it|that)|leave it|nothing (?:then|really|needed)|as (?:normal|usual))$")
+
+
+def strip(text: str) -> str:
+    """The turn without leading fillers and trailing politeness: "uh could you delete step 2 please" → "delete step 2"."""
+    t = " ".join(text.lower().replace("’", "'").replace("‘", "'").replace("—", ",").replace("–", ",").split())
+    t = t.strip(" .!?")
+    for _ in range(3):
+        t2 = TRAILING.sub("", LEADING.sub("", t)).strip(" ,.!?")
+        if t2 == t:
+            break
+        t = t2
+    return t
+
+
+def means_nothing(text: str) -> bool:
+    return bool(NOTHING.match(strip(text).removeprefix("um ").strip()))
+
+
+@dataclass
+class Edit:
+    """A step edit by reference, as read from the words."""
+
+    verb: str  # delete, replace, insert, move
+    ref: str  # the phrase that names the step
+    new: str = ""  # the new step's words (replace, insert)
+    position: str = ""  # before, after, start, end (insert, move)
+    ref2: str = ""  # the step the position is relative to (move)
+
+
+@dataclass
+class Reading:
+    act: str
+    score: float
+    scores: dict[str, float] = field(default_factory=dict)
+    edit: Edit | None = None
+    payload: str = ""  # a correction's new words, an answer's words
+    name: str = ""  # save / use / query: the task's name
+    count: int = 0  # repeat: how many more times
+
+    def runner_up(self) -> tuple[str, float]:
+        ranked = sorted(self.scores.items(), key=lambda kv: -kv[1])
+        return ranked[1] if len(ranked) > 1 else ("", 0.0)
+
+
+# -- the shapes of edits ------------------------------------------------------------------
+DELETE = re.compile(r"^(?:(?:please )?(?:delete|remove|drop|lose|ditch|cut(?: out)?|scrap|scratch|skip|erase|"
+                    r"get rid of|take out|throw out|bin|nix|strike|omit|leave out|kill|forget about|axe|cancel|"
+                    r"take away|rm|del)|no need for|we don't need|don't need|i don't want|forget|"
+                    r"there's no need for|you can skip|you can drop|you can lose|no more) (?P<ref>.+)$")
+REPLACE = [
+    re.compile(r"^(?:swap|replace|change|switch|exchange|substitute|turn|trade|sub) (?P<ref>.+?) (?:out )?"
+               r"(?:for|with|to|into|by|so it's|so that it's|so it is) (?P<new>.+)$"),
+    re.compile(r"^instead of (?P<ref>.+?)[, ]+(?:(?:can you|could you|please|i want you to|you should|just) )*"
+               r"(?P<new>.+)$"),
+    re.compile(r"^(?P<new>.+?),? instead of (?P<ref>.+)$"),
+    re.compile(r"^make (?P<ref>.+?) (?:into )?(?P<new>(?:a|an) .+|left|right|longer|shorter|.+ one|\d.*|"
+               r"(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty|forty|fifty|sixty|ninety)\b.*)$"),
+    re.compile(r"^(?P<ref>(?:step|number) \w+|the (?:first|second|third|fourth|fifth|last|\w+th) .+?) should be "
+               r"(?P<new>.+)$"),
+    re.compile(r"^(?P<ref>.+?) should (?:really )?be (?P<new>.+?) instead$"),
+]
+INSERT = [
+    re.compile(r"^(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|do|i want|have) "
+               r"(?P<new>.+?) " + POSITION + r" (?P<ref>.+)$"),
+    re.compile(r"^(?:and )?" + POSITION + r" (?P<rest>.+)$"),
+    re.compile(r"^(?:at the (?P<start>start|beginning|very start|very beginning)|(?P<first>first of all)),? "
+               r"(?:(?:add|insert|put) )?(?P<new>.+)$"),
+]
+MOVE = [
+    re.compile(r"^(?:move|put|shift|bring|place|push|pull|do) (?P<ref>.+?) "
+               r"(?P<pos>to the end|to the start|to the beginning|at the end|at the start|at the beginning|to the front|"
+               r"to the back|first|last|up front|before|after|ahead of|in front of|right after|right before|"
+               r"to before|to after)(?: (?P<ref2>.+))?$"),
+    re.compile(r"^(?P<ref>.+?) should (?:come|go|be|happen) (?P<pos>before|after|first|last|at the end|at the start|"
+               r"at the beginning)(?: (?P<ref2>.+))?$"),
+    re.compile(r"^swap (?:the order of )?(?P<ref>.+?) and (?P<ref2>.+?)(?: around| over| round)?$"),
+]
+SAVE = [
+    re.compile(r"^(?:please )?(?:call|name) (?:this|it|that|the task)(?: task| one| routine| job| whole thing)? "
+               r"(?:as )?(?P<name>.+)$"),
+    re.compile(r"^(?:save|store|remember|keep|file) (?:this|it|that|the task)(?: task| one| routine| job)?"
+               r"(?: (?:as|under|with the name|by the name))? (?P<name>.+)$"),
+    re.compile(r"^(?:let's |we'll |i'll )?(?:call|name) (?:this|it|that)(?: one| task)? (?P<name>.+)$"),
+    re.compile(r"^(?:this|that|it) (?:task )?(?:is|will be|shall be) (?:called|named|known as) (?P<name>.+)$"),
+    re.compile(r"^(?:the )?name (?:of (?:this|it|the task) )?(?:is|it) (?P<name>.+)$"),
+    re.compile(r"^(?:save|store) (?:as|under) (?P<name>.+)$"),
+]
+SAVE_BARE = re.compile(r"^(?:save|store|remember|keep) (?:this|it|that|the task)(?: task| one| for later| please)*$|"
+                       r"^save$")
+QUERY = re.compile(r"^(?:what(?:'s| is| was| does| did)|whats|remind me (?:what|of)|tell me (?:what|about)|"
+                   r"describe|explain|what's in|what is in|show me what|how does|how do you do) (?P<name>.+?)"
+                   r"(?: (?:is|do|does|involve|involves|contain|contains|again|do again))?$")
+REPEAT = re.compile(r"(?:^|\b)(?:again|once more|one more time|same again|repeat|x ?\d+|\d+ ?x|more times?|"
+                    r"more of (?:those|that|them|it)|twice more|another (?:one|time|go|round))\b")
+
+
+def _count(text: str) -> int:
+    """How many more times a repeat asks for: "again" 1, "three more of those" 3, "repeat that four times" 3."""
+    t = f" {text} "
+    number = None
+    for m in re.finditer(r"\b(\d+|once|twice|thrice|one|two|three|four|five|six|seven|eight|nine|ten|a couple|"
+                         r"couple|a few)\b", t):
+        number = int(m.group(1)) if m.group(1).isdigit() else NUMBER_WORDS[m.group(1)]
+        word = m.group(1)
+        after = t[m.end():m.end() + 12]
+        if re.match(r"\s*more|\s*extra|\s*additional", after) or word in ("once", "twice", "thrice") and "more" in t:
+            return number
+        if re.match(r"\s*(?:times|time|x)\b", after) or re.search(r"x\s*" + re.escape(word) + r"\b", t) or \
+                word in ("twice", "thrice"):
+            return max(number - 1, 1) if "again" not in t else number
+    return number or 1
+
+
+def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
+    """The act the words' shape shows (or ""), with the edit, the payload, a name and a count."""
+    t = strip(text)
+    for pattern in SAVE:
+        m = pattern.match(t)
+        if m:
+            return "save", None, "", clean_name(m.group("name")), 0
+    if SAVE_BARE.match(t):
+        return "save", None, "", "", 0
+    for pattern in MOVE:
+        m = pattern.match(t)
+        if m:
+            pos = m.groupdict().get("pos") or "swap"
+            return "move", Edit("move", m.group("ref"), position=_position(pos), ref2=(m.group("ref2") or "")), "", "", 0
+    m = DELETE.match(t)
+    if m:
+        return "delete", Edit("delete", m.group("ref")), "", "", 0
+    for pattern in REPLACE:
+        m = pattern.match(t)
+        if m:
+            return "replace", Edit("replace", m.group("ref"), new=m.group("new")), "", "", 0
+    for i, pattern in enumerate(INSERT):
+        m = pattern.match(t)
+        if not m:
+            continue
+        if i == 0:
+            return "insert", Edit("insert", m.group("ref"), new=m.group("new"), position=_position(m.group("pos"))), \
+                "", "", 0
+        if i == 1:  # "before the photo(,) face north": where the reference ends is found against the task
+            return "insert", Edit("insert", m.group("rest"), position=_position(m.group("pos"))), "", "", 0
+        return "insert", Edit("insert", "", new=m.group("new"), position="start"), "", "", 0
+    return "", None, "", "", 0
+
+
+def _position(pos: str) -> str:
+    pos = pos.replace("right ", "").replace("just ", "").replace("to ", "", 1) if pos.startswith(("right", "just", "to b", "to a")) else pos
+    if pos in ("before", "ahead of", "in front of", "prior to"):
+        return "before"
+    if pos in ("after", "following"):
+        return "after"
+    if pos in ("between",):
+        return "between"
+    if pos in ("to the end", "at the end", "last", "to the back"):
+        return "end"
+    if pos in ("to the start", "to the beginning", "at the start", "at the beginning", "first", "to the front",
+               "up front"):
+        return "start"
+    return pos
+
+
+def clean_name(name: str) -> str:
+    name = name.strip(" .!?\"'“”‘’")
+    name = re.sub(r"^(?:the task |task |the routine |routine )", "", name)
+    name = TRAILING.sub("", name).strip(" .!?\"'“”‘’,")
+    return name.removeprefix("the ") if len(name.split()) > 1 else name
+
+
+CORRECTION_START = re.compile(r"^(?:no+[, ]+)+|^(?:nope|nah|actually|sorry|oops|whoops|wait|hmm+|correction|"
+                              r"my bad|scratch that|rather|i meant|i mean|i said|no i meant|no i mean|make (?:it|that)|"
+                              r"change (?:it|that) to|not that)\b[, ]*")
+
+
+def correction_payload(text: str) -> str:
+    """The new words of a correction: "no no, the blue cone" → "the blue cone"; "four feet, not three" → "four feet"."""
+    t = " ".join(text.lower().replace("—", ",").replace("–", ",").split()).strip(" .!?")
+    t = LEADING.sub("", t)
+    for _ in range(4):
+        t2 = CORRECTION_START.sub("", t).strip(" ,")
+        t2 = LEADING.sub("", t2).strip(" ,")
+        if t2 == t:
+            break
+        t = t2
+    m = re.match(r"^not (?P<old>.+?),? (?:but )?(?P<new>.+)$", t)
+    if m:
+        t = m.group("new")
+    m = re.match(r"^(?P<new>.+?),? not (?:the )?(?P<old>[\w ]+)$", t)
+    if m:
+        t = m.group("new")
+    t = re.sub(r"[, ]+(?:instead|sorry|please|then|i meant|i mean|rather)$", "", t).strip(" ,")
+    t = re.sub(r"^(?:i meant|i mean|it should be|it's|make it|make that|should be|it was meant to be)\s+", "", t)
+    return t.strip(" ,.")

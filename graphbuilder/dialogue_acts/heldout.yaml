@@ -1,0 +1,330 @@
+- {text: "two meters", act: answer}
+- {text: "left", act: answer}
+- {text: "umm the lab i think", act: answer}
+- {text: "about 3 ft", act: answer}
+- {text: "5 seconds", act: answer}
+- {text: "lunch is served", act: answer}
+- {text: "north", act: answer}
+- {text: "nothing, just carry on", act: answer}
+- {text: "the storeroom please", act: answer}
+- {text: "half a metre", act: answer}
+- {text: "a minute", act: answer}
+- {text: "until you reach the crate", act: answer}
+- {text: "east", act: answer}
+- {text: "er, the charging dock", act: answer}
+- {text: "10 ft", act: answer}
+- {text: "no, left", act: correct}
+- {text: "four feet, not three", act: correct}
+- {text: "actually make it ten feet", act: correct}
+- {text: "sorry i meant the kitchen not the lab", act: correct}
+- {text: "nah, right not left", act: correct}
+- {text: "wait, 2 metres rather than 1", act: correct}
+- {text: "oops, the blue cone, not the red one", act: correct}
+- {text: "make that 20 seconds instead", act: correct}
+- {text: "no no, turn around, not left", act: correct}
+- {text: "I meant south", act: correct}
+- {text: "actually go to the storeroom instead", act: correct}
+- {text: "err that should be 45 degrees", act: correct}
+- {text: "not hello, say good afternoon", act: correct}
+- {text: "correction: back up, don't go forward", act: correct}
+- {text: "hmm, a bit less, like half a meter", act: correct}
+- {text: "delete step 2", act: delete}
+- {text: "get rid of the photo", act: delete}
+- {text: "remove the third step please", act: delete}
+- {text: "lose the left turn", act: delete}
+- {text: "drop the last one", act: delete}
+- {text: "can you take out the wait", act: delete}
+- {text: "erase step four", act: delete}
+- {text: "bin the bit where you say hello", act: delete}
+- {text: "I don't need the trip to the kitchen anymore, remove it", act: delete}
+- {text: "cut step 1", act: delete}
+- {text: "ditch the second turn", act: delete}
+- {text: "remove the part about the storeroom", act: delete}
+- {text: "scrap step 3", act: delete}
+- {text: "take the pause out", act: delete}
+- {text: "delete the one where you face north", act: delete}
+- {text: "that's it", act: finish}
+- {text: "that's all", act: finish}
+- {text: "done", act: finish}
+- {text: "we're finished", act: finish}
+- {text: "nothing else, that's the whole task", act: finish}
+- {text: "I think that's everything", act: finish}
+- {text: "all done!", act: finish}
+- {text: "that'll do", act: finish}
+- {text: "end of task", act: finish}
+- {text: "no more steps", act: finish}
+- {text: "ok that's the lot", act: finish}
+- {text: "finished teaching", act: finish}
+- {text: "yep that's the whole thing, you're done", act: finish}
+- {text: "and... that's it, task complete", act: finish}
+- {text: "stop there, that's the end", act: finish}
+- {text: "help", act: help}
+- {text: "what can you do?", act: help}
+- {text: "what are you capable of", act: help}
+- {text: "i'm stuck, what can I say", act: help}
+- {text: "what commands do you understand", act: help}
+- {text: "how does this work", act: help}
+- {text: "what kinds of things can I teach you", act: help}
+- {text: "help me out here", act: help}
+- {text: "options?", act: help}
+- {text: "can you list what you know how to do", act: help}
+- {text: "what actions are there", act: help}
+- {text: "um how do i use this", act: help}
+- {text: "?", act: help}
+- {text: "what can i ask you to do", act: help}
+- {text: "any tips?", act: help}
+- {text: "before step 2, wait 3 seconds", act: insert}
+- {text: "after the photo, say done", act: insert}
+- {text: "add a pause between steps 2 and 3", act: insert}
+- {text: "stick a photo in after step 1", act: insert}
+- {text: "put \"excuse me\" before you go into the lab", act: insert}
+- {text: "right before the left turn, back up a foot", act: insert}
+- {text: "insert a wait of 10 s after step 4", act: insert}
+- {text: "squeeze in a turn around after you reach the kitchen", act: insert}
+- {text: "at the very start, face north", act: insert}
+- {text: "just before the last step, take a picture", act: insert}
+- {text: "between the hallway bit and the photo, wait 2 seconds", act: insert}
+- {text: "add go to the charging dock after step 3", act: insert}
+- {text: "pop a 'hello' in front of step 1", act: insert}
+- {text: "after the second step could you also snap a pic", act: insert}
+- {text: "in front of the wait, turn right", act: insert}
+- {text: "go to the kitchen and grab a pic of the coffee machine", act: instruction}
+- {text: "ok so first head over to the lab, then say hi to whoever's there", act: instruction}
+- {text: "drive forward till you see the red cone", act: instruction}
+- {text: "if you spot the barista say good morning, otherwise wait 5 seconds", act: instruction}
+- {text: "turn left 45 degrees please", act: instruction}
+- {text: "could you back up about two feet", act: instruction}
+- {text: "keep going straight until you get to the storeroom", act: instruction}
+- {text: "face west and then take a photo", act: instruction}
+- {text: "pause for ten secs", act: instruction}
+- {text: "make your way over to the charging dock", act: instruction}
+- {text: "scoot sideways to the right 1 metre", act: instruction}
+- {text: "roll forward until you're about to bump into something", act: instruction}
+- {text: "if the door is open go into the hallway", act: instruction}
+- {text: "say \"coffee's ready\" and then turn around", act: instruction}
+- {text: "spin left until you can see the blue cone, then snap a photo of it", act: instruction}
+- {text: "move step 3 to the start", act: move}
+- {text: "put the photo before the turn", act: move}
+- {text: "move the wait to the end", act: move}
+- {text: "can you shift step 2 after step 4", act: move}
+- {text: "swap the order of steps 1 and 2", act: move}
+- {text: "do the photo first, then the rest", act: move}
+- {text: "the hello should come after you get to the kitchen, move it", act: move}
+- {text: "bump step five up to be first", act: move}
+- {text: "push the left turn to the end", act: move}
+- {text: "move the say step to just before the lab", act: move}
+- {text: "relocate step 4 before step 2", act: move}
+- {text: "shift the pause so it happens last", act: move}
+- {text: "take the photo step and put it after step 3", act: move}
+- {text: "i want the storeroom trip to happen before the kitchen one", act: move}
+- {text: "drag step 2 down to after step 3", act: move}
+- {text: "no", act: "no"}
+- {text: "nope", act: "no"}
+- {text: "nah", act: "no"}
+- {text: "no thanks", act: "no"}
+- {text: "n", act: "no"}
+- {text: "not really", act: "no"}
+- {text: "no way", act: "no"}
+- {text: "negative", act: "no"}
+- {text: "don't", act: "no"}
+- {text: "nope, leave it", act: "no"}
+- {text: "no it's fine", act: "no"}
+- {text: "I don't think so", act: "no"}
+- {text: "absolutely not", act: "no"}
+- {text: "nah leave it as is", act: "no"}
+- {text: "no, don't do that", act: "no"}
+- {text: "the kitchen is down the hall", act: not_instruction}
+- {text: "there's a crate in the storeroom", act: not_instruction}
+- {text: "the red cone", act: not_instruction}
+- {text: "asdf jkl", act: not_instruction}
+- {text: "is the coffee machine working?", act: not_instruction}
+- {text: "the barista looks busy today", act: not_instruction}
+- {text: "what colour is the cone?", act: not_instruction}
+- {text: "hard hats and a shovel", act: not_instruction}
+- {text: "my boss is in the office", act: not_instruction}
+- {text: "why is the door always shut", act: not_instruction}
+- {text: "the water bottle is on the desk", act: not_instruction}
+- {text: "where is the charging dock?", act: not_instruction}
+- {text: "lab door", act: not_instruction}
+- {text: "it's raining outside", act: not_instruction}
+- {text: "qwertyuiop", act: not_instruction}
+- {text: "what's the mail round?", act: query_task}
+- {text: "what does coffee run do", act: query_task}
+- {text: "remind me what lab sweep is", act: query_task}
+- {text: "what's in morning check again?", act: query_task}
+- {text: "what steps are in dock return", act: query_task}
+- {text: "tell me about hallway patrol", act: query_task}
+- {text: "what did we put in cone hunt", act: query_task}
+- {text: "how does fetch water go", act: query_task}
+- {text: "what is storeroom check", act: query_task}
+- {text: "describe greet barista", act: query_task}
+- {text: "what was kitchen loop", act: query_task}
+- {text: "show me what hard hat inspection does", act: query_task}
+- {text: "can you read back the door watch task", act: query_task}
+- {text: "whats security round", act: query_task}
+- {text: "what's involved in tea trolley?", act: query_task}
+- {text: "read it back to me", act: readback}
+- {text: "what have we got so far?", act: readback}
+- {text: "can you tell me the steps", act: readback}
+- {text: "recap pls", act: readback}
+- {text: "what's the task look like now", act: readback}
+- {text: "list the steps", act: readback}
+- {text: "say back what you have", act: readback}
+- {text: "go over the steps", act: readback}
+- {text: "remind me what the plan is", act: readback}
+- {text: "summarise the task", act: readback}
+- {text: "read back", act: readback}
+- {text: "what are you going to do, step by step?", act: readback}
+- {text: "run through the steps for me", act: readback}
+- {text: "describe the task so far", act: readback}
+- {text: "what did I teach you?", act: readback}
+- {text: "and again", act: repeat}
+- {text: "again", act: repeat}
+- {text: "do that twice more", act: repeat}
+- {text: "repeat that", act: repeat}
+- {text: "same again", act: repeat}
+- {text: "once more", act: repeat}
+- {text: "do it again 4 times", act: repeat}
+- {text: "repeat the last step", act: repeat}
+- {text: "and one more time", act: repeat}
+- {text: "again please, two more times", act: repeat}
+- {text: "copy that step again", act: repeat}
+- {text: "ditto", act: repeat}
+- {text: "do those last two steps again", act: repeat}
+- {text: "one more of those", act: repeat}
+- {text: "repeat that three times", act: repeat}
+- {text: "change step 3 to go to the lab", act: replace}
+- {text: "replace the photo with a 5 second wait", act: replace}
+- {text: "make the first turn a left one", act: replace}
+- {text: "instead of the hello in step 2, say good morning", act: replace}
+- {text: "step 1 should be go to the office instead", act: replace}
+- {text: "swap the wait for a photo", act: replace}
+- {text: "can you change the left turn into turning around", act: replace}
+- {text: "replace step four with: face east", act: replace}
+- {text: "turn the kitchen step into a trip to the storeroom", act: replace}
+- {text: "the last step should say bye instead of taking a picture", act: replace}
+- {text: "rather than waiting in step 5, drive forward 2 feet", act: replace}
+- {text: "switch out the bit where you go to the lab for the hallway", act: replace}
+- {text: "change the 3 foot move to 6 feet", act: replace}
+- {text: "for step 2 do a 90 degree right turn instead", act: replace}
+- {text: "swap the first photo out for saying cheese", act: replace}
+- {text: "start over", act: restart}
+- {text: "let's start again from scratch", act: restart}
+- {text: "new task", act: restart}
+- {text: "wipe everything and begin again", act: restart}
+- {text: "ok forget all of it, fresh start", act: restart}
+- {text: "can we start a different task", act: restart}
+- {text: "reset", act: restart}
+- {text: "I want to teach you something else now", act: restart}
+- {text: "begin again pls", act: restart}
+- {text: "clear the whole thing", act: restart}
+- {text: "let's do a new one", act: restart}
+- {text: "start afresh", act: restart}
+- {text: "from the top, everything's wrong", act: restart}
+- {text: "strat over", act: restart}
+- {text: "scrap the whole task and start again", act: restart}
+- {text: "run it", act: run}
+- {text: "ok try it now", act: run}
+- {text: "go ahead and do it", act: run}
+- {text: "execute", act: run}
+- {text: "let's see it in action", act: run}
+- {text: "give it a go", act: run}
+- {text: "can you run the task now please", act: run}
+- {text: "test it out", act: run}
+- {text: "run what we've got", act: run}
+- {text: "do it now", act: run}
+- {text: "kick it off", act: run}
+- {text: "let's try a run", act: run}
+- {text: "go for it, run the program", act: run}
+- {text: "perform it now", act: run}
+- {text: "try running that", act: run}
+- {text: "save it", act: save}
+- {text: "call this mail round", act: save}
+- {text: "name it coffee run", act: save}
+- {text: "save this as morning check", act: save}
+- {text: "let's call the task lab sweep", act: save}
+- {text: "store this one as dock return", act: save}
+- {text: "save as hallway patrol", act: save}
+- {text: "name this task 'cone hunt'", act: save}
+- {text: "remember this as fetch water", act: save}
+- {text: "save the task please", act: save}
+- {text: "call it storeroom check", act: save}
+- {text: "this one's called greet barista", act: save}
+- {text: "save under the name kitchen loop", act: save}
+- {text: "keep this as hard hat inspection", act: save}
+- {text: "label it door watch", act: save}
+- {text: "show me the code", act: show}
+- {text: "show the program", act: show}
+- {text: "can I see the IGL", act: show}
+- {text: "print the program", act: show}
+- {text: "display the raw program text", act: show}
+- {text: "let me see the source", act: show}
+- {text: "what does the code look like", act: show}
+- {text: "dump the program", act: show}
+- {text: "show the igl please", act: show}
+- {text: "give me the program text", act: show}
+- {text: "code?", act: show}
+- {text: "output the program", act: show}
+- {text: "I'd like to see the actual program", act: show}
+- {text: "show the graph code", act: show}
+- {text: "view code", act: show}
+- {text: "thanks!", act: smalltalk}
+- {text: "cheers mate", act: smalltalk}
+- {text: "good morning robot", act: smalltalk}
+- {text: "hi there", act: smalltalk}
+- {text: "you're doing great", act: smalltalk}
+- {text: "nice one", act: smalltalk}
+- {text: "how's your day going?", act: smalltalk}
+- {text: "thank you so much", act: smalltalk}
+- {text: "lol nice", act: smalltalk}
+- {text: "awesome job", act: smalltalk}
+- {text: "hello", act: smalltalk}
+- {text: "brilliant, ta", act: smalltalk}
+- {text: "good robot", act: smalltalk}
+- {text: "bye for now", act: smalltalk}
+- {text: "you're a star", act: smalltalk}
+- {text: "undo", act: undo}
+- {text: "undo that pls", act: undo}
+- {text: "take that back", act: undo}
+- {text: "ctrl z lol", act: undo}
+- {text: "revert the last change", act: undo}
+- {text: "oops, undo the last thing", act: undo}
+- {text: "forget what I just said", act: undo}
+- {text: "cancel that", act: undo}
+- {text: "scratch that", act: undo}
+- {text: "no wait, reverse that change", act: undo}
+- {text: "can you undo what you just did", act: undo}
+- {text: "put it back how it was", act: undo}
+- {text: "let's pretend I didn't say that", act: undo}
+- {text: "whoops, didn't mean that, undo", act: undo}
+- {text: "unod", act: undo}
+- {text: "then do the mail round", act: use_task}
+- {text: "do the coffee run", act: use_task}
+- {text: "now run lab sweep", act: use_task}
+- {text: "after that, do morning check", act: use_task}
+- {text: "include dock return at the end", act: use_task}
+- {text: "do the hallway patrol next", act: use_task}
+- {text: "use the cone hunt task", act: use_task}
+- {text: "then the fetch water task", act: use_task}
+- {text: "go do your storeroom check", act: use_task}
+- {text: "add greet barista", act: use_task}
+- {text: "next, perform the hard hat inspection", act: use_task}
+- {text: "do door watch", act: use_task}
+- {text: "same as the security round", act: use_task}
+- {text: "then do what we called tea trolley", act: use_task}
+- {text: "and finish with the evening lockup", act: use_task}
+- {text: "yes", act: "yes"}
+- {text: "yeah", act: "yes"}
+- {text: "yep", act: "yes"}
+- {text: "sure", act: "yes"}
+- {text: "yup", act: "yes"}
+- {text: "correct", act: "yes"}
+- {text: "that's right", act: "yes"}
+- {text: "absolutely", act: "yes"}
+- {text: "ok yes", act: "yes"}
+- {text: "y", act: "yes"}
+- {text: "yes please", act: "yes"}
+- {text: "affirmative", act: "yes"}
+- {text: "uh huh", act: "yes"}
+- {text: "sounds good", act: "yes"}
+- {text: "definitely", act: "yes"}

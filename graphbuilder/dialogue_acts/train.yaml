@@ -1,0 +1,1014 @@
+- {text: "two metres", act: answer}
+- {text: "3 feet", act: answer}
+- {text: "like five feet maybe", act: answer}
+- {text: "about a metre i think", act: answer}
+- {text: "half a meter", act: answer}
+- {text: "left", act: answer}
+- {text: "right please", act: answer}
+- {text: "to the right", act: answer}
+- {text: "um left i guess", act: answer}
+- {text: "north", act: answer}
+- {text: "facing east", act: answer}
+- {text: "south", act: answer}
+- {text: "west i think", act: answer}
+- {text: "the kitchen", act: answer}
+- {text: "the lab i suppose", act: answer}
+- {text: "storeroom", act: answer}
+- {text: "the office please", act: answer}
+- {text: "hallway", act: answer}
+- {text: "ten seconds", act: answer}
+- {text: "5 s", act: answer}
+- {text: "a couple of seconds", act: answer}
+- {text: "about thirty seconds", act: answer}
+- {text: "one minute", act: answer}
+- {text: "hello there", act: answer}
+- {text: "good morning everyone", act: answer}
+- {text: "just \"hi\"", act: answer}
+- {text: "the coffee is ready", act: answer}
+- {text: "welcome to the lab", act: answer}
+- {text: "nothing", act: answer}
+- {text: "nothing, just carry on", act: answer}
+- {text: "just keep going", act: answer}
+- {text: "do nothing", act: answer}
+- {text: "nah nothing, continue as normal", act: answer}
+- {text: "until you see the crate", act: answer}
+- {text: "till you reach the door", act: answer}
+- {text: "until you bump into something", act: answer}
+- {text: "90 degrees", act: answer}
+- {text: "45", act: answer}
+- {text: "like 180", act: answer}
+- {text: "4 ft", act: answer}
+- {text: "2.5 m", act: answer}
+- {text: "er the office, no sorry, the lab", act: answer}
+- {text: "just ignore it and keep going", act: answer}
+- {text: "three", act: answer}
+- {text: "erm maybe twenty seconds", act: answer}
+- {text: "oh, um, eight feet", act: answer}
+- {text: "go on to the next step", act: answer}
+- {text: "the storeroom, not the hallway", act: answer}
+- {text: "uhh a foot or so", act: answer}
+- {text: "\"sorry, coming through\"", act: answer}
+- {text: "no, right", act: correct}
+- {text: "no left not right", act: correct}
+- {text: "three metres not two", act: correct}
+- {text: "actually make it five feet", act: correct}
+- {text: "no no, the blue cone", act: correct}
+- {text: "wait, i meant the kitchen", act: correct}
+- {text: "sorry I meant the storeroom", act: correct}
+- {text: "not the office, the lab", act: correct}
+- {text: "actually 45 degrees", act: correct}
+- {text: "oops, I meant turn right", act: correct}
+- {text: "no, I said ten seconds", act: correct}
+- {text: "make that 4 m", act: correct}
+- {text: "correction: face south", act: correct}
+- {text: "actually say good afternoon instead", act: correct}
+- {text: "hmm no, it should be 2 feet", act: correct}
+- {text: "not north, east", act: correct}
+- {text: "no wait, I meant the red cone", act: correct}
+- {text: "should've said left sorry", act: correct}
+- {text: "err no, 20 seconds", act: correct}
+- {text: "actually, make it the charging dock", act: correct}
+- {text: "no i mean backwards", act: correct}
+- {text: "that's wrong, it should be the hallway", act: correct}
+- {text: "not feet, metres", act: correct}
+- {text: "oh sorry, I meant take a photo, not say cheese", act: correct}
+- {text: "actually no, wait 3 seconds instead of turning", act: correct}
+- {text: "no the other way", act: correct}
+- {text: "make it a bit further, like 6 feet", act: correct}
+- {text: "um, not the crate, the water bottle", act: correct}
+- {text: "wrong way, turn left", act: correct}
+- {text: "it's 90 degrees, not 45", act: correct}
+- {text: "no, say \"hi\" not \"hello\"", act: correct}
+- {text: "nope, the lab door", act: correct}
+- {text: "sorry my mistake, it was the office", act: correct}
+- {text: "actually, go right", act: correct}
+- {text: "correction - 3 ft", act: correct}
+- {text: "hmm I meant half a metre", act: correct}
+- {text: "no not that cone, the blue one", act: correct}
+- {text: "should be five seconds not fifteen", act: correct}
+- {text: "actually make that a full 180", act: correct}
+- {text: "I said west not east", act: correct}
+- {text: "no, forwards, not back", act: correct}
+- {text: "actually, change that to 8 feet", act: correct}
+- {text: "wait no, until you see the barista", act: correct}
+- {text: "ah no, should be the kitchen door", act: correct}
+- {text: "sry, i ment the storeroom", act: correct}
+- {text: "no, a bit less, two feet", act: correct}
+- {text: "delete step 3", act: delete}
+- {text: "del 2", act: delete}
+- {text: "remove step four", act: delete}
+- {text: "lose the picture", act: delete}
+- {text: "get rid of the wait", act: delete}
+- {text: "drop the second turn", act: delete}
+- {text: "take out the bit where you say hello", act: delete}
+- {text: "skip the kitchen part", act: delete}
+- {text: "scrap step 5", act: delete}
+- {text: "remove the last step", act: delete}
+- {text: "don't bother with the photo", act: delete}
+- {text: "cut the pause", act: delete}
+- {text: "no need to go to the lab, remove it", act: delete}
+- {text: "delete the first turn", act: delete}
+- {text: "can you remove the part about the crate", act: delete}
+- {text: "please delete the \"say hi\" step", act: delete}
+- {text: "ditch the turn around", act: delete}
+- {text: "remove the 3 second wait", act: delete}
+- {text: "you can leave out the picture", act: delete}
+- {text: "strike step 1", act: delete}
+- {text: "get rid of the left turn", act: delete}
+- {text: "take the hallway out", act: delete}
+- {text: "drop step two", act: delete}
+- {text: "axe the waiting", act: delete}
+- {text: "I don't want the photo anymore", act: delete}
+- {text: "erase step 6", act: delete}
+- {text: "rm step 3", act: delete}
+- {text: "lose the bit where you face north", act: delete}
+- {text: "omit the second photo", act: delete}
+- {text: "cut step 4 please", act: delete}
+- {text: "could you delete the move forward", act: delete}
+- {text: "delete the if", act: delete}
+- {text: "remove the whole if part", act: delete}
+- {text: "forget about going to the office, take that step out", act: delete}
+- {text: "no more waiting, remove it", act: delete}
+- {text: "delete the last one", act: delete}
+- {text: "take away the turn right", act: delete}
+- {text: "um get rid of step three please", act: delete}
+- {text: "bin the photo", act: delete}
+- {text: "scrap the reversing bit", act: delete}
+- {text: "delete the step where you go to the storeroom", act: delete}
+- {text: "the second say can go", act: delete}
+- {text: "the photo isn't needed, take it out", act: delete}
+- {text: "delte step 2", act: delete}
+- {text: "just delete number 2", act: delete}
+- {text: "remove the bit about the barista", act: delete}
+- {text: "that's it", act: finish}
+- {text: "done", act: finish}
+- {text: "that's all", act: finish}
+- {text: "that'll be everything", act: finish}
+- {text: "and then you're all finished", act: finish}
+- {text: "nothing more to add", act: finish}
+- {text: "we're done here", act: finish}
+- {text: "that's the whole task", act: finish}
+- {text: "ok that's everything", act: finish}
+- {text: "and that's it", act: finish}
+- {text: "finished", act: finish}
+- {text: "the end", act: finish}
+- {text: "all done", act: finish}
+- {text: "thats all for now", act: finish}
+- {text: "yep that's the task", act: finish}
+- {text: "then stop", act: finish}
+- {text: "and then you're done", act: finish}
+- {text: "that's the lot", act: finish}
+- {text: "that completes it", act: finish}
+- {text: "end of task", act: finish}
+- {text: "that's all I need", act: finish}
+- {text: "nothing else", act: finish}
+- {text: "and that's the end", act: finish}
+- {text: "i think that's everything", act: finish}
+- {text: "that should be it", act: finish}
+- {text: "that's all folks", act: finish}
+- {text: "task complete", act: finish}
+- {text: "we're finished", act: finish}
+- {text: "ok done teaching", act: finish}
+- {text: "that'll do", act: finish}
+- {text: "no more steps", act: finish}
+- {text: "end there", act: finish}
+- {text: "that's it, thanks", act: finish}
+- {text: "that wraps it up", act: finish}
+- {text: "and after that you're done", act: finish}
+- {text: "and then that's it", act: finish}
+- {text: "finito", act: finish}
+- {text: "that is the complete task", act: finish}
+- {text: "i'm done", act: finish}
+- {text: "that's all there is", act: finish}
+- {text: "job done, that's everything", act: finish}
+- {text: "nothing after that", act: finish}
+- {text: "and stop there", act: finish}
+- {text: "thats the whole thing", act: finish}
+- {text: "ok we're good, that's all", act: finish}
+- {text: "what can you do", act: help}
+- {text: "help", act: help}
+- {text: "what are my options here", act: help}
+- {text: "how does this thing work", act: help}
+- {text: "what do you understand?", act: help}
+- {text: "help me", act: help}
+- {text: "what commands do you know", act: help}
+- {text: "what can i ask you", act: help}
+- {text: "show me what you can do", act: help}
+- {text: "how do i use this", act: help}
+- {text: "what are you able to do", act: help}
+- {text: "what sort of things can you do", act: help}
+- {text: "?", act: help}
+- {text: "i'm stuck, help", act: help}
+- {text: "what can i tell you to do", act: help}
+- {text: "how do i teach you something", act: help}
+- {text: "what actions do you know", act: help}
+- {text: "what kind of instructions work", act: help}
+- {text: "can you list your abilities", act: help}
+- {text: "what are you capable of", act: help}
+- {text: "what verbs do you know", act: help}
+- {text: "what do i say", act: help}
+- {text: "how does teaching work", act: help}
+- {text: "instructions?", act: help}
+- {text: "what's possible", act: help}
+- {text: "um what can you actually do", act: help}
+- {text: "what moves do you know", act: help}
+- {text: "what should i type", act: help}
+- {text: "what can you understand", act: help}
+- {text: "give me some help", act: help}
+- {text: "any tips", act: help}
+- {text: "help please", act: help}
+- {text: "how do i start", act: help}
+- {text: "what do you support", act: help}
+- {text: "can you explain how to use you", act: help}
+- {text: "what are the commands", act: help}
+- {text: "how do i talk to you", act: help}
+- {text: "i don't know what to say", act: help}
+- {text: "what sorts of steps can you do", act: help}
+- {text: "manual", act: help}
+- {text: "what are you good at", act: help}
+- {text: "what else can you do", act: help}
+- {text: "list what you can do", act: help}
+- {text: "could you tell me what you're able to do", act: help}
+- {text: "tell me your skills", act: help}
+- {text: "hlep", act: help}
+- {text: "insert a wait after step 1", act: insert}
+- {text: "before step 2, take a photo", act: insert}
+- {text: "just ahead of the turn, say ready", act: insert}
+- {text: "add a pause in between the two turns", act: insert}
+- {text: "right after going to the lab, say hiya", act: insert}
+- {text: "put a left turn before step 3", act: insert}
+- {text: "after the photo, wait 2 seconds", act: insert}
+- {text: "before you go to the kitchen, face north", act: insert}
+- {text: "stick a photo in after step 4", act: insert}
+- {text: "add a step before step 1: say starting", act: insert}
+- {text: "between step 2 and 3, turn around", act: insert}
+- {text: "squeeze in a wait before the photo", act: insert}
+- {text: "after the second turn, snap a pic", act: insert}
+- {text: "before going to the office, say bye", act: insert}
+- {text: "just before the wait, turn right", act: insert}
+- {text: "can you add a photo after the lab step", act: insert}
+- {text: "insert say hello at the start", act: insert}
+- {text: "at the very beginning, face east", act: insert}
+- {text: "prior to step 5, move forward 1 metre", act: insert}
+- {text: "after step three add wait ten seconds", act: insert}
+- {text: "right after the storeroom step, take a picture", act: insert}
+- {text: "add a turn left after the first move", act: insert}
+- {text: "before the photo could you wait 3 seconds", act: insert}
+- {text: "insert a right turn between the photo and the wait", act: insert}
+- {text: "pop a wait in before step 2", act: insert}
+- {text: "after the hello, take a photo", act: insert}
+- {text: "before the turn around, say turning", act: insert}
+- {text: "add go to the hallway before step 4", act: insert}
+- {text: "after step 1 i want you to say hi", act: insert}
+- {text: "put a pause right after the photo", act: insert}
+- {text: "add a 5 second wait in between steps 3 and 4", act: insert}
+- {text: "ins wait after 2", act: insert}
+- {text: "before you back up, say beep beep", act: insert}
+- {text: "after going to the charging dock, wait a minute", act: insert}
+- {text: "slot in a photo before the last step", act: insert}
+- {text: "add a step after step 2 to turn left 45 degrees", act: insert}
+- {text: "between the two photos, turn right", act: insert}
+- {text: "right before step 3 please face south", act: insert}
+- {text: "could you insert a photo just after step 6", act: insert}
+- {text: "after the kitchen bit, say done", act: insert}
+- {text: "prior to taking the photo, wait 2 s", act: insert}
+- {text: "in front of step 1, add a turn around", act: insert}
+- {text: "after the left turn, go forward 2 feet", act: insert}
+- {text: "just after you say hi, take a pic", act: insert}
+- {text: "before step 4 add a step where you reverse 3 feet", act: insert}
+- {text: "uh go forward two metres", act: instruction}
+- {text: "drive ahead 3 feet please", act: instruction}
+- {text: "turn right 45 degrees", act: instruction}
+- {text: "okay so first head to the kitchen", act: instruction}
+- {text: "could you go to the lab and take a photo", act: instruction}
+- {text: "snap a pic", act: instruction}
+- {text: "say good morning to the barista", act: instruction}
+- {text: "wait for ten seconds then turn around", act: instruction}
+- {text: "if you see the red cone turn left otherwise turn right", act: instruction}
+- {text: "keep driving until you hit the wall", act: instruction}
+- {text: "go forward until you see the crate", act: instruction}
+- {text: "face south", act: instruction}
+- {text: "back up two feet", act: instruction}
+- {text: "reverse a metre", act: instruction}
+- {text: "move left 1 m", act: instruction}
+- {text: "slide to the right half a meter", act: instruction}
+- {text: "head over to the storeroom", act: instruction}
+- {text: "take a picture of the hard hats", act: instruction}
+- {text: "tell the barista thanks for the coffee", act: instruction}
+- {text: "pause for 5 s", act: instruction}
+- {text: "first go to the office, then say hello", act: instruction}
+- {text: "drive until you reach the charging dock", act: instruction}
+- {text: "if the door is open go through to the hallway", act: instruction}
+- {text: "spin round", act: instruction}
+- {text: "turn left 90 degrees and move forward 4 feet", act: instruction}
+- {text: "go to the coffee machine", act: instruction}
+- {text: "would you mind heading over to the blue cone", act: instruction}
+- {text: "um drive forward until you're near the door", act: instruction}
+- {text: "if you spot the water bottle take a photo", act: instruction}
+- {text: "next, go to the hallway", act: instruction}
+- {text: "then wait 3 seconds", act: instruction}
+- {text: "after that turn right", act: instruction}
+- {text: "now face west and say ready", act: instruction}
+- {text: "move forward 6 ft", act: instruction}
+- {text: "go fwd 2m", act: instruction}
+- {text: "tunr left", act: instruction}
+- {text: "drive 10 feet forward then take a pic", act: instruction}
+- {text: "if nobody's at the coffee machine, say nobody is here", act: instruction}
+- {text: "first thing, go find the shovel", act: instruction}
+- {text: "say \"all clear\"", act: instruction}
+- {text: "please could you go and check the lab door", act: instruction}
+- {text: "head back to the charging dock", act: instruction}
+- {text: "turn 30 degrees to the left", act: instruction}
+- {text: "go straight till you see the barista", act: instruction}
+- {text: "announce that lunch is ready", act: instruction}
+- {text: "if you see the shovel say found it, else keep going", act: instruction}
+- {text: "travel 1.5 metres forwards", act: instruction}
+- {text: "ok so go into the kitchen, grab a photo and then come back to the office", act: instruction}
+- {text: "do a little dance", act: instruction}
+- {text: "when you get there, hang about for 20 seconds", act: instruction}
+- {text: "face east then drive until something's in the way", act: instruction}
+- {text: "move the picture to the end", act: move}
+- {text: "put step 3 ahead of step 1", act: move}
+- {text: "do the left turn first", act: move}
+- {text: "the pause should come after the photo", act: move}
+- {text: "move step 2 to after step 4", act: move}
+- {text: "shift the photo to the start", act: move}
+- {text: "swap steps 1 and 2 round", act: move}
+- {text: "move the hello to the beginning", act: move}
+- {text: "put the wait at the end", act: move}
+- {text: "do the photo last", act: move}
+- {text: "can you move step 5 up to the front", act: move}
+- {text: "take the photo before the turn instead", act: move}
+- {text: "move the turn right so it's after the wait", act: move}
+- {text: "put the kitchen trip first", act: move}
+- {text: "the photo should be before going to the lab", act: move}
+- {text: "move step 4 before step 2", act: move}
+- {text: "say hello first, then the rest", act: move}
+- {text: "shift step 3 down one", act: move}
+- {text: "move the last step to the start", act: move}
+- {text: "reorder: photo goes after the wait", act: move}
+- {text: "put step 1 at the end", act: move}
+- {text: "bump the pause up to first", act: move}
+- {text: "the turn should come right after step 1", act: move}
+- {text: "can the saying hi happen after the photo", act: move}
+- {text: "move the wait up before the turn", act: move}
+- {text: "relocate step 6 to after step 2", act: move}
+- {text: "let's do the storeroom bit before the office bit", act: move}
+- {text: "face north at the very end instead", act: move}
+- {text: "put the second photo before the first turn", act: move}
+- {text: "mv step 2 after step 5", act: move}
+- {text: "move the waiting bit to just before the photo", act: move}
+- {text: "do step 3 before step 2", act: move}
+- {text: "I'd like the photo to happen first", act: move}
+- {text: "push the turn to the end", act: move}
+- {text: "move step 2 up one", act: move}
+- {text: "make the hallway trip the last thing", act: move}
+- {text: "the goodbye should go at the end", act: move}
+- {text: "the wait should be the first thing you do", act: move}
+- {text: "move the photo down to after the kitchen", act: move}
+- {text: "do the lab part before the kitchen part", act: move}
+- {text: "put the turning around after the photo", act: move}
+- {text: "shift step four to position two", act: move}
+- {text: "step 3 goes first", act: move}
+- {text: "could you move the turn left so it comes before the wait", act: move}
+- {text: "do the say bit after the wait instead", act: move}
+- {text: "moev the photo to the front", act: move}
+- {text: "no", act: "no"}
+- {text: "nope", act: "no"}
+- {text: "nah", act: "no"}
+- {text: "not really", act: "no"}
+- {text: "no thanks", act: "no"}
+- {text: "no way", act: "no"}
+- {text: "nah mate", act: "no"}
+- {text: "n", act: "no"}
+- {text: "negative", act: "no"}
+- {text: "no, don't", act: "no"}
+- {text: "nope, not that", act: "no"}
+- {text: "don't", act: "no"}
+- {text: "no thank you", act: "no"}
+- {text: "definitely not", act: "no"}
+- {text: "no no", act: "no"}
+- {text: "not at all", act: "no"}
+- {text: "nah i'm good", act: "no"}
+- {text: "please don't", act: "no"}
+- {text: "nop", act: "no"}
+- {text: "noo", act: "no"}
+- {text: "hmm no", act: "no"}
+- {text: "no, leave it", act: "no"}
+- {text: "uh no", act: "no"}
+- {text: "not that one", act: "no"}
+- {text: "no, that's wrong", act: "no"}
+- {text: "i don't think so", act: "no"}
+- {text: "wrong", act: "no"}
+- {text: "nah don't bother", act: "no"}
+- {text: "no, keep it", act: "no"}
+- {text: "that's not right", act: "no"}
+- {text: "nope nope", act: "no"}
+- {text: "absolutely not", act: "no"}
+- {text: "not quite", act: "no"}
+- {text: "no, never mind", act: "no"}
+- {text: "of course not", act: "no"}
+- {text: "nay", act: "no"}
+- {text: "no, not what i meant", act: "no"}
+- {text: "nah not really", act: "no"}
+- {text: "no don't do that", act: "no"}
+- {text: "no.", act: "no"}
+- {text: "nooo", act: "no"}
+- {text: "certainly not", act: "no"}
+- {text: "no sorry", act: "no"}
+- {text: "nah, leave it as it is", act: "no"}
+- {text: "there's a cone next to the door", act: not_instruction}
+- {text: "is the kitchen far away?", act: not_instruction}
+- {text: "the hallway on the left side", act: not_instruction}
+- {text: "asdfgh", act: not_instruction}
+- {text: "i wonder if it'll rain later", act: not_instruction}
+- {text: "the barista seems really busy today", act: not_instruction}
+- {text: "the kitchen is next to the lab", act: not_instruction}
+- {text: "qwerty", act: not_instruction}
+- {text: "why is the floor wet", act: not_instruction}
+- {text: "do you like coffee?", act: not_instruction}
+- {text: "the crate is heavy", act: not_instruction}
+- {text: "my boss is in the office", act: not_instruction}
+- {text: "how far is the storeroom?", act: not_instruction}
+- {text: "the water bottle on the table", act: not_instruction}
+- {text: "hmm", act: not_instruction}
+- {text: "blue cone near the shovel", act: not_instruction}
+- {text: "it's cold in here", act: not_instruction}
+- {text: "is the door open?", act: not_instruction}
+- {text: "the coffee machine is broken again", act: not_instruction}
+- {text: "jjjjj", act: not_instruction}
+- {text: "where is the charging dock?", act: not_instruction}
+- {text: "the lab smells funny", act: not_instruction}
+- {text: "the hard hats are kept in the storeroom", act: not_instruction}
+- {text: "lorem ipsum", act: not_instruction}
+- {text: "a big red crate", act: not_instruction}
+- {text: "can you see the barista?", act: not_instruction}
+- {text: "the office door is locked", act: not_instruction}
+- {text: "what time is it", act: not_instruction}
+- {text: "my cat would love you", act: not_instruction}
+- {text: "purple elephants", act: not_instruction}
+- {text: "is the shovel heavy?", act: not_instruction}
+- {text: "someone left a water bottle in the hallway", act: not_instruction}
+- {text: "the shovel by the wall", act: not_instruction}
+- {text: "i had a long day", act: not_instruction}
+- {text: "the lights are off in the lab", act: not_instruction}
+- {text: "do robots dream", act: not_instruction}
+- {text: "blah blah", act: not_instruction}
+- {text: "the meeting starts at noon", act: not_instruction}
+- {text: "there are two cones over here", act: not_instruction}
+- {text: "what's the weather like", act: not_instruction}
+- {text: "sdfkjh sdf", act: not_instruction}
+- {text: "the floor is slippery near the kitchen", act: not_instruction}
+- {text: "is the barista a robot too?", act: not_instruction}
+- {text: "the hallway is really long", act: not_instruction}
+- {text: "my coffee's gone cold", act: not_instruction}
+- {text: "zzzz", act: not_instruction}
+- {text: "a cup of tea with two sugars", act: not_instruction}
+- {text: "what is the patrol?", act: query_task}
+- {text: "what does the mail round do", act: query_task}
+- {text: "remind me what coffee run is", act: query_task}
+- {text: "what's in kitchen tour", act: query_task}
+- {text: "what's lab sweep", act: query_task}
+- {text: "what does the hallway loop involve", act: query_task}
+- {text: "tell me about crate hunt", act: query_task}
+- {text: "what was the greeting task again", act: query_task}
+- {text: "describe the office round", act: query_task}
+- {text: "what's the evening patrol?", act: query_task}
+- {text: "whats in photo tour", act: query_task}
+- {text: "what steps are in dock return", act: query_task}
+- {text: "explain night watch", act: query_task}
+- {text: "what did security sweep do again", act: query_task}
+- {text: "what is storeroom check", act: query_task}
+- {text: "remind me what's in the lunch run", act: query_task}
+- {text: "how does visitor welcome go", act: query_task}
+- {text: "what's the cone check", act: query_task}
+- {text: "read me the lab check", act: query_task}
+- {text: "what is tidy up?", act: query_task}
+- {text: "what does door check consist of", act: query_task}
+- {text: "read back morning greeting", act: query_task}
+- {text: "what happens in coffee delivery", act: query_task}
+- {text: "what was hard hat check", act: query_task}
+- {text: "what's the kitchen run made of", act: query_task}
+- {text: "what does the loop do", act: query_task}
+- {text: "what's bottle finder again", act: query_task}
+- {text: "what's fetch coffee", act: query_task}
+- {text: "what is perimeter", act: query_task}
+- {text: "what's in survey", act: query_task}
+- {text: "what's the usual again?", act: query_task}
+- {text: "what's the big tour", act: query_task}
+- {text: "tell me what routine alpha does", act: query_task}
+- {text: "what does the mail loop do", act: query_task}
+- {text: "remind me of quick look", act: query_task}
+- {text: "what is shovel check exactly", act: query_task}
+- {text: "what was in the hallway patrol", act: query_task}
+- {text: "what's barista greeting", act: query_task}
+- {text: "dock dance, what's that", act: query_task}
+- {text: "what does snapshot involve", act: query_task}
+- {text: "go over roundabout for me", act: query_task}
+- {text: "what's lab tour", act: query_task}
+- {text: "what's patrol do again", act: query_task}
+- {text: "what's the mail round, remind me", act: query_task}
+- {text: "what did I put in coffee check", act: query_task}
+- {text: "waht is bottle run", act: query_task}
+- {text: "what's the plan then", act: readback}
+- {text: "read it back to me please", act: readback}
+- {text: "what have we got", act: readback}
+- {text: "remind me what you're going to do", act: readback}
+- {text: "can you go over the steps", act: readback}
+- {text: "what are the steps", act: readback}
+- {text: "list the steps", act: readback}
+- {text: "tell me the task", act: readback}
+- {text: "read back please", act: readback}
+- {text: "summarise what you've got", act: readback}
+- {text: "what do you have so far", act: readback}
+- {text: "recap please", act: readback}
+- {text: "where are we up to", act: readback}
+- {text: "repeat the steps back to me", act: readback}
+- {text: "what will you do", act: readback}
+- {text: "say the plan back", act: readback}
+- {text: "what does the task look like so far", act: readback}
+- {text: "run me through the steps", act: readback}
+- {text: "talk me through it", act: readback}
+- {text: "list everything you've got", act: readback}
+- {text: "what steps do you have", act: readback}
+- {text: "read me the task", act: readback}
+- {text: "what did I teach you so far", act: readback}
+- {text: "summary?", act: readback}
+- {text: "describe the task", act: readback}
+- {text: "walk me through the plan", act: readback}
+- {text: "remind me of the steps", act: readback}
+- {text: "what's step 3 again", act: readback}
+- {text: "how does it look so far", act: readback}
+- {text: "what's the current task", act: readback}
+- {text: "readback", act: readback}
+- {text: "tell me what you're going to do", act: readback}
+- {text: "so what's the order", act: readback}
+- {text: "can I hear the steps", act: readback}
+- {text: "what have you got", act: readback}
+- {text: "give me a summary", act: readback}
+- {text: "read out the steps", act: readback}
+- {text: "let me hear it back", act: readback}
+- {text: "what's on the list", act: readback}
+- {text: "what have I told you so far", act: readback}
+- {text: "could you list what you'll do", act: readback}
+- {text: "in words, what will you do", act: readback}
+- {text: "what's the sequence", act: readback}
+- {text: "remind me where we are", act: readback}
+- {text: "raed it back", act: readback}
+- {text: "summarize the task for me", act: readback}
+- {text: "and again", act: repeat}
+- {text: "once more pls", act: repeat}
+- {text: "four more of those", act: repeat}
+- {text: "repeat that three times", act: repeat}
+- {text: "do that one again", act: repeat}
+- {text: "same again please", act: repeat}
+- {text: "x3", act: repeat}
+- {text: "again", act: repeat}
+- {text: "repeat", act: repeat}
+- {text: "one more time", act: repeat}
+- {text: "do it twice more", act: repeat}
+- {text: "repeat the last step", act: repeat}
+- {text: "and repeat that 4 times", act: repeat}
+- {text: "another one", act: repeat}
+- {text: "same thing again", act: repeat}
+- {text: "copy that step again", act: repeat}
+- {text: "do those two again", act: repeat}
+- {text: "again please", act: repeat}
+- {text: "two more", act: repeat}
+- {text: "repeat those last steps", act: repeat}
+- {text: "x2", act: repeat}
+- {text: "and once more", act: repeat}
+- {text: "do that three times", act: repeat}
+- {text: "keep repeating that five times", act: repeat}
+- {text: "and the same again", act: repeat}
+- {text: "repeat it", act: repeat}
+- {text: "another of those please", act: repeat}
+- {text: "one more of that", act: repeat}
+- {text: "ditto", act: repeat}
+- {text: "again, same thing", act: repeat}
+- {text: "same again twice", act: repeat}
+- {text: "again x2", act: repeat}
+- {text: "and do it again", act: repeat}
+- {text: "duplicate that step", act: repeat}
+- {text: "repeat the last two steps", act: repeat}
+- {text: "do that once more", act: repeat}
+- {text: "then again", act: repeat}
+- {text: "and then repeat that", act: repeat}
+- {text: "and that again", act: repeat}
+- {text: "2 more times", act: repeat}
+- {text: "again again", act: repeat}
+- {text: "and another", act: repeat}
+- {text: "same as before, again", act: repeat}
+- {text: "yeah do that again", act: repeat}
+- {text: "that again, one more time", act: repeat}
+- {text: "rpeat that", act: repeat}
+- {text: "swap step 2 for a left turn", act: replace}
+- {text: "change step 3 to snap a photo", act: replace}
+- {text: "instead of the picture, say cheese", act: replace}
+- {text: "make the first turn a right one", act: replace}
+- {text: "replace the pause with a right turn", act: replace}
+- {text: "replace step 1 with go to the kitchen", act: replace}
+- {text: "change the photo to a 5 second wait", act: replace}
+- {text: "instead of going to the lab, go to the office", act: replace}
+- {text: "rather than turning left, back up 2 feet", act: replace}
+- {text: "make step 4 say goodbye", act: replace}
+- {text: "swap the pause for a photo", act: replace}
+- {text: "step 2 should be turn around instead", act: replace}
+- {text: "can you change the last step to face north", act: replace}
+- {text: "switch the first move to a turn", act: replace}
+- {text: "change the hello to a photo", act: replace}
+- {text: "sub step 3 for waiting 10 seconds", act: replace}
+- {text: "replace the turn around with turn left", act: replace}
+- {text: "instead of waiting, take a picture", act: replace}
+- {text: "turn step five into go to the hallway", act: replace}
+- {text: "replace number 2 with say hi", act: replace}
+- {text: "make the first step go to the storeroom", act: replace}
+- {text: "swap out the photo for say done", act: replace}
+- {text: "instead of step 3, drive until you see the crate", act: replace}
+- {text: "change step 1 into moving forward 3 metres", act: replace}
+- {text: "in place of the wait, turn right 45 degrees", act: replace}
+- {text: "exchange the second photo for a wait", act: replace}
+- {text: "make the wait a photo instead", act: replace}
+- {text: "replace the say step with wait 2 seconds", act: replace}
+- {text: "can step 2 be a left turn instead", act: replace}
+- {text: "have step 4 be go to the charging dock", act: replace}
+- {text: "the last step should be a photo, not a wait", act: replace}
+- {text: "change the turn to facing west", act: replace}
+- {text: "replace the kitchen trip with going to the lab", act: replace}
+- {text: "swap the turn left for a turn right", act: replace}
+- {text: "instead of saying hello, say welcome", act: replace}
+- {text: "rather than the photo, just wait 5 s", act: replace}
+- {text: "change step 6 to turn around", act: replace}
+- {text: "replace step two w/ a pic", act: replace}
+- {text: "switch out step 3 for drive forward 1m", act: replace}
+- {text: "could you replace the last step with say finished", act: replace}
+- {text: "make step one a photo", act: replace}
+- {text: "turn the pause into a right turn", act: replace}
+- {text: "change the 2nd step to go to the office", act: replace}
+- {text: "put a photo in place of step 4", act: replace}
+- {text: "replace the reversing with a turn left", act: replace}
+- {text: "repalce step 5 with face south", act: replace}
+- {text: "let's begin again", act: restart}
+- {text: "start over", act: restart}
+- {text: "start from scratch please", act: restart}
+- {text: "new task please", act: restart}
+- {text: "let's do something different, new task", act: restart}
+- {text: "scrap the whole lot", act: restart}
+- {text: "reset", act: restart}
+- {text: "clear everything", act: restart}
+- {text: "let's start again from the top", act: restart}
+- {text: "begin a new task", act: restart}
+- {text: "forget all of it, start over", act: restart}
+- {text: "can we start fresh", act: restart}
+- {text: "clean slate please", act: restart}
+- {text: "um, can we just start over", act: restart}
+- {text: "i want to teach you something new", act: restart}
+- {text: "restart", act: restart}
+- {text: "throw it all away and start again", act: restart}
+- {text: "erase everything", act: restart}
+- {text: "let's try a whole new task", act: restart}
+- {text: "from the top", act: restart}
+- {text: "new one", act: restart}
+- {text: "scrap all that, new task", act: restart}
+- {text: "let's wipe the slate clean", act: restart}
+- {text: "delete everything", act: restart}
+- {text: "start again please", act: restart}
+- {text: "clear the task", act: restart}
+- {text: "okay let's start a new one", act: restart}
+- {text: "begin again from nothing", act: restart}
+- {text: "can I start a fresh task", act: restart}
+- {text: "let's reset and try again", act: restart}
+- {text: "new task", act: restart}
+- {text: "ditch the whole task", act: restart}
+- {text: "redo it all from the beginning", act: restart}
+- {text: "let's go back to square one", act: restart}
+- {text: "actually let's start over completely", act: restart}
+- {text: "bin it all, start again", act: restart}
+- {text: "I'd like to teach a new task", act: restart}
+- {text: "completely new task now", act: restart}
+- {text: "let's forget this one and do another", act: restart}
+- {text: "start over, this is a mess", act: restart}
+- {text: "ok clear it all", act: restart}
+- {text: "reset the task please", act: restart}
+- {text: "let me start again", act: restart}
+- {text: "empty the program and start fresh", act: restart}
+- {text: "strat over", act: restart}
+- {text: "go", act: run}
+- {text: "run it", act: run}
+- {text: "ok try it out", act: run}
+- {text: "let's see it working", act: run}
+- {text: "give it a go then", act: run}
+- {text: "execute", act: run}
+- {text: "run the task", act: run}
+- {text: "go ahead and run it", act: run}
+- {text: "try it out", act: run}
+- {text: "let's test it", act: run}
+- {text: "start", act: run}
+- {text: "do it now", act: run}
+- {text: "ok go for it", act: run}
+- {text: "run", act: run}
+- {text: "give it a whirl", act: run}
+- {text: "off you go", act: run}
+- {text: "let's see you do it", act: run}
+- {text: "can you run that now", act: run}
+- {text: "execute the program", act: run}
+- {text: "go on then, try it", act: run}
+- {text: "let me watch you do it", act: run}
+- {text: "perform the task", act: run}
+- {text: "test run please", act: run}
+- {text: "kick it off", act: run}
+- {text: "run the whole thing", act: run}
+- {text: "try running it", act: run}
+- {text: "ok, action", act: run}
+- {text: "let's give it a try", act: run}
+- {text: "go go go", act: run}
+- {text: "start running", act: run}
+- {text: "make it happen", act: run}
+- {text: "run it from the start", act: run}
+- {text: "do your thing", act: run}
+- {text: "fire away", act: run}
+- {text: "launch it", act: run}
+- {text: "run now pls", act: run}
+- {text: "time to try it", act: run}
+- {text: "alright, execute it", act: run}
+- {text: "let's run it and see", act: run}
+- {text: "try it now please", act: run}
+- {text: "carry it out", act: run}
+- {text: "do the task now", act: run}
+- {text: "play it", act: run}
+- {text: "rnu it", act: run}
+- {text: "ok let's see what happens when you run it", act: run}
+- {text: "call this task patrol", act: save}
+- {text: "save this as the mail round", act: save}
+- {text: "let's name it morning check", act: save}
+- {text: "remember this as coffee run", act: save}
+- {text: "store it under kitchen tour", act: save}
+- {text: "save it as lab sweep", act: save}
+- {text: "name this one greeting", act: save}
+- {text: "call it the hallway loop", act: save}
+- {text: "save as photo tour", act: save}
+- {text: "this is the cone check", act: save}
+- {text: "let's call it office round", act: save}
+- {text: "save the task as dock return", act: save}
+- {text: "remember it as \"night watch\"", act: save}
+- {text: "name it security sweep", act: save}
+- {text: "can you save this as storeroom check", act: save}
+- {text: "call that the lunch run", act: save}
+- {text: "save this, call it crate hunt", act: save}
+- {text: "store this as visitor welcome", act: save}
+- {text: "save it under the name lab check", act: save}
+- {text: "i'll call this one tidy up", act: save}
+- {text: "name: door check", act: save}
+- {text: "save as morning greeting", act: save}
+- {text: "let's save this and call it coffee delivery", act: save}
+- {text: "keep this as the evening patrol", act: save}
+- {text: "remember that as hard hat check", act: save}
+- {text: "call the whole thing kitchen run", act: save}
+- {text: "save it please, name it the loop", act: save}
+- {text: "name the task bottle finder", act: save}
+- {text: "save this one as fetch coffee", act: save}
+- {text: "please remember this task as perimeter", act: save}
+- {text: "call it survey", act: save}
+- {text: "ok save it as the usual", act: save}
+- {text: "that's called the big tour", act: save}
+- {text: "let's call this routine alpha", act: save}
+- {text: "file it under office check", act: save}
+- {text: "save task: cone run", act: save}
+- {text: "we'll call this the mail loop", act: save}
+- {text: "store as quick look", act: save}
+- {text: "remember this one, it's the shovel check", act: save}
+- {text: "name it the hallway patrol please", act: save}
+- {text: "save this as the barista greeting", act: save}
+- {text: "this task is the dock dance", act: save}
+- {text: "call this one snapshot", act: save}
+- {text: "save it as roundabout", act: save}
+- {text: "label it the lab tour", act: save}
+- {text: "svae it as bottle run", act: save}
+- {text: "show me the code", act: show}
+- {text: "print the program", act: show}
+- {text: "let me see the IGL", act: show}
+- {text: "display the source code", act: show}
+- {text: "show the code", act: show}
+- {text: "can i see the code", act: show}
+- {text: "what does the program look like", act: show}
+- {text: "dump the program", act: show}
+- {text: "show the raw program", act: show}
+- {text: "output the igl", act: show}
+- {text: "show source", act: show}
+- {text: "print the igl please", act: show}
+- {text: "let me look at the code", act: show}
+- {text: "display the program text", act: show}
+- {text: "give me the igl", act: show}
+- {text: "can you print the graph", act: show}
+- {text: "show me the instruction graph", act: show}
+- {text: "what's the igl for this", act: show}
+- {text: "code please", act: show}
+- {text: "print igl", act: show}
+- {text: "show me the actual code", act: show}
+- {text: "display the code", act: show}
+- {text: "i want to see the program", act: show}
+- {text: "show the program text", act: show}
+- {text: "could you show me the source", act: show}
+- {text: "let's see the code", act: show}
+- {text: "print out the instruction graph", act: show}
+- {text: "what's the code look like", act: show}
+- {text: "show igl", act: show}
+- {text: "paste the program", act: show}
+- {text: "show me the raw igl", act: show}
+- {text: "display it as code", act: show}
+- {text: "print the source", act: show}
+- {text: "let me see the program", act: show}
+- {text: "show me what the program is", act: show}
+- {text: "output the program", act: show}
+- {text: "dump the igl", act: show}
+- {text: "reveal the code", act: show}
+- {text: "can you display the igl", act: show}
+- {text: "show me the program text please", act: show}
+- {text: "spit out the code", act: show}
+- {text: "view source", act: show}
+- {text: "show me it in igl", act: show}
+- {text: "shwo me the code", act: show}
+- {text: "what does the igl say", act: show}
+- {text: "thanks!", act: smalltalk}
+- {text: "cheers", act: smalltalk}
+- {text: "hello there robot", act: smalltalk}
+- {text: "good job", act: smalltalk}
+- {text: "how are you doing", act: smalltalk}
+- {text: "you're doing brilliantly", act: smalltalk}
+- {text: "lol", act: smalltalk}
+- {text: "hi", act: smalltalk}
+- {text: "hey there", act: smalltalk}
+- {text: "thank you so much", act: smalltalk}
+- {text: "ta", act: smalltalk}
+- {text: "good morning", act: smalltalk}
+- {text: "nice one", act: smalltalk}
+- {text: "well done", act: smalltalk}
+- {text: "haha", act: smalltalk}
+- {text: "brilliant, thanks", act: smalltalk}
+- {text: "you're a star", act: smalltalk}
+- {text: "cool", act: smalltalk}
+- {text: "awesome work", act: smalltalk}
+- {text: "good robot", act: smalltalk}
+- {text: "how's it going", act: smalltalk}
+- {text: "nice to meet you", act: smalltalk}
+- {text: "sorry about that", act: smalltalk}
+- {text: "you're so clever", act: smalltalk}
+- {text: "what's your name", act: smalltalk}
+- {text: "bye", act: smalltalk}
+- {text: "see you later", act: smalltalk}
+- {text: "thx", act: smalltalk}
+- {text: "love it", act: smalltalk}
+- {text: "great stuff", act: smalltalk}
+- {text: "perfect, thanks", act: smalltalk}
+- {text: "hiya", act: smalltalk}
+- {text: "yo", act: smalltalk}
+- {text: "good afternoon", act: smalltalk}
+- {text: ":)", act: smalltalk}
+- {text: "oh nice", act: smalltalk}
+- {text: "wow", act: smalltalk}
+- {text: "many thanks", act: smalltalk}
+- {text: "you're the best", act: smalltalk}
+- {text: "that's great", act: smalltalk}
+- {text: "sweet", act: smalltalk}
+- {text: "appreciate it", act: smalltalk}
+- {text: "nicely done robot", act: smalltalk}
+- {text: "hey buddy", act: smalltalk}
+- {text: "lovely", act: smalltalk}
+- {text: "ty", act: smalltalk}
+- {text: "thansk a lot", act: smalltalk}
+- {text: "undo", act: undo}
+- {text: "undo pls", act: undo}
+- {text: "undo that please", act: undo}
+- {text: "hang on, take that back", act: undo}
+- {text: "scratch that", act: undo}
+- {text: "forget that", act: undo}
+- {text: "oops, undo", act: undo}
+- {text: "undo the last change", act: undo}
+- {text: "revert that", act: undo}
+- {text: "cancel that last change", act: undo}
+- {text: "no, undo", act: undo}
+- {text: "ctrl z", act: undo}
+- {text: "can you undo what you just did", act: undo}
+- {text: "undo the last thing", act: undo}
+- {text: "take it back", act: undo}
+- {text: "that was wrong, undo it", act: undo}
+- {text: "please reverse that change", act: undo}
+- {text: "nevermind that last one", act: undo}
+- {text: "actually forget what I just said", act: undo}
+- {text: "ignore that last bit", act: undo}
+- {text: "whoops, scrap that", act: undo}
+- {text: "let's undo that", act: undo}
+- {text: "roll it back", act: undo}
+- {text: "back that out", act: undo}
+- {text: "undoo", act: undo}
+- {text: "hmm, not what I wanted, undo", act: undo}
+- {text: "hold on, revert please", act: undo}
+- {text: "could you undo that last change", act: undo}
+- {text: "unsay that", act: undo}
+- {text: "strike that", act: undo}
+- {text: "never mind that", act: undo}
+- {text: "disregard that", act: undo}
+- {text: "erm, go back one change", act: undo}
+- {text: "revert the last edit", act: undo}
+- {text: "oops wrong one, put it back", act: undo}
+- {text: "put it back the way it was", act: undo}
+- {text: "undo the change you just made", act: undo}
+- {text: "take back that last one", act: undo}
+- {text: "uh scrap that last thing", act: undo}
+- {text: "no wait, cancel that", act: undo}
+- {text: "nope, reverse that", act: undo}
+- {text: "let's not do that, undo", act: undo}
+- {text: "undo, I messed up", act: undo}
+- {text: "rewind that", act: undo}
+- {text: "hmm go back to how it was before", act: undo}
+- {text: "do the mail round", act: use_task}
+- {text: "and then the patrol", act: use_task}
+- {text: "do patrol once more", act: use_task}
+- {text: "after that, run coffee check", act: use_task}
+- {text: "then the usual morning check", act: use_task}
+- {text: "then do lab sweep", act: use_task}
+- {text: "do the kitchen tour", act: use_task}
+- {text: "run the hallway loop next", act: use_task}
+- {text: "then do crate hunt", act: use_task}
+- {text: "after that do the greeting", act: use_task}
+- {text: "next, do the office round", act: use_task}
+- {text: "follow that with the evening patrol", act: use_task}
+- {text: "include the photo tour", act: use_task}
+- {text: "then the dock return", act: use_task}
+- {text: "do night watch", act: use_task}
+- {text: "then run security sweep", act: use_task}
+- {text: "add the storeroom check", act: use_task}
+- {text: "and then the lunch run", act: use_task}
+- {text: "do your visitor welcome routine", act: use_task}
+- {text: "then the cone check please", act: use_task}
+- {text: "now do the lab check", act: use_task}
+- {text: "after that the tidy up", act: use_task}
+- {text: "then run the door check task", act: use_task}
+- {text: "do morning greeting", act: use_task}
+- {text: "then coffee delivery", act: use_task}
+- {text: "use the hard hat check", act: use_task}
+- {text: "do the kitchen run", act: use_task}
+- {text: "then do the loop", act: use_task}
+- {text: "next the bottle finder", act: use_task}
+- {text: "and finish with fetch coffee", act: use_task}
+- {text: "perimeter next", act: use_task}
+- {text: "then survey", act: use_task}
+- {text: "do the usual", act: use_task}
+- {text: "then the big tour", act: use_task}
+- {text: "routine alpha, then", act: use_task}
+- {text: "and then do the mail loop", act: use_task}
+- {text: "include quick look here", act: use_task}
+- {text: "then shovel check", act: use_task}
+- {text: "do the hallway patrol", act: use_task}
+- {text: "run barista greeting", act: use_task}
+- {text: "after that, dock dance", act: use_task}
+- {text: "then snapshot", act: use_task}
+- {text: "do roundabout", act: use_task}
+- {text: "then the lab tour please", act: use_task}
+- {text: "add in the patrol task", act: use_task}
+- {text: "first do the bottle run, then carry on", act: use_task}
+- {text: "yes", act: "yes"}
+- {text: "yeah", act: "yes"}
+- {text: "yep, that's the one", act: "yes"}
+- {text: "sure", act: "yes"}
+- {text: "correct", act: "yes"}
+- {text: "uh-huh", act: "yes"}
+- {text: "mhm, go on", act: "yes"}
+- {text: "yes please", act: "yes"}
+- {text: "yup", act: "yes"}
+- {text: "absolutely", act: "yes"}
+- {text: "that's right", act: "yes"}
+- {text: "ok yes", act: "yes"}
+- {text: "definitely", act: "yes"}
+- {text: "ya", act: "yes"}
+- {text: "yeah go on", act: "yes"}
+- {text: "exactly", act: "yes"}
+- {text: "y", act: "yes"}
+- {text: "affirmative", act: "yes"}
+- {text: "of course", act: "yes"}
+- {text: "yes that one", act: "yes"}
+- {text: "sounds good", act: "yes"}
+- {text: "sure thing", act: "yes"}
+- {text: "yeah do it", act: "yes"}
+- {text: "indeed", act: "yes"}
+- {text: "yes exactly", act: "yes"}
+- {text: "aye", act: "yes"}
+- {text: "yes go ahead", act: "yes"}
+- {text: "yess", act: "yes"}
+- {text: "yea", act: "yes"}
+- {text: "okay sure", act: "yes"}
+- {text: "that's correct", act: "yes"}
+- {text: "yep", act: "yes"}
+- {text: "spot on", act: "yes"}
+- {text: "please do", act: "yes"}
+- {text: "mhm", act: "yes"}
+- {text: "yeah sure", act: "yes"}
+- {text: "totally", act: "yes"}
+- {text: "yes, that's what i meant", act: "yes"}
+- {text: "yep yep", act: "yes"}
+- {text: "certainly", act: "yes"}
+- {text: "for sure", act: "yes"}
+- {text: "right, yes", act: "yes"}
+- {text: "bingo", act: "yes"}
+- {text: "yes, do that", act: "yes"}
+- {text: "yeah that's right", act: "yes"}

@@ -1,0 +1,103 @@
+"""A graph read back as structured steps: sequences, ifs with their branches, loops, jumps.
+
+People read a task in order ("1. go to the kitchen; 2. if you see the barista: say hello,
+otherwise …; 3. go to the hallway"), not vertex by vertex in id order.  `outline` recovers
+that order from the graph: an `if` is followed by its then-branch, its else-branch, and
+then the vertex where they rejoin; an `if` whose branch leads back to it is a loop; an
+edge back to a step already read is a jump ("go back to step 1").  The steps are numbered
+in that reading order, which is the numbering a teacher refers to ("delete step 3").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .ast import Content, Do, DoUntil, End, GoTo, If
+from .edit import Graph
+
+
+@dataclass
+class Item:
+    """One step as read: a vertex, with its branches (an if) or its body (a loop)."""
+
+    kind: str  # "action", "if", "loop", "jump", "stop"
+    vertex: int
+    number: int = 0
+    content: Content | None = None
+    then: list[Item] = field(default_factory=list)
+    orelse: list[Item] = field(default_factory=list)
+    body_holds: bool = True  # a loop: repeats while the condition holds (True) or while it does not
+    target: int | None = None  # a jump: the vertex it goes back to
+
+
+@dataclass
+class Outline:
+    items: list[Item]
+    numbers: dict[int, int]  # vertex → step number
+
+    def steps(self) -> list[Item]:
+        """Every step in reading order (branches and bodies included)."""
+        out: list[Item] = []
+
+        def walk(items: list[Item]) -> None:
+            for item in items:
+                out.append(item)
+                walk(item.then)
+                walk(item.orelse)
+
+        walk(self.items)
+        return out
+
+
+def outline(graph: Graph, end: int | None = None) -> Outline:
+    """The graph's steps in reading order; `end` is the task's own end (not a step of its own)."""
+    numbers: dict[int, int] = {}
+    placed: set[int] = set()
+    counter = [0]
+
+    def number(item: Item) -> Item:
+        counter[0] += 1
+        item.number = counter[0]
+        numbers[item.vertex] = item.number
+        return item
+
+    def read(start: int, stop: int | None) -> list[Item]:
+        items: list[Item] = []
+        k: int | None = start
+        while k is not None and k != stop and k in graph.vertices:
+            if k in placed:
+                items.append(Item("jump", k, target=k))  # an edge back, not a vertex of its own: no number
+                break
+            content = graph.vertices[k]
+            if isinstance(content, End):
+                if k != end:
+                    placed.add(k)
+                    items.append(number(Item("stop", k, content=content)))
+                break
+            placed.add(k)
+            if isinstance(content, GoTo):
+                items.append(number(Item("jump", k, content=content, target=content.target)))
+                break
+            if isinstance(content, Do | DoUntil):
+                items.append(number(Item("action", k, content=content)))
+                k = content.then
+                continue
+            assert isinstance(content, If)
+            then_back, else_back = k in graph.reachable(content.then), k in graph.reachable(content.orelse)
+            if then_back != else_back:  # one branch comes back: a loop; the other leaves it
+                holds = then_back
+                body, leave = (content.then, content.orelse) if holds else (content.orelse, content.then)
+                item = number(Item("loop", k, content=content, body_holds=holds))
+                item.then = read(body, k)
+                items.append(item)
+                k = leave
+                continue
+            join = graph.join(k)
+            item = number(Item("if", k, content=content))
+            item.then = read(content.then, join)
+            item.orelse = read(content.orelse, join)
+            items.append(item)
+            k = join
+        return items
+
+    return Outline(read(graph.start, None), numbers)
