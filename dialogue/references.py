@@ -21,7 +21,9 @@ NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seve
            "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15, "twenty": 20}
 STOP = {"the", "a", "an", "step", "steps", "one", "ones", "bit", "part", "where", "you", "i", "that", "which", "thing",
         "this", "it", "of", "to", "number", "no", "no.", "#", "please", "my", "your", "bits", "action", "instruction",
-        "command", "when", "we", "go", "do", "is", "was", "thats", "there", "in", "on", "at", "for", "with", "and",
+        "command", "when", "we", "do", "is", "was", "thats", "there", "in", "on", "at", "for", "with", "and", "what",
+        "how", "stuff", "piece", "business", "moment", "point", "time", "some", "any", "first", "over", "up",
+        "should", "would", "will", "be", "been", "get", "got", "are", "were", "actually", "really", "out",
         "just", "line", "item", "stage", "move", "other", "again", "whole", "entire", "then", "also", "same", "those",
         "these", "them"}
 SYNONYMS = {"picture": "photo", "pic": "photo", "pics": "photo", "pictures": "photo", "photos": "photo",
@@ -38,7 +40,11 @@ SYNONYMS = {"picture": "photo", "pic": "photo", "pics": "photo", "pictures": "ph
             "going": "goto", "trip": "goto", "visit": "goto", "head": "goto", "heading": "goto", "navigate": "goto",
             "lefthand": "left", "righthand": "right", "seconds": "second", "secs": "second", "sec": "second",
             "condition": "if", "check": "if", "question": "if", "loop": "loop", "while": "loop", "repeat": "loop",
-            "jump": "back"}
+            "jump": "back", "get": "goto", "gets": "goto", "arrive": "goto", "arrives": "goto", "arriving": "goto",
+            "reach": "goto", "reaching": "goto", "reached": "goto", "arrived": "goto", "trip": "goto",
+            "hello": "hello", "hi": "hi", "obstacle": "obstacle", "walls": "wall", "bump": "wall", "hit": "wall",
+            "photographing": "photo", "shooting": "photo", "snapping": "photo", "speaking": "say", "said": "say",
+            "announcing": "say", "waits": "wait", "waited": "wait", "moving": "move", "go": "goto"}
 
 
 def words_of(text: str) -> list[str]:
@@ -120,6 +126,10 @@ def keywords(c: Content | None) -> set[str]:
             out |= {"look", "face"} | set(words_of(str(a[0])))
         if isinstance(c, DoUntil):
             out |= {"until", "till"} | {w for arg in c.until.args if isinstance(arg, str) for w in words_of(arg)}
+            if c.until.name == "Obstacle":
+                out |= {"wall", "obstacle", "something", "blocked", "way"}
+            if c.until.name == "Visible":
+                out |= {"see", "spot", "find", "seeing"}
     elif isinstance(c, If):
         out |= {"if", "loop", "otherwise", "else"} | {w for arg in c.condition.args if isinstance(arg, str)
                                                        for w in words_of(arg)}
@@ -142,11 +152,23 @@ def fits(ref: Reference, c: Content | None) -> bool:
     return all(w in have for w in ref.words)
 
 
+def best_fits(ref: Reference, steps: list[tuple[int, Content | None]]) -> list[int]:
+    """The steps that fit every content word; failing that, those that fit the most of them (at least one)."""
+    if not ref.words:
+        return [n for n, _ in steps]
+    strict = [n for n, c in steps if fits(ref, c)]
+    if strict:
+        return strict
+    scored = [(sum(w in keywords(c) for w in ref.words), n) for n, c in steps]
+    best = max((s for s, _ in scored), default=0)
+    return [n for s, n in scored if s == best and s > 0]
+
+
 def resolve(ref: Reference, steps: list[tuple[int, Content | None]]) -> list[int]:
     """The step numbers `ref` may mean, given the steps (number, content) in reading order."""
     if ref.number is not None and not ref.words:
         return [ref.number]
-    fitting = [n for n, c in steps if fits(ref, c)] if ref.words else [n for n, _ in steps]
+    fitting = best_fits(ref, steps)
     if ref.number is not None:
         return [ref.number] if ref.number in fitting or not fitting else fitting
     if ref.ordinal is not None:

@@ -10,12 +10,14 @@ act or the step meant is unclear it asks, and changes nothing until it is answer
 from __future__ import annotations
 
 import json
+import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from graphbuilder.acts import score_text
 from graphbuilder.assemble import ABILITIES
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, End, GoTo, If, Program
@@ -29,9 +31,13 @@ from interpreter.syntax import parse
 from . import wording
 from .references import Reference, read_reference, resolve, words_of
 from .task import Open, Taught, Task, fragment_of, inline_fragment, with_argument
-from .understand import (DESTRUCTIVE, QUERY, REPEAT, SURE, Edit, Reading, clean_name, correction_payload,
-                         means_nothing, read_shape, strip)
+from .understand import (CORRECTION_CUE, DESTRUCTIVE, QUERY, REPEAT, SURE, Edit, Reading, as_instruction,
+                         clean_name, correction_payload, means_nothing, read_shape, repeat_count, strip,
+                         without_politeness)
 
+FINISHING = re.compile(r"[,;.]?\s*(?:and |then )?(?:that's it|that is it|that's all|that is all|that's everything|"
+                       r"then we're done|and we're done|we're done|then you're done|and you're done|then stop there|"
+                       r"and that's the task|that's the whole task|and done|then done)\W*$", re.IGNORECASE)
 MAX_TURN = 2000  # characters in one turn: a paste longer than this is not something said
 RUN = {"go", "run", "run it", "do it", "try it", "start", "execute"}
 META = {"undo", "restart", "finish", "run", "readback", "show", "save", "help", "query_task", "use_task"}
@@ -135,8 +141,9 @@ class Session:
 
     # -- understanding ---------------------------------------------------------------------------
     def _understand(self, text: str, translation: Translation, scores: dict[str, float]) -> Reading:
-        top, score = max(scores.items(), key=lambda kv: kv[1]) if scores else ("instruction", 0.0)
         bare = strip(text)
+        scores = _blend(scores, text, bare)
+        top, score = max(scores.items(), key=lambda kv: kv[1]) if scores else ("instruction", 0.0)
         shape, edit, _, name, _ = read_shape(text)
         if shape == "save":
             return Reading("save", 1.0, scores, name=name)
@@ -145,6 +152,8 @@ class Session:
         if query and clean_name(query.group("name")) in saved:
             return Reading("query_task", 1.0, scores, name=clean_name(query.group("name")))
         mention = self._mentioned_task(bare, saved)
+        if mention and _said_inside(mention, translation):
+            mention = None  # "say patrol complete": the name is in the words to say, not a use of the task
         if mention and shape not in ("delete", "replace", "insert", "move"):
             return Reading("use_task", 1.0, scores, name=mention)
         if shape and edit is not None and not self.task.empty and self._reference_names_a_step(edit):
@@ -154,25 +163,69 @@ class Session:
         if bare in ("undo", "undo that", "undo it", "undo last", "undo the last one"):
             return Reading("undo", 1.0, scores)
         hole = self.task.first_hole()
-        if hole is not None and (top in ("answer", "instruction", "no", "correct") or score < SURE) and \
-                top not in META | {"delete", "replace", "insert", "move"} | ({"smalltalk"} if score >= SURE else set()):
+        steps = _reads_as_steps(translation) or _leads_with_unable(translation, bare)
+        if top == "smalltalk" and without_politeness(text):
+            inner = score_text(without_politeness(text))  # "done, thanks": the thanks is politeness around the act
+            inner_top, inner_score = max(inner.items(), key=lambda kv: kv[1])
+            if inner_top not in ("smalltalk", "not_instruction", "instruction", "answer") and inner_score >= 0.5:
+                top, score = inner_top, inner_score
+        strong = score >= 0.85
+        led = _verb_led(bare) and _reads_as_steps(translation) and not shape
+        if hole is not None:
+            if shape or (top in META | {"delete", "replace", "insert", "move", "smalltalk", "help"} and strong):
+                return Reading(top if not shape else shape, score, scores, edit=edit)
+            if top == "finish" and score >= SURE:
+                return Reading("finish", score, scores)
+            if top in ("undo", "restart") and score >= SURE and not self._fills(hole, text, translation):
+                return Reading(top, score, scores)
             return Reading("answer", score, scores, payload=text)
-        if top in ("repeat",) or (REPEAT.search(bare) and not translation.partial and top != "use_task"):
-            from .understand import _count
-
-            return Reading("repeat", max(score, 0.5), scores, count=_count(bare))
-        if top == "correct" or (top == "answer" and not self.task.empty):
-            return Reading("correct" if top == "correct" else "answer", score, scores,
-                           payload=correction_payload(text))
-        if top in ("delete", "replace", "insert", "move") and edit is None:
-            if translation.partial is not None and translation.status != "not_understood" and score < 0.9:
-                return Reading("instruction", score, scores)  # no edit's shape, and it reads as steps
-            return Reading(top, score, scores, edit=Edit(top, bare))
-        if top in ("delete", "replace", "insert", "move") and edit is not None:
-            return Reading(top if top == shape else shape, score, scores, edit=edit)
-        if top == "instruction" or (translation.partial is not None and score < SURE and top not in META):
+        clean = steps and not any(h.kind not in ("next_step",) for h in translation.holes)
+        if led and not (top in ("undo", "restart", "finish", "run", "readback", "show", "save") and score >= 0.95):
+            return Reading("instruction", score, scores)  # "back up", "say hello": an action verb leads
+        if top in ("delete", "replace", "insert", "move") and steps and not shape:
+            return Reading("instruction", score, scores)  # an edit's act with no edit's shape, and it reads as steps
+        if top not in ("instruction", "answer", "correct", "no", "yes", "not_instruction") and \
+                score >= (0.85 if clean else 0.5) and not (top == "repeat" and steps and not REPEAT.search(bare)):
+            if top in ("delete", "replace", "insert", "move"):
+                return Reading(top, score, scores, edit=edit if edit is not None and shape == top else None)
+            if top == "repeat":
+                return Reading("repeat", score, scores, count=repeat_count(bare))
+            return Reading(top, score, scores, name=name)
+        cue = bool(CORRECTION_CUE.search(text.lower())) and not self.task.empty
+        if cue and (not steps or top == "correct" or not _has_verb(correction_payload(text)) or
+                    re.match(r"^\W*(?:no+|nope|actually|sorry|i meant|i mean)\b", text.lower())):
+            return Reading("correct", max(score, 0.6), scores, payload=correction_payload(text))
+        if top == "correct" and score >= SURE and not self.task.empty and not steps:
+            return Reading("correct", score, scores, payload=correction_payload(text))
+        if REPEAT.search(bare) and not steps and top not in ("use_task", "smalltalk"):
+            return Reading("repeat", max(score, 0.5), scores, count=repeat_count(bare))
+        if steps:
+            if top == "not_instruction" and score >= 0.5:
+                return Reading("not_instruction", score, scores)
+            if _only_stop(translation):
+                return Reading("finish", max(score, 0.6), scores)
             return Reading("instruction", score, scores)
+        if top in ("delete", "replace", "insert", "move"):
+            return Reading(top, score, scores, edit=edit if edit is not None and shape == top else None)
+        if top in ("answer", "correct", "instruction") and not self.task.empty and translation.partial is None:
+            return Reading("answer", score, scores, payload=correction_payload(text))
+        if score < 0.35 and top not in ("not_instruction", "smalltalk", "help", "readback", "show", "yes", "no"):
+            return Reading(top, score, scores, name=name)  # unsure: `_act` offers the readings back
         return Reading(top, score, scores, name=name)
+
+    def _fills(self, hole: Open, text: str, translation: Translation) -> bool:
+        """Whether the words would answer the open question (tried on the side, nothing changes)."""
+        if hole.kind == "missing_else":
+            return means_nothing(text) or _reads_as_steps(translation)
+        if hole.kind == "missing_parameter":
+            words = self.task.origin.get(hole.vertex, "")
+            answer = _answer_words(text)
+            t = _read(f"{words} {answer}", self.world)
+            return t.partial is not None and not any(h.kind == hole.kind and h.parameter == hole.parameter
+                                                     for h in t.holes)
+        if hole.kind == "unknown_landmark":
+            return self._landmark_in(text) is not None
+        return _reads_as_steps(translation)
 
     def _reference_names_a_step(self, edit: Edit) -> bool:
         if edit.verb == "insert" and not edit.new:
@@ -187,15 +240,18 @@ class Session:
         act = reading.act
         if act in DESTRUCTIVE and reading.score < SURE and act not in ("correct",) and reading.edit is None:
             return self._ask_which_act(reading, text, translation)
+        if act in ("run", "finish", "save", "use_task", "query_task", "repeat") and reading.score < 0.35 and \
+                not reading.name and not reading.count:
+            return self._ask_which_act(reading, text, translation)
         handler = {
             "instruction": lambda: self._instruction(text, translation),
             "answer": lambda: self._answer(text, translation, reading),
             "correct": lambda: self._correct(reading.payload or correction_payload(text), text),
             "undo": self._undo,
-            "delete": lambda: self._edit(reading.edit or Edit("delete", strip(text))),
-            "replace": lambda: self._edit(reading.edit or Edit("replace", strip(text))),
-            "insert": lambda: self._edit(reading.edit or Edit("insert", strip(text))),
-            "move": lambda: self._edit(reading.edit or Edit("move", strip(text))),
+            "delete": lambda: self._edit(reading.edit),
+            "replace": lambda: self._edit(reading.edit),
+            "insert": lambda: self._edit(reading.edit),
+            "move": lambda: self._edit(reading.edit),
             "restart": lambda: self._restart(text),
             "finish": self._finish,
             "run": self._run,
@@ -246,7 +302,7 @@ class Session:
             return Option("change the last step", {"change", "correct", "last"}, None,
                           lambda: self._correct(correction_payload(text), text))
         if act in ("delete", "replace", "insert", "move"):
-            return Option(f"{act} a step", {act}, None, lambda: self._edit(Edit(act, strip(text))))
+            return Option(f"{act} a step", {act}, None, lambda: self._edit(None))
         if act == "finish":
             return Option("finish the task", {"finish", "done", "end"}, None, self._finish)
         if act == "smalltalk" or act == "no" or act == "not_instruction":
@@ -343,6 +399,14 @@ class Session:
 
     # -- new steps ---------------------------------------------------------------------------------
     def _instruction(self, text: str, translation: Translation, *, said_prefix: str = "") -> Reply:
+        ending = FINISHING.search(text)
+        if ending and ending.start() > 0:  # "take a photo and that's it": the steps, then the end of the task
+            head = text[:ending.start()]
+            reply = self._instruction(head, _read(head, self.world))
+            if reply.text.startswith("Added") and not self.task.holes:
+                done = self._finish()
+                return Reply(reply.text.split(WHAT_NEXT)[0].strip() + " " + done.text, program=done.program)
+            return reply
         built = fragment_of(translation)
         if built is None or translation.status == "not_understood":
             return self._not_instruction(text, translation)
@@ -354,18 +418,34 @@ class Session:
         ids = self.task.graph.splice_at_end(self.task.end, fragment)
         self.task.adopt(translation, ids, self.turns, text)
         self._resolve_gotos(translation, ids, before)
-        added = [ids[v.id] for v in program.vertices if v.id in ids]
+        cannot = self._drop_unable(set(ids.values()))
+        added = [ids[v.id] for v in program.vertices if v.id in ids and ids[v.id] in self.task.graph.vertices]
+        if not added:
+            self.task = before
+            return self._remind(cannot.strip() or "That is not an instruction I can follow, so I changed nothing.")
         self.task.last = Taught(_words_for_rereading(text), added, ids.get(fragment.entry, self.task.end))
         self.task.finished = False
         self.pending = None
-        return self._said_added(added, before, said_prefix)
+        return self._said_added(added, before, said_prefix, cannot=cannot)
 
-    def _said_added(self, added: list[int], before: Task, prefix: str = "", when: str = "") -> Reply:
+    def _drop_unable(self, vertices: set[int]) -> str:
+        """A verb the robot cannot do is said so ("I can't open doors"), not kept as a placeholder step."""
+        verbs = []
+        for h in [h for h in self.task.holes if h.vertex in vertices and h.kind == "unknown_verb"]:
+            if h.vertex in self.task.graph.vertices and isinstance(self.task.graph.vertices[h.vertex], Do | DoUntil):
+                verbs.append(h.parameter or "do that")
+                self.task.forget(self.task.graph.delete(h.vertex, self.task.end))
+        if not verbs:
+            return ""
+        return f" I can't {' or '.join(dict.fromkeys(verbs))}. {ABILITIES}"
+
+    def _said_added(self, added: list[int], before: Task, prefix: str = "", when: str = "",
+                    cannot: str = "") -> Reply:
         o = self._numbers()
         where, steps = self._steps_line(added, o)
         said = f"{prefix}Added {where}{when}: {_end(steps)}" if where else f"{prefix}Nothing to add."
-        self._commit(_first_sentence(said), before)
-        return Reply(self._next_question(said))
+        self._commit(f"added {where}{when} ({steps.rstrip('?.')})", before)
+        return Reply(self._next_question(said + cannot))
 
     def _resolve_gotos(self, translation: Translation, ids: dict[int, int], before: Task) -> None:
         """ "go back to step 2" means the task's step 2 (as read back), not the second step of this turn."""
@@ -378,26 +458,21 @@ class Session:
             if vertex is None:
                 continue
             self.task.holes = [h for h in self.task.holes if not (h.vertex == vertex and h.kind == "bad_step")]
-            if target == "start":
-                goal = before.graph.start if not before.empty else None
+            goal: int | None = None
+            if target == "start" and not before.empty:
+                goal = before.graph.start
+            elif isinstance(target, int) and target in by_number:
+                goal = by_number[target]
             elif isinstance(target, int):
-                goal = by_number.get(target)
-                if goal is None and target > before.size:
-                    goal = None
-            else:
-                continue
-            if goal is None:
-                if isinstance(target, int) and target > before.size:
-                    here = self.task.outline().numbers
-                    local = {n: v for v, n in here.items()}
-                    if target in local:
-                        goal = local[target]
+                local = {n: v for v, n in self.task.outline().numbers.items()}
+                goal = local.get(target)
                 if goal is None:
                     self.task.holes.append(Open(vertex, "bad_step", f"There is no step {target}: the task has "
                                                 f"{self.task.size} steps. Which step should I go back to?", "step",
                                                 "step"))
                     continue
-            self.task.graph.vertices[vertex] = GoTo(target=goal)
+            if goal is not None:
+                self.task.graph.vertices[vertex] = GoTo(target=goal)
 
     # -- answers -------------------------------------------------------------------------------------
     def _answer(self, text: str, translation: Translation, reading: Reading) -> Reply:
@@ -441,6 +516,14 @@ class Session:
 
     def _answer_parameter(self, hole: Open, text: str) -> Reply:
         """ "How far?" — "um about three meters I guess": the step's own words read again with the answer."""
+        if hole.parameter == "text":  # "What should I say?" — the answer is the words, as said
+            said = re.sub(r"^\W*(?:(?:um+|uh+|er+m?|ok|okay|so|well|just|oh)\b[\s,]*)+", "", text).strip()
+            said = re.sub(r"^(?:say|tell them|tell him|tell her|tell everyone|you say|just say)\s+", "", said,
+                          flags=re.IGNORECASE).strip(" \"'“”")
+            if not said:
+                return Reply(f"Sorry, I didn't catch that. {hole.question}")
+            return self._set_content(hole.vertex, lambda c: c.model_copy(update={"action": c.action.model_copy(
+                update={"args": (said,)})}), hole)
         words = self.task.origin.get(hole.vertex, "")
         answer = _answer_words(text)
         if not answer:
@@ -457,6 +540,21 @@ class Session:
         if not fixed:
             return Reply(f"Sorry, I didn't get that as an answer. {hole.question}")
         return self._replace_vertex(hole.vertex, joined, translation, verb="Step {n} is now")
+
+    def _set_content(self, vertex: int, change: Callable[[Any], Any], hole: Open | None = None,
+                     verb: str = "Step {n} is now") -> Reply:
+        """A step changed in place (its words, its value), said back."""
+        o = self._numbers()
+        old = self._describe(vertex, o.numbers)
+        before = self.task.copy()
+        self.task.graph.vertices[vertex] = change(self.task.graph.vertices[vertex])
+        if hole is not None:
+            self.task.holes = [h for h in self.task.holes if h is not hole]
+        n = o.numbers.get(vertex, "?")
+        new = self._describe(vertex, o.numbers)
+        said = f"{verb.format(n=n)}: {new}." if verb.startswith("Step") else f"{verb} step {n}: {old} → {new}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
 
     def _answer_landmark(self, hole: Open, text: str) -> Reply:
         name = self._landmark_in(text)
@@ -493,6 +591,12 @@ class Session:
         return Reply(self._next_question(said))
 
     def _else_steps(self, hole: Open, text: str, translation: Translation) -> Reply:
+        stripped = re.sub(r"^\W*(?:(?:ok|okay|well|um+|uh+|and|so)[, ]+)*(?:if not|if you don't|if you do not|if it isn't|"
+                          r"if it's not|if there isn't|if there's not|if no|if nobody|if they're not|otherwise|else|"
+                          r"or else|in that case|then)\b[, ]*(?:then\b[, ]*)?", "", text, flags=re.IGNORECASE)
+        if stripped != text and stripped.strip():
+            text = stripped
+            translation = _read(text, self.world)
         built = fragment_of(translation)
         if built is None or translation.status == "not_understood":
             return Reply(f"Sorry, I didn't get that. {hole.question} (or say \"nothing\")")
@@ -520,6 +624,12 @@ class Session:
             last = Taught(self.task.origin.get(vertex, ""), [vertex], vertex)
         if not payload:
             return Reply("What should I change it to?")
+        flipped = self._flip_direction(last, payload)
+        if flipped is not None:
+            return flipped
+        valued = self._set_value(last.vertices, payload)
+        if valued is not None:
+            return valued
         new_words = self._corrected_words(last, payload)
         if new_words is None:
             return Reply(f"I'm not sure what to change. The last step is: {self._describe(last.vertices[-1])}. "
@@ -539,6 +649,87 @@ class Session:
             self.pending = Pending(question, [], on_yes=go)
             return Reply(question)
         return self._replace_taught(last, new_words, translation)
+
+    def _set_value(self, vertices: list[int], payload: str, verb: str = "Changed") -> Reply | None:
+        """ "make it 10 seconds", "45 degrees", "no, 2.5", "five feet instead": a new value for the step that has one.
+
+        The value is set on the graph (keeping the step's direction), so a correction never loses what
+        it does not mention ("turn left" made 45 degrees stays a left turn).
+        """
+        value = _quantity(payload)
+        if value is None:
+            return None
+        kind, amount, direction = value
+        for vertex in reversed(vertices):
+            c = self.task.graph.vertices.get(vertex)
+            if not isinstance(c, Do | DoUntil):
+                continue
+            call = c.action
+            args = list(call.args)
+            if call.name == "Wait" and kind in ("time", None):
+                args = [amount]
+            elif call.name == "Move" and len(args) == 5:
+                dx, dy, dtheta = (float(a) for a in args[:3])  # type: ignore[arg-type]
+                if dtheta and not (dx or dy) and kind in ("angle", None):
+                    sign = direction if direction is not None else (1.0 if dtheta > 0 else -1.0)
+                    args[2] = round(sign * (amount if kind == "angle" else math.radians(amount)), 4)
+                elif (dx or dy) and not dtheta and kind in ("length", None) and not isinstance(c, DoUntil):
+                    if dx:
+                        args[0] = round(amount * (1.0 if dx > 0 else -1.0), 4)
+                    else:
+                        args[1] = round(amount * (direction if direction is not None else (1.0 if dy > 0 else -1.0)),
+                                        4)
+                else:
+                    continue
+            else:
+                continue
+            new_call = call.model_copy(update={"args": tuple(_tidy(float(a)) if isinstance(a, int | float) else a
+                                                              for a in args)})
+            if new_call == call:
+                return Reply(f"Step {self._numbers().numbers.get(vertex, '?')} is already "
+                             f"{self._describe(vertex)}, so I changed nothing. What should be different?")
+            holes = [h for h in self.task.open_at(vertex) if h.kind == "missing_parameter"]
+            return self._set_content(vertex, lambda c, new_call=new_call: c.model_copy(update={"action": new_call}),
+                                     holes[0] if holes else None, verb=verb)
+        return None
+
+    def _flip_direction(self, last: Taught, payload: str) -> Reply | None:
+        """ "no, left" / "the other way" on a turn or a sideways move: the same step the other way round."""
+        p = re.sub(r"^(?:to the |turn |go |a |an )", "", payload.strip())
+        p = re.sub(r" (?:one|turn|instead|then|please)$", "", p)
+        if p not in ("left", "right", "the other way", "other way", "the other direction", "the opposite way",
+                     "the opposite direction", "opposite", "the opposite", "the other side", "clockwise",
+                     "anticlockwise", "counterclockwise", "counter clockwise", "anti clockwise"):
+            return None
+        turns = [v for v in last.vertices if isinstance(self.task.graph.vertices.get(v), Do | DoUntil)
+                 and self.task.graph.vertices[v].action.name == "Move"  # type: ignore[union-attr]
+                 and (float(self.task.graph.vertices[v].action.args[2]) or  # type: ignore[union-attr, arg-type]
+                      float(self.task.graph.vertices[v].action.args[1]))]  # type: ignore[union-attr, arg-type]
+        if not turns:
+            return None
+        vertex = turns[-1]
+        content = self.task.graph.vertices[vertex]
+        assert isinstance(content, Do | DoUntil)
+        dx, dy, dtheta, v, w = (float(x) for x in content.action.args)  # type: ignore[arg-type]
+        want = {"left": 1.0, "anticlockwise": 1.0, "counterclockwise": 1.0, "counter clockwise": 1.0,
+                "anti clockwise": 1.0, "right": -1.0, "clockwise": -1.0}.get(p)
+        if dtheta:
+            sign = want if want is not None else (-1.0 if dtheta > 0 else 1.0)
+            args = (dx, dy, abs(dtheta) * sign, v, w)
+        else:
+            sign = want if want is not None else (-1.0 if dy > 0 else 1.0)
+            args = (dx, abs(dy) * sign, dtheta, v, w)
+        if args == tuple(float(x) for x in content.action.args):  # type: ignore[arg-type]
+            return Reply(f"Step {self._numbers().numbers.get(vertex, '?')} already goes {p}: "
+                         f"{self._describe(vertex)}. What should be different?")
+        o = self._numbers()
+        old = self._describe(vertex, o.numbers)
+        before = self.task.copy()
+        self.task.graph.vertices[vertex] = content.model_copy(
+            update={"action": content.action.model_copy(update={"args": tuple(_tidy(a) for a in args)})})
+        said = f"Changed step {o.numbers.get(vertex, '?')}: {old} → {self._describe(vertex, o.numbers)}."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
 
     def _corrected_words(self, last: Taught, payload: str) -> str | None:
         """The last instruction's words with the correction said the way the builder reads self-corrections."""
@@ -607,10 +798,17 @@ class Session:
         return steps[-1].vertex if steps else None
 
     # -- edits by reference -------------------------------------------------------------------------
-    def _edit(self, edit: Edit) -> Reply:
+    def _edit(self, edit: Edit | None, verb: str = "") -> Reply:
         if self.task.empty:
             return Reply("There are no steps yet to change. Tell me what to do first.")
         o = self._numbers()
+        if edit is None:  # the words sound like an edit, but not which step or what to do with it
+            return Reply(f"Which step, and what should I do with it? For example: delete step 2, change step 1 to "
+                         f"turn right, insert wait 2 seconds before step 3. {self._short_plan(o)}")
+        if edit.verb == "move" and not self._names_steps(edit.ref, o) and _has_verb(as_instruction(edit.ref)):
+            edit = Edit("insert", edit.ref2, new=as_instruction(edit.ref), position=edit.position)  # "put a wait after step 1"
+        if edit.verb == "replace" and not self._names_steps(edit.ref, o):
+            edit = self._split_replace(edit, o)
         steps = [(i.number, i.content) for i in o.steps() if i.number]
         if edit.verb == "insert" and not edit.new and edit.position != "start":
             return self._insert_split(edit, o, steps)
@@ -644,6 +842,28 @@ class Session:
             self.pending = Pending(question, options)
             return Reply(question)
         return self._apply_edit(edit, by_number[numbers[0]].vertex)
+
+    def _names_steps(self, phrase: str, o: Outline) -> bool:
+        ref = read_reference(phrase)
+        if ref.empty:
+            return False
+        steps = [(i.number, i.content) for i in o.steps() if i.number]
+        numbers = resolve(ref, steps)
+        return bool(numbers) and all(n in {m for m, _ in steps} for n in numbers)
+
+    def _split_replace(self, edit: Edit, o: Outline) -> Edit:
+        """ "make the second turn a right one": where the reference ends, found against the task."""
+        tokens = f"{edit.ref} {edit.new}".split()
+        for k in range(1, len(tokens)):
+            ref, new = " ".join(tokens[:k]), " ".join(tokens[k:])
+            new = re.sub(r"\s*\binstead$", "", new)
+            named = read_reference(ref)
+            if not (named.words or named.number is not None) or not self._names_steps(ref, o):
+                continue
+            if _has_verb(as_instruction(new)) or _quantity(new) is not None or \
+                    re.fullmatch(r"(?:an? )?(?:left|right)(?: one| turn)?|the other way", new):
+                return Edit("replace", ref, new=as_instruction(new) if _has_verb(as_instruction(new)) else new)
+        return edit
 
     def _apply_edit(self, edit: Edit, vertex: int) -> Reply:
         o = self._numbers()
@@ -679,6 +899,16 @@ class Session:
         translation = _read(new, self.world)
         is_instruction = translation.partial is not None and _has_verb(new)
         if not is_instruction:  # "change the wait to ten seconds": the step's own words, corrected
+            valued = self._set_value([vertex], new)
+            if valued is not None:
+                return valued
+            if isinstance(content, Do) and content.action.name == "Say":  # "change what you say to goodbye"
+                said = new.strip(" \"'“”")
+                return self._set_content(vertex, lambda c: c.model_copy(update={"action": c.action.model_copy(
+                    update={"args": (said,)})}), verb="Changed")
+            flipped = self._flip_direction(Taught("", [vertex], vertex), new)
+            if flipped is not None:
+                return flipped
             words = self.task.origin.get(vertex) or wording.content(content)
             last = Taught(words, [vertex], vertex)
             corrected = self._corrected_words(last, correction_payload(new) or new)
@@ -768,10 +998,13 @@ class Session:
                                   set(words_of(self._describe(by_number[n].vertex, o.numbers))) | {str(n)}, n,
                                   _bind(self._apply_edit, Edit("insert", ref_words, new, position),
                                         by_number[n].vertex)) for n in numbers]
-                question = f"{position.capitalize()} which step: " + " or ".join(opt.label for opt in options) + "?"
+                question = "Do you mean " + " or ".join(opt.label for opt in options) + "?"
                 self.pending = Pending(question, options)
                 return Reply(question)
             return self._insert(new, by_number[numbers[0]].vertex, "after" if position == "between" else position, o)
+        for ref_words, new in candidates:  # a step named that the task does not have
+            if not read_reference(ref_words).empty and _has_verb(new) and read_reference(ref_words).words:
+                return Reply(f"I can't find a step like {ref_words!r}, so I changed nothing. {self._short_plan(o)}")
         return Reply(f"I couldn't tell which step you mean or what to put there, so I changed nothing. "
                      f"{self._short_plan(o)}")
 
@@ -792,8 +1025,18 @@ class Session:
                 return Reply(f"{position.capitalize()} which step? {self._short_plan(o)}")
             target = by_number[numbers[0]]
             where = f"{position} step {numbers[0]}"
+        elif position == "position" and read_reference(edit.ref2).number is not None:
+            number = read_reference(edit.ref2).number or 1
+            by_number = {i.number: i.vertex for i in o.steps() if i.number}
+            if number >= n:
+                number += 1  # the step moves out of the way first
+            if number not in by_number:
+                position, where = "end", "to the end"
+            else:
+                position, target = "before", by_number[number]
+                where = f"before step {number if number < n else number - 1}"
         elif position == "start":
-            where = "to the start"
+            where = "before step 1"
         elif position == "end":
             where = "to the end"
         else:
@@ -889,7 +1132,7 @@ class Session:
         change = self.history.pop()
         self.task = change.before
         self.pending = None
-        return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}."))
+        return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}."))  # as it was said back
 
     def _restart(self, text: str) -> Reply:
         new = bool(re.search(r"\b(?:new|different|another|next|other|fresh|second)\b", text.lower()))
@@ -1098,6 +1341,10 @@ class Session:
             return None
 
     def _use(self, name: str, text: str) -> Reply:
+        if not name:
+            names = sorted(self._saved_names())
+            return Reply(f"Which task? I know: {', '.join(names)}." if names else
+                         "You have not saved any tasks yet. Teach me one and say: call this task NAME.")
         program = self._load(name)
         if program is None:
             return Reply(f"I can't read the task {name!r} from the library.")
@@ -1128,7 +1375,7 @@ class Session:
         self.task.finished = False
         o = self._numbers()
         where, steps = self._steps_line(added, o)
-        said = f"Using your task {name!r}: added {where}: {steps}."
+        said = f"Using your task {name!r}. Added {where}: {_end(steps)}"
         self._commit(said, before)
         return Reply(self._next_question(said))
 
@@ -1193,6 +1440,58 @@ def _calls(content: Any) -> list[Any]:
     return out
 
 
+def _reads_as_steps(translation: Translation) -> bool:
+    """The builder read steps it can do (not only verbs it can't, not only "stop")."""
+    if translation.partial is None or translation.status == "not_understood":
+        return False
+    unable = {h.vertex for h in translation.holes if h.kind == "unknown_verb"}
+    real = [v for v in translation.partial.vertices if not isinstance(v.content, End) and v.id not in unable]
+    return bool(real) or _only_stop(translation)
+
+
+def _blend(scores: dict[str, float], text: str, bare: str) -> dict[str, float]:
+    """The classifier on the words as typed and without their fillers, averaged: either may be the clearer."""
+    if not scores or bare == " ".join(text.lower().split()).strip(" .!?") or not bare:
+        return scores
+    other = score_text(bare)
+    return {act: (value + other.get(act, 0.0)) / 2 for act, value in scores.items()}
+
+
+def _verb_led(bare: str) -> bool:
+    """The turn starts with an action verb the builder knows ("back up", "say hello", "take a photo")."""
+    from graphbuilder.lexicon import lexicon
+
+    lex = lexicon()
+    first = bare.split()[:1]
+    if not first:
+        return False
+    w = first[0]
+    return (lex.verb_kind(w) is not None or w in lex.photo_verbs or w == "face") and \
+        w not in ("keep", "get", "hold", "stay", "look", "check", "come", "make", "return", "run", "do")
+
+
+def _said_inside(name: str, translation: Translation) -> bool:
+    p = translation.partial
+    return p is not None and any(isinstance(v.content, Do) and v.content.action.name == "Say" and
+                                 name in str(v.content.action.args[0]).lower() for v in p.vertices)
+
+
+def _leads_with_unable(translation: Translation, bare: str) -> bool:
+    """ "now dance", "fly to the office": a verb the robot can't do (one the lexicon knows), said as an instruction."""
+    from graphbuilder.lexicon import lexicon
+
+    verbs = [h.parameter for h in translation.holes if h.kind == "unknown_verb" and h.parameter]
+    first = bare.split()[:1]
+    return bool(first) and first[0] in lexicon().unable and any(first == [v.split()[0]] for v in verbs if v)
+
+
+def _only_stop(translation: Translation) -> bool:
+    """ "done", "then stop": a turn that is nothing but the task's end."""
+    p = translation.partial
+    return p is not None and all(isinstance(v.content, End) for v in p.vertices) and \
+        not any(h.kind == "next_step" for h in translation.holes)
+
+
 def _kinds(contents: Any) -> list[str]:
     """The kinds of step (Move, Say, if …) in order, to tell a changed value from a changed step."""
     out = []
@@ -1241,7 +1540,7 @@ def _content_words(text: str) -> str:
                r"finally|also|one more time|with|by|finish|start|begin|followed by|go through|perform|execute)\b",
                " ", text)
     t = re.sub(r"[,.;!?]", " ", t).strip()
-    return text.strip(" ,.;") if t and _has_verb(text) else ""
+    return text.strip(" ,.;") if t and _has_verb(t) else ""
 
 
 def _words_for_rereading(text: str) -> str:
@@ -1277,6 +1576,43 @@ def _diff(verb: str, old: list[tuple[int, str]], new: list[tuple[int, str]]) -> 
     n = new[i:len(new) - j] or new
     number = (n[0][0] if n else 0) or (o[0][0] if o else 0)
     return f"{verb} step {number}: {'; '.join(s for _, s in o)} → {'; '.join(s for _, s in n)}."
+
+
+def _quantity(payload: str) -> tuple[str | None, float, float | None] | None:
+    """A value alone ("10 seconds", "forty five degrees", "2.5", "five feet instead", "a 45 degree left"):
+    its kind (length, angle, time, or None for a bare number), its amount (metres, radians, seconds, or
+    the bare number) and a direction it names (1 left, -1 right), or None if the words are more than a value."""
+    from graphbuilder.numbers import read_number
+    from graphbuilder.translate import parse_utterance
+
+    words = re.sub(r"\b(?:instead|please|then|rather|exactly|about|around|roughly|approximately|only|just|a|an|"
+                   r"make it|make that|it|of|more like|like|or so|ish|i guess|i think|the)\b", " ",
+                   payload.lower().replace("-", " ")).split()
+    direction = None
+    for d, sign in (("left", 1.0), ("right", -1.0)):
+        if d in words:
+            direction = sign
+            words.remove(d)
+    words = [w for w in words if w not in ("turn", "one", "way", "side")] or words
+    if not words:
+        return None
+    doc = parse_utterance(" ".join(words))
+    quantities = list(doc.spans.get("quantities", []))
+    if len(quantities) == 1:
+        span = quantities[0]
+        others = [t for t in doc if not (span.start <= t.i < span.end) and not t.is_punct]
+        if not others:
+            kind, value = span._.quantity
+            return str(kind), float(value), direction
+        return None
+    found = read_number(words, 0)
+    if found is not None and found[1] == len(words):
+        return None, float(found[0]), direction
+    return None
+
+
+def _tidy(x: float) -> float:
+    return 0.0 if x == 0 else x
 
 
 def _end(text: str) -> str:

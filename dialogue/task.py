@@ -90,6 +90,11 @@ class Task:
         return self.end in self.graph.reachable()
 
     def program(self) -> Program:
+        """The graph as a program; the open end goes when nothing leads there (the task loops or stops first)."""
+        if self.end in self.graph.vertices and not self.open_end_reachable() and len(self.graph.vertices) > 1:
+            graph = self.graph.copy()
+            del graph.vertices[self.end]
+            return graph.program()
         return self.graph.program()
 
     def canonical(self) -> tuple[Program, dict[int, int]]:

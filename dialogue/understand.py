@@ -17,7 +17,7 @@ DESTRUCTIVE = {"undo", "delete", "replace", "insert", "move", "restart", "correc
 SURE = 0.6
 
 LEADING = re.compile(r"^(?:(?:uh+|um+|uhm|er+m?|hmm+|mm+|ok(?:ay)?|so|well|right(?=,)|alright|all right|hey|oh|like|"
-                     r"yeah|please|robot|and|now|just|then|can you|could you|would you|will you|"
+                     r"yeah|please|robot|and|now|just|then|would you mind|do you mind|can you|could you|would you|will you|"
                      r"could you please|can you please|i want you to|i'd like you to|i need you to|let's|"
                      r"go ahead and|ok so|okay so)\b[\s,]*)+")
 TRAILING = re.compile(r"(?:[\s,]*\b(?:please|thanks|thank you|cheers|ta|mate|for me|if you can|if you could|"
@@ -34,12 +34,22 @@ NOTHING = re.compile(r"^(?:no+|nope|nah|nothing|none|no thanks|nothing at all|no
                      r"(?:just )?ignore (?:it|that)|leave it|nothing (?:then|really|needed)|as (?:normal|usual))$")
 
 
+DISCOURSE = re.compile(r"^(?:(?:actually|hang on|hold on|hmm+|oops|whoops|never ?mind|would you mind|do you mind|"
+                       r"on second thoughts?|thinking about it|come to think of it|oh|ah|ugh|hey|wait a (?:sec|second|"
+                       r"moment|minute)|you know what|i (?:forgot|missed) (?:something|one thing)|one more thing|"
+                       r"i think|i guess|i reckon|honestly|also|sorry|anyway|anyways|good|great)\b[\s,:;.!-]*)+")
+INNER_FILLER = re.compile(r",?\s*\b(?:um+|uh+|er+m?|uhm)\b\s*,?|,\s*like\s*,|\blike,\s*")
+STUTTER = re.compile(r"\b(\w+)(?:,?\s+\1\b)+")
+
+
 def strip(text: str) -> str:
     """The turn without leading fillers and trailing politeness: "uh could you delete step 2 please" → "delete step 2"."""
     t = " ".join(text.lower().replace("’", "'").replace("‘", "'").replace("—", ",").replace("–", ",").split())
     t = t.strip(" .!?")
-    for _ in range(3):
-        t2 = TRAILING.sub("", LEADING.sub("", t)).strip(" ,.!?")
+    t = STUTTER.sub(r"\1", INNER_FILLER.sub(" ", t))
+    t = " ".join(t.replace(" ,", ",").split())
+    for _ in range(4):
+        t2 = TRAILING.sub("", DISCOURSE.sub("", LEADING.sub("", t))).strip(" ,.!?")
         if t2 == t:
             break
         t = t2
@@ -77,16 +87,23 @@ class Reading:
 
 
 # -- the shapes of edits ------------------------------------------------------------------
-DELETE = re.compile(r"^(?:(?:please )?(?:delete|remove|drop|lose|ditch|cut(?: out)?|scrap|scratch|skip|erase|"
-                    r"get rid of|take out|throw out|bin|nix|strike|omit|leave out|kill|forget about|axe|cancel|"
-                    r"take away|rm|del)|no need for|we don't need|don't need|i don't want|forget|"
-                    r"there's no need for|you can skip|you can drop|you can lose|no more) (?P<ref>.+)$")
+DELETE = re.compile(r"^(?:(?:please )?(?:delete|deleting|remove|removing|drop|dropping|lose|losing|ditch|ditching|"
+                    r"cut(?: out)?|cutting(?: out)?|scrap|scrapping|scratch|scratching|skip|skipping|erase|erasing|"
+                    r"get rid of|getting rid of|take out|taking out|throw out|bin|nix|strike|omit|omitting|leave out|"
+                    r"leaving out|kill|forget about|axe|cancel|cancelling|canceling|take away|rm|del)|"
+                    r"(?:there's |there is )?(?:really |actually |even )?no need for|we don't (?:really )?need|"
+                    r"don't (?:really )?need|i don't want|forget|you can skip|you can drop|you can lose|no more|"
+                    r"leave off|we can do without|do without) (?P<ref>.+)$")
+REF_TAIL = re.compile(r"(?:,|\s+(?:so|as|because|since|we|it's|that's)\b).*$")
 REPLACE = [
-    re.compile(r"^(?:swap|replace|change|switch|exchange|substitute|turn|trade|sub) (?P<ref>.+?) (?:out )?"
-               r"(?:for|with|to|into|by|so it's|so that it's|so it is) (?P<new>.+)$"),
-    re.compile(r"^instead of (?P<ref>.+?)[, ]+(?:(?:can you|could you|please|i want you to|you should|just) )*"
-               r"(?P<new>.+)$"),
-    re.compile(r"^(?P<new>.+?),? instead of (?P<ref>.+)$"),
+    re.compile(r"^(?:swap|replace|change|switch|exchange|substitute|turn|trade|sub|swapping|replacing|changing)"
+               r"(?: out)? (?P<ref>.+?) (?:out )?"
+               r"(?:for|with|to|into|by|so it's|so that it's|so it is|so that it is) (?P<new>.+)$"),
+    re.compile(r"^(?:instead of|rather than) (?P<ref>[^,]+), (?P<new>.+)$"),
+    re.compile(r"^(?:instead of|rather than) (?P<ref>.+?) (?P<new>.+)$"),
+    re.compile(r"^(?:in|for|at|on) (?P<ref>step \w+|the \w+ step|number \w+)[,:]? (?P<new>.+?)(?:,? instead)?$"),
+    re.compile(r"^(?P<ref>step \w+)[,:]? (?P<new>.+?),? instead$"),
+    re.compile(r"^(?P<new>.+?),? (?:instead of|rather than) (?P<ref>.+)$"),
     re.compile(r"^make (?P<ref>.+?) (?:into )?(?P<new>(?:a|an) .+|left|right|longer|shorter|.+ one|\d.*|"
                r"(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty|forty|fifty|sixty|ninety)\b.*)$"),
     re.compile(r"^(?P<ref>(?:step|number) \w+|the (?:first|second|third|fourth|fifth|last|\w+th) .+?) should be "
@@ -94,6 +111,8 @@ REPLACE = [
     re.compile(r"^(?P<ref>.+?) should (?:really )?be (?P<new>.+?) instead$"),
 ]
 INSERT = [
+    re.compile(r"^(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|i want|have) "
+               r"(?P<new>.+?) as (?:the new |a new )?(?P<ref>step \w+|the \w+ step|number \w+)$"),
     re.compile(r"^(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|do|i want|have) "
                r"(?P<new>.+?) " + POSITION + r" (?P<ref>.+)$"),
     re.compile(r"^(?:and )?" + POSITION + r" (?P<rest>.+)$"),
@@ -101,12 +120,15 @@ INSERT = [
                r"(?:(?:add|insert|put) )?(?P<new>.+)$"),
 ]
 MOVE = [
-    re.compile(r"^(?:move|put|shift|bring|place|push|pull|do) (?P<ref>.+?) "
+    re.compile(r"^(?:move|put|shift|bring|place|push|pull|do|moving) (?P<ref>.+?) "
                r"(?P<pos>to the end|to the start|to the beginning|at the end|at the start|at the beginning|to the front|"
                r"to the back|first|last|up front|before|after|ahead of|in front of|right after|right before|"
-               r"to before|to after)(?: (?P<ref2>.+))?$"),
-    re.compile(r"^(?P<ref>.+?) should (?:come|go|be|happen) (?P<pos>before|after|first|last|at the end|at the start|"
-               r"at the beginning)(?: (?P<ref2>.+))?$"),
+               r"to before|to after|to position|into position|to number|to step|to slot)(?: (?P<ref2>.+))?$"),
+    re.compile(r"^(?P<ref>.+?),? (?:should|must|needs to|has to|can|will|ought to)? ?(?:really |actually )?"
+               r"(?:come|go|goes|be|happen|happens|comes|be done|get done|be taken|go in|sit)"
+               r" (?P<pos>before|after|first|last|at the end|at the start|at the beginning|the very first thing|"
+               r"the first thing|the very last thing|the last thing|very first|very last|right at the end|"
+               r"right at the start)(?: (?P<ref2>.+))?$"),
     re.compile(r"^swap (?:the order of )?(?P<ref>.+?) and (?P<ref2>.+?)(?: around| over| round)?$"),
 ]
 SAVE = [
@@ -121,11 +143,25 @@ SAVE = [
 ]
 SAVE_BARE = re.compile(r"^(?:save|store|remember|keep) (?:this|it|that|the task)(?: task| one| for later| please)*$|"
                        r"^save$")
-QUERY = re.compile(r"^(?:what(?:'s| is| was| does| did)|whats|remind me (?:what|of)|tell me (?:what|about)|"
-                   r"describe|explain|what's in|what is in|show me what|how does|how do you do) (?P<name>.+?)"
-                   r"(?: (?:is|do|does|involve|involves|contain|contains|again|do again))?$")
-REPEAT = re.compile(r"(?:^|\b)(?:again|once more|one more time|same again|repeat|x ?\d+|\d+ ?x|more times?|"
+QUERY = re.compile(r"^(?:what(?:'s| is| was| does| did| are| were)|whats|remind me (?:what|of|how)|"
+                   r"tell me (?:what|about|how)|describe|explain|what's in|what is in|show me what|show me how|"
+                   r"how does|how do you do|how do i do|what happens in|what do you do (?:in|for|during)|"
+                   r"what goes into|what was in|what steps are in|read me|read back) (?P<name>.+?)"
+                   r"(?: (?:is|do|does|involve|involves|contain|contains|again|do again|go|goes|work|works|look like|"
+                   r"looks like|was|mean|means|consist of|has in it|again please))?$")
+REPEAT = re.compile(r"(?:^|\b)(?<!thanks )(?<!thank you )(?<!cheers )(?:again|once more|one more time|same again|repeat|x ?\d+|\d+ ?x|more times?|"
                     r"more of (?:those|that|them|it)|twice more|another (?:one|time|go|round))\b")
+
+
+CORRECTION_CUE = re.compile(r"^\W*(?:(?:uh+|um+|er+m?|hmm+|oh|oops|whoops|ah|sorry|my bad)[, ]+)*(?:no+\b|nope\b|nah\b|"
+                            r"actually\b|sorry\b|oops\b|whoops\b|wait[, ]+(?:no|i meant|i mean|make)|i meant\b|"
+                            r"i mean\b|make (?:it|that)\b|correction\b|rather\b|not (?:that|left|right|the)\b)"
+                            r"|,\s*not\s+(?:the\s+)?[\w ]+$|\bthe other (?:way|one|direction|side|\w+)\b|"
+                            r"\bi (?:said|meant)\b")
+
+
+def repeat_count(text: str) -> int:
+    return _count(text)
 
 
 def _count(text: str) -> int:
@@ -137,12 +173,28 @@ def _count(text: str) -> int:
         number = int(m.group(1)) if m.group(1).isdigit() else NUMBER_WORDS[m.group(1)]
         word = m.group(1)
         after = t[m.end():m.end() + 12]
+        if re.match(r"\s*(?:steps?|things?|of them|bits?|moves?|turns?)\b", after):
+            number = None
+            continue
         if re.match(r"\s*more|\s*extra|\s*additional", after) or word in ("once", "twice", "thrice") and "more" in t:
             return number
         if re.match(r"\s*(?:times|time|x)\b", after) or re.search(r"x\s*" + re.escape(word) + r"\b", t) or \
                 word in ("twice", "thrice"):
             return max(number - 1, 1) if "again" not in t else number
     return number or 1
+
+
+AFTER_THAT = re.compile(r"^(?:and )?(?:after|before) (?:that|this|which|it|you're done|you are done|doing that|those|"
+                        r"you finish|you've done that|you have done that|all that|everything)\b")
+
+
+POLITE = re.compile(r"\b(?:thanks|thank you|thank u|thx|ta|cheers|please|great|good job|nice|cool|perfect|"
+                    r"brilliant|awesome|lovely|mate|robot|buddy|pal|very much|so much|kindly|much appreciated)\b[!,.]*")
+
+
+def without_politeness(text: str) -> str:
+    """ "done, thanks robot" → "done": the act inside the politeness around it."""
+    return " ".join(POLITE.sub(" ", text.lower()).replace(" ,", ",").split()).strip(" ,.!")
 
 
 def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
@@ -158,22 +210,37 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
         m = pattern.match(t)
         if m:
             pos = m.groupdict().get("pos") or "swap"
-            return "move", Edit("move", m.group("ref"), position=_position(pos), ref2=(m.group("ref2") or "")), "", "", 0
+            ref2 = self_corrected(m.group("ref2") or "")
+            ref2 = re.sub(r"^(?:before|after|to before|to after) ", "", ref2)
+            position = _position(pos)
+            fixed = re.search(r"(?:before|after)\s*$", (m.group("ref2") or "")[: -len(ref2) or None])
+            if fixed and position in ("before", "after"):
+                position = fixed.group(0).strip()
+            return "move", Edit("move", self_corrected(m.group("ref")), position=position, ref2=ref2), "", "", 0
     m = DELETE.match(t)
     if m:
-        return "delete", Edit("delete", m.group("ref")), "", "", 0
+        ref = self_corrected(m.group("ref"))
+        return "delete", Edit("delete", REF_TAIL.sub("", ref) or ref), "", "", 0
     for pattern in REPLACE:
         m = pattern.match(t)
         if m:
-            return "replace", Edit("replace", m.group("ref"), new=m.group("new")), "", "", 0
+            ref, new = m.group("ref"), m.group("new")
+            fixed = re.search(r"[, ]+(?:no|sorry|i mean|i meant|no i mean|no sorry)[, ]+(?P<ref>(?:step|number) \w+)$", new)
+            if fixed:  # "swap step 3 for a photo, no I mean step 4"
+                ref, new = fixed.group("ref"), new[:fixed.start()]
+            return "replace", Edit("replace", self_corrected(ref), new=as_instruction(new)), "", "", 0
     for i, pattern in enumerate(INSERT):
-        m = pattern.match(t)
+        m = pattern.match(t) if not AFTER_THAT.match(t) else None
         if not m:
             continue
         if i == 0:
-            return "insert", Edit("insert", m.group("ref"), new=m.group("new"), position=_position(m.group("pos"))), \
+            return "insert", Edit("insert", m.group("ref"), new=as_instruction(m.group("new")), position="before"), \
                 "", "", 0
-        if i == 1:  # "before the photo(,) face north": where the reference ends is found against the task
+        if i == 1:
+            ref = self_corrected(m.group("ref"))
+            return "insert", Edit("insert", re.sub(r"^(?:before|after|ahead of) ", "", ref),
+                                  new=as_instruction(m.group("new")), position=_position(m.group("pos"))), "", "", 0
+        if i == 2:  # "before the photo(,) face north": where the reference ends is found against the task
             return "insert", Edit("insert", m.group("rest"), position=_position(m.group("pos"))), "", "", 0
         return "insert", Edit("insert", "", new=m.group("new"), position="start"), "", "", 0
     return "", None, "", "", 0
@@ -181,6 +248,12 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
 
 def _position(pos: str) -> str:
     pos = pos.replace("right ", "").replace("just ", "").replace("to ", "", 1) if pos.startswith(("right", "just", "to b", "to a")) else pos
+    if pos in ("to position", "into position", "to number", "to step", "to slot"):
+        return "position"
+    if pos in ("the very first thing", "the first thing", "very first", "at start", "at the start"):
+        return "start"
+    if pos in ("the very last thing", "the last thing", "very last", "at end"):
+        return "end"
     if pos in ("before", "ahead of", "in front of", "prior to"):
         return "before"
     if pos in ("after", "following"):
@@ -195,6 +268,41 @@ def _position(pos: str) -> str:
     return pos
 
 
+SELF_CORRECTION = re.compile(r"(?:,\s*|\s+)(?:no wait|no sorry|no i mean|no i meant|sorry i mean|sorry i meant|i mean|"
+                             r"i meant|or rather|make that)[, ]+|,\s*(?:no+|sorry|wait|actually|correction|oops)[, ]+")
+
+
+def self_corrected(phrase: str) -> str:
+    """ "step 2, no sorry, step 1" → "step 1": a reference corrected as it is said keeps its last form."""
+    parts = [p for p in SELF_CORRECTION.split(phrase) if p.strip()]
+    return parts[-1].strip(" ,") if parts else phrase
+
+
+AS_INSTRUCTION = [
+    (re.compile(r"^(?:an? |another |one more )?(?:quick |little |short )?(?:photo|picture|pic|snapshot|shot|snap|"
+                r"photograph)(?: (?P<rest>.*))?$"), "take a photo {rest}"),
+    (re.compile(r"^(?:an? )?(?P<n>[\w.]+)[ -](?P<unit>second|sec|s|minute|min)s? (?:wait|pause|break|rest|delay|stop)$"),
+     "wait {n} {unit}s"),
+    (re.compile(r"^(?:an? )?(?:wait|pause|break|rest|delay)(?: of| for)? (?P<rest>.+)$"), "wait {rest}"),
+    (re.compile(r"^(?:an? )?(?P<dir>left|right)(?: turn| one)?$"), "turn {dir}"),
+    (re.compile(r"^(?:an? )?(?P<n>[\w.]+)[ -]degree (?P<dir>left|right)(?: turn)?$"), "turn {dir} {n} degrees"),
+    (re.compile(r"^(?:an? )?(?:u-?turn|about turn|about-face)$"), "turn around"),
+]
+
+
+def as_instruction(words: str) -> str:
+    """A step named as a noun phrase ("a photo", "a 2 second pause", "a right turn") as an instruction."""
+    w = strip(words) or words
+    w = re.sub(r"^(?:i'd (?:rather|like) (?:you|it) (?:to )?|i would (?:rather|like) (?:you|it) (?:to )?|"
+               r"i want you to |you should |you could |just |please |have it |have you |it should )", "", w)
+    w = re.sub(r"^(?:said|says)\b", "say", w)
+    for pattern, template in AS_INSTRUCTION:
+        m = pattern.match(w)
+        if m:
+            return template.format(**{k: (v or "") for k, v in m.groupdict().items()}).strip()
+    return w
+
+
 def clean_name(name: str) -> str:
     name = name.strip(" .!?\"'“”‘’")
     name = re.sub(r"^(?:the task |task |the routine |routine )", "", name)
@@ -207,13 +315,16 @@ CORRECTION_START = re.compile(r"^(?:no+[, ]+)+|^(?:nope|nah|actually|sorry|oops|
                               r"change (?:it|that) to|not that)\b[, ]*")
 
 
+PAYLOAD_LEADING = re.compile(LEADING.pattern.replace("right(?=,)|", ""))
+
+
 def correction_payload(text: str) -> str:
     """The new words of a correction: "no no, the blue cone" → "the blue cone"; "four feet, not three" → "four feet"."""
     t = " ".join(text.lower().replace("—", ",").replace("–", ",").split()).strip(" .!?")
-    t = LEADING.sub("", t)
+    t = PAYLOAD_LEADING.sub("", t)
     for _ in range(4):
         t2 = CORRECTION_START.sub("", t).strip(" ,")
-        t2 = LEADING.sub("", t2).strip(" ,")
+        t2 = PAYLOAD_LEADING.sub("", t2).strip(" ,")
         if t2 == t:
             break
         t = t2

@@ -86,6 +86,11 @@ def make_dialogue_acts(nlp: Language, name: str) -> DialogueActs:
     return DialogueActs()
 
 
+def score_text(text: str) -> dict[str, float]:
+    """The act scores of words outside a pipeline run (a turn with its politeness taken off, say)."""
+    return dict(classifier()(featurise(text)).cats)
+
+
 def act_scores(doc: Doc) -> dict[str, float]:
     """The act scores of a Doc that went through the pipeline (empty when the component was off)."""
     return dict(doc.user_data.get(SCORES, {}))

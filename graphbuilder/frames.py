@@ -719,7 +719,11 @@ class Reader:
         for lead in ("out loud ", "aloud ", "the words ", "that ", ": "):
             if text.lower().startswith(lead):
                 text = text[len(lead):]
-        return text.strip(" \"'“”:,.")
+        text = text.strip(" \"'“”:,.")
+        if text.lower() in ("something", "anything", "a thing", "stuff", "a few words", "some words", "a word",
+                            "something nice", "something to them", "something for me"):
+            return ""  # "say something": what to say is still to be asked
+        return text
 
 
 def _describes(words: list[str]) -> bool:

@@ -2,11 +2,11 @@
 
     python -m graphbuilder.train_acts          # train, save to dialogue_acts/model, score the held-out split
 
-It is a bag-of-words text classifier over words and word pairs, small enough to keep in the
-repository (about a megabyte) and trained on CPU in seconds; the rules in `acts.py` read step
-references and values, and this reads what rules do not generalise to: the many ways of
-saying "take that back" or "that'll be all".  Training is seeded, so the same data gives the
-same weights.
+It is spaCy's ensemble text classifier (words and word pairs, plus a small CNN over word
+shapes and affixes), trained on CPU in about ten seconds; `acts.py` trains it on first use
+and caches it.  The rules in `dialogue/understand.py` read step references and values; this
+reads what rules do not generalise to: the many ways of saying "take that back" or "that'll
+be all".  Training is seeded, so the same data gives the same weights.
 """
 
 from __future__ import annotations
@@ -18,8 +18,19 @@ from pathlib import Path
 from .act_data import ACTS, FOLDER, LabelledTurn, load_turns
 
 MODEL = FOLDER / "model"
-CONFIG = {"threshold": 0.5, "model": {"@architectures": "spacy.TextCatBOW.v3", "exclusive_classes": True,
-                                       "ngram_size": 2, "no_output_layer": False, "length": 2**14}}
+WIDTH = 64
+CONFIG = {"threshold": 0.5, "model": {
+    "@architectures": "spacy.TextCatEnsemble.v2",
+    # words and word pairs ...
+    "linear_model": {"@architectures": "spacy.TextCatBOW.v3", "exclusive_classes": True, "ngram_size": 2,
+                     "no_output_layer": False, "length": 2**14},
+    # ... and a small CNN over word shapes and affixes, so "finished" reads like "finish" and "undoo" like "undo"
+    "tok2vec": {"@architectures": "spacy.Tok2Vec.v2",
+                "embed": {"@architectures": "spacy.MultiHashEmbed.v2", "width": WIDTH,
+                          "attrs": ["NORM", "PREFIX", "SUFFIX", "SHAPE"], "rows": [5000, 1000, 2500, 500],
+                          "include_static_vectors": False},
+                "encode": {"@architectures": "spacy.MaxoutWindowEncoder.v2", "width": WIDTH, "window_size": 1,
+                           "maxout_pieces": 3, "depth": 2}}}}
 
 
 def featurise(text: str) -> str:
@@ -27,7 +38,59 @@ def featurise(text: str) -> str:
     return " ".join(text.lower().replace("’", "'").split())
 
 
-def train(turns: list[LabelledTurn], epochs: int = 30, seed: int = 0) -> object:
+PLACES = ["kitchen", "lab", "office", "hallway", "door", "desk", "window", "elevator", "lobby", "printer", "stairs",
+          "fridge", "sofa", "reception", "meeting room", "front door", "charging station", "corner", "table", "wall"]
+SAYINGS = ["hello", "good morning", "I'm here", "excuse me", "coffee is ready", "all clear", "see you later",
+           "watch out", "thank you", "on my way", "the meeting starts now", "sorry"]
+FILLERS = ["", "", "", "uh ", "um ", "ok ", "so ", "now ", "please ", "could you ", "can you please ", "and then ",
+           "then ", "next ", "alright ", "right so ", "i want you to ", "go ahead and "]
+
+
+def synthetic_instructions(count: int = 300, seed: int = 0) -> list[LabelledTurn]:
+    """Instructions made from the builder's own lexicon: every verb it knows, in the shapes people use.
+
+    The hand-written turns have few instructions for the variety of them (any verb, any place,
+    any number); these give the classifier the prior that a turn led by an action verb is an
+    instruction.  They are made, not collected, so they cannot leak the held-out split.
+    """
+    from .lexicon import lexicon
+
+    lex = lexicon()
+    rng = random.Random(seed)
+    moves = sorted(lex.verbs["move"] - {"back", "reverse", "return", "follow", "keep", "get", "run", "come"})
+    turns = sorted(lex.verbs["turn"])
+    waits = sorted(lex.verbs["wait"] - {"sit", "idle", "hold"})
+    says = sorted(lex.verbs["say"] - {"ask", "greet"})
+    photo = sorted(lex.photo_nouns)
+    units = ["feet", "meters", "metres", "foot", "meter", "yards", "steps"]
+    shapes = [
+        lambda: f"{rng.choice(moves)} {rng.choice(['forward', 'ahead', 'straight', 'back', 'left', 'right'])} "
+                f"{rng.choice(['two', 'three', '1', '5', 'ten', 'a couple of', 'four'])} {rng.choice(units)}",
+        lambda: f"{rng.choice(moves)} to the {rng.choice(PLACES)}",
+        lambda: f"{rng.choice(turns)} {rng.choice(['left', 'right', 'around'])}",
+        lambda: f"{rng.choice(turns)} {rng.choice(['left', 'right'])} {rng.choice(['30', '45', 'ninety', '180', '15'])}"
+                f" degrees",
+        lambda: f"take a {rng.choice(photo)}" + rng.choice(["", " of the " + rng.choice(PLACES)]),
+        lambda: f"{rng.choice(says)} {rng.choice(SAYINGS)}",
+        lambda: f"{rng.choice(waits)} {rng.choice(['five', '10', 'two', 'thirty', 'a few'])} seconds",
+        lambda: f"face {rng.choice(['north', 'south', 'east', 'west'])}",
+        lambda: f"{rng.choice(moves)} forward until you {rng.choice(['see', 'reach', 'spot'])} the "
+                f"{rng.choice(PLACES)}",
+        lambda: f"if you see the {rng.choice(PLACES)} {rng.choice(says)} {rng.choice(SAYINGS)}",
+        lambda: f"{rng.choice(moves)} to the {rng.choice(PLACES)} and take a {rng.choice(photo)}",
+        lambda: f"{rng.choice(turns)} {rng.choice(['left', 'right'])} then {rng.choice(moves)} forward "
+                f"{rng.choice(['two', '3', 'six'])} {rng.choice(units)}",
+        lambda: f"back up {rng.choice(['a bit', 'two feet', 'a meter', 'three steps'])}",
+        lambda: f"keep {rng.choice(['going', 'driving', 'moving'])} until you hit the wall",
+    ]
+    out: dict[str, LabelledTurn] = {}
+    while len(out) < count:
+        text = rng.choice(FILLERS) + rng.choice(shapes)()
+        out.setdefault(text, LabelledTurn(text=text, act="instruction"))
+    return list(out.values())
+
+
+def train(turns: list[LabelledTurn], epochs: int = 15, seed: int = 0) -> object:
     import spacy
     from spacy.training import Example
     from spacy.util import fix_random_seed, minibatch
@@ -39,12 +102,14 @@ def train(turns: list[LabelledTurn], epochs: int = 30, seed: int = 0) -> object:
         textcat.add_label(act)  # type: ignore[attr-defined]
     examples = [Example.from_dict(nlp.make_doc(featurise(t.text)),
                                   {"cats": {a: float(a == t.act) for a in ACTS}}) for t in turns]
+    examples += [Example.from_dict(nlp.make_doc(featurise(t.text)),
+                                   {"cats": {a: float(a == t.act) for a in ACTS}}) for t in synthetic_instructions()]
     optimizer = nlp.initialize(lambda: examples)
     rng = random.Random(seed)
     for _ in range(epochs):
         rng.shuffle(examples)
         for batch in minibatch(examples, size=16):
-            nlp.update(batch, sgd=optimizer, drop=0.1)
+            nlp.update(batch, sgd=optimizer, drop=0.2)
     return nlp
 
 
@@ -67,7 +132,7 @@ def score(nlp: object, turns: list[LabelledTurn]) -> dict[str, dict[str, float]]
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Train the dialogue-act classifier and score the held-out split.")
-    parser.add_argument("--out", type=Path, default=MODEL)
+    parser.add_argument("--out", type=Path, default=MODEL, help="where to save the trained pipeline")
     args = parser.parse_args(argv)
     nlp = train(load_turns("train"))
     nlp.to_disk(args.out)  # type: ignore[attr-defined]
