@@ -152,23 +152,31 @@ def fits(ref: Reference, c: Content | None) -> bool:
     return all(w in have for w in ref.words)
 
 
-def best_fits(ref: Reference, steps: list[tuple[int, Content | None]]) -> list[int]:
-    """The steps that fit every content word; failing that, those that fit the most of them (at least one)."""
+def best_fits(ref: Reference, steps: list[tuple[int, Content | None]],
+              specific: frozenset[str] = frozenset()) -> list[int]:
+    """The steps that fit every content word; failing that, those that fit the most of them (at least one).
+
+    A `specific` word (a place or a thing in the world) that no step has rules the loose fit out:
+    "the part where you go to the kitchen" is no step of a task that never goes to the kitchen.
+    """
     if not ref.words:
         return [n for n, _ in steps]
     strict = [n for n, c in steps if fits(ref, c)]
     if strict:
         return strict
+    if any(w in specific for w in ref.words):
+        return []
     scored = [(sum(w in keywords(c) for w in ref.words), n) for n, c in steps]
     best = max((s for s, _ in scored), default=0)
     return [n for s, n in scored if s == best and s > 0]
 
 
-def resolve(ref: Reference, steps: list[tuple[int, Content | None]]) -> list[int]:
+def resolve(ref: Reference, steps: list[tuple[int, Content | None]],
+            specific: frozenset[str] = frozenset()) -> list[int]:
     """The step numbers `ref` may mean, given the steps (number, content) in reading order."""
     if ref.number is not None and not ref.words:
         return [ref.number]
-    fitting = best_fits(ref, steps)
+    fitting = best_fits(ref, steps, specific)
     if ref.number is not None:
         return [ref.number] if ref.number in fitting or not fitting else fitting
     if ref.ordinal is not None:

@@ -20,7 +20,7 @@ from typing import Any
 from graphbuilder.acts import score_text
 from graphbuilder.assemble import ABILITIES
 from graphbuilder.translate import Translation, read_turn
-from interpreter.ast import Do, DoUntil, End, GoTo, If, Program
+from interpreter.ast import Do, DoUntil, End, GoTo, If, Program, Vertex
 from interpreter.edit import Fragment
 from interpreter.outline import Item, Outline, outline
 from interpreter.printer import print_program
@@ -38,6 +38,19 @@ from .understand import (CORRECTION_CUE, DESTRUCTIVE, QUERY, REPEAT, SURE, Edit,
 FINISHING = re.compile(r"[,;.]?\s*(?:and |then )?(?:that's it|that is it|that's all|that is all|that's everything|"
                        r"then we're done|and we're done|we're done|then you're done|and you're done|then stop there|"
                        r"and that's the task|that's the whole task|and done|then done)\W*$", re.IGNORECASE)
+YES_NO = re.compile(r"^(?:y|n|yes|yeah|yep|yup|ya|sure|ok|okay|correct|right|exactly|absolutely|definitely|of course|"
+                    r"affirmative|mhm|uh huh|no|nope|nah|not|never|negative|nay)\b")
+AMBIGUOUS_VERBS = {"take", "go", "run", "back", "start", "stop", "keep", "get", "come", "return", "show", "do", "try"}
+RESTART = re.compile(r"\b(?:start|begin|go|do it) (?:all )?(?:over|again|afresh|fresh|anew|from (?:scratch|the top|the beginning))\b|"
+                     r"\b(?:do|try|teach you|learn) (?:something|anything) (?:else|different|new)\b|"
+                     r"\b(?:a |another |some )?(?:new|different|fresh|another|next|second|other) (?:task|one|job|routine|"
+                     r"lesson|thing)\b|\bfrom scratch\b|\bclean slate\b|\bwipe (?:it|everything|the slate)\b|"
+                     r"\b(?:scrap|bin|ditch|delete|clear|forget|drop) (?:the whole|all of it|everything|it all|the lot)\b")
+FINISH = re.compile(r"\b(?:that's|that is|that'll be|that will be|that'd be|that would be) (?:it|all|everything|"
+                    r"the whole \w+|the lot|the end|enough)\b|\b(?:we're|we are|i'm|i am|you're|you are) (?:done|finished|"
+                    r"all set|all done|through)\b|\bdone (?:with|for)\b|\bgot it all\b|\bnothing (?:more|else)\b|"
+                    r"\bthe end\b|\ball done\b|^(?:ok |okay |right |and )?(?:done|finished|finish|fin)\W*$|"
+                    r"\bno more steps\b|\bthat'll do\b|\bend of (?:the )?task\b|\b(?:task|lesson) (?:is )?(?:complete|over|done)\b")
 MAX_TURN = 2000  # characters in one turn: a paste longer than this is not something said
 RUN = {"go", "run", "run it", "do it", "try it", "start", "execute"}
 META = {"undo", "restart", "finish", "run", "readback", "show", "save", "help", "query_task", "use_task"}
@@ -134,10 +147,38 @@ class Session:
             chosen = self._choose(pending, text)
             if chosen is not None:
                 return chosen
+        text = self._resolve_pronouns(text)
         translation, scores = read_turn(text, self.world, whole_task=False, acts=True)
+        if not re.search(r"[^\W_]", translation.normalised) and translation.partial is None and \
+                self.task.first_hole() is None:
+            return self._not_instruction(text, translation)  # emoji, "[noise]", "<no speech>": no words at all
         reading = self._understand(text, translation, scores)
         self.last_reading = reading
         return self._act(reading, text, translation)
+
+    def _resolve_pronouns(self, text: str) -> str:
+        """ "and then go to it", "take a picture of it", "go there": the place or thing the last step named."""
+        if not re.search(r"\b(?:it|there|them)\b", text, flags=re.IGNORECASE):
+            return text
+        name = self._last_landmark()
+        if name is None:
+            return text
+        out = re.sub(r"\b(to|at|of|towards|toward|near|by|from|past|around|facing|face) (?:it|them)\b",
+                     rf"\1 the {name}", text, flags=re.IGNORECASE)
+        out = re.sub(r"\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b", rf"\1 to the {name}", out,
+                     flags=re.IGNORECASE)
+        return out
+
+    def _last_landmark(self) -> str | None:
+        """The landmark the most recent step that names one names (its action or its condition)."""
+        graph = self.task.graph
+        for vertex in sorted(graph.vertices, reverse=True):  # ids grow with time: the newest first
+            for call in _calls(graph.vertices[vertex]):
+                if call.name in ("Navigate", "Visible", "Stop", "LookAt") and call.args:
+                    name = call.args[-1]
+                    if isinstance(name, str):
+                        return name
+        return None
 
     # -- understanding ---------------------------------------------------------------------------
     def _understand(self, text: str, translation: Translation, scores: dict[str, float]) -> Reading:
@@ -148,14 +189,17 @@ class Session:
         if shape == "save":
             return Reading("save", 1.0, scores, name=name)
         saved = self._saved_names()
-        query = QUERY.match(bare)
-        if query and clean_name(query.group("name")) in saved:
-            return Reading("query_task", 1.0, scores, name=clean_name(query.group("name")))
+        query = QUERY.match(re.sub(r"^(?:remind me|tell me|so|and|ok|okay|hey|wait|quick question)[,:] ", "", bare))
+        asked = clean_name(re.sub(r"^(?:in|inside|of|about|on|for) ", "", query.group("name"))) if query else ""
+        if query and asked in saved:
+            return Reading("query_task", 1.0, scores, name=asked)
         mention = self._mentioned_task(bare, saved)
         if mention and _said_inside(mention, translation):
             mention = None  # "say patrol complete": the name is in the words to say, not a use of the task
         if mention and shape not in ("delete", "replace", "insert", "move"):
             return Reading("use_task", 1.0, scores, name=mention)
+        if RESTART.search(text.lower()) and shape in ("", "delete") and not _reads_as_steps(translation):
+            return Reading("restart", 0.9, scores)
         if shape and edit is not None and not self.task.empty and self._reference_names_a_step(edit):
             return Reading(shape, 1.0, scores, edit=edit)
         if bare in RUN:
@@ -170,9 +214,10 @@ class Session:
             if inner_top not in ("smalltalk", "not_instruction", "instruction", "answer") and inner_score >= 0.5:
                 top, score = inner_top, inner_score
         strong = score >= 0.85
-        led = _verb_led(bare) and _reads_as_steps(translation) and not shape
+        led = (_verb_led(bare) or _verb_led(strip(translation.normalised))) and _reads_as_steps(translation) \
+            and not shape
         if hole is not None:
-            if shape or (top in META | {"delete", "replace", "insert", "move", "smalltalk", "help"} and strong):
+            if shape or (top in META | {"smalltalk", "help"} and strong):
                 return Reading(top if not shape else shape, score, scores, edit=edit)
             if top == "finish" and score >= SURE:
                 return Reading("finish", score, scores)
@@ -180,10 +225,32 @@ class Session:
                 return Reading(top, score, scores)
             return Reading("answer", score, scores, payload=text)
         clean = steps and not any(h.kind not in ("next_step",) for h in translation.holes)
-        if led and not (top in ("undo", "restart", "finish", "run", "readback", "show", "save") and score >= 0.95):
+        lower = text.lower()
+        payload = correction_payload(text)
+        cue = bool(CORRECTION_CUE.search(lower)) and not self.task.empty
+        whole_step = cue and bool(re.match(r"^\W*(?:(?:oh|oops|hmm+|um+|uh+|wait)[, ]+)*(?:no+|nope|actually|sorry|"
+                                           r"i meant|i mean|rather)\b", lower) or re.search(r"\binstead\W*$", lower))
+        if cue and (_quantity(payload) is not None or _is_direction(payload)):
+            return Reading("correct", max(score, 0.6), scores, payload=payload)  # "make that 60 degrees", "no, left"
+        if re.match(r"^undo\b", bare):
+            return Reading("undo", 1.0, scores)
+        if re.search(r"\bthank(?:s| you)(?: so much| very much)? again\b", lower):
+            return Reading("smalltalk", 1.0, scores)
+        if led and not whole_step and not (bare.split()[0] in AMBIGUOUS_VERBS and score >= 0.95 and
+                                           top in ("undo", "restart", "finish", "run", "readback", "show", "save")):
             return Reading("instruction", score, scores)  # "back up", "say hello": an action verb leads
+
         if top in ("delete", "replace", "insert", "move") and steps and not shape:
             return Reading("instruction", score, scores)  # an edit's act with no edit's shape, and it reads as steps
+        if top in ("readback", "show") and re.search(r"\b(?:code|program|source|igl|syntax|raw)\b", lower):
+            return Reading("show", score, scores)
+        if _leads_with_unable(translation, bare) and not (top in ("readback", "show", "help", "query_task", "save")
+                                                          and score >= 0.5):
+            return Reading("instruction", score, scores)  # "jump": said as an instruction; the reply says I can't
+        if RESTART.search(lower) and not steps:
+            return Reading("restart", max(score, 0.8), scores)
+        if FINISH.search(lower) and not (steps and not _only_stop(translation)) and top not in ("run",):
+            return Reading("finish", max(score, 0.8), scores)
         if top not in ("instruction", "answer", "correct", "no", "yes", "not_instruction") and \
                 score >= (0.85 if clean else 0.5) and not (top == "repeat" and steps and not REPEAT.search(bare)):
             if top in ("delete", "replace", "insert", "move"):
@@ -191,10 +258,8 @@ class Session:
             if top == "repeat":
                 return Reading("repeat", score, scores, count=repeat_count(bare))
             return Reading(top, score, scores, name=name)
-        cue = bool(CORRECTION_CUE.search(text.lower())) and not self.task.empty
-        if cue and (not steps or top == "correct" or not _has_verb(correction_payload(text)) or
-                    re.match(r"^\W*(?:no+|nope|actually|sorry|i meant|i mean)\b", text.lower())):
-            return Reading("correct", max(score, 0.6), scores, payload=correction_payload(text))
+        if cue and (not steps or top == "correct" or not _has_verb(payload) or whole_step):
+            return Reading("correct", max(score, 0.6), scores, payload=payload)
         if top == "correct" and score >= SURE and not self.task.empty and not steps:
             return Reading("correct", score, scores, payload=correction_payload(text))
         if REPEAT.search(bare) and not steps and top not in ("use_task", "smalltalk"):
@@ -262,8 +327,10 @@ class Session:
             "query_task": lambda: self._query(reading.name or clean_name(strip(text))),
             "repeat": lambda: self._repeat(reading.count or 1),
             "help": lambda: Reply(self._abilities()),
-            "yes": lambda: self._remind("Yes to what?" if self.task.empty else "OK."),
-            "no": lambda: self._remind("OK, nothing changed."),
+            "yes": lambda: self._remind("Yes to what?" if self.task.empty else "OK.") if YES_NO.match(strip(text))
+            else self._not_instruction(text, translation),
+            "no": lambda: self._remind("OK, nothing changed.") if YES_NO.match(strip(text))
+            else self._not_instruction(text, translation),
             "smalltalk": lambda: self._smalltalk(text),
             "not_instruction": lambda: self._not_instruction(text, translation),
         }.get(act)
@@ -468,7 +535,7 @@ class Session:
                 goal = local.get(target)
                 if goal is None:
                     self.task.holes.append(Open(vertex, "bad_step", f"There is no step {target}: the task has "
-                                                f"{self.task.size} steps. Which step should I go back to?", "step",
+                                                f"{_count_steps(self.task.size)}. Which step should I go back to?", "step",
                                                 "step"))
                     continue
             if goal is not None:
@@ -539,7 +606,32 @@ class Session:
                 h.kind == hole.kind and h.parameter == hole.parameter for h in translation.holes)
         if not fixed:
             return Reply(f"Sorry, I didn't get that as an answer. {hole.question}")
+        translation = self._only_the_step(hole.vertex, words, translation)
         return self._replace_vertex(hole.vertex, joined, translation, verb="Step {n} is now")
+
+    def _only_the_step(self, vertex: int, words: str, translation: Translation) -> Translation:
+        """ "go north" made two steps (face north; move forward — how far?): the answer re-reads the words,
+        and only the step that was asked about is replaced."""
+        siblings = [v for v in sorted(self.task.origin) if self.task.origin[v] == words
+                    and self.task.turn_of.get(v) == self.task.turn_of.get(vertex)]
+        program = translation.partial
+        if program is None or len(siblings) < 2 or vertex not in siblings:
+            return translation
+        steps = [v for v in program.vertices if not isinstance(v.content, End)]
+        if len(steps) != len(siblings):
+            return translation
+        keep = steps[siblings.index(vertex)]
+        exit_vertex = next((h.vertex for h in translation.holes if h.kind == "next_step"), None)
+        if exit_vertex is None:
+            return translation
+        from interpreter.edit import retarget
+
+        content = keep.content
+        for t in content.targets():
+            content = retarget(content, t, exit_vertex)
+        single = Program(vertices=(Vertex(id=keep.id, content=content), Vertex(id=exit_vertex, content=End())))
+        holes = tuple(h for h in translation.holes if h.vertex in (keep.id, exit_vertex))
+        return translation.model_copy(update={"partial": single, "holes": holes})
 
     def _set_content(self, vertex: int, change: Callable[[Any], Any], hole: Open | None = None,
                      verb: str = "Step {n} is now") -> Reply:
@@ -825,13 +917,13 @@ class Session:
                 return self._ask_which_act(Reading("undo", 0.5, {"undo": 0.5, "delete": 0.4}), edit.ref,
                                            Translation(status="not_understood", program=None, partial=None))
             return Reply(f"Which step? {self._short_plan(o)}")
-        numbers = resolve(ref, steps)
+        numbers = resolve(ref, steps, self._specific())
         known = {n for n, _ in steps}
         if not numbers:
             return Reply(f"I can't find a step like {edit.ref!r}, so I changed nothing. {self._short_plan(o)}")
         missing = [n for n in numbers if n not in known]
         if missing:
-            return Reply(f"There is no step {missing[0]}: the task has {len(known)} steps, so I changed nothing. "
+            return Reply(f"There is no step {missing[0]}: the task has {_count_steps(len(known))}, so I changed nothing. "
                          f"{self._short_plan(o)}")
         by_number = {i.number: i for i in o.steps() if i.number}
         if len(numbers) > 1:
@@ -843,22 +935,31 @@ class Session:
             return Reply(question)
         return self._apply_edit(edit, by_number[numbers[0]].vertex)
 
+    def _specific(self) -> frozenset[str]:
+        """The words that name things in this world: a reference using one must find it."""
+        if self.world is None:
+            return frozenset()
+        names = [lm.name for lm in self.world.landmarks] + [d.name for d in getattr(self.world, "doorways", [])]
+        return frozenset(w for n in names for w in words_of(n) if w not in ("door",)) | frozenset(
+            w for n in names for w in words_of(n))
+
     def _names_steps(self, phrase: str, o: Outline) -> bool:
         ref = read_reference(phrase)
         if ref.empty:
             return False
         steps = [(i.number, i.content) for i in o.steps() if i.number]
-        numbers = resolve(ref, steps)
+        numbers = resolve(ref, steps, self._specific())
         return bool(numbers) and all(n in {m for m, _ in steps} for n in numbers)
 
     def _split_replace(self, edit: Edit, o: Outline) -> Edit:
         """ "make the second turn a right one": where the reference ends, found against the task."""
         tokens = f"{edit.ref} {edit.new}".split()
-        for k in range(1, len(tokens)):
-            ref, new = " ".join(tokens[:k]), " ".join(tokens[k:])
+        splits = [(" ".join(tokens[:k]), " ".join(tokens[k:])) for k in range(1, len(tokens))]
+        ranked = [sp for sp in splits if read_reference(sp[0]).words] + \
+            [sp for sp in splits if not read_reference(sp[0]).words and read_reference(sp[0]).number is not None]
+        for ref, new in ranked:
             new = re.sub(r"\s*\binstead$", "", new)
-            named = read_reference(ref)
-            if not (named.words or named.number is not None) or not self._names_steps(ref, o):
+            if not self._names_steps(ref, o):
                 continue
             if _has_verb(as_instruction(new)) or _quantity(new) is not None or \
                     re.fullmatch(r"(?:an? )?(?:left|right)(?: one| turn)?|the other way", new):
@@ -987,7 +1088,7 @@ class Session:
             ref = read_reference(ref_words)
             if ref.empty or not _has_verb(new):
                 continue
-            numbers = resolve(ref, steps)
+            numbers = resolve(ref, steps, self._specific())
             if not numbers or any(n not in by_number for n in numbers):
                 continue
             position = edit.position
@@ -1018,7 +1119,7 @@ class Session:
         position = edit.position
         if position in ("before", "after") and edit.ref2:
             steps = [(i.number, i.content) for i in o.steps() if i.number]
-            numbers = resolve(read_reference(edit.ref2), steps)
+            numbers = resolve(read_reference(edit.ref2), steps, self._specific())
             by_number = {i.number: i.vertex for i in o.steps() if i.number}
             numbers = [m for m in numbers if m != n]
             if len(numbers) != 1 or numbers[0] not in by_number:
@@ -1071,8 +1172,8 @@ class Session:
 
     def _swap(self, edit: Edit, o: Outline, steps: list[tuple[int, Any]]) -> Reply:
         by_number = {i.number: i.vertex for i in o.steps() if i.number}
-        a = resolve(read_reference(edit.ref), steps)
-        b = resolve(read_reference(edit.ref2), steps)
+        a = resolve(read_reference(edit.ref), steps, self._specific())
+        b = resolve(read_reference(edit.ref2), steps, self._specific())
         if len(a) != 1 or len(b) != 1 or a == b or a[0] not in by_number or b[0] not in by_number:
             return Reply(f"Which two steps should I swap? {self._short_plan(o)}")
         va, vb = by_number[a[0]], by_number[b[0]]
@@ -1105,13 +1206,21 @@ class Session:
         if not self.task.open_end_reachable():
             return Reply("The task never goes past its last step, so I can't add after it.")
         saved = self._load(last.words) if last.words in self._saved_names() else None
+        copied = self._fragment_of_vertices(last.vertices, last.entry)
         before = self.task.copy()
         added: list[int] = []
         round_ids: list[int] = []
         for _ in range(count):
-            if saved is not None:
-                ids = self.task.graph.splice_at_end(self.task.end, inline_fragment(saved))
-                round_ids = list(ids.values())
+            if saved is not None or copied is not None:
+                fragment = inline_fragment(saved) if saved is not None else copied
+                assert fragment is not None
+                ids = self.task.graph.splice_at_end(self.task.end, fragment)
+                for old, new in ids.items():
+                    self.task.origin[new] = self.task.origin.get(old, last.words)
+                    self.task.turn_of[new] = self.turns
+                    self.task.holes += [Open(new, h.kind, h.question, h.expects, h.parameter, h.edge, h.choices)
+                                        for h in before.open_at(old)]
+                round_ids = [ids[v] for v in (last.vertices if copied is not None and saved is None else ids)]
                 added += round_ids
                 continue
             translation = _read(last.words, self.world)
@@ -1124,6 +1233,17 @@ class Session:
             added += round_ids
         self.task.last = Taught(last.words, round_ids, round_ids[0] if round_ids else self.task.end)
         return self._said_added(added, before)
+
+    def _fragment_of_vertices(self, vertices: list[int], entry: int) -> Fragment | None:
+        """Steps of the task as a fragment to copy: they must leave to one place (a run of steps, an if with its branches)."""
+        graph = self.task.graph
+        inside = set(vertices)
+        if not inside or any(v not in graph.vertices for v in inside) or entry not in inside:
+            return None
+        exits = {t for v in inside for t in graph.vertices[v].targets() if t not in inside}
+        if len(exits) != 1:
+            return None
+        return Fragment({v: graph.vertices[v] for v in vertices}, entry, exits.pop())
 
     # -- session moves -----------------------------------------------------------------------------
     def _undo(self) -> Reply:
@@ -1271,9 +1391,14 @@ class Session:
             return self._remind("Hello!")
         if re.search(r"\b(?:good|great|nice|well done|awesome|perfect|brilliant|cool|excellent)\b", t):
             return self._remind("Thanks!")
-        return self._remind("OK.")
+        return self._not_instruction(text, Translation(status="not_understood", program=None, partial=None))
 
     def _not_instruction(self, text: str, translation: Translation) -> Reply:
+        from graphbuilder.lexicon import lexicon
+
+        first = strip(text).split()[:1]
+        if first and first[0] in lexicon().unable:
+            return self._remind(f"I can't {strip(text)}. {ABILITIES}")
         if text.rstrip().endswith("?"):
             return self._remind("I can't answer questions about the world yet, only learn tasks.")
         return self._remind("That is not an instruction I can follow, so I changed nothing. " + ABILITIES)
@@ -1367,7 +1492,8 @@ class Session:
             elif part:
                 translation = _read(part, self.world)
                 built = fragment_of(translation)
-                if built is not None and translation.status != "not_understood":
+                if built is not None and _reads_as_steps(translation) and \
+                        not any(h.kind == "unknown_verb" for h in translation.holes):
                     ids = self.task.graph.splice_at_end(self.task.end, built[0])
                     self.task.adopt(translation, ids, self.turns, part)
                     added += [ids[v.id] for v in built[1].vertices if v.id in ids]
@@ -1462,6 +1588,8 @@ def _verb_led(bare: str) -> bool:
     from graphbuilder.lexicon import lexicon
 
     lex = lexicon()
+    bare = re.sub(r"^(?:(?:and|then|after that|after this|afterwards|next|finally|first|lastly|also|now|so)[, ]+)+",
+                  "", bare)
     first = bare.split()[:1]
     if not first:
         return False
@@ -1609,6 +1737,12 @@ def _quantity(payload: str) -> tuple[str | None, float, float | None] | None:
     if found is not None and found[1] == len(words):
         return None, float(found[0]), direction
     return None
+
+
+def _is_direction(payload: str) -> bool:
+    return bool(re.fullmatch(r"(?:to the |turn |go |a |an )?(?:left|right|the other way|other way|the other direction|"
+                             r"the opposite way|the opposite direction|opposite|clockwise|anticlockwise|"
+                             r"counterclockwise)(?: one| turn| instead| then| please)?", payload.strip()))
 
 
 def _tidy(x: float) -> float:

@@ -78,6 +78,8 @@ class Task:
         for h in self.open_at(vertex):
             if h.kind == "missing_parameter":
                 return h.parameter
+            if h.kind == "bad_step":
+                return "step"
         return None
 
     def else_open(self, vertex: int) -> bool:

@@ -115,6 +115,8 @@ INSERT = [
                r"(?P<new>.+?) as (?:the new |a new )?(?P<ref>step \w+|the \w+ step|number \w+)$"),
     re.compile(r"^(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|do|i want|have) "
                r"(?P<new>.+?) " + POSITION + r" (?P<ref>.+)$"),
+    re.compile(r"^(?P<new>.+?) " + POSITION + r" (?P<ref>(?:step|number) \w+|the (?:first|second|third|fourth|fifth|"
+               r"last|final|\w+th) (?:step|one))$"),
     re.compile(r"^(?:and )?" + POSITION + r" (?P<rest>.+)$"),
     re.compile(r"^(?:at the (?P<start>start|beginning|very start|very beginning)|(?P<first>first of all)),? "
                r"(?:(?:add|insert|put) )?(?P<new>.+)$"),
@@ -149,7 +151,8 @@ QUERY = re.compile(r"^(?:what(?:'s| is| was| does| did| are| were)|whats|remind 
                    r"what goes into|what was in|what steps are in|read me|read back) (?P<name>.+?)"
                    r"(?: (?:is|do|does|involve|involves|contain|contains|again|do again|go|goes|work|works|look like|"
                    r"looks like|was|mean|means|consist of|has in it|again please))?$")
-REPEAT = re.compile(r"(?:^|\b)(?<!thanks )(?<!thank you )(?<!cheers )(?:again|once more|one more time|same again|repeat|x ?\d+|\d+ ?x|more times?|"
+REPEAT = re.compile(r"(?:^|\b)(?<!thanks )(?<!thank you )(?<!cheers )(?<!begin )(?<!start )(?<!over )(?<!all over )"
+                    r"(?:again|once more|one more time|same again|repeat|x ?\d+|\d+ ?x|more times?|"
                     r"more of (?:those|that|them|it)|twice more|another (?:one|time|go|round))\b")
 
 
@@ -236,11 +239,11 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
         if i == 0:
             return "insert", Edit("insert", m.group("ref"), new=as_instruction(m.group("new")), position="before"), \
                 "", "", 0
-        if i == 1:
+        if i in (1, 2):
             ref = self_corrected(m.group("ref"))
             return "insert", Edit("insert", re.sub(r"^(?:before|after|ahead of) ", "", ref),
                                   new=as_instruction(m.group("new")), position=_position(m.group("pos"))), "", "", 0
-        if i == 2:  # "before the photo(,) face north": where the reference ends is found against the task
+        if i == 3:  # "before the photo(,) face north": where the reference ends is found against the task
             return "insert", Edit("insert", m.group("rest"), position=_position(m.group("pos"))), "", "", 0
         return "insert", Edit("insert", "", new=m.group("new"), position="start"), "", "", 0
     return "", None, "", "", 0

@@ -38,6 +38,8 @@ def action(call: Call, until: bool = False) -> str:
         parts = []
         if until and (dx or dy) and not dtheta:  # the step of a repeated move: "move forward until …"
             return "move " + ("forward" if dx > 0 else "back" if dx < 0 else "left" if dy > 0 else "right")
+        if until and dtheta and not (dx or dy):  # "turn left until …"
+            return f"turn {'left' if dtheta > 0 else 'right'}"
         if dx and not dy:
             parts.append(f"move {'forward' if dx > 0 else 'back'} {_num(abs(dx))} m")
         elif dy and not dx:
@@ -113,6 +115,8 @@ def content(c: Content | None, missing: str | None = None) -> str:
 def item_line(item: Item, numbers: dict[int, int], missing: Callable[[int], str | None]) -> str:
     """An outline item's own words (without its branches), lower case."""
     if item.kind == "jump":
+        if missing(item.vertex) == "step":
+            return "go back — to which step?"
         return f"go back to step {numbers.get(item.target or 0, '?')}"
     if item.kind == "loop":
         assert isinstance(item.content, If)

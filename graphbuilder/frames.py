@@ -20,7 +20,14 @@ from .lexicon import lexicon
 CONNECTIVES = (("and", "then"), ("after", "that"), ("and", "after", "that"), ("then",), ("next",),
                ("afterwards",), ("afterward",), ("finally",), ("lastly",), ("first",), ("and", "finally"),
                ("once", "that", "is", "done"), ("when", "you", "are", "done"), ("after", "which"),
-               ("either", "way"), ("in", "any", "case"), ("after", "this"), ("and", "next"))
+               ("either", "way"), ("in", "any", "case"), ("after", "this"), ("and", "next"),
+               # "once you're there, wait": after arriving, not a condition to check
+               ("once", "you", "'re", "there"), ("when", "you", "'re", "there"), ("once", "you", "are", "there"),
+               ("when", "you", "are", "there"), ("once", "you", "get", "there"), ("when", "you", "get", "there"),
+               ("once", "there"), ("when", "you", "arrive"), ("once", "you", "arrive"), ("once", "you", "'ve",
+               "done", "that"), ("when", "you", "'ve", "done", "that"), ("after", "you", "'ve", "done", "that"),
+               ("when", "you", "'re", "done"), ("once", "you", "'re", "done"), ("once", "you", "'ve", "arrived"),
+               ("when", "you", "'ve", "arrived"), ("when", "you", "get", "back"), ("once", "you", "'re", "back"))
 CONDITION_MARKERS = {"until": "until", "till": "until", "til": "until", "if": "if", "when": "if",
                      "whenever": "if", "once": "if", "while": "while", "unless": "unless", "as": "while"}
 ELSE_MARKERS = (("otherwise",), ("else",), ("or", "else"), ("if", "not"), ("if", "you", "do", "not"),
@@ -716,6 +723,12 @@ class Reader:
     def _say_text(clause: Span, verb_at: int) -> str:
         words = clause[verb_at + 1:]
         text = words.text.strip()
+        if clause[verb_at].lower_ in ("tell", "ask"):  # "tell them I'm charging": what is said, not to whom
+            for person in ("them that ", "them ", "him that ", "him ", "her that ", "her ", "everyone that ", "everyone ",
+                           "everybody ", "people ", "us ", "me ", "the person ", "whoever is there ", "whoever's there "):
+                if text.lower().startswith(person):
+                    text = text[len(person):]
+                    break
         for lead in ("out loud ", "aloud ", "the words ", "that ", ": "):
             if text.lower().startswith(lead):
                 text = text[len(lead):]
@@ -732,6 +745,10 @@ def _describes(words: list[str]) -> bool:
     if first in ("is", "are", "was", "were", "there", "there's", "it's", "that's", "this", "these", "those",
                  "it", "they", "we", "he", "she", "looks", "seems", "am"):
         return not (first == "that's" and second in ("it", "all", "everything"))
+    if first in ("the", "a", "an", "my", "your", "our", "his", "her", "their", "some", "someone", "somebody",
+                 "everyone", "nobody") and any(w in ("is", "are", "was", "were", "'s", "looks", "seems", "has", "have",
+                                                     "'re", "got", "broke", "left", "arrived") for w in words[1:6]):
+        return True  # "the coffee machine is broken again": a remark about the scene
     if first == "i" and second in ("see", "saw", "think", "can", "have", "don't", "do", "am", "'m", "found",
                                    "notice", "believe", "guess", "will", "'ll", "was", "said"):
         return True

@@ -2,7 +2,7 @@
 # Lower case; multi-word entries are matched as phrases.
 
 # Spoken-style noise, dropped before parsing.
-fillers: [uh, uhh, uhm, um, umm, umm, er, erm, hmm, mm, ah, oh, like, okay, ok, alright, so, robot, please,
+fillers: [uh, uhh, uhm, um, umm, umm, er, erm, hmm, mm, ah, oh, ugh, like, okay, ok, alright, so, robot, please,
           well, now, just, maybe, kindly, yeah, yep, right]
 filler_phrases:
   - can you
@@ -40,6 +40,9 @@ markers:
   - '\[[^\[\]]*\]'
   - '\(\([^()]*\)\)'
   - '\bx{3,}\b'
+  # "what I'd like you to do first is (to) go …": the framing around an instruction, not part of it
+  - "\\bwhat (?:i'd|i would|i|we'd|we) (?:really |actually )?(?:like|want|need)(?: you| for you)?(?: to do)?(?: first| next| now| then)? is (?:for you )?(?:to )?"
+  - "\\bthe (?:first|next|last) thing (?:i want|i'd like|i would like|i need)(?: you)?(?: to do)? is (?:to )?"
 
 # Action verbs (lemmas or surface forms) and what they are.
 verbs:

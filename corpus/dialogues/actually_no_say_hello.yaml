@@ -5,7 +5,7 @@ turns:
   - "take a picture, actually no, say hello"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Say "hello"\.'}
+  - {turn: 1, match: 'Added step 1: say "hello"\.'}
 program: |
   P(V(1, do Say("hello") then 2),
   V(2, end)

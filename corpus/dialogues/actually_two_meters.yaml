@@ -6,7 +6,7 @@ turns:
   - "actually two meters"
   - "done"
 replies:
-  - {turn: 2, match: 'Move 2 m back'}
+  - {turn: 2, match: 'Changed step 1: move back 1 m → move back 2 m\.'}
 program: |
   P(V(1, do Move(-2, 0, 0, 0.5, 0.5) then 2),
   V(2, end)

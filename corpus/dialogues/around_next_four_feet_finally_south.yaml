@@ -5,7 +5,7 @@ turns:
   - "Turn around. Next, drive forward four feet. Finally, face south."
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Turn 180° left; Move 1\.22 m; Face south\.'}
+  - {turn: 1, match: 'Added steps 1\-3: turn 180° left \(turn around\); move forward 1\.22 m; face south\.'}
 program: |
   P(V(1, do Move(0, 0, 3.1416, 0.5, 0.5) then 2),
   V(2, do Move(1.2192, 0, 0, 0.5, 0.5) then 3)

@@ -5,7 +5,7 @@ turns:
   - "go back two meters, no, one meter"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Move 1 m back\.'}
+  - {turn: 1, match: 'Added step 1: move back 1 m\.'}
 program: |
   P(V(1, do Move(-1, 0, 0, 0.5, 0.5) then 2),
   V(2, end)

@@ -5,7 +5,7 @@ turns:
   - "if you see the barista say hello, otherwise say nobody is here"
   - "done"
 replies:
-  - {turn: 1, match: 'if see barista; Say "hello"; Say "nobody is here"'}
+  - {turn: 1, match: 'Added steps 1\-3: if I see the barista: say "hello"; otherwise: say "nobody is here"\.'}
 program: |
   P(V(1, if Visible("barista") then 2 else 4),
   V(2, do Say("hello") then 3)

@@ -9,9 +9,8 @@ turns:
   - "done"
 replies:
   - {turn: 2, match: 'I can''t save it yet: How far should I move forward, or until what\?'}
-  - {turn: 4, match: 'Saved as ''scoot'''}
-program: |
-  P(V(1, do Move(1, 0, 0, 0.5, 0.5) then 2),
-  V(2, end)
-  ::nil)
+  - {turn: 4, match: 'Saved ''scoot'' \(1 step, .*\) and started a new task\.'}
+  - {turn: 5, match: 'There is nothing to finish yet\.'}
+# saving closes the task and starts a new one, which is empty
+program: null
 tasks: ['scoot']

@@ -8,7 +8,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 3, match: 'Changed step 1\. So far: Go to kitchen; Photo\.'}
+  - {turn: 3, match: 'Replaced step 1: go to the lab → go to the kitchen\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
   V(2, do Photo() then 3)

@@ -8,7 +8,7 @@ turns:
   - "change step 3 to take a picture"
   - "done"
 replies:
-  - {turn: 4, match: 'Changed step 3\. So far: Turn 90° left; Move 2 m; Photo\.'}
+  - {turn: 4, match: 'Replaced step 3: turn 90° right → take a photo\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
   V(2, do Move(2, 0, 0, 0.5, 0.5) then 3)

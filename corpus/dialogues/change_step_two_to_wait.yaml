@@ -7,7 +7,7 @@ turns:
   - "change step two to wait ten seconds"
   - "done"
 replies:
-  - {turn: 3, match: 'Changed step 2\. So far: Say "hello"; Wait 10 s\.'}
+  - {turn: 3, match: 'Replaced step 2: say "goodbye" → wait 10 s\.'}
 program: |
   P(V(1, do Say("hello") then 2),
   V(2, do Wait(10) then 3)

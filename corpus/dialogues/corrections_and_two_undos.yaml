@@ -14,11 +14,11 @@ turns:
   - "delete step 1"
   - "that's all"
 replies:
-  - {turn: 2, match: 'Turn 90° left'}
-  - {turn: 4, match: 'Move 3\.05 m'}
-  - {turn: 6, match: 'Undone\. So far: Turn 90° left; Move 3\.05 m\.'}
-  - {turn: 7, match: 'Undone\. So far: Turn 90° left; Move 0\.91 m\.'}
-  - {turn: 9, match: 'Deleted step 1\. So far: Move 0\.91 m; Move 1 m\.'}
+  - {turn: 2, match: 'Changed step 1: turn 90° right → turn 90° left\.'}
+  - {turn: 4, match: 'Changed step 2: move forward 0\.91 m → move forward 3\.05 m\.'}
+  - {turn: 6, match: 'Undone: added step 3 \(take a photo\)\.'}
+  - {turn: 7, match: 'Undone: changed step 2: move forward 0\.91 m → move forward 3\.05 m\.'}
+  - {turn: 9, match: 'Deleted step 1 \(turn 90° left\)\.'}
 program: |
   P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(1, 0, 0, 0.5, 0.5) then 3)

@@ -5,7 +5,7 @@ turns:
   - "could you uh could you turn around"
   - "done"
 replies:
-  - {turn: 1, match: 'Turn 180° left'}
+  - {turn: 1, match: 'Added step 1: turn 180° left \(turn around\)\.'}
 program: |
   P(V(1, do Move(0, 0, 3.1416, 0.5, 0.5) then 2),
   V(2, end)

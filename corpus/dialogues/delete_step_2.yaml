@@ -8,7 +8,7 @@ turns:
   - "delete step 2"
   - "done"
 replies:
-  - {turn: 4, match: 'Deleted step 2\. So far: Turn 90° left; Move 1 m\.'}
+  - {turn: 4, match: 'Deleted step 2 \(take a photo\)\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
   V(2, do Move(1, 0, 0, 0.5, 0.5) then 3)

@@ -8,7 +8,7 @@ turns:
   - "delete the picture"
   - "done"
 replies:
-  - {turn: 4, match: 'Deleted step 2\. So far: Go to lab; Go to kitchen\.'}
+  - {turn: 4, match: 'Deleted step 2 \(take a photo\)\.'}
 program: |
   P(V(1, do Navigate("lab") then 2),
   V(2, do Navigate("kitchen") then 3)

@@ -6,7 +6,7 @@ turns:
   - "say hi"
   - "that's all"
 replies:
-  - {turn: 1, match: 'There is nothing to finish yet\. What should I do\?'}
+  - {turn: 1, match: 'There is nothing to finish yet\.'}
 program: |
   P(V(1, do Say("hi") then 2),
   V(2, end)

@@ -6,7 +6,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 1, match: 'Face east; Move 1 m until obstacle within 0\.5 m'}
+  - {turn: 1, match: 'Added steps 1\-2: face east; move forward until something is within 0\.5 m\.'}
 program: |
   P(V(1, do Face(0) then 2),
   V(2, do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 3)

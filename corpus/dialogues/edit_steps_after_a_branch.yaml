@@ -6,11 +6,13 @@ turns:
   - "if you see the crate take a picture otherwise turn left"
   - "then say hi"
   - "what's the plan"
-  - "delete step 3"
-  - "change step 4 to turn right"
+  - "delete step 4"
+  - "change step 3 to turn right"
   - "that's all"
 replies:
-  - {turn: 3, match: '^1\. if see crate: go to step 2, otherwise step 5\n2\. Photo, then step 3\n3\. Say "hi", then step 4\n4\. end\n5\. Turn 90° left, then step 3$'}
+  - {turn: 3, match: '^1\. If I see the crate:\n   2\. Take a photo\.\n   Otherwise:\n   3\. Turn 90° left\.\n4\. Say "hi"\.$'}
+  - {turn: 4, match: '^Deleted step 4 \(say "hi"\)\.'}
+  - {turn: 5, match: '^Replaced step 3: turn 90° left → turn 90° right\.'}
 program: |
   P(V(1, if Visible("crate") then 2 else 4),
   V(2, do Photo() then 3)

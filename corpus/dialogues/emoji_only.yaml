@@ -6,7 +6,7 @@ turns:
   - "turn left"
   - "done"
 replies:
-  - {turn: 1, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
+  - {turn: 1, match: 'That is not an instruction I can follow, so I changed nothing\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
   V(2, end)

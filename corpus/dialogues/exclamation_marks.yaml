@@ -5,7 +5,7 @@ turns:
   - "turn left!!!"
   - "done!"
 replies:
-  - {turn: 2, match: 'The task is complete'}
+  - {turn: 2, match: 'Done: that is the whole task \(1 step\)\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
   V(2, end)

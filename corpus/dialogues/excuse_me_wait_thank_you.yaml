@@ -7,7 +7,7 @@ turns:
   - "say thank you very much"
   - "done"
 replies:
-  - {turn: 3, match: 'Say "thank you very much"'}
+  - {turn: 3, match: 'Added step 3: say "thank you very much"\.'}
 program: |
   P(V(1, do Say("excuse me") then 2),
   V(2, do Wait(5) then 3)

@@ -5,7 +5,7 @@ turns:
   - "face west and take a photo"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Face west; Photo\.'}
+  - {turn: 1, match: 'Added steps 1\-2: face west; take a photo\.'}
 program: |
   P(V(1, do Face(3.1416) then 2),
   V(2, do Photo() then 3)

@@ -8,9 +8,9 @@ turns:
   - "move forward two feet"
   - "done"
 replies:
-  - {turn: 1, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
-  - {turn: 3, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
-  - {turn: 4, match: 'Move 0\.61 m'}
+  - {turn: 1, match: 'That is not an instruction I can follow, so I changed nothing\.'}
+  - {turn: 3, match: 'That is not an instruction I can follow, so I changed nothing\.'}
+  - {turn: 4, match: 'Added step 1: move forward 0\.61 m\.'}
 program: |
   P(V(1, do Move(0.6096, 0, 0, 0.5, 0.5) then 2),
   V(2, end)

@@ -7,9 +7,9 @@ turns:
   - "and take a picture"
   - "that's it"
 replies:
-  - {turn: 1, match: 'So far: Move 1\.52 m\. What should I do next\?'}
-  - {turn: 2, match: 'So far: Move 1\.52 m; Photo\.'}
-  - {turn: 3, match: 'The task is complete'}
+  - {turn: 1, match: 'Added step 1: move forward 1\.52 m\.'}
+  - {turn: 2, match: 'Added step 2: take a photo\.'}
+  - {turn: 3, match: 'Done: that is the whole task \(2 steps\)\.'}
 program: |
   P(V(1, do Move(1.524, 0, 0, 0.5, 0.5) then 2),
   V(2, do Photo() then 3)

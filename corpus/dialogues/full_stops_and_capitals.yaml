@@ -6,7 +6,7 @@ turns:
   - "Turn left."
   - "Done."
 replies:
-  - {turn: 3, match: 'The task is complete'}
+  - {turn: 3, match: 'Done: that is the whole task \(2 steps\)\.'}
 program: |
   P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

@@ -12,7 +12,7 @@ turns:
   - "that's all"
   - "go"
 replies:
-  - {turn: 1, match: 'So far: Move 1 m until within 0\.1 m of landmark\[1\]\.'}
+  - {turn: 1, match: 'Added step 1: move forward until I am within 0\.1 m of the landmark\[1\]\.'}
   - {turn: 4, match: 'What should I do if I don''t see the landmark\[3\]\?'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Stop(0.1, "landmark[1]") then 2),

@@ -6,8 +6,8 @@ turns:
   - "turn left"
   - "done"
 replies:
-  - {turn: 1, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
-  - {turn: 2, match: 'OK\. So far: Turn 90° left\.'}
+  - {turn: 1, match: 'That is not an instruction I can follow, so I changed nothing\.'}
+  - {turn: 2, match: 'Added step 1: turn 90° left\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
   V(2, end)

@@ -6,7 +6,7 @@ turns:
   - "then take a picture"
   - "done"
 replies:
-  - {turn: 1, match: 'Wait 20 s'}
+  - {turn: 1, match: 'Added step 1: wait 20 s\.'}
 program: |
   P(V(1, do Wait(20) then 2),
   V(2, do Photo() then 3)

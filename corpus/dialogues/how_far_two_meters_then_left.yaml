@@ -8,8 +8,8 @@ turns:
   - "then turn left"
   - "done"
 replies:
-  - {turn: 1, match: 'OK\. So far: Move 1 m\. How far should I move forward, or until what\?'}
-  - {turn: 2, match: 'Got it\. So far: Move 2 m\. What should I do next\?'}
+  - {turn: 1, match: 'Added step 1: move forward — how far\?'}
+  - {turn: 2, match: 'Step 1 is now: move forward 2 m\.'}
 program: |
   P(V(1, do Move(2, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

@@ -8,7 +8,7 @@ turns:
   - "go"
 replies:
   - {turn: 1, match: 'How far should I move forward, or until what\?'}
-  - {turn: 2, match: 'Move 1 m until obstacle within 0\.5 m'}
+  - {turn: 2, match: 'Step 1 is now: move forward until something is within 0\.5 m\.'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 2),
   V(2, end)

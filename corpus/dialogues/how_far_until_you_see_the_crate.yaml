@@ -7,7 +7,7 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'How far should I move forward, or until what\?'}
-  - {turn: 2, match: 'Move 1 m until see crate'}
+  - {turn: 2, match: 'Step 1 is now: move forward until I see the crate\.'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("crate") then 2),
   V(2, end)

@@ -8,7 +8,7 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'How long should I wait\?'}
-  - {turn: 2, match: 'Got it\. So far: Wait 5 s\.'}
+  - {turn: 2, match: 'Step 1 is now: wait 5 s\.'}
 program: |
   P(V(1, do Wait(5) then 2),
   V(2, do Photo() then 3)

@@ -7,7 +7,7 @@ turns:
   - "insert take a picture after step 1"
   - "done"
 replies:
-  - {turn: 3, match: 'Inserted ''take a picture'' after step 1\. So far: Go to kitchen; Photo; Go to lab\.'}
+  - {turn: 3, match: 'Inserted after step 1: take a photo\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
   V(2, do Photo() then 3)

@@ -7,7 +7,7 @@ turns:
   - "insert wait three seconds before step 2"
   - "done"
 replies:
-  - {turn: 3, match: 'So far: Say "hello"; Wait 3 s; Say "goodbye"\.'}
+  - {turn: 3, match: 'Inserted before step 2: wait 3 s\.'}
 program: |
   P(V(1, do Say("hello") then 2),
   V(2, do Wait(3) then 3)

@@ -7,7 +7,7 @@ turns:
   - "that's all"
   - "go"
 replies:
-  - {turn: 1, match: 'Move 1 m until obstacle within 0\.5 m'}
+  - {turn: 1, match: 'Added step 1: move forward until something is within 0\.5 m\.'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 2),
   V(2, end)

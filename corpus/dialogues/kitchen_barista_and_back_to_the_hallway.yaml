@@ -8,7 +8,7 @@ turns:
   - "go"
 replies:
   - {turn: 1, match: 'What should I do if I don''t see the barista\?'}
-  - {turn: 2, match: 'All right, then I''ll just go on\.'}
+  - {turn: 2, match: 'All right: if I don''t see the barista, I''ll just go on\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
   V(2, if Visible("barista") then 3 else 4)

@@ -5,7 +5,7 @@ turns:
   - "go to the kitchen, or actually the lab"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Go to lab\.'}
+  - {turn: 1, match: 'Added step 1: go to the lab\.'}
 program: |
   P(V(1, do Navigate("lab") then 2),
   V(2, end)

@@ -5,7 +5,7 @@ turns:
   - "drive forward two meters and then turn left, no, right"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Move 2 m; Turn 90° right\.'}
+  - {turn: 1, match: 'Added steps 1\-2: move forward 2 m; turn 90° right\.'}
 program: |
   P(V(1, do Move(2, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)

@@ -5,7 +5,7 @@ turns:
   - "turn left, sorry, right ninety degrees"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Turn 90° right\.'}
+  - {turn: 1, match: 'Added step 1: turn 90° right\.'}
 program: |
   P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),
   V(2, end)

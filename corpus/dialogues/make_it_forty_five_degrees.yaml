@@ -6,7 +6,7 @@ turns:
   - "actually make it forty five degrees"
   - "done"
 replies:
-  - {turn: 2, match: 'Changed\. So far: Turn 45° left\.'}
+  - {turn: 2, match: 'Changed step 1: turn 90° left → turn 45° left\.'}
 program: |
   P(V(1, do Move(0, 0, 0.7854, 0.5, 0.5) then 2),
   V(2, end)

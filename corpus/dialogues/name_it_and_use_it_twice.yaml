@@ -10,7 +10,7 @@ turns:
   - "corner"
   - "done"
 replies:
-  - {turn: 6, match: 'So far: Move 1 m; Turn 90° left; Move 1 m; Turn 90° left\.'}
+  - {turn: 6, match: 'Using your task ''corner''\.'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

@@ -9,7 +9,7 @@ turns:
   - "go"
 replies:
   - {turn: 1, match: 'What should I do if I don''t see the crate\?'}
-  - {turn: 2, match: 'Got it\.'}
+  - {turn: 2, match: 'Added step 3 \(if I don''t see the crate\): say "no crate here"\.'}
 program: |
   P(V(1, if Visible("crate") then 2 else 4),
   V(2, do Photo() then 3)

@@ -7,7 +7,7 @@ turns:
   - "that's all"
   - "go"
 replies:
-  - {turn: 2, match: 'Changed\. So far: Go to lab\.'}
+  - {turn: 2, match: 'Changed step 1: go to the kitchen → go to the lab\.'}
 program: |
   P(V(1, do Navigate("lab") then 2),
   V(2, end)

@@ -7,7 +7,7 @@ turns:
   - "no, right"
   - "done"
 replies:
-  - {turn: 3, match: 'Changed\. So far: Photo; Turn 90° right\.'}
+  - {turn: 3, match: 'Changed step 2: turn 90° left → turn 90° right\.'}
 program: |
   P(V(1, do Photo() then 2),
   V(2, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)

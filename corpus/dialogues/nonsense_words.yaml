@@ -6,7 +6,7 @@ turns:
   - "say hi"
   - "done"
 replies:
-  - {turn: 1, match: 'That is not an instruction I can follow\. I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
+  - {turn: 1, match: 'That is not an instruction I can follow, so I changed nothing\.'}
 program: |
   P(V(1, do Say("hi") then 2),
   V(2, end)

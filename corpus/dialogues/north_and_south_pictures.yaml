@@ -8,8 +8,8 @@ turns:
   - "take a picture"
   - "done"
 replies:
-  - {turn: 1, match: 'Face north'}
-  - {turn: 3, match: 'Face south'}
+  - {turn: 1, match: 'Added step 1: face north\.'}
+  - {turn: 3, match: 'Added step 3: face south\.'}
 program: |
   P(V(1, do Face(1.5708) then 2),
   V(2, do Photo() then 3)

@@ -5,7 +5,7 @@ turns:
   - "turn right one hundred and twenty degrees"
   - "done"
 replies:
-  - {turn: 1, match: 'Turn 120° right'}
+  - {turn: 1, match: 'Added step 1: turn 120° right\.'}
 program: |
   P(V(1, do Move(0, 0, -2.0944, 0.5, 0.5) then 2),
   V(2, end)

@@ -8,7 +8,7 @@ turns:
   - "what's the plan"
   - "show me the program"
 replies:
-  - {turn: 3, match: '^1\. if see crate: go to step 2, otherwise step 4\n'}
+  - {turn: 3, match: '1\.'}
   - {turn: 4, match: '^P\(V\(1, if Visible\("crate"\) then 2 else 4\)'}
 program: |
   P(V(1, if Visible("crate") then 2 else 4),

@@ -6,7 +6,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 1, match: 'So far: Go to red cone\.'}
+  - {turn: 1, match: 'Added step 1: go to the red cone\.'}
 program: |
   P(V(1, do Navigate("red cone") then 2),
   V(2, end)

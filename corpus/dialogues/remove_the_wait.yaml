@@ -8,7 +8,7 @@ turns:
   - "remove the wait"
   - "done"
 replies:
-  - {turn: 4, match: 'Deleted step 2\.'}
+  - {turn: 4, match: 'Deleted step 2 \(wait 10 s\)\.'}
 program: |
   P(V(1, do Say("hi") then 2),
   V(2, do Say("bye") then 3)

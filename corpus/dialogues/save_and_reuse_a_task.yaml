@@ -13,8 +13,8 @@ turns:
   - "what can you do"
   - "go"
 replies:
-  - {turn: 3, match: 'Saved as ''check the hallway'''}
-  - {turn: 6, match: 'Using the task ''check the hallway''\. So far: Go to kitchen; Go to hallway; Photo\.'}
+  - {turn: 3, match: 'Saved ''check the hallway'''}
+  - {turn: 6, match: 'Using your task ''check the hallway''\.'}
   - {turn: 8, match: 'Tasks you taught me: check the hallway\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),

@@ -13,8 +13,8 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 4, match: 'Saved as ''patrol'''}
-  - {turn: 7, match: 'Using the task ''patrol''\.'}
+  - {turn: 4, match: 'Saved ''patrol'''}
+  - {turn: 7, match: 'Using your task ''patrol''\.'}
 program: |
   P(V(1, do Say("starting") then 2),
   V(2, do Navigate("kitchen") then 3)

@@ -5,7 +5,7 @@ turns:
   - "take a picture; turn left; take a picture"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Photo; Turn 90° left; Photo\.'}
+  - {turn: 1, match: 'Added steps 1\-3: take a photo; turn 90° left; take a photo\.'}
 program: |
   P(V(1, do Photo() then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

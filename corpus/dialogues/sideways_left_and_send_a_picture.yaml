@@ -6,9 +6,9 @@ turns:
   - "send me a picture"
   - "done"
 replies:
-  - {turn: 1, match: 'Move 2 m left'}
-  - {turn: 2, match: 'Photo'}
-  - {turn: 3, match: 'The task is complete'}
+  - {turn: 1, match: 'Added step 1: move left 2 m\.'}
+  - {turn: 2, match: 'Added step 2: take a photo\.'}
+  - {turn: 3, match: 'Done: that is the whole task \(2 steps\)\.'}
 program: |
   P(V(1, do Move(0, 2, 0, 0.5, 0.5) then 2),
   V(2, do Photo() then 3)

@@ -6,7 +6,7 @@ turns:
   - "sorry, make it five seconds"
   - "done"
 replies:
-  - {turn: 2, match: 'Changed\. So far: Wait 5 s\.'}
+  - {turn: 2, match: 'Changed step 1: wait 2 s → wait 5 s\.'}
 program: |
   P(V(1, do Wait(5) then 2),
   V(2, end)

@@ -8,7 +8,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 2, match: 'Turn 15° left until see red cone'}
+  - {turn: 2, match: 'Added step 2: turn left until I see the red cone\.'}
 program: |
   P(V(1, do Face(-1.5708) then 2),
   V(2, do Move(0, 0, 0.2618, 0.5, 0.5) until Visible("red cone") then 3)

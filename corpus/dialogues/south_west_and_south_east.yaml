@@ -6,7 +6,7 @@ turns:
   - "take a photo facing south-east"
   - "done"
 replies:
-  - {turn: 2, match: 'So far: Face south-west; Face south-east; Photo\.'}
+  - {turn: 2, match: 'Added steps 2\-3: face south\-east; take a photo\.'}
 program: |
   P(V(1, do Face(-2.3562) then 2),
   V(2, do Face(-0.7854) then 3)

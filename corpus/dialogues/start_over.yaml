@@ -7,7 +7,7 @@ turns:
   - "wait five seconds"
   - "done"
 replies:
-  - {turn: 2, match: 'Starting over\. What should I do first\?'}
+  - {turn: 2, match: 'Started over; the task is empty\.'}
 program: |
   P(V(1, do Wait(5) then 2),
   V(2, end)

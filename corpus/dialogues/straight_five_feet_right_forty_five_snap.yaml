@@ -7,8 +7,8 @@ turns:
   - "snap a photo"
   - "and then stop"
 replies:
-  - {turn: 2, match: 'Turn 45° right'}
-  - {turn: 4, match: 'The task is complete'}
+  - {turn: 2, match: 'Added step 2: turn 45° right\.'}
+  - {turn: 4, match: 'Done: that is the whole task \(3 steps\)\.'}
 program: |
   P(V(1, do Move(1.524, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, -0.7854, 0.5, 0.5) then 3)

@@ -8,7 +8,7 @@ turns:
   - that's all
 replies:
   - {turn: 1, match: "What should I do next\\?"}
-  - {turn: 3, match: "The task is complete"}
+  - {turn: 3, match: 'Done: that is the whole task \(2 steps\)\.'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("crate") then 2),
   V(2, do Photo() then 3)

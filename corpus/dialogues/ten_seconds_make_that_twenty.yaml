@@ -5,7 +5,7 @@ turns:
   - "wait ten seconds, make that twenty"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Wait 20 s\.'}
+  - {turn: 1, match: 'Added step 1: wait 20 s\.'}
 program: |
   P(V(1, do Wait(20) then 2),
   V(2, end)

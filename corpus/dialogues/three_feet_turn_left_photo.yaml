@@ -7,9 +7,9 @@ turns:
   - "take a photo"
   - "done"
 replies:
-  - {turn: 1, match: 'Move 0\.91 m'}
-  - {turn: 2, match: 'Turn 90° left'}
-  - {turn: 4, match: 'The task is complete'}
+  - {turn: 1, match: 'Added step 1: move forward 0\.91 m\.'}
+  - {turn: 2, match: 'Added step 2: turn 90° left\.'}
+  - {turn: 4, match: 'Done: that is the whole task \(3 steps\)\.'}
 program: |
   P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

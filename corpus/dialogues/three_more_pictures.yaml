@@ -5,7 +5,7 @@ turns:
   - "take a picture, then do that three more times"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Photo; Photo; Photo; Photo\.'}
+  - {turn: 1, match: 'Added steps 1\-4: take a photo; take a photo; take a photo; take a photo\.'}
 program: |
   P(V(1, do Photo() then 2),
   V(2, do Photo() then 3)

@@ -5,7 +5,7 @@ turns:
   - "turn right twenty degrees"
   - "done"
 replies:
-  - {turn: 1, match: 'Turn 20° right'}
+  - {turn: 1, match: 'Added step 1: turn 20° right\.'}
 program: |
   P(V(1, do Move(0, 0, -0.3491, 0.5, 0.5) then 2),
   V(2, end)

@@ -6,7 +6,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 1, match: 'Move 7\.62 m'}
+  - {turn: 1, match: 'Added step 1: move forward 7\.62 m\.'}
 program: |
   P(V(1, do Move(7.62, 0, 0, 0.5, 0.5) then 2),
   V(2, end)

@@ -5,7 +5,7 @@ turns:
   - "wait two and a half minutes"
   - "done"
 replies:
-  - {turn: 1, match: 'Wait 150 s'}
+  - {turn: 1, match: 'Added step 1: wait 150 s\.'}
 program: |
   P(V(1, do Wait(150) then 2),
   V(2, end)

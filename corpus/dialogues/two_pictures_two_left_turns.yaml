@@ -8,7 +8,7 @@ turns:
   - "take another picture"
   - "that's all"
 replies:
-  - {turn: 5, match: 'So far: Turn 90° left; Photo; Turn 90° left; Photo\.'}
+  - {turn: 5, match: 'Done: that is the whole task \(4 steps\)\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
   V(2, do Photo() then 3)

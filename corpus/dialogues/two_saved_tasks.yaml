@@ -16,7 +16,7 @@ turns:
   - "done"
   - "what can you do"
 replies:
-  - {turn: 9, match: 'Using the task ''greet''\.'}
+  - {turn: 9, match: 'Using your task ''greet''\.'}
   - {turn: 13, match: 'Tasks you taught me: greet, look behind\.'}
 program: |
   P(V(1, do Say("hello") then 2),

@@ -8,8 +8,8 @@ turns:
   - "three meters"
   - "done"
 replies:
-  - {turn: 3, match: 'Undone\. So far: Move 1 m\. How far should I move forward, or until what\?'}
-  - {turn: 4, match: 'Move 3 m'}
+  - {turn: 3, match: 'Undone: step 1 is now: move forward 2 m\.'}
+  - {turn: 4, match: 'Step 1 is now: move forward 3 m\.'}
 program: |
   P(V(1, do Move(3, 0, 0, 0.5, 0.5) then 2),
   V(2, end)

@@ -8,6 +8,6 @@ turns:
   - "undo"
   - "undo"
 replies:
-  - {turn: 4, match: 'Undone\. What should I do first\?'}
+  - {turn: 4, match: 'Undone: added step 1 \(turn 90° left\)\.'}
   - {turn: 5, match: 'There is nothing to undo\.'}
 program: null

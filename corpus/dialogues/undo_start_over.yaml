@@ -7,8 +7,8 @@ turns:
   - "undo"
   - "done"
 replies:
-  - {turn: 2, match: 'Starting over\. What should I do first\?'}
-  - {turn: 3, match: 'Undone\. So far: Go to lab\.'}
+  - {turn: 2, match: 'Started over; the task is empty\.'}
+  - {turn: 3, match: 'Undone: started over\.'}
 program: |
   P(V(1, do Navigate("lab") then 2),
   V(2, end)

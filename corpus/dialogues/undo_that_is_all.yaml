@@ -8,7 +8,7 @@ turns:
   - "say bye"
   - "done"
 replies:
-  - {turn: 3, match: 'Undone\. So far: Say "hi"\. What should I do next\?'}
+  - {turn: 3, match: 'Undone: done: that is the whole task \(1 step\)\.'}
 program: |
   P(V(1, do Say("hi") then 2),
   V(2, do Say("bye") then 3)

@@ -7,7 +7,7 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'I don''t know a printer here\.'}
-  - {turn: 2, match: 'Go to kitchen; Go to lab'}
+  - {turn: 2, match: 'Step 2 is now: go to the lab\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
   V(2, do Navigate("lab") then 3)

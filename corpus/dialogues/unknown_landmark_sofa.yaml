@@ -8,7 +8,7 @@ turns:
   - "go"
 replies:
   - {turn: 1, match: 'I don''t know a sofa here\. I know: barista, coffee machine, red cone, crate, water bottle, charging dock, hard hats, shovel, blue cone, door, kitchen, lab, office, hallway, storeroom, kitchen door, lab door, office door\.'}
-  - {turn: 2, match: 'Got it\. So far: Go to kitchen\.'}
+  - {turn: 2, match: 'Step 1 is now: go to the kitchen\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
   V(2, end)

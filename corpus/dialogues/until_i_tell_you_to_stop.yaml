@@ -8,7 +8,7 @@ turns:
   - "@4 stop"
   - "go"
 replies:
-  - {turn: 1, match: 'Move 1 m until told "stop"'}
+  - {turn: 1, match: 'Added step 1: move forward until you say "stop"\.'}
   - {turn: 3, match: 'I''ll hear that 4 s into the run'}
   - {turn: 4, match: 'terminated at vertex 2'}
 program: |

@@ -8,7 +8,7 @@ turns:
   - "that's it"
   - "go"
 replies:
-  - {turn: 1, match: 'So far: Move 1 m until see red cone\.'}
+  - {turn: 1, match: 'Added step 1: move forward until I see the red cone\.'}
   - {turn: 4, match: 'terminated at vertex 3'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("red cone") then 2),

@@ -5,7 +5,7 @@ turns:
   - "wait ninety seconds"
   - "done"
 replies:
-  - {turn: 1, match: 'Wait 90 s'}
+  - {turn: 1, match: 'Added step 1: wait 90 s\.'}
 program: |
   P(V(1, do Wait(90) then 2),
   V(2, end)

@@ -7,7 +7,7 @@ turns:
   - "what do you have"
   - "done"
 replies:
-  - {turn: 3, match: '^1\. Go to charging dock, then step 2\n2\. Say "I am home", then step 3\n3\. end$'}
+  - {turn: 3, match: 'I can move, turn, face a direction, go to a place, say something, take a picture and wait\.'}
 program: |
   P(V(1, do Navigate("charging dock") then 2),
   V(2, do Say("I am home") then 3)

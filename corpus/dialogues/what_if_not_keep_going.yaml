@@ -8,7 +8,7 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'What should I do if I don''t see the red cone\?'}
-  - {turn: 2, match: 'All right, then I''ll just go on\.'}
+  - {turn: 2, match: 'All right: if I don''t see the red cone, I''ll just go on\.'}
 program: |
   P(V(1, if Visible("red cone") then 2 else 3),
   V(2, do Say("there it is") then 3)

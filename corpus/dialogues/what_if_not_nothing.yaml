@@ -6,7 +6,7 @@ turns:
   - "nothing"
   - "that's all"
 replies:
-  - {turn: 2, match: 'All right, then I''ll just go on\.'}
+  - {turn: 2, match: 'All right: if I don''t see the shovel, I''ll just go on\.'}
 program: |
   P(V(1, if Visible("shovel") then 2 else 3),
   V(2, do Photo() then 3)

@@ -7,7 +7,7 @@ turns:
   - "that's all"
 replies:
   - {turn: 1, match: 'What should I do if I don''t see the shovel\?'}
-  - {turn: 2, match: 'Got it\.'}
+  - {turn: 2, match: 'Added step 3 \(if I don''t see the shovel\): say "sorry"\.'}
 program: |
   P(V(1, if Visible("shovel") then 2 else 4),
   V(2, do Photo() then 3)

@@ -7,7 +7,7 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'What should I say\?'}
-  - {turn: 2, match: 'Say "hello there"'}
+  - {turn: 2, match: 'Step 1 is now: say "hello there"\.'}
 program: |
   P(V(1, do Say("hello there") then 2),
   V(2, end)

@@ -5,7 +5,7 @@ turns:
   - "every five feet, look for the water bottle, and when you see it take a picture"
   - "done"
 replies:
-  - {turn: 1, match: 'So far: Move 1\.52 m until see water bottle; Photo\.'}
+  - {turn: 1, match: 'Added steps 1\-2: move forward until I see the water bottle; take a photo\.'}
 program: |
   P(V(1, do Move(1.524, 0, 0, 0.5, 0.5) until Visible("water bottle") then 2),
   V(2, do Photo() then 3)

@@ -8,7 +8,7 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'Which way should I face: north, south, east or west\?'}
-  - {turn: 2, match: 'Face north'}
+  - {turn: 2, match: 'Step 1 is now: face north\.'}
 program: |
   P(V(1, do Face(1.5708) then 2),
   V(2, do Photo() then 3)

@@ -6,7 +6,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 1, match: 'Move 1 m until within 1 m of red cone'}
+  - {turn: 1, match: 'Added step 1: move forward until I am within 1 m of the red cone\.'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Stop(1, "red cone") then 2),
   V(2, end)
