@@ -41,7 +41,7 @@ FINISHING = re.compile(r"[,;.]?\s*(?:and |then )?(?:that's it|that is it|that's 
 YES_NO = re.compile(r"^(?:y|n|yes|yeah|yep|yup|ya|sure|ok|okay|correct|right|exactly|absolutely|definitely|of course|"
                     r"affirmative|mhm|uh huh|no|nope|nah|not|never|negative|nay)\b")
 AMBIGUOUS_VERBS = {"take", "go", "run", "back", "start", "stop", "keep", "get", "come", "return", "show", "do", "try"}
-RESTART = re.compile(r"\b(?:start|begin|go|do it) (?:all )?(?:over|again|afresh|fresh|anew|from (?:scratch|the top|the beginning))\b|"
+RESTART = re.compile(r"\b(?:start|begin|do it|do everything|do the whole thing) (?:all )?(?:over|again|afresh|fresh|anew|from (?:scratch|the top|the beginning))\b|"
                      r"\b(?:do|try|teach you|learn) (?:something|anything) (?:else|different|new)\b|"
                      r"\b(?:a |another |some )?(?:new|different|fresh|another|next|second|other) (?:task|one|job|routine|"
                      r"lesson|thing)\b|\bfrom scratch\b|\bclean slate\b|\bwipe (?:it|everything|the slate)\b|"
@@ -165,8 +165,8 @@ class Session:
             return text
         out = re.sub(r"\b(to|at|of|towards|toward|near|by|from|past|around|facing|face) (?:it|them)\b",
                      rf"\1 the {name}", text, flags=re.IGNORECASE)
-        out = re.sub(r"\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b", rf"\1 to the {name}", out,
-                     flags=re.IGNORECASE)
+        out = re.sub(r"(?<!you )\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b",
+                     rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
         return out
 
     def _last_landmark(self) -> str | None:
@@ -244,13 +244,13 @@ class Session:
             return Reading("instruction", score, scores)  # an edit's act with no edit's shape, and it reads as steps
         if top in ("readback", "show") and re.search(r"\b(?:code|program|source|igl|syntax|raw)\b", lower):
             return Reading("show", score, scores)
+        if RESTART.search(lower) and not clean:
+            return Reading("restart", max(score, 0.8), scores)
+        if FINISH.search(lower) and (not clean or _only_stop(translation)) and top not in ("run",):
+            return Reading("finish", max(score, 0.8), scores)
         if _leads_with_unable(translation, bare) and not (top in ("readback", "show", "help", "query_task", "save")
                                                           and score >= 0.5):
             return Reading("instruction", score, scores)  # "jump": said as an instruction; the reply says I can't
-        if RESTART.search(lower) and not steps:
-            return Reading("restart", max(score, 0.8), scores)
-        if FINISH.search(lower) and not (steps and not _only_stop(translation)) and top not in ("run",):
-            return Reading("finish", max(score, 0.8), scores)
         if top not in ("instruction", "answer", "correct", "no", "yes", "not_instruction") and \
                 score >= (0.85 if clean else 0.5) and not (top == "repeat" and steps and not REPEAT.search(bare)):
             if top in ("delete", "replace", "insert", "move"):
@@ -262,7 +262,8 @@ class Session:
             return Reading("correct", max(score, 0.6), scores, payload=payload)
         if top == "correct" and score >= SURE and not self.task.empty and not steps:
             return Reading("correct", score, scores, payload=correction_payload(text))
-        if REPEAT.search(bare) and not steps and top not in ("use_task", "smalltalk"):
+        if REPEAT.search(bare) and not steps and top not in ("use_task", "smalltalk") and \
+                (top == "repeat" or len(bare.split()) <= 5):
             return Reading("repeat", max(score, 0.5), scores, count=repeat_count(bare))
         if steps:
             if top == "not_instruction" and score >= 0.5:

@@ -39,6 +39,8 @@ def _rebuild(doc: Doc, words: list[str], spaces: list[bool]) -> Doc:
 
 
 # -- spoken-style normalisation --------------------------------------------------
+HESITATIONS = {"uh", "uhh", "uhm", "um", "umm", "er", "erm", "hmm", "mm", "ah"}
+
 class Normaliser:
     """Drops what is not the instruction: transcript markers, fillers, stutters."""
 
@@ -88,8 +90,8 @@ class Normaliser:
                 i += len(phrase)
                 continue
             w = lower[i]
-            if saying and w not in ("then",) and lower[i - 1] != "say":
-                i += 1  # the words to say are the person's own: no filler is dropped from them
+            if saying and w not in ("then",) and (lower[i - 1] != "say" or w not in HESITATIONS):
+                i += 1  # the words to say are the person's own: only an "um" right after "say" is dropped
                 continue
             at_start = not any(keep[:i]) or lower[i - 1] in (",", ".", "!", "?", ";")
             nxt = lower[i + 1] if i + 1 < len(lower) else ""

@@ -1,0 +1,17 @@
+name: thanks then and again
+tags: [act_repeat, act_smalltalk, turn]
+world: office
+turns:
+  - "turn right"
+  - "thanks"
+  - "and again"
+  - "ok that'll do"
+replies:
+  - {turn: 2, match: '^(?![\s\S]*(Added|Changed|Deleted|Inserted|Replaced|Moved|Undone))'}
+  - {turn: 3, match: 'Added step 2: turn 90° right'}
+  - {turn: 4, match: 'Done: that is the whole task'}
+program: |
+  P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),
+  V(2, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)
+  ::V(3, end)
+  ::nil)
