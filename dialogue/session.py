@@ -23,17 +23,30 @@ from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, End, GoTo, If, Program, Vertex
 from interpreter.edit import Fragment
 from interpreter.outline import Item, Outline, outline
-from interpreter.printer import print_program
 from interpreter.signature import turtlebot
 from interpreter.statics import check
 from interpreter.syntax import parse
 
 from . import wording
 from .references import Reference, read_reference, resolve, words_of
-from .task import Open, Taught, Task, fragment_of, inline_fragment, with_argument
-from .understand import (CORRECTION_CUE, DESTRUCTIVE, QUERY, REPEAT, SURE, Edit, Reading, as_instruction,
-                         clean_name, correction_payload, means_nothing, read_shape, repeat_count, strip,
-                         without_politeness)
+from .task import Open, Task, Taught, fragment_of, inline_fragment, with_argument
+from .understand import (
+    CORRECTION_CUE,
+    DESTRUCTIVE,
+    QUERY,
+    REPEAT,
+    SURE,
+    Edit,
+    Reading,
+    as_instruction,
+    clean_name,
+    correction_payload,
+    means_nothing,
+    read_shape,
+    repeat_count,
+    strip,
+    without_politeness,
+)
 
 FINISHING = re.compile(r"[,;.]?\s*(?:and |then )?(?:that's it|that is it|that's all|that is all|that's everything|"
                        r"then we're done|and we're done|we're done|then you're done|and you're done|then stop there|"
@@ -41,7 +54,8 @@ FINISHING = re.compile(r"[,;.]?\s*(?:and |then )?(?:that's it|that is it|that's 
 YES_NO = re.compile(r"^(?:y|n|yes|yeah|yep|yup|ya|sure|ok|okay|correct|right|exactly|absolutely|definitely|of course|"
                     r"affirmative|mhm|uh huh|no|nope|nah|not|never|negative|nay)\b")
 AMBIGUOUS_VERBS = {"take", "go", "run", "back", "start", "stop", "keep", "get", "come", "return", "show", "do", "try"}
-RESTART = re.compile(r"\b(?:start|begin|do it|do everything|do the whole thing) (?:all )?(?:over|again|afresh|fresh|anew|from (?:scratch|the top|the beginning))\b|"
+RESTART = re.compile(r"\b(?:start|begin|do it|do everything|do the whole thing) (?:all )?(?:over|again|afresh|fresh|anew|"
+                     r"from (?:scratch|the top|the beginning))\b|"
                      r"\b(?:do|try|teach you|learn) (?:something|anything) (?:else|different|new)\b|"
                      r"\b(?:a |another |some )?(?:new|different|fresh|another|next|second|other) (?:task|one|job|routine|"
                      r"lesson|thing)\b|\bfrom scratch\b|\bclean slate\b|\bwipe (?:it|everything|the slate)\b|"
@@ -50,7 +64,8 @@ FINISH = re.compile(r"\b(?:that's|that is|that'll be|that will be|that'd be|that
                     r"the whole \w+|the lot|the end|enough)\b|\b(?:we're|we are|i'm|i am|you're|you are) (?:done|finished|"
                     r"all set|all done|through)\b|\bdone (?:with|for)\b|\bgot it all\b|\bnothing (?:more|else)\b|"
                     r"\bthe end\b|\ball done\b|^(?:ok |okay |right |and )?(?:done|finished|finish|fin)\W*$|"
-                    r"\bno more steps\b|\bthat'll do\b|\bend of (?:the )?task\b|\b(?:task|lesson) (?:is )?(?:complete|over|done)\b")
+                    r"\bno more steps\b|\bthat'll do\b|\bend of (?:the )?task\b|"
+                    r"\b(?:task|lesson) (?:is )?(?:complete|over|done)\b")
 MAX_TURN = 2000  # characters in one turn: a paste longer than this is not something said
 RUN = {"go", "run", "run it", "do it", "try it", "start", "execute"}
 META = {"undo", "restart", "finish", "run", "readback", "show", "save", "help", "query_task", "use_task"}
@@ -899,7 +914,8 @@ class Session:
             return Reply(f"Which step, and what should I do with it? For example: delete step 2, change step 1 to "
                          f"turn right, insert wait 2 seconds before step 3. {self._short_plan(o)}")
         if edit.verb == "move" and not self._names_steps(edit.ref, o) and _has_verb(as_instruction(edit.ref)):
-            edit = Edit("insert", edit.ref2, new=as_instruction(edit.ref), position=edit.position)  # "put a wait after step 1"
+            # "put a wait after step 1": a new step, not one of the task's
+            edit = Edit("insert", edit.ref2, new=as_instruction(edit.ref), position=edit.position)
         if edit.verb == "replace" and not self._names_steps(edit.ref, o):
             edit = self._split_replace(edit, o)
         steps = [(i.number, i.content) for i in o.steps() if i.number]
@@ -1236,7 +1252,7 @@ class Session:
         return self._said_added(added, before)
 
     def _fragment_of_vertices(self, vertices: list[int], entry: int) -> Fragment | None:
-        """Steps of the task as a fragment to copy: they must leave to one place (a run of steps, an if with its branches)."""
+        """Steps of the task as a fragment to copy; they must leave to one place (steps in a row, an if and its branches)."""
         graph = self.task.graph
         inside = set(vertices)
         if not inside or any(v not in graph.vertices for v in inside) or entry not in inside:
@@ -1343,7 +1359,7 @@ class Session:
         if target is None or not isinstance(self.task.graph.vertices.get(target), Do | DoUntil):
             return None
         translation = _read(replacement, self.world)
-        if translation.partial is None or translation.holes and any(h.kind != "next_step" for h in translation.holes):
+        if translation.partial is None or (translation.holes and any(h.kind != "next_step" for h in translation.holes)):
             return None
         reply = self._replace_vertex(target, replacement, translation, verb="Replaced")
         if self.final_program_text() is None:

@@ -80,6 +80,8 @@ class Task:
                 return h.parameter
             if h.kind == "bad_step":
                 return "step"
+            if h.kind == "unknown_landmark":
+                return "landmark"
         return None
 
     def else_open(self, vertex: int) -> bool:
@@ -193,4 +195,4 @@ def with_argument(content: Content, old: str, new: str) -> Content:
     return content
 
 
-__all__ = ["GoTo", "Open", "Taught", "Task", "fragment_of", "inline_fragment", "otherwise_edge", "with_argument"]
+__all__ = ["GoTo", "Open", "Task", "Taught", "fragment_of", "inline_fragment", "otherwise_edge", "with_argument"]

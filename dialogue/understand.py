@@ -179,7 +179,7 @@ def _count(text: str) -> int:
         if re.match(r"\s*(?:steps?|things?|of them|bits?|moves?|turns?)\b", after):
             number = None
             continue
-        if re.match(r"\s*more|\s*extra|\s*additional", after) or word in ("once", "twice", "thrice") and "more" in t:
+        if re.match(r"\s*more|\s*extra|\s*additional", after) or (word in ("once", "twice", "thrice") and "more" in t):
             return number
         if re.match(r"\s*(?:times|time|x)\b", after) or re.search(r"x\s*" + re.escape(word) + r"\b", t) or \
                 word in ("twice", "thrice"):

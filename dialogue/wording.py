@@ -19,7 +19,8 @@ from interpreter.printer import format_number
 COMPASS = {0: "east", 45: "north-east", 90: "north", 135: "north-west", 180: "west", -180: "west",
            -135: "south-west", -90: "south", -45: "south-east"}
 MISSING = {"distance": "how far?", "direction": "which way?", "text": "what should I say?", "seconds": "how long?",
-           "heading": "which way?", "condition": "until what?", "else": "what should I do otherwise?"}
+           "heading": "which way?", "condition": "until what?", "else": "what should I do otherwise?",
+           "landmark": "which place is that?", "verb": "I can't do that"}
 
 
 def _num(x: float) -> str:

@@ -249,7 +249,7 @@ class Graph:
 
     def _back_edge(self, source: int, target: int) -> bool:
         """An edge that returns to a loop's head: `source` is reached from `target` itself."""
-        return source in self.reachable(target) and source != target or source == target
+        return (source in self.reachable(target) and source != target) or source == target
 
 
 def _relabel(content: Content, ids: dict[int, int]) -> Content:

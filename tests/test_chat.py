@@ -56,7 +56,9 @@ def test_an_if_without_otherwise_is_asked_about(tmp_path: Path) -> None:
 
 def test_an_unknown_landmark_is_asked_about_and_the_answer_names_it(tmp_path: Path) -> None:
     data = chat(tmp_path, "go to the sofa", "the kitchen", "done")
-    assert replies(data)[0].startswith("OK.") and "I don't know a sofa here. I know: barista" in replies(data)[0]
+    assert replies(data)[0].startswith("Added step 1: go to the sofa — which place is that?")
+    assert "I don't know a sofa here. I know: barista" in replies(data)[0]
+    assert replies(data)[1].startswith("Step 1 is now: go to the kitchen.")
     assert data["program"] == 'P(V(1, do Navigate("kitchen") then 2),\nV(2, end)\n::nil)\n'
 
 
@@ -66,8 +68,10 @@ def test_corrections(tmp_path: Path) -> None:
     # two undos take back the photo and the ten feet; deleting step 1 removes the turn
     assert data["program"] == ('P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),\nV(2, do Move(1, 0, 0, 0.5, 0.5) '
                                'then 3)\n::V(3, end)\n::nil)\n')
-    assert "Turn 90° left" in replies(data)[1]
-    assert "Move 3.05 m" in replies(data)[3]  # ten feet
+    assert replies(data)[1].startswith("Changed step 1: turn 90° right → turn 90° left.")
+    assert replies(data)[3].startswith("Changed step 2: move forward 0.91 m → move forward 3.05 m.")  # ten feet
+    assert replies(data)[5].startswith("Undone: added step 3 (take a photo).")
+    assert replies(data)[8].startswith("Deleted step 1 (turn 90° left).")
     again = chat(tmp_path, "turn left", "start over", "wait five seconds", "done")
     assert again["program"] == 'P(V(1, do Wait(5) then 2),\nV(2, end)\n::nil)\n'
 
@@ -76,13 +80,15 @@ def test_reading_back_and_showing_the_program(tmp_path: Path) -> None:
     data = chat(tmp_path, "if you see the crate take a picture otherwise turn left", "that's all", "what's the plan",
                 "show me the program")
     plan = replies(data)[2]
-    assert plan.splitlines()[0] == "1. if see crate: go to step 2, otherwise step 4"
+    assert plan.splitlines() == ["1. If I see the crate:", "   2. Take a photo.", "   Otherwise:",
+                                 "   3. Turn 90° left."]
     assert replies(data)[3].startswith('P(V(1, if Visible("crate") then 2 else 4)')
 
 
 def test_named_tasks_are_saved_reused_and_survive_restarts(tmp_path: Path) -> None:
     first = chat(tmp_path, "go to the hallway and take a picture", "that's all", "call this task check the hallway")
-    assert "Saved as 'check the hallway'" in replies(first)[2]
+    assert replies(first)[2].startswith("Saved 'check the hallway' (2 steps, ")
+    assert "and started a new task." in replies(first)[2]
     assert (tmp_path / "home" / "tasks" / "check_the_hallway.ig").exists()
     second = chat(tmp_path, "what can you do", "go to the kitchen", "check the hallway", "done")
     assert "Tasks you taught me: check the hallway." in replies(second)[0]
@@ -140,10 +146,12 @@ def test_editing_steps_by_number_and_by_what_they_do(tmp_path: Path) -> None:
                 "delete step 4", "that's all")
     said = replies(data)
     assert said[3] == "Do you mean step 1 (turn 90° left) or step 3 (turn 90° left)?"
-    assert said[4].startswith("Deleted step 3.")
-    assert said[8].startswith("Deleted step 4.")  # "go east three feet" was steps 4-5, one instruction
+    assert said[4].startswith("Deleted step 3 (turn 90° left).")
+    assert said[7].startswith("Added steps 4-5: face east; move forward 0.91 m.")
+    assert said[8].startswith("Deleted step 4 (face east).")  # one step of the two "go east three feet" made
     assert data["program"] == ("P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),\nV(2, do Wait(2) then 3)\n"
-                               "::V(3, do Photo() then 4)\n::V(4, end)\n::nil)\n")
+                               "::V(3, do Photo() then 4)\n::V(4, do Move(0.9144, 0, 0, 0.5, 0.5) then 5)\n"
+                               "::V(5, end)\n::nil)\n")
 
 
 def test_stopping_a_run_and_replacing_the_step_goes_on_from_there(tmp_path: Path) -> None:
@@ -198,8 +206,11 @@ def test_every_kind_of_hole_is_asked_and_filled(tmp_path: Path) -> None:
 
 def test_step_numbers_follow_the_read_back_even_with_branches(tmp_path: Path) -> None:
     data = chat(tmp_path, "if you see the crate take a picture otherwise turn left", "then say hi",
-                "what's the plan", "delete step 3", "change step 4 to turn right", "that's all")
+                "what's the plan", "delete step 4", "change step 3 to turn right", "that's all")
     plan = replies(data)[2].splitlines()
-    assert plan[2] == '3. Say "hi", then step 4' and plan[4] == "5. Turn 90° left, then step 3"
+    # reading order: the if, its branch, its otherwise, then what follows both
+    assert plan[3] == "   3. Turn 90° left." and plan[4] == '4. Say "hi".'
+    assert replies(data)[3].startswith('Deleted step 4 (say "hi").')
+    assert replies(data)[4].startswith("Replaced step 3: turn 90° left → turn 90° right.")
     assert data["program"] == ('P(V(1, if Visible("crate") then 2 else 4),\nV(2, do Photo() then 3)\n'
                                "::V(3, end)\n::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)\n::nil)\n")

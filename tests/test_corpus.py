@@ -50,7 +50,7 @@ def test_a_broken_expectation_fails_with_a_readable_diff(tmp_path: Path) -> None
     assert not result.passed
     [reply, program] = result.differences
     assert reply.startswith("reply to turn 1 ('go forward until you see the crate'):\n  - expected /How far/\n"
-                            "  + actual   'OK. So far: Move 1 m until see crate. What should I do next?'")
+                            "  + actual   'Added step 1: move forward until I see the crate. What should I do next?'")
     assert program.splitlines()[1] == '  - expected P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("crate") then 2),'
     assert 'V(2, do Say("cheese") then 3)' in program and "do Photo() then 3" in program
 

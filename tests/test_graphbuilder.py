@@ -42,7 +42,8 @@ def test_numbers_as_people_say_them(text: str, value: list[float | str]) -> None
 
 def test_the_pipeline_is_spacy_with_our_components_in_order() -> None:
     nlp = load_pipeline()
-    assert nlp.pipe_names[:3] == ["igl_normalise", "igl_numbers", "igl_corrections"]
+    # the dialogue act reads the words as typed, before normalisation rewrites them
+    assert nlp.pipe_names[:4] == ["igl_dialogue_act", "igl_normalise", "igl_numbers", "igl_corrections"]
     assert nlp.pipe_names[-2:] == ["igl_quantities", "igl_landmarks"]
     assert "parser" in nlp.pipe_names and "ner" not in nlp.pipe_names
     assert load_pipeline() is nlp  # loaded once
