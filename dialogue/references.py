@@ -1,4 +1,4 @@
-"""Which step a teacher means: "step 3", "the second turn", "the picture", "the last one", "the bit where you say hello".
+"""Which step a teacher means: "step 3", "the second turn", "the picture", "the last one", "where you say hello".
 
 A reference is read into an ordinal or a number and a bag of content words; each step of
 the task has a bag of the words people use for it (its kind, direction, place, the words
@@ -41,7 +41,7 @@ SYNONYMS = {"picture": "photo", "pic": "photo", "pics": "photo", "pictures": "ph
             "lefthand": "left", "righthand": "right", "seconds": "second", "secs": "second", "sec": "second",
             "condition": "if", "check": "if", "question": "if", "loop": "loop", "while": "loop", "repeat": "loop",
             "jump": "back", "get": "goto", "gets": "goto", "arrive": "goto", "arrives": "goto", "arriving": "goto",
-            "reach": "goto", "reaching": "goto", "reached": "goto", "arrived": "goto", "trip": "goto",
+            "reach": "goto", "reaching": "goto", "reached": "goto", "arrived": "goto",
             "hello": "hello", "hi": "hi", "obstacle": "obstacle", "walls": "wall", "bump": "wall", "hit": "wall",
             "photographing": "photo", "shooting": "photo", "snapping": "photo", "speaking": "say", "said": "say",
             "announcing": "say", "waits": "wait", "waited": "wait", "moving": "move", "go": "goto"}
@@ -76,10 +76,10 @@ def read_reference(phrase: str) -> Reference:
     content: list[str] = []
     for i, w in enumerate(words):
         before = words[i - 1] if i else ""
-        if (w.isdigit() or w in NUMBERS) and before in ("step", "number", "no", "#", "") and number is None:
-            if before or len(words) <= 2:
-                number = int(w) if w.isdigit() else NUMBERS[w]
-                continue
+        if (w.isdigit() or w in NUMBERS) and before in ("step", "number", "no", "#", "") and number is None and \
+                (before or len(words) <= 2):
+            number = int(w) if w.isdigit() else NUMBERS[w]
+            continue
         if w in ORDINALS and ordinal is None:
             ordinal = ORDINALS[w]
             continue
@@ -99,7 +99,7 @@ def keywords(c: Content | None) -> set[str]:
         out.add(call.name.lower())
         a = call.args
         if call.name == "Move" and len(a) == 5:
-            dx, dy, dtheta = (float(x) for x in a[:3])  # type: ignore[arg-type]
+            dx, dy, dtheta = (float(x) for x in a[:3])
             if dx or dy:
                 out |= {"move", "meter", "feet", "distance"}
                 out.add("forward" if dx > 0 else "back" if dx < 0 else "left" if dy > 0 else "right")
@@ -119,7 +119,7 @@ def keywords(c: Content | None) -> set[str]:
         elif call.name == "Say" and a:
             out |= {"say"} | set(words_of(str(a[0])))
         elif call.name == "Wait" and a:
-            out |= {"wait", "second", _fmt(float(a[0]))}  # type: ignore[arg-type]
+            out |= {"wait", "second", _fmt(float(a[0]))}
         elif call.name == "Face" and a:
             out |= {"face", "north", "south", "east", "west", "direction", "heading", "compass"}
         elif call.name == "LookAt" and a:

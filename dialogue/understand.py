@@ -17,7 +17,8 @@ DESTRUCTIVE = {"undo", "delete", "replace", "insert", "move", "restart", "correc
 SURE = 0.6
 
 LEADING = re.compile(r"^(?:(?:uh+|um+|uhm|er+m?|hmm+|mm+|ok(?:ay)?|so|well|right(?=,)|alright|all right|hey|oh|like|"
-                     r"yeah|please|robot|and|now|just|then|would you mind|do you mind|can you|could you|would you|will you|"
+                     r"yeah|please|robot|and|now|just|then|would you mind|do you mind|can you|could you|would "
+                     r"you|will you|"
                      r"could you please|can you please|i want you to|i'd like you to|i need you to|let's|"
                      r"go ahead and|ok so|okay so)\b[\s,]*)+")
 TRAILING = re.compile(r"(?:[\s,]*\b(?:please|thanks|thank you|cheers|ta|mate|for me|if you can|if you could|"
@@ -43,7 +44,7 @@ STUTTER = re.compile(r"\b(\w+)(?:,?\s+\1\b)+")
 
 
 def strip(text: str) -> str:
-    """The turn without leading fillers and trailing politeness: "uh could you delete step 2 please" → "delete step 2"."""
+    """The turn without fillers around it: "uh could you delete step 2 please" → "delete step 2"."""
     t = " ".join(text.lower().replace("’", "'").replace("‘", "'").replace("—", ",").replace("–", ",").split())
     t = t.strip(" .!?")
     t = STUTTER.sub(r"\1", INNER_FILLER.sub(" ", t))
@@ -123,7 +124,8 @@ INSERT = [
 ]
 MOVE = [
     re.compile(r"^(?:move|put|shift|bring|place|push|pull|do|moving) (?P<ref>.+?) "
-               r"(?P<pos>to the end|to the start|to the beginning|at the end|at the start|at the beginning|to the front|"
+               r"(?P<pos>to the end|to the start|to the beginning|at the end|at the start|at the beginning|to "
+               r"the front|"
                r"to the back|first|last|up front|before|after|ahead of|in front of|right after|right before|"
                r"to before|to after|to position|into position|to number|to step|to slot)(?: (?P<ref2>.+))?$"),
     re.compile(r"^(?P<ref>.+?),? (?:should|must|needs to|has to|can|will|ought to)? ?(?:really |actually )?"
@@ -228,7 +230,8 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
         m = pattern.match(t)
         if m:
             ref, new = m.group("ref"), m.group("new")
-            fixed = re.search(r"[, ]+(?:no|sorry|i mean|i meant|no i mean|no sorry)[, ]+(?P<ref>(?:step|number) \w+)$", new)
+            fixed = re.search(r"[, ]+(?:no|sorry|i mean|i meant|no i mean|no sorry)[, ]+(?P<ref>(?:step|number) "
+                              r"\w+)$", new)
             if fixed:  # "swap step 3 for a photo, no I mean step 4"
                 ref, new = fixed.group("ref"), new[:fixed.start()]
             return "replace", Edit("replace", self_corrected(ref), new=as_instruction(new)), "", "", 0
@@ -250,7 +253,8 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
 
 
 def _position(pos: str) -> str:
-    pos = pos.replace("right ", "").replace("just ", "").replace("to ", "", 1) if pos.startswith(("right", "just", "to b", "to a")) else pos
+    if pos.startswith(("right", "just", "to b", "to a")):
+        pos = pos.replace("right ", "").replace("just ", "").replace("to ", "", 1)
     if pos in ("to position", "into position", "to number", "to step", "to slot"):
         return "position"
     if pos in ("the very first thing", "the first thing", "very first", "at start", "at the start"):
@@ -284,7 +288,8 @@ def self_corrected(phrase: str) -> str:
 AS_INSTRUCTION = [
     (re.compile(r"^(?:an? |another |one more )?(?:quick |little |short )?(?:photo|picture|pic|snapshot|shot|snap|"
                 r"photograph)(?: (?P<rest>.*))?$"), "take a photo {rest}"),
-    (re.compile(r"^(?:an? )?(?P<n>[\w.]+)[ -](?P<unit>second|sec|s|minute|min)s? (?:wait|pause|break|rest|delay|stop)$"),
+    (re.compile(r"^(?:an? )?(?P<n>[\w.]+)[ -](?P<unit>second|sec|s|minute|min)s? (?:wait|pause|break|rest|delay|"
+                r"stop)$"),
      "wait {n} {unit}s"),
     (re.compile(r"^(?:an? )?(?:wait|pause|break|rest|delay)(?: of| for)? (?P<rest>.+)$"), "wait {rest}"),
     (re.compile(r"^(?:an? )?(?P<dir>left|right)(?: turn| one)?$"), "turn {dir}"),

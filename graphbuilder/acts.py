@@ -31,10 +31,10 @@ SCORES = "igl_act_scores"
 
 
 def _key() -> str:
-    import spacy
+    from spacy import about
 
     digest = hashlib.sha256((FOLDER / "train.yaml").read_bytes())
-    digest.update(spacy.__version__.encode())
+    digest.update(about.__version__.encode())
     digest.update(Path(__file__).with_name("train_acts.py").read_bytes())
     return digest.hexdigest()[:16]
 

@@ -724,8 +724,9 @@ class Reader:
         words = clause[verb_at + 1:]
         text = words.text.strip()
         if clause[verb_at].lower_ in ("tell", "ask"):  # "tell them I'm charging": what is said, not to whom
-            for person in ("them that ", "them ", "him that ", "him ", "her that ", "her ", "everyone that ", "everyone ",
-                           "everybody ", "people ", "us ", "me ", "the person ", "whoever is there ", "whoever's there "):
+            for person in ("them that ", "them ", "him that ", "him ", "her that ", "her ", "everyone that ",
+                           "everyone ", "everybody ", "people ", "us ", "me ", "the person ", "whoever is there ",
+                           "whoever's there "):
                 if text.lower().startswith(person):
                     text = text[len(person):]
                     break

@@ -93,7 +93,7 @@ def synthetic_instructions(count: int = 300, seed: int = 0) -> list[LabelledTurn
 def train(turns: list[LabelledTurn], epochs: int = 15, seed: int = 0) -> object:
     import spacy
     from spacy.training import Example
-    from spacy.util import fix_random_seed, minibatch
+    from thinc.api import fix_random_seed
 
     fix_random_seed(seed)
     nlp = spacy.blank("en")
@@ -108,14 +108,14 @@ def train(turns: list[LabelledTurn], epochs: int = 15, seed: int = 0) -> object:
     rng = random.Random(seed)
     for _ in range(epochs):
         rng.shuffle(examples)
-        for batch in minibatch(examples, size=16):
-            nlp.update(batch, sgd=optimizer, drop=0.2)
+        for start in range(0, len(examples), 16):
+            nlp.update(examples[start:start + 16], sgd=optimizer, drop=0.2)
     return nlp
 
 
 def score(nlp: object, turns: list[LabelledTurn]) -> dict[str, dict[str, float]]:
     """Per-act precision, recall and F1, and the accuracy over all turns."""
-    predicted = [max((doc.cats.items()), key=lambda kv: kv[1])[0]  # type: ignore[attr-defined]
+    predicted = [max((doc.cats.items()), key=lambda kv: kv[1])[0]
                  for doc in nlp.pipe([featurise(t.text) for t in turns])]  # type: ignore[attr-defined]
     table: dict[str, dict[str, float]] = {}
     for act in ACTS:
@@ -137,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
     nlp = train(load_turns("train"))
     nlp.to_disk(args.out)  # type: ignore[attr-defined]
     for split in ("train", "heldout"):
-        table = score(nlp, load_turns(split))  # type: ignore[arg-type]
+        table = score(nlp, load_turns(split))
         print(f"{split}: accuracy {table['all']['accuracy']:.3f}")
     return 0
 

@@ -94,7 +94,9 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
     for d in check(built.program, turtlebot()).diagnostics:
         assumptions.append(d.message)
     if built.holes:
-        return Translation(status="needs_clarification", program=None, partial=built.program, holes=tuple(built.holes),
-                           assumptions=tuple(assumptions), normalised=normalised, sources=built.sources, gotos=built.gotos), doc.cats
+        return Translation(status="needs_clarification", program=None, partial=built.program,
+                           holes=tuple(built.holes), assumptions=tuple(assumptions), normalised=normalised,
+                           sources=built.sources, gotos=built.gotos), doc.cats
     return Translation(status="complete", program=built.program, partial=built.program,
-                       assumptions=tuple(assumptions), normalised=normalised, sources=built.sources, gotos=built.gotos), doc.cats
+                       assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
+                       gotos=built.gotos), doc.cats
