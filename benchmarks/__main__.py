@@ -7,6 +7,8 @@
                                               (comma separated)
     python -m benchmarks --only corpora       every line of the real corpora in ../shared/corpora
     python -m benchmarks --only corpus        the regression corpus (igl corpus) with 1 and 2 jobs
+    python -m benchmarks --only conversation  chat turn latency at 10/100/500 steps, the act classifier,
+                                              the held-out dialogues
     python -m benchmarks --markdown           tables as Markdown, for docs/benchmarks.md
 
 Progress goes to stderr and the tables to stdout.
@@ -23,11 +25,11 @@ from pathlib import Path
 
 from rich.console import Console
 
-from . import anchor, corpora, corpus_run, environment, machine, report, sim
+from . import anchor, conversation, corpora, corpus_run, environment, machine, report, sim
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine", "sim", "corpora", "latency", "corpus")
+PARTS = ("parse", "lark", "earlier", "machine", "sim", "corpora", "latency", "corpus", "conversation")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -156,6 +158,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, corpus_run.corpus_table(corpus_runs), args.markdown)
         raw["corpus"] = [{"jobs": r.jobs, "cases": r.cases, "passed": r.passed, "wall_s": r.wall_s}
                          for r in corpus_runs]
+    if "conversation" in args.only:
+        times = conversation.time_turns(conversation.SIZES, 20 if args.quick else 60, log)
+        report.show(out, conversation.turns_table(times), args.markdown)
+        acts = conversation.act_scores(log)
+        report.show(out, conversation.acts_table(acts), args.markdown)
+        held = conversation.heldout(log)
+        report.show(out, conversation.heldout_table(held), args.markdown)
+        raw["conversation"] = {"turns": [{"steps": x.steps, "kind": x.kind, "ms": x.ms} for x in times],
+                               "acts": acts.table, "heldout": held.results}
     if args.json is not None:
         args.json.write_text(json.dumps(raw, indent=2) + "\n")
     return 0

@@ -15,7 +15,18 @@ from interpreter.ast import End, GoTo, If, Program, Vertex
 from . import wording
 from .references import read_reference
 from .task import Open, Taught, fragment_of, with_argument
-from .teaching import Reply, Teaching, _count_steps, _read, _words_for_rereading
+from .teaching import (
+    Option,
+    Pending,
+    Reply,
+    Teaching,
+    _count_steps,
+    _kinds,
+    _read,
+    _reads_as_steps,
+    _summary_of,
+    _words_for_rereading,
+)
 from .understand import (
     SURE,
     Reading,
@@ -51,9 +62,7 @@ class Answers(Teaching):
             if self.task.empty:
                 return self._instruction(text, translation) if translation.partial is not None else \
                     self._not_instruction(text, translation)
-            if translation.partial is not None and reading.scores.get("instruction", 0) > 0.2:
-                return self._instruction(text, translation)
-            return self._correct(correction_payload(text), text)
+            return self._unasked_answer(text, translation)
         bare = strip(text)
         finishing = (reading.scores.get("finish", 0.0) >= SURE)
         if hole.kind == "missing_else":
@@ -78,11 +87,39 @@ class Answers(Teaching):
                 return Reply(f"Sorry, which step? {hole.question}")
             before = self.task.copy()
             self.task.graph.vertices[hole.vertex] = GoTo(target=by_number[number])
+            self.task.forget(self.task.graph.collect(keep=self.task.end))
             self.task.holes.remove(hole)
             said = f"Step {self._numbers().numbers.get(hole.vertex, '?')} is now: go back to step {number}."
             self._commit(said, before)
             return Reply(self._next_question(said))
         return self._answer_parameter(hole, text)
+
+    def _unasked_answer(self, text: str, translation: Translation) -> Reply:
+        """ "four meters", "the lab" with no question open: a change of the last step, or a new step? Ask."""
+        from .corrections import _quantity
+
+        options: list[Option] = []
+        payload = correction_payload(text)
+        vertex = self._last_step()
+        content = self.task.graph.vertices.get(vertex) if vertex is not None else None
+        value = _quantity(payload)
+        fits = {"length": "move", "angle": "turn", "time": "Wait"}.get(value[0] or "") if value else None
+        kind = _kinds([content])[:1]
+        place = self._landmark_in(text) if value is None else None
+        if vertex is not None and ((fits is not None and kind == [fits]) or
+                                   (place is not None and kind in (["Navigate"], ["move"]))):
+            n = self._number_of(vertex)
+            options.append(Option(f"change step {n} ({self._describe(vertex)}) to {payload}", {"change", str(n)}, n,
+                                  lambda: self._correct(payload, text)))
+        if _reads_as_steps(translation):
+            steps = _summary_of(translation)
+            options.append(Option(f"add {steps} as a new step", {"add", "new"}, None,
+                                  lambda: self._instruction(text, translation)))
+        if not options:
+            return self._not_instruction(text, translation)
+        question = "Should I " + " or ".join(o.label for o in options) + "?"
+        self.pending = Pending(question, options, on_yes=options[0].act if len(options) == 1 else None)
+        return Reply(question)
 
     def _answer_parameter(self, hole: Open, text: str) -> Reply:
         """ "How far?" — "um about three meters I guess": the step's own words read again with the answer."""

@@ -14,11 +14,9 @@ from typing import Any
 
 from graphbuilder.translate import Translation
 from interpreter.ast import Do, DoUntil
-from interpreter.outline import outline
 
-from . import wording
 from .task import Taught, fragment_of
-from .teaching import Pending, Reply, Teaching, _calls, _diff, _flip, _graph_of, _has_verb, _kinds, _read, _tidy
+from .teaching import Pending, Reply, Teaching, _calls, _diff, _flip, _has_verb, _kinds, _read, _summary_of, _tidy
 
 
 def _quantity(payload: str) -> tuple[str | None, float, float | None] | None:
@@ -103,7 +101,7 @@ class Corrections(Teaching):
                 return self._replace_taught(last, new_words, translation)
 
             question = (f"Should I change {self._describe(last.vertices[-1])} to "
-                        f"{wording.summary(outline(_graph_of(translation)).items, {}, lambda v: None)}?")
+                        f"{_summary_of(translation)}?")
             self.pending = Pending(question, [], on_yes=go)
             return Reply(question)
         return self._replace_taught(last, new_words, translation)
@@ -144,7 +142,7 @@ class Corrections(Teaching):
             new_call = call.model_copy(update={"args": tuple(_tidy(float(a)) if isinstance(a, int | float) else a
                                                               for a in args)})
             if new_call == call:
-                return Reply(f"Step {self._numbers().numbers.get(vertex, '?')} is already "
+                return Reply(f"Step {self._number_of(vertex)} is already "
                              f"{self._describe(vertex)}, so I changed nothing. What should be different?")
             holes = [h for h in self.task.open_at(vertex) if h.kind == "missing_parameter"]
             def with_call(c: Any, new_call: Any = new_call) -> Any:
@@ -177,16 +175,10 @@ class Corrections(Teaching):
             sign = want if want is not None else (-1.0 if dy > 0 else 1.0)
             args = (dx, abs(dy) * sign, dtheta, v, w)
         if args == tuple(float(x) for x in content.action.args):
-            return Reply(f"Step {self._numbers().numbers.get(vertex, '?')} already goes {p}: "
+            return Reply(f"Step {self._number_of(vertex)} already goes {p}: "
                          f"{self._describe(vertex)}. What should be different?")
-        o = self._numbers()
-        old = self._describe(vertex, o.numbers)
-        before = self.task.copy()
-        self.task.graph.vertices[vertex] = content.model_copy(
-            update={"action": content.action.model_copy(update={"args": tuple(_tidy(a) for a in args)})})
-        said = f"Changed step {o.numbers.get(vertex, '?')}: {old} → {self._describe(vertex, o.numbers)}."
-        self._commit(said, before)
-        return Reply(self._next_question(said))
+        new_action = content.action.model_copy(update={"args": tuple(_tidy(a) for a in args)})
+        return self._set_content(vertex, lambda c: c.model_copy(update={"action": new_action}), verb="Changed")
 
     def _corrected_words(self, last: Taught, payload: str) -> str | None:
         """The last instruction's words with the correction said the way the builder reads self-corrections."""
@@ -216,8 +208,7 @@ class Corrections(Teaching):
         built = fragment_of(translation)
         assert built is not None
         fragment, program = built
-        o = self._numbers()
-        old_steps = [(o.numbers.get(v, 0), self._describe(v, o.numbers)) for v in last.vertices]
+        old_steps = [(self._number_of(v), self._describe(v)) for v in last.vertices]
         before = self.task.copy()
         graph = self.task.graph
         old = set(last.vertices)
@@ -240,7 +231,8 @@ class Corrections(Teaching):
         self.task.adopt(translation, ids, self.turns, new_words)
         added = [ids[v.id] for v in program.vertices if v.id in ids]
         self.task.last = Taught(new_words, added, entry)
-        o2 = self._numbers()
+        first = min((n for n, _ in old_steps if n), default=0)
+        o2 = self._numbered_from(entry, first) if first and entry in graph.vertices else self._numbers()
         new_steps = [(o2.numbers.get(v, 0), self._describe(v, o2.numbers)) for v in added]
         if [s for _, s in old_steps] == [s for _, s in new_steps]:
             self.task = before

@@ -146,7 +146,7 @@ class Policy(Teaching):
         led = (_verb_led(bare) or _verb_led(strip(translation.normalised))) and _reads_as_steps(translation) \
             and not shape
         if hole is not None:
-            if shape or (top in META | {"smalltalk", "help"} and strong):
+            if shape or (top in META | {"smalltalk", "help"} and strong and not led):
                 return Reading(shape if shape else top, score, scores, edit=edit)
             if top == "finish" and score >= SURE:
                 return Reading("finish", score, scores)
@@ -194,6 +194,9 @@ class Policy(Teaching):
         if REPEAT.search(bare) and not steps and top not in ("use_task", "smalltalk") and \
                 (top == "repeat" or len(bare.split()) <= 5):
             return Reading("repeat", max(score, 0.5), scores, count=repeat_count(bare))
+        if steps and not _has_verb(bare) and (_quantity(bare) is not None or self._landmark_in(bare) is not None) and \
+                top not in ("yes", "no", "smalltalk"):
+            return Reading("answer", score, scores, payload=text)  # "four meters" with nothing asked: ask what for
         if steps:
             if top == "not_instruction" and score >= 0.5:
                 return Reading("not_instruction", score, scores)

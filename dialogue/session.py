@@ -19,16 +19,14 @@ from graphbuilder.assemble import ABILITIES
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, GoTo, Program
 from interpreter.edit import Fragment
-from interpreter.outline import outline
 from interpreter.signature import turtlebot
 from interpreter.statics import check
 
-from . import wording
 from .answers import Answers
 from .corrections import Corrections
 from .library import Library
 from .policy import FINISHING, YES_NO, Policy
-from .references import read_reference, words_of
+from .references import ORDINALS, read_reference, words_of
 from .step_edits import StepEdits
 from .task import Open, Task, Taught, fragment_of, inline_fragment
 from .teaching import (
@@ -42,9 +40,9 @@ from .teaching import (
     _calls,
     _Change,
     _count_steps,
-    _graph_of,
     _lower,
     _read,
+    _summary_of,
     _words_for_rereading,
 )
 from .understand import (
@@ -205,7 +203,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             return Option("start over with an empty task", {"start", "over", "restart", "empty", "new"}, None,
                           lambda: self._restart(text))
         if act == "instruction" and translation.partial is not None:
-            steps = wording.summary(outline(_graph_of(translation)).items, {}, lambda v: None)
+            steps = _summary_of(translation)
             return Option(f"add {steps}", {"add", "step", "new"} | set(words_of(steps)), None,
                           lambda: self._instruction(text, translation))
         if act == "correct" and self.task.last is not None:
@@ -236,6 +234,11 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             return pending.on_yes()
         ref = read_reference(bare)
         numbered = [o for o in pending.options if o.number is not None]
+        ordinal = next((ORDINALS[w] for w in words_of(bare) if w in ORDINALS), None)
+        if ordinal is not None and not re.search(r"\bstep\b", bare) and not ref.words:
+            index = ordinal - 1 if ordinal > 0 else ordinal  # "the second one", "the last one": of those offered
+            if -len(pending.options) <= index < len(pending.options):
+                return pending.options[index].act()
         if ref.number is not None and numbered and not ref.words:
             picked = [o for o in numbered if o.number == ref.number]
             if not picked and 1 <= ref.number <= len(numbered) and not re.search(r"\bstep\b", bare):
@@ -289,7 +292,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         self.task.last = Taught(_words_for_rereading(text), added, ids.get(fragment.entry, self.task.end))
         self.task.finished = False
         self.pending = None
-        return self._said_added(added, before, said_prefix, cannot=cannot)
+        local = not cannot and not translation.gotos and before.open_end_reachable()
+        return self._said_added(added, before, said_prefix, cannot=cannot,
+                                entry=ids.get(fragment.entry) if local else None)
 
     def _drop_unable(self, vertices: set[int]) -> str:
         """A verb the robot cannot do is said so ("I can't open doors"), not kept as a placeholder step."""
@@ -328,6 +333,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
                     continue
             if goal is not None:
                 self.task.graph.vertices[vertex] = GoTo(target=goal)
+        self.task.forget(self.task.graph.collect(keep=self.task.end))  # what only the old targets led to
 
     def _repeat(self, count: int) -> Reply:
         """ "and again", "three more of those": the last instruction's steps, added again at the end."""

@@ -168,9 +168,8 @@ class StepEdits(Teaching):
         built = fragment_of(translation)
         if built is None:
             return Reply("I didn't understand that as a step.")
-        o = self._numbers()
-        n = o.numbers.get(vertex, 0)
-        old = self._describe(vertex, o.numbers)
+        n = self._number_of(vertex)
+        old = self._describe(vertex)
         before = self.task.copy()
         fragment, program = built
         ids = self.task.graph.replace(vertex, fragment)
@@ -178,7 +177,7 @@ class StepEdits(Teaching):
         self.task.adopt(translation, ids, self.turns, words)
         added = [ids[v.id] for v in program.vertices if v.id in ids]
         self.task.last = Taught(_words_for_rereading(words), added, ids.get(fragment.entry, 0))
-        o2 = self._numbers()
+        o2 = self._numbered_from(ids[fragment.entry], n) if fragment.entry in ids and n else self._numbers()
         _where, steps = self._steps_line(added, o2)
         said = f"{verb.format(n=n)}: {steps}." if verb.startswith("Step") else f"{verb} step {n}: {old} → {steps}."
         self._commit(said, before)

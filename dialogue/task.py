@@ -52,6 +52,9 @@ class Task:
     finished: bool = False
     last: Taught | None = None
     confirmed: set[str] = field(default_factory=set)  # checker questions the teacher has said yes to
+    _outline: tuple[tuple[int, ...], Outline] | None = field(default=None, repr=False, compare=False)
+    hint: tuple[tuple[int, ...], dict[int, int]] | None = field(default=None, repr=False, compare=False)
+    _open: tuple[tuple[int, ...], bool] | None = field(default=None, repr=False, compare=False)
 
     def copy(self) -> Task:
         return Task(self.graph.copy(), self.end, list(self.holes), dict(self.origin), dict(self.turn_of),
@@ -87,11 +90,25 @@ class Task:
     def else_open(self, vertex: int) -> bool:
         return any(h.kind == "missing_else" for h in self.open_at(vertex))
 
+    def outline_is_current(self) -> bool:
+        return self._outline is not None and self._outline[0] == (*self.graph.stamp, self.end)
+
     def outline(self) -> Outline:
-        return outline(self.graph, self.end)
+        """The read-back's structure and numbers, read again only when the graph has changed."""
+        key = (*self.graph.stamp, self.end)
+        if self._outline is None or self._outline[0] != key:
+            self._outline = (key, outline(self.graph, self.end))
+        return self._outline[1]
 
     def open_end_reachable(self) -> bool:
-        return self.end in self.graph.reachable()
+        """Whether the task can still go on at its end: something leads there (every other vertex is
+        reachable, which each edit keeps so, so a single edge into the end is enough)."""
+        if self.graph.start == self.end:
+            return True
+        key = (*self.graph.stamp, self.end)
+        if self._open is None or self._open[0] != key:
+            self._open = (key, any(self.end in c.targets() for k, c in self.graph.vertices.items() if k != self.end))
+        return self._open[1]
 
     def program(self) -> Program:
         """The graph as a program; the open end goes when nothing leads there (the task loops or stops first)."""

@@ -17,7 +17,7 @@ from typing import Any
 from graphbuilder.assemble import ABILITIES
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, End, GoTo, If, Program
-from interpreter.outline import Outline
+from interpreter.outline import Outline, outline
 
 from . import wording
 from .references import read_reference, resolve, words_of
@@ -92,6 +92,14 @@ def _graph_of(translation: Translation) -> Any:
 
     assert translation.partial is not None
     return Graph.of(translation.partial)
+
+
+def _summary_of(translation: Translation) -> str:
+    """A translation's steps on one line, before they are part of the task ("move forward 4 m; take a photo")."""
+    assert translation.partial is not None
+    exit_vertex = next((h.vertex for h in translation.holes if h.kind == "next_step"), None)
+    o = outline(_graph_of(translation), exit_vertex)
+    return wording.summary(o.items, o.numbers, lambda v: None)
 
 
 def _calls(content: Any) -> list[Any]:
@@ -313,6 +321,31 @@ class Teaching:
                 return wording.item_line(item, o.numbers, self.task.missing)
         return wording.content(c, self.task.missing(vertex))
 
+    def _number_of(self, vertex: int) -> int:
+        """A step's number: from the read-back if it is current, else from the numbers just given to new steps,
+        else the task is read back for it."""
+        hint = self.task.hint
+        if self.task.outline_is_current() or hint is None or hint[0] != self.task.graph.stamp or \
+                vertex not in hint[1]:
+            return self._numbers().numbers.get(vertex, 0)
+        return hint[1][vertex]
+
+    def _numbered_from(self, entry: int, first: int) -> Outline:
+        """The steps from `entry` on, numbered from `first`: steps that took the place of the step numbered
+        `first` have the numbers the read-back would give them (what follows them is read too, so it is
+        only cheap near the end of the task, where most changes are)."""
+        local = outline(self.task.graph, self.task.end, start=entry, offset=first - 1)
+        if any(i.kind == "jump" for i in local.steps()) or self.task.graph.loops_back(entry):
+            return self._numbers()
+        self.task.hint = (self.task.graph.stamp, dict(local.numbers))
+        return local
+
+    def _numbers_from(self, entry: int, before: int) -> Outline:
+        """The steps just added at the end, numbered on from the `before` steps there were: the end of the
+        task is the end of its read-back, so this is the numbering the whole read-back would give them.
+        A jump back to an earlier step needs that step's number: then the whole task is read."""
+        return self._numbered_from(entry, before + 1)
+
     def _steps_line(self, vertices: list[int], o: Outline) -> tuple[str, str]:
         """ "step 3" / "steps 3-5" and the steps in words, for vertices just added."""
         numbers = sorted(o.numbers[v] for v in vertices if v in o.numbers)
@@ -325,8 +358,8 @@ class Teaching:
         return where, text
 
     def _said_added(self, added: list[int], before: Task, prefix: str = "", when: str = "",
-                    cannot: str = "") -> Reply:
-        o = self._numbers()
+                    cannot: str = "", entry: int | None = None) -> Reply:
+        o = self._numbers() if entry is None else self._numbers_from(entry, before.size)
         where, steps = self._steps_line(added, o)
         said = f"{prefix}Added {where}{when}: {_end(steps)}" if where else f"{prefix}Nothing to add."
         self._commit(f"added {where}{when} ({steps.rstrip('?.')})", before)
@@ -335,14 +368,16 @@ class Teaching:
     def _set_content(self, vertex: int, change: Callable[[Any], Any], hole: Open | None = None,
                      verb: str = "Step {n} is now") -> Reply:
         """A step changed in place (its words, its value), said back."""
-        o = self._numbers()
-        old = self._describe(vertex, o.numbers)
+        n = self._number_of(vertex)
+        old = self._describe(vertex)
         before = self.task.copy()
+        hint = self.task.hint
         self.task.graph.vertices[vertex] = change(self.task.graph.vertices[vertex])
+        if hint is not None and hint[0] == before.graph.stamp:  # the same steps, the same numbers
+            self.task.hint = (self.task.graph.stamp, hint[1])
         if hole is not None:
             self.task.holes = [h for h in self.task.holes if h is not hole]
-        n = o.numbers.get(vertex, "?")
-        new = self._describe(vertex, o.numbers)
+        new = self._describe(vertex)
         said = f"{verb.format(n=n)}: {new}." if verb.startswith("Step") else f"{verb} step {n}: {old} → {new}."
         self._commit(said, before)
         return Reply(self._next_question(said))

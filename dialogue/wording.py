@@ -149,7 +149,7 @@ def read_back(outline: Outline, missing: Callable[[int], str | None], else_open:
                 if item.kind == "if" and not first and not second and not else_open(item.vertex):
                     lines.append(f"{pad}   (nothing)")
             else:
-                lines.append(f"{pad}{number}{_cap(words)}.")
+                lines.append(f"{pad}{number}{_cap(words)}{'' if words.endswith('?') else '.'}")
 
     walk(outline.items, 0)
     return "\n".join(lines) if lines else "There are no steps yet."

@@ -14,9 +14,11 @@ vertex `exit`, which is not part of the fragment) are rewired to wherever it is 
 
 from __future__ import annotations
 
+import itertools
 from collections import deque
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 from .ast import Content, Do, DoUntil, End, GoTo, If, Program, Vertex
 
@@ -61,26 +63,64 @@ class Fragment:
         return cls({0: content}, 0, exit)
 
 
+class Vertices(dict[int, Content]):
+    """The vertices by id, counting their changes: whoever reads the graph (a read-back, say) can
+    keep what it read until the graph changes.  Each instance has a serial of its own, so a copy
+    (an undo snapshot) is never mistaken for the graph it was copied from."""
+
+    _serials = itertools.count()
+
+    def __init__(self, *args: Any) -> None:
+        super().__init__(*args)
+        self.serial = next(self._serials)
+        self.version = 0
+
+    def __setitem__(self, key: int, value: Content) -> None:
+        self.version += 1
+        super().__setitem__(key, value)
+
+    def __delitem__(self, key: int) -> None:
+        self.version += 1
+        super().__delitem__(key)
+
+    def pop(self, key: int, *default: Any) -> Any:
+        self.version += 1
+        return super().pop(key, *default)
+
+    @property
+    def stamp(self) -> tuple[int, int]:
+        return self.serial, self.version
+
+
 @dataclass
 class Graph:
     """A program being edited: vertices by id, the start, and the next fresh id."""
 
-    vertices: dict[int, Content] = field(default_factory=dict)
+    vertices: Vertices = field(default_factory=Vertices)
     start: int = 1
     fresh: int = 1
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.vertices, Vertices):
+            self.vertices = Vertices(self.vertices)
 
     @classmethod
     def empty(cls) -> Graph:
         """A task with no steps yet: one `end`."""
-        return cls({1: End()}, 1, 2)
+        return cls(Vertices({1: End()}), 1, 2)
 
     @classmethod
     def of(cls, program: Program) -> Graph:
-        vertices = {v.id: v.content for v in program.vertices}
+        vertices = Vertices({v.id: v.content for v in program.vertices})
         return cls(vertices, program.start.id, max(vertices) + 1)
 
     def copy(self) -> Graph:
-        return Graph(dict(self.vertices), self.start, self.fresh)
+        return Graph(Vertices(self.vertices), self.start, self.fresh)
+
+    @property
+    def stamp(self) -> tuple[int, int, int]:
+        """Changes whenever the graph does (its vertices, or where it starts)."""
+        return (*self.vertices.stamp, self.start)
 
     def program(self) -> Program:
         """The graph as a program (start first, the rest in id order), without revalidating the contents."""
@@ -190,8 +230,7 @@ class Graph:
         ids = self.add(fragment, after)
         entry = ids.get(fragment.entry, after)
         self._redirect(vertex, entry)
-        del self.vertices[vertex]
-        self.collect()
+        del self.vertices[vertex]  # what it led to is still led to, by the fragment: nothing is orphaned
         return ids
 
     def block(self, vertex: int) -> tuple[set[int], int | None]:

@@ -49,11 +49,16 @@ class Outline:
         return out
 
 
-def outline(graph: Graph, end: int | None = None) -> Outline:
-    """The graph's steps in reading order; `end` is the task's own end (not a step of its own)."""
+def outline(graph: Graph, end: int | None = None, *, start: int | None = None, offset: int = 0) -> Outline:
+    """The graph's steps in reading order; `end` is the task's own end (not a step of its own).
+
+    From `start` (not the graph's start) with numbers from `offset` + 1, it reads just the steps
+    from there to `end`: what a chat needs to number the steps it has just added at the end of a
+    long task, without reading the whole task again.
+    """
     numbers: dict[int, int] = {}
     placed: set[int] = set()
-    counter = [0]
+    counter = [offset]
 
     def number(item: Item) -> Item:
         counter[0] += 1
@@ -100,4 +105,4 @@ def outline(graph: Graph, end: int | None = None) -> Outline:
             k = join
         return items
 
-    return Outline(read(graph.start, None), numbers)
+    return Outline(read(graph.start if start is None else start, None), numbers)
