@@ -287,8 +287,12 @@ class Graph:
         return dead
 
     def _back_edge(self, source: int, target: int) -> bool:
-        """An edge that returns to a loop's head: `source` is reached from `target` itself."""
-        return (source in self.reachable(target) and source != target) or source == target
+        """An edge that returns to a loop's head: `target` dominates `source` (every way from the start to
+        `source` passes through `target`), so the edge closes a loop rather than entering one.  An `end`
+        heads no loop, which keeps appending at the task's end from reading the whole graph."""
+        if isinstance(self.vertices.get(target), End):
+            return False
+        return source == target or source not in self.reachable(self.start, avoid=target)
 
 
 def _relabel(content: Content, ids: dict[int, int]) -> Content:

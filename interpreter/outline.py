@@ -82,7 +82,10 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
             placed.add(k)
             if isinstance(content, GoTo):
                 items.append(number(Item("jump", k, content=content, target=content.target)))
-                break
+                if content.target in placed or content.target == stop:
+                    break
+                k = content.target  # a jump forward, to steps not read yet: they are read next
+                continue
             if isinstance(content, Do | DoUntil):
                 items.append(number(Item("action", k, content=content)))
                 k = content.then
@@ -105,4 +108,9 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
             k = join
         return items
 
-    return Outline(read(graph.start if start is None else start, None), numbers)
+    items = read(graph.start if start is None else start, None)
+    if start is None:  # whatever the reading did not reach in order (a jump into a branch) still gets its number
+        for k in sorted(graph.reachable() - placed - {end}):
+            if k not in placed:
+                items += read(k, None)
+    return Outline(items, numbers)
