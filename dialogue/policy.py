@@ -159,6 +159,8 @@ class Policy(Teaching):
         cue = bool(CORRECTION_CUE.search(lower)) and not self.task.empty
         whole_step = cue and bool(re.match(r"^\W*(?:(?:oh|oops|hmm+|um+|uh+|wait)[, ]+)*(?:no+|nope|actually|sorry|"
                                            r"i meant|i mean|rather)\b", lower) or re.search(r"\binstead\W*$", lower))
+        if re.fullmatch(r"(?:no+|nope|nah|no thanks|not really|no no|yes|yeah|yep|yup|sure|ok|okay)", bare):
+            return Reading("no" if bare.startswith("n") else "yes", 1.0, scores)  # nothing asked: nothing to do
         if cue and (_quantity(payload) is not None or _is_direction(payload)):
             return Reading("correct", max(score, 0.6), scores, payload=payload)  # "make that 60 degrees", "no, left"
         if re.match(r"^undo\b", bare):

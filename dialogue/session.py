@@ -225,9 +225,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         refusing = re.match(r"^(?:no+|nope|nah|neither|none|none of them|never ?mind|cancel|forget it|leave it|"
                             r"nothing|don't|no thanks)\b", bare) and \
             not any(o.number is not None and str(o.number) in words for o in pending.options)
-        if refusing and (pending.on_yes is not None or bare in ("no", "nope", "nah") or
-                         re.match(r"^(?:neither|none|never ?mind|cancel|forget it|leave it|nothing)", bare)):
-            return self._remind("OK, nothing changed.")
+        rest = set(words_of(re.sub(r"^\W*(?:no+|nope|nah|neither|none|never ?mind|cancel|don't)\W*", "", bare)))
+        if refusing and not any(rest & (o.keywords - {"change", "add", "new", "step"}) for o in pending.options):
+            return self._remind("OK, nothing changed.")  # "nah, leave it": none of what was offered
         if pending.on_yes is not None and re.match(r"^(?:y|yes|yeah|yep|yup|sure|ok|okay|correct|right|"
                                                    r"please do|do it|go ahead|that's right|exactly|absolutely|"
                                                    r"of course|definitely|affirmative|mhm|uh huh)\b", bare):
@@ -450,8 +450,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         for v, c in self.task.graph.vertices.items():
             for call in _calls(c):
                 if call.name == "Asked" and call.args:
-                    notes.append(f"at step {numbers.get(v, '?')} I can't tell by myself whether "
-                                 f"{str(call.args[0]).rstrip('?')}, so I will ask you then")
+                    notes.append(f"at step {numbers.get(v, '?')} I can't tell by myself, so I will ask you "
+                                 f"\"{str(call.args[0])}\" then")
         return (" Note: " + "; ".join(notes) + ".") if notes else ""
 
     def _run(self) -> Reply:

@@ -1,0 +1,16 @@
+name: run said as run it then
+tags: [act_run, run, say]
+world: office
+turns:
+  - "say hello number 4"
+  - "that's it"
+  - "run it then"
+replies:
+  - {turn: 3, match: '^terminated at vertex 2\.'}
+run:
+  status: terminated
+  said: ["hello number 4"]
+program: |
+  P(V(1, do Say("hello number 4") then 2),
+  V(2, end)
+  ::nil)
