@@ -451,7 +451,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             for call in _calls(c):
                 if call.name == "Asked" and call.args:
                     notes.append(f"at step {numbers.get(v, '?')} I can't tell by myself, so I will ask you "
-                                 f"\"{str(call.args[0])}\" then")
+                                 f"\"{call.args[0]!s}\" then")
         return (" Note: " + "; ".join(notes) + ".") if notes else ""
 
     def _run(self) -> Reply:
