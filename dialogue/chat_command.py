@@ -355,10 +355,13 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
     said = [s for _, s in robot.said]
     text = (f"{'; then '.join(reports)}. Simulated {robot.time:.1f} s in {time.monotonic() - wall0:.1f} s, "
             f"drove {robot.distance:.2f} m, said: {', '.join(repr(s) for s in said) or 'nothing'}, "
-            f"{len(robot.photos)} photo(s). Recording: {recordings[0]}"
+            f"{len(robot.photos)} photo(s)"
+            + "".join(f"; photo {i}: {p.caption()}" for i, p in enumerate(robot.photos, 1))
+            + f". Recording: {recordings[0]}"
             + (f" (and {len(recordings) - 1} more after changes)" if len(recordings) > 1 else "")
             + f" — open it with: rerun {recordings[0]}")
     return {"status": result.status, "vertex": result.vertex, "summary": "; then ".join(reports),
             "sim_time_s": round(robot.time, 3), "said": said, "photos": [str(p.path) for p in robot.photos],
+            "photo_landmarks": [p.landmarks for p in robot.photos],
             "pose": {"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)}, "recording": recordings[0],
             "recordings": recordings, "program": program_text, "text": text}

@@ -154,6 +154,8 @@ class _Builder:
             return Call(name="Photo")
         if a.kind == "navigate":
             return Call(name="Navigate", args=(a.landmark or a.mention.lower(),))
+        if a.kind == "look_at":
+            return Call(name="LookAt", args=(a.landmark or a.mention.lower(),))
         if a.kind == "say":
             return Call(name="Say", args=(a.text,))
         if a.kind == "wait":
@@ -213,7 +215,7 @@ class _Builder:
         if a.kind == "unable":
             verb = a.text or (a.words.split()[0] if a.words else "do that")
             self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
-        elif a.kind == "navigate" and a.landmark is None and self.world is not None:
+        elif a.kind in ("navigate", "look_at") and a.landmark is None and self.world is not None:
             self._unknown(label, a.mention)
         elif a.missing == "distance":
             way = "forward" if a.dx > 0 else "back" if a.dx < 0 else "to the left" if a.dy > 0 else "to the right"

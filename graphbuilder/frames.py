@@ -48,7 +48,7 @@ class Condition:
 
 @dataclass
 class Action:
-    kind: Literal["move", "turn", "face", "photo", "navigate", "say", "wait", "unable", "search"]
+    kind: Literal["move", "turn", "face", "photo", "navigate", "say", "wait", "unable", "search", "look_at"]
     dx: float = 0.0
     dy: float = 0.0
     dtheta: float = 0.0
@@ -573,6 +573,16 @@ class Reader:
             actions: list[Action] = []
             if compass:
                 actions.append(Action("face", heading=compass[0], words=text))
+            of = next((i for i, x in enumerate(bwords) if x == "of" and i > verb_at), None)
+            aimed = self._landmark_in(body, after=body.start + of) if of is not None and not compass else None
+            generic = ("yourself", "me", "us", "everyone", "it", "object", "objects", "thing", "things", "stuff",
+                       "scene", "view", "area", "surroundings", "whatever", "everything", "something", "front")
+            if aimed is not None and aimed[0] is None and aimed[1].lower().split()[-1:] and \
+                    aimed[1].lower().split()[-1] in generic:
+                aimed = None  # "a picture of the object on your left": no landmark to face
+            if aimed is not None and not any(x in generic[:5] for x in bwords[of:]):
+                # "take a picture of the barista": face the barista first, so the picture is of it
+                actions.append(Action("look_at", landmark=aimed[0], mention=aimed[1], words=text))
             actions.append(Action("photo", words=text))
             return actions
         if kind == "say":

@@ -135,6 +135,31 @@ class Face(Move):
         super().initialise()
 
 
+class LookAt(Move):
+    """LookAt(landmark): the shortest turn in place to face the landmark's centre (a room's, a doorway's)."""
+
+    def __init__(self, robot: SimRobot, landmark: str) -> None:
+        super().__init__(robot, 0.0, 0.0, 0.0, 0.0, 1.5)
+        self.name = "LookAt"
+        self.landmark = landmark
+        self.missing = False
+
+    def initialise(self) -> None:
+        item = self.robot.world.find(self.landmark)
+        self.missing = item is None
+        if item is not None:
+            x, y, yaw = self.robot.pose()
+            cx, cy = centre_of(self.robot.world, item)
+            self.dtheta = wrap(math.atan2(cy - y, cx - x) - yaw) if math.dist((x, y), (cx, cy)) > 1e-6 else 0.0
+        super().initialise()
+
+    def update(self) -> Status:
+        if self.missing:
+            self.feedback = f"there is no {self.landmark!r} in the world {self.robot.world.name!r}"
+            return Status.FAILURE
+        return super().update()
+
+
 class Navigate(_Motion):
     """Navigate(landmark): follow an A* path over the world's occupancy grid, then face the landmark."""
 

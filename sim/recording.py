@@ -464,7 +464,8 @@ class Recorder:
                 self._text("log/speech", f"person says: “{text}”", "INFO", t)
             for photo in robot.photos[self._photos:]:
                 where = f" ({photo.path})" if photo.path else ""
-                self._text("log/actions", f"photo taken at ({photo.pose[0]:.2f}, {photo.pose[1]:.2f}){where}",
+                self._text("log/actions", f"photo taken at ({photo.pose[0]:.2f}, {photo.pose[1]:.2f}): "
+                           f"{photo.caption()}{where}",
                            "INFO", photo.time)
             self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
             self._log_camera(robot)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import time as wallclock
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -37,6 +37,15 @@ class Photo:
     time: float
     path: Path | None
     pose: tuple[float, float, float]
+    landmarks: dict[str, float] = field(default_factory=dict)  # landmark → share of the frame it fills (0-1)
+
+    def caption(self) -> str:
+        """ "barista (18% of the frame), red cone (2%)": what is in the picture, by the segmentation mask."""
+        seen = sorted(self.landmarks.items(), key=lambda kv: -kv[1])
+        if not seen:
+            return "no landmark in view"
+        first, *rest = seen
+        return ", ".join([f"{first[0]} ({first[1]:.0%} of the frame)", *(f"{n} ({s:.0%})" for n, s in rest)])
 
 
 class SimRobot:
@@ -86,6 +95,8 @@ class SimRobot:
             return behaviours.Move(self, *(float(v) for v in a))
         if name == "Face":
             return behaviours.Face(self, float(a[0]))
+        if name == "LookAt":
+            return behaviours.LookAt(self, str(a[0]))
         if name == "Navigate":
             return behaviours.Navigate(self, str(a[0]))
         if name == "Say":
@@ -221,8 +232,13 @@ class SimRobot:
             cam = self.dims.camera
             frame = render(self.scene, cam.photo_width, cam.photo_height, self.time)
             Image.fromarray(np.ascontiguousarray(frame.rgb)).save(path)
-        self.photos.append(Photo(self.time, path, pose))
-        return f"saved {path}" if path else "taken"
+        else:
+            frame = self.frame()
+        total = frame.segmentation.size
+        seen = {name: pixels_of(frame, body) / total for name, body in self.scene.landmark_ids.items()}
+        photo = Photo(self.time, path, pose, {n: round(s, 4) for n, s in seen.items() if s > 0})
+        self.photos.append(photo)
+        return f"{'saved ' + str(path) if path else 'taken'}: {photo.caption()}"
 
     # -- the person ----------------------------------------------------------------
     def tell(self, text: str) -> None:

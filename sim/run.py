@@ -131,7 +131,7 @@ def run_program(program: Program, world: World, options: RunOptions | None = Non
         status=result.status, vertex=result.vertex, summary=result.summary(), reason=result.reason,
         steps=result.steps, sim_time_s=round(result.sim_time, 3), wall_time_s=round(time.monotonic() - wall0, 3),
         distance_m=round(robot.distance, 3), said=[s for _, s in robot.said],
-        photos=[str(p.path) if p.path else f"photo at {p.time:.2f} s" for p in robot.photos],
+        photos=[(str(p.path) if p.path else f"photo at {p.time:.2f} s") + f" — {p.caption()}" for p in robot.photos],
         pose={"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)},
         world=world.name, recording=recording, heard=[w for _, w in robot.heard],
     )

@@ -229,3 +229,22 @@ def test_office_navigate_somewhere_walled_off_fails_clearly() -> None:
     report = go(program('do Navigate("storeroom") then 2', "end"), OFFICE)
     assert report.status == "action_failed"
     assert "no way from (1.50, 5.25) to 'storeroom'" in report.reason and "walled off" in report.reason
+
+
+def test_a_picture_of_the_barista_is_a_picture_of_the_barista(tmp_path: Path) -> None:
+    """ "go to the kitchen and take a picture of the barista": LookAt then Photo, and the barista is in it."""
+    from graphbuilder.translate import translate
+    from sim.run import RunOptions, run_program
+    from sim.world import load_world
+
+    world = load_world("office")
+    translation = translate("go to the kitchen and take a picture of the barista", world)
+    assert translation.text == ('P(V(1, do Navigate("kitchen") then 2),\nV(2, do LookAt("barista") then 3)\n'
+                                '::V(3, do Photo() then 4)\n::V(4, end)\n::nil)\n')
+    assert translation.program is not None
+    report = run_program(translation.program, world, RunOptions(run_dir=tmp_path / "run", record=False))
+    assert report.status == "terminated"
+    [photo] = report.photos
+    assert "barista (" in photo and "% of the frame)" in photo
+    share = float(photo.split("barista (")[1].split("%")[0])
+    assert share >= 5  # the barista fills a good part of the frame, not a corner of it

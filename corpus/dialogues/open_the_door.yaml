@@ -7,7 +7,9 @@ turns:
   - "done"
 replies:
   - {turn: 1, match: 'I can''t'}
+  - {turn: 2, match: 'Added steps 1-2: turn to face the door; take a photo\.'}
 program: |
-  P(V(1, do Photo() then 2),
-  V(2, end)
+  P(V(1, do LookAt("door") then 2),
+  V(2, do Photo() then 3)
+  ::V(3, end)
   ::nil)

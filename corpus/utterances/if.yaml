@@ -118,10 +118,11 @@ cases:
     category: if
     status: complete
     program: |
-      P(V(1, if Visible("hard hats") then 2 else 3),
-      V(2, do Photo() then 3)
-      ::V(3, do Navigate("lab") then 4)
-      ::V(4, end)
+      P(V(1, if Visible("hard hats") then 2 else 4),
+      V(2, do LookAt("hard hats") then 3)
+      ::V(3, do Photo() then 4)
+      ::V(4, do Navigate("lab") then 5)
+      ::V(5, end)
       ::nil)
     note: 'the new sentence ends the if: going to the lab is the next step'
   - text: if you see the barista say hello, otherwise say nobody's here. either way, go back to the hallway.

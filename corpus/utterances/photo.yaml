@@ -60,15 +60,17 @@ cases:
     category: photo
     status: complete
     program: |
-      P(V(1, do Photo() then 2),
-      V(2, end)
+      P(V(1, do LookAt("doorway") then 2),
+      V(2, do Photo() then 3)
+      ::V(3, end)
       ::nil)
   - text: grab a picture of the crate and send it over
     category: photo
     status: complete
     program: |
-      P(V(1, do Photo() then 2),
-      V(2, end)
+      P(V(1, do LookAt("crate") then 2),
+      V(2, do Photo() then 3)
+      ::V(3, end)
       ::nil)
   - text: take an image
     category: photo
@@ -88,6 +90,7 @@ cases:
     category: photo
     status: complete
     program: |
-      P(V(1, do Photo() then 2),
-      V(2, end)
+      P(V(1, do LookAt("hallway") then 2),
+      V(2, do Photo() then 3)
+      ::V(3, end)
       ::nil)

@@ -104,6 +104,7 @@ cases:
     status: complete
     program: |
       P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("hard hats") then 2),
-      V(2, do Photo() then 3)
-      ::V(3, end)
+      V(2, do LookAt("hard hats") then 3)
+      ::V(3, do Photo() then 4)
+      ::V(4, end)
       ::nil)

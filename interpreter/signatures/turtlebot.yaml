@@ -26,6 +26,10 @@ actions:
     meaning: "turn to an absolute heading: 0 east, pi/2 north, pi west, -pi/2 south"
     params:
       - {name: heading, type: number, unit: rad, min: -6.283185307179586, max: 6.283185307179586, meaning: compass heading}
+  - name: LookAt
+    meaning: turn in place to face the named landmark (its nearest point), so a photo after it is of that landmark
+    params:
+      - {name: landmark, type: string, landmark: true, meaning: what to face}
   - name: Wait
     meaning: stand still
     params:
