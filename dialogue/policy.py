@@ -180,7 +180,7 @@ class Policy(Teaching):
         if FINISH.search(lower) and (not clean or _only_stop(translation)) and top not in ("run",):
             return Reading("finish", max(score, 0.8), scores)
         if _leads_with_unable(translation, bare) and not (top in ("readback", "show", "help", "query_task", "save")
-                                                          and score >= 0.5):
+                                                          and score >= 0.5) and not (top in META and score >= 0.95):
             return Reading("instruction", score, scores)  # "jump": said as an instruction; the reply says I can't
         if top not in ("instruction", "answer", "correct", "no", "yes", "not_instruction") and \
                 score >= (0.85 if clean else 0.5) and not (top == "repeat" and steps and not REPEAT.search(bare)):

@@ -279,6 +279,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         if not self.task.open_end_reachable() and not self.task.empty:
             return Reply(f"The task never goes past step {self.task.size} (it ends or loops there), so I can't "
                          "add after it. Say where, for example: insert … before step 2.")
+        ends_last = self.task.empty or self.task.ends_last()  # then the new steps read last: number them so
         before = self.task.copy()
         fragment, program = built
         ids = self.task.graph.splice_at_end(self.task.end, fragment)
@@ -292,7 +293,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         self.task.last = Taught(_words_for_rereading(text), added, ids.get(fragment.entry, self.task.end))
         self.task.finished = False
         self.pending = None
-        local = not cannot and not translation.gotos and before.open_end_reachable()
+        local = ends_last and not cannot and not translation.gotos and before.open_end_reachable()
         return self._said_added(added, before, said_prefix, cannot=cannot,
                                 entry=ids.get(fragment.entry) if local else None)
 

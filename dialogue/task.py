@@ -55,10 +55,22 @@ class Task:
     _outline: tuple[tuple[int, ...], Outline] | None = field(default=None, repr=False, compare=False)
     hint: tuple[tuple[int, ...], dict[int, int]] | None = field(default=None, repr=False, compare=False)
     _open: tuple[tuple[int, ...], bool] | None = field(default=None, repr=False, compare=False)
+    _ends_last: tuple[tuple[int, ...], bool] | None = field(default=None, repr=False, compare=False)
 
     def copy(self) -> Task:
-        return Task(self.graph.copy(), self.end, list(self.holes), dict(self.origin), dict(self.turn_of),
-                    self.finished, self.last, set(self.confirmed))
+        new = Task(self.graph.copy(), self.end, list(self.holes), dict(self.origin), dict(self.turn_of),
+                   self.finished, self.last, set(self.confirmed))
+        # what was read of this graph holds for its copy (same vertices): re-keyed to the copy's stamp
+        old, key = (*self.graph.stamp, self.end), (*new.graph.stamp, self.end)
+        if self._outline is not None and self._outline[0] == old:
+            new._outline = (key, self._outline[1])
+        if self._open is not None and self._open[0] == old:
+            new._open = (key, self._open[1])
+        if self._ends_last is not None and self._ends_last[0] == old:
+            new._ends_last = (key, self._ends_last[1])
+        if self.hint is not None and self.hint[0] == self.graph.stamp:
+            new.hint = (new.graph.stamp, self.hint[1])
+        return new
 
     # -- reading ------------------------------------------------------------------------
     @property
@@ -89,6 +101,22 @@ class Task:
 
     def else_open(self, vertex: int) -> bool:
         return any(h.kind == "missing_else" for h in self.open_at(vertex))
+
+    def ends_last(self) -> bool:
+        """Whether the read-back ends where the task is open, so steps added there are read (and numbered) last.
+
+        Not so when a branch never rejoins ("otherwise go back to step 1") and the open end is reached
+        inside the other branch.  Known from the read-back when it is current, or carried over from the
+        last append (an append keeps it so when its own steps end at the end)."""
+        key = (*self.graph.stamp, self.end)
+        if self._ends_last is not None and self._ends_last[0] == key:
+            return self._ends_last[1]
+        value = self.outline().ends_last
+        self._ends_last = (key, value)
+        return value
+
+    def carry_ends_last(self, value: bool) -> None:
+        self._ends_last = ((*self.graph.stamp, self.end), value)
 
     def outline_is_current(self) -> bool:
         return self._outline is not None and self._outline[0] == (*self.graph.stamp, self.end)

@@ -344,7 +344,9 @@ class Teaching:
         """The steps just added at the end, numbered on from the `before` steps there were: the end of the
         task is the end of its read-back, so this is the numbering the whole read-back would give them.
         A jump back to an earlier step needs that step's number: then the whole task is read."""
-        return self._numbered_from(entry, before + 1)
+        local = self._numbered_from(entry, before + 1)
+        self.task.carry_ends_last(local.ends_last)
+        return local
 
     def _steps_line(self, vertices: list[int], o: Outline) -> tuple[str, str]:
         """ "step 3" / "steps 3-5" and the steps in words, for vertices just added."""

@@ -125,6 +125,10 @@ class _Builder:
         if step.kind == "while":
             assert step.condition is not None
             label = self.new(_Vertex("if", cond=self.condition(step.condition)))
+            if not step.then:  # "as long as the crate is there": a loop with nothing in it would only spin
+                self.hole(label, "missing_parameter", f"What should I keep doing while "
+                          f"{self._phrase(step.condition, holds=not step.condition.negated)}?", "steps",
+                          parameter="body")
             body = self.block(step.then, label)
             loop, leave = (body, after) if not step.condition.negated else (after, body)
             self.vertices[label].then, self.vertices[label].orelse = loop, leave

@@ -184,6 +184,13 @@ class Corrections:
                 if marker is None or not self._is_correction(lower, i, marker, numbers):
                     continue
                 start, after = self._around(lower, i, len(marker))
+                for lead in (("make", "it"), ("make", "that"), ("i", "mean"), ("i", "meant"), ("it", "'s"),
+                             ("it", "should", "be"), ("let", "'s", "say"), ("no",), ("not",)):
+                    if tuple(lower[after:after + len(lead)]) == lead:
+                        after += len(lead)  # "actually make it sixty": the new value is "sixty"
+                        while after < len(lower) and lower[after] == ",":
+                            after += 1
+                        break
                 replacement = words[after:self._end_of(lower, after)]
                 rep_lower = [w.lower() for w in replacement]
                 before = words[start:i]

@@ -10,6 +10,7 @@ boundaries, noun phrases, what a preposition governs.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -225,6 +226,7 @@ class Reader:
             if _STRENGTH.get((clause.start, clause.end), True):
                 self.open = None
             self._clause(clause, steps if self.open is None else self.open)
+        _loop_steps(steps)  # now that every loop has all its body
         return Reading(steps, self.unknown_verbs, self.unknown_landmarks)
 
     # -- a clause ---------------------------------------------------------------------------
@@ -232,6 +234,8 @@ class Reader:
         words = [t.lower_ for t in clause]
         while words and words[0] in (",", "and", "so", "also", "now"):
             clause, words = clause[1:], words[1:]
+        while len(words) > 1 and words[-1] in ("once", ".", "!") and words[-2] not in ("at",):
+            clause, words = clause[:-1], words[:-1]  # "spin around once": once is how often, not a condition
         if not words:
             return
         text = " ".join(words)
@@ -264,6 +268,15 @@ class Reader:
         marker = CONDITION_MARKERS.get(words[0])
         if words[0] == "as" and not (len(words) > 2 and words[1:3] == ["long", "as"]):
             marker = None
+        later = next((k for k in range(1, len(words)) if words[k] == "while" or words[k:k + 3] == ["as", "long", "as"]),
+                     None)
+        if marker is None and later is not None and words[0] not in ("say", "tell", "announce", "shout"):
+            # "keep turning left while you can't see the barista": the loop said after what it repeats
+            skip = 3 if words[later] == "as" else 1
+            loop = Step("while", condition=self._condition(clause[later + skip:]), then=[], words=text)
+            self._clause(clause[:later], loop.then)
+            steps.append(loop)
+            return
         if marker in ("if", "unless", "while"):
             self._conditional(clause, marker, steps)
             return
@@ -301,6 +314,15 @@ class Reader:
                         self._clause(part, steps)
                 return
         actions = self._actions(clause)
+        each = any(words[k:k + 2] in (["at", "each"], ["in", "each"], ["at", "every"], ["in", "every"],
+                                     ["each", "one"], ["each", "place"], ["of", "them"], ["each", "time"])
+                   for k in range(len(words))) or "everywhere" in words
+        previous = steps[-1] if steps and steps[-1].kind == "actions" else None
+        places = [a for a in previous.actions if a.kind == "navigate"] if previous is not None else []
+        if actions and each and previous is not None and len(places) >= 2 and len(places) == len(previous.actions):
+            # "go to the kitchen and the lab and take a picture at each": the picture at every place
+            previous.actions = [x for place in places for x in (place, *copy.deepcopy(actions))]
+            return
         if actions:
             steps.append(Step("actions", actions=actions, words=text))
 
@@ -331,6 +353,15 @@ class Reader:
         body_span = clause[cond_end:]
         body: list[Step] = []
         kind: Literal["if", "while"] = "while" if marker == "while" else "if"
+        last = steps[-1].actions[-1] if steps and steps[-1].kind == "actions" and steps[-1].actions else None
+        if kind == "if" and words[:1] != ["if"] and not condition.negated and last is not None and \
+                last.missing == "distance" and last.until is None and condition.kind in ("stop", "visible", "obstacle"):
+            # "drive forward and when you reach the door take a photo": the drive goes until then
+            last.until, last.missing = condition, None
+            if len(body_span):
+                self._clause(body_span, steps)
+            self.open = None
+            return
         if kind == "if" and not condition.negated and _already_holds(condition, steps):
             # "go to the lab. when you get there take a picture": the previous step makes it true
             if len(body_span):
@@ -368,6 +399,9 @@ class Reader:
                 continue  # "if you can go", "until I tell you to go": still the condition
             if w == "stop" and (i + 1 == len(words) or words[i + 1] in (",", ".", "there")):
                 return i  # "if you see the crate stop, otherwise …"
+            if w in ("keep", "continue") and i + 1 < len(words) and words[i + 1].endswith("ing") and \
+                    (lex.verb_kind(clause[i + 1].lemma_.lower()) or lex.verb_kind(words[i + 1][:-3])):
+                return i  # "as long as there's a crate ahead keep going": the body begins at "keep"
             acting = lex.verb_kind(w) is not None and w not in ("get", "come", "keep", "hold", "stay", "stop", "look",
                                                                "check", "find", "see", "reach")
             photo = w in lex.photo_verbs and any(x in lex.photo_nouns for x in words[i:i + 4])
@@ -422,6 +456,14 @@ class Reader:
                     return Condition("obstacle")
                 return Condition("stop", landmark=name, mention=mention, negated=negated)
         mark = self._landmark_in(span)  # "if the door is open go through it": "it" is the door
+        seeable = ("view", "sight", "visible", "around", "there", "here", "ahead", "present", "nearby", "appears",
+                   "appear", "shows", "show", "front", "seen", "spotted", "about", "anywhere", "close")
+        states = ("open", "closed", "shut", "on", "off", "hot", "cold", "busy", "free", "empty", "full", "working",
+                  "broken", "ready", "locked", "clean", "dirty", "done", "asleep", "awake", "happy", "available")
+        if mark is not None and (mark[0] is not None or self.world is None) and \
+                any(w in seeable for w in words) and not any(w in states for w in words):
+            # "while the blue cone is in view", "if the barista is around": the camera can tell
+            return Condition("visible", landmark=mark[0], mention=mark[1], negated=negated)
         if negated:
             words = [w for w in words if w not in ("not", "don't", "doesn't", "isn't", "aren't")]
         return Condition("asked", text=_question(words), negated=negated, mention=mark[1] if mark else "")
@@ -549,13 +591,15 @@ class Reader:
         if any(x in ("quickly", "fast", "quick", "rapidly", "speedily") for x in bwords):
             v, w = 0.7, 3.0
         if kind == "unable":
-            what = " ".join(bwords[verb_at:verb_at + 3]).strip(" ,.")
+            what = " ".join(bwords[verb_at:verb_at + 7]).strip(" ,.?!")
             self.unknown_verbs.append(what)
             return [Action("unable", text=what, words=text)]
         if kind is None:
             if any(x in lex.unable for x in bwords[:2]):
-                self.unknown_verbs.append(next(x for x in bwords[:2] if x in lex.unable))
-                return [Action("unable", words=text)]
+                at = next(k for k, x in enumerate(bwords[:2]) if x in lex.unable)
+                what = " ".join(bwords[at:at + 7]).strip(" ,.?!")
+                self.unknown_verbs.append(what)
+                return [Action("unable", text=what, words=text)]
             if lengths or (directions and directions[0] in ("forward", "back")):
                 kind = "move"
             elif angles or directions:
@@ -583,7 +627,10 @@ class Reader:
             if aimed is not None and not any(x in generic[:5] for x in bwords[of:]):
                 # "take a picture of the barista": face the barista first, so the picture is of it
                 actions.append(Action("look_at", landmark=aimed[0], mention=aimed[1], words=text))
-            actions.append(Action("photo", words=text))
+            count = next((int(x) for x in bwords[verb_at + 1:verb_at + 4] if x.isdigit() and 1 < int(x) <= 20), 1)
+            if any(bwords[k:k + 3] == ["a", "couple", "of"] for k in range(verb_at, verb_at + 3)):
+                count = 2
+            actions += [Action("photo", words=text) for _ in range(count)]  # "take two pictures"
             return actions
         if kind == "say":
             said = self._say_text(clause, verb_at)
@@ -635,6 +682,8 @@ class Reader:
                     return [Action("turn", dtheta=round(theta, 4), v=v, w=w, missing="direction", words=text)]
                 return [Action("turn", dtheta=round(sign * theta, 4), v=v, w=w, words=text)]
             bare = next((float(x) for x in bwords if x in ("90", "180", "270")), None)
+            if bare is None:  # "turn left sixty": a bare number with a turn is degrees
+                bare = next((float(x) for x in bwords if x.isdigit() and 0 < int(x) <= 360), None)
             if bare is not None and not spin:  # "do a one eighty"
                 return [Action("turn", dtheta=round((sign or 1.0) * bare * 0.017453292519943295, 4), v=v, w=w,
                                words=text)]
@@ -654,8 +703,29 @@ class Reader:
             action = Action("navigate", landmark=name, mention=mention, until=until, words=text)
             if name is None:
                 self.unknown_landmarks.append((mention, action))
-            return [action]
-        back = "back" in directions or bwords[:1] == ["back"] or "reverse" in bwords or "backwards" in bwords
+            out = [action]
+            first = next((s for s in self.doc.spans["landmarks"] if s.text == mention and body.start <= s.start), None)
+            for s in self.doc.spans["landmarks"] if first is not None else ():  # "the kitchen and the lab": each
+                assert first is not None
+                between = [t.lower_ for t in self.doc[first.end:s.start]] if s.start >= first.end else []
+                if body.start <= s.start < body.end and s.start > first.start and between and \
+                        all(t in ("and", ",", "then", "the", "to", "also", "after", "that") for t in between):
+                    more = Action("navigate", landmark=s._.landmark, mention=s.text, words=text)
+                    if s._.landmark is None:
+                        self.unknown_landmarks.append((s.text, more))
+                    out.append(more)
+                    first = s
+            return out
+        back = "back" in directions or bwords[:1] == ["back"] or "backwards" in bwords or \
+            any(x.startswith("revers") or x == "backing" for x in bwords)
+        if angles and not lengths and until is None:  # "move thirty degrees right": degrees mean turning
+            sign = {"left": 1.0, "right": -1.0}.get(next((d for d in directions if d in ("left", "right")), ""), 0.0)
+            if sign:
+                return [Action("turn", dtheta=round(sign * angles[0], 4), v=v, w=w, words=text)]
+            return [Action("turn", dtheta=round(angles[0], 4), v=v, w=w, missing="direction", words=text)]
+        if until is None and not lengths and (" as far as " in f" {text} " or "as far as you" in text or
+                                               "until you can't" in text or "till you can't" in text):
+            until = Condition("obstacle")  # "as far as you can": until something is in the way
         side = next((d for d in directions if d in ("left", "right")), None)
         actions = []
         if compass:
@@ -700,6 +770,12 @@ class Reader:
             kind = lex.verb_kind(w) or lex.verb_kind(lemma)
             if kind is not None:
                 if kind == "look":
+                    if w in ("check", "see") and i + 1 < len(words) and words[i + 1] in ("if", "whether", "that") \
+                            and not any(x in lex.see or x in ("there", "visible", "view", "sight")
+                                        for x in words[i + 2:i + 6]):
+                        return "unable", i  # "check whether the oven is hot": nothing here can tell
+                    if lemma in ("find", "locate", "seek", "hunt") or w in ("find", "locate", "seek", "hunt"):
+                        return "search", i  # "find the water bottle": turn until it is seen
                     if i + 1 < len(words) and words[i + 1] in ("for", "at", "around", "left", "right", "if",
                                                                 "whether", "out"):
                         return "search", i
@@ -714,7 +790,7 @@ class Reader:
     def _target(self, body: Span, verb_at: int) -> tuple[str | None, str] | None:
         """ "go to the kitchen", "head toward it", "return to landmark 2", "approach the crate"."""
         words = [t.lower_ for t in body]
-        if verb_at < len(words) and words[verb_at] in ("approach", "navigate", "follow", "return"):
+        if verb_at < len(words) and words[verb_at] in ("approach", "navigate", "return", "visit", "tour"):
             mark = self._landmark_in(body, after=body.start + verb_at)
             if mark is not None:
                 return mark
@@ -748,6 +824,24 @@ class Reader:
                             "something nice", "something to them", "something for me"):
             return ""  # "say something": what to say is still to be asked
         return text
+
+
+def _loop_steps(steps: list[Step], inside: bool = False) -> None:
+    """Inside a while loop, an action with no amount is one step of the loop: driving a metre (no "how far?"),
+    turning 15° when it is said as going on ("keep rotating right")."""
+    for step in steps:
+        if step.kind in ("if", "while"):
+            _loop_steps(step.then, inside or step.kind == "while")
+            _loop_steps(step.orelse or [], inside)
+        if not inside:
+            continue
+        for a in step.actions if step.kind == "actions" else ():
+            if a.kind == "move" and a.missing == "distance" and a.until is None:
+                a.missing = None
+            going_on = any(x in ("keep", "continue", "keeps") or x.endswith("ing") for x in a.words.split())
+            if a.kind == "turn" and a.until is None and abs(a.dtheta) == 1.5708 and going_on and \
+                    not any(x.isdigit() or x in ("degrees", "quarter") for x in a.words.split()):
+                a.dtheta = 0.2618 if a.dtheta > 0 else -0.2618
 
 
 def _describes(words: list[str]) -> bool:

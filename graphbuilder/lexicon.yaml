@@ -46,19 +46,19 @@ markers:
 
 # Action verbs (lemmas or surface forms) and what they are.
 verbs:
-  move: [go, move, drive, walk, roll, travel, proceed, continue, advance, head, come, creep, scoot, inch, keep, get, pull, step, run, back, reverse, return, navigate, approach, follow]
+  move: [go, move, drive, walk, roll, travel, proceed, continue, advance, head, come, creep, scoot, inch, keep, get, pull, step, run, back, reverse, return, navigate, approach, visit, tour]
   turn: [turn, rotate, spin, pivot, swivel, swing, veer, yaw]
   face: [face, point, orient]
   photo: [photograph, snap, capture, shoot]
   say: [say, tell, announce, speak, shout, yell, ask, greet]
   wait: [wait, pause, stay, hold, sit, idle, rest]
-  look: [look, check, search, scan, explore]
+  look: [look, check, search, scan, explore, find, locate, seek, hunt]
 # Nouns that make "take/get/send a ___" a photo.
 photo_nouns: [picture, pictures, photo, photos, image, images, pic, pics, snapshot, shot, photograph, snap]
 photo_verbs: [take, get, send, snap, grab, capture, shoot, make]
 
 # Verbs a person might use that the robot cannot do (answered with what it can do).
-unable: [dance, jump, fly, swim, sing, climb, eat, drink, cook, open, close, pick, grab, lift, carry, bring, fetch, throw, push, kick, clean, sweep, vacuum, wash, sleep, call, text, email, draw, write, read, play, knock]
+unable: [dance, jump, fly, swim, sing, climb, eat, drink, cook, open, close, pick, grab, lift, carry, bring, fetch, throw, push, kick, clean, sweep, vacuum, wash, sleep, call, text, email, draw, write, read, play, knock, follow, chase, hand, give, deliver, unlock, lock, press, switch, plug, charge, measure, feel, smell, touch, hug]
 
 directions:
   forward: [forward, forwards, ahead, straight, up, onward, onwards, further, farther, front]

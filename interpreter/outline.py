@@ -34,6 +34,7 @@ class Item:
 class Outline:
     items: list[Item]
     numbers: dict[int, int]  # vertex → step number
+    ends_last: bool = False  # the reading's last step leads to the task's end: what is added there reads last
 
     def steps(self) -> list[Item]:
         """Every step in reading order (branches and bodies included)."""
@@ -66,7 +67,9 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
         numbers[item.vertex] = item.number
         return item
 
-    def read(start: int, stop: int | None) -> list[Item]:
+    reached: list[int | None] = [None]  # where the outermost reading stopped
+
+    def read(start: int, stop: int | None, outer: bool = False) -> list[Item]:
         items: list[Item] = []
         k: int | None = start
         while k is not None and k != stop and k in graph.vertices:
@@ -106,11 +109,15 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
             item.orelse = read(content.orelse, join)
             items.append(item)
             k = join
+        if outer:
+            reached[0] = k
         return items
 
-    items = read(graph.start if start is None else start, None)
+    items = read(graph.start if start is None else start, None, outer=True)
+    ends_last = reached[0] == end and end is not None
     if start is None:  # whatever the reading did not reach in order (a jump into a branch) still gets its number
         for k in sorted(graph.reachable() - placed - {end}):
             if k not in placed:
                 items += read(k, None)
-    return Outline(items, numbers)
+                ends_last = False
+    return Outline(items, numbers, ends_last)

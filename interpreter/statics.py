@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from .ast import Call, End, If, Program, Vertex, calls
+from .ast import Call, End, GoTo, If, Program, Vertex, calls
 from .diagnostics import Diagnostic, IGLError, Position
 from .signature import Operation, Signature, did_you_mean
 from .syntax import SourceMap
@@ -232,6 +232,31 @@ def loop_warnings(program: Program, source_map: SourceMap | None = None) -> list
     return out
 
 
+def busy_warnings(program: Program, source_map: SourceMap | None = None) -> list[Diagnostic]:
+    """A cycle with no action in it: the robot tests its conditions again and again and does nothing.
+
+    ("as long as there's a crate ahead" with the "keep going" lost.)  Each strongly connected
+    component of the `if`/`goto` vertices that holds a cycle is reported once.
+    """
+    where = _Where(source_map)
+    _, succ = _successors(program)
+    idle = [i for i, v in enumerate(program.vertices) if isinstance(v.content, If | GoTo)]
+    out: list[Diagnostic] = []
+    for component in _cycles(idle, succ):
+        first = min(component)
+        ids = [program.vertices[i].id for i in sorted(component)]
+        shown = ", ".join(str(i) for i in ids[:8]) + (", …" if len(ids) > 8 else "")
+        out.append(Diagnostic(
+            "warning", "loop.busy",
+            (f"this loop does nothing: vertex {shown} goes back to itself with no action"
+             if isinstance(program.vertices[first].content, GoTo) else
+             f"this loop does nothing: vertex {shown} tests its condition again and again, with no action")
+            if len(ids) == 1 else f"this loop does nothing: vertices {shown} only test conditions and jump, with no "
+                                  f"action between",
+            where.vertex(first), program.vertices[first].id))
+    return out
+
+
 def _cycles(nodes: list[int], succ: list[tuple[int, ...]]) -> list[list[int]]:
     """Strongly connected components (iterative Tarjan) of `nodes` that hold a cycle."""
     inside = set(nodes)
@@ -324,7 +349,8 @@ def check(program: Program, signature: Signature | None = None,
     if signature is not None:
         diagnostics += well_typed(program, signature, source_map)
     if not diagnostics:
-        diagnostics += loop_warnings(program, source_map) + branch_warnings(program, source_map)
+        diagnostics += loop_warnings(program, source_map) + busy_warnings(program, source_map) + \
+            branch_warnings(program, source_map)
     return CheckResult(diagnostics)
 
 

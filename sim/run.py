@@ -57,6 +57,8 @@ class RunReport:
     recording: str | None
     heard: list[str]
 
+    photo_landmarks: list[str] = field(default_factory=list)  # what each photo shows: "barista (20% of the frame)"
+
     def to_dict(self) -> dict[str, Any]:
         return dict(self.__dict__)
 
@@ -68,7 +70,9 @@ class RunReport:
             f"  drove {self.distance_m:.2f} m, ended at x={self.pose['x']:.2f} y={self.pose['y']:.2f} "
             f"heading {math.degrees(self.pose['heading']):.0f}°",
             f"  said: {', '.join(repr(s) for s in self.said) if self.said else 'nothing'}",
-            f"  photos: {len(self.photos)}" + (f" ({', '.join(self.photos)})" if self.photos else ""),
+            f"  photos: {len(self.photos)}" + "".join(
+                f"\n    photo {i}: {caption} ({path})" for i, (path, caption) in
+                enumerate(zip(self.photos, self.photo_landmarks or [""] * len(self.photos), strict=True), 1)),
         ]
         if self.recording:
             lines.append(f"  recording: {self.recording}  (open it with: rerun {self.recording})")
@@ -131,7 +135,8 @@ def run_program(program: Program, world: World, options: RunOptions | None = Non
         status=result.status, vertex=result.vertex, summary=result.summary(), reason=result.reason,
         steps=result.steps, sim_time_s=round(result.sim_time, 3), wall_time_s=round(time.monotonic() - wall0, 3),
         distance_m=round(robot.distance, 3), said=[s for _, s in robot.said],
-        photos=[(str(p.path) if p.path else f"photo at {p.time:.2f} s") + f" — {p.caption()}" for p in robot.photos],
+        photos=[str(p.path) if p.path else f"photo at {p.time:.2f} s" for p in robot.photos],
+        photo_landmarks=[p.caption() for p in robot.photos],
         pose={"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)},
         world=world.name, recording=recording, heard=[w for _, w in robot.heard],
     )

@@ -113,6 +113,8 @@ def test_steps_added_at_the_end_get_the_numbers_the_whole_read_back_gives(
     if end not in graph.reachable():
         return  # the task never gets to its end: nothing can be added there
     before = len([k for k in graph.vertices if k != end])
+    if not outline(graph, end).ends_last:
+        return  # the end is reached inside a branch that never rejoins: the chat reads the whole task then
     ids = graph.splice_at_end(end, last)
     local = outline(graph, end, start=ids[last.entry], offset=before)
     whole = outline(graph, end)

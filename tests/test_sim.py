@@ -244,7 +244,7 @@ def test_a_picture_of_the_barista_is_a_picture_of_the_barista(tmp_path: Path) ->
     assert translation.program is not None
     report = run_program(translation.program, world, RunOptions(run_dir=tmp_path / "run", record=False))
     assert report.status == "terminated"
-    [photo] = report.photos
-    assert "barista (" in photo and "% of the frame)" in photo
+    [photo] = report.photo_landmarks
+    assert photo.startswith("barista (") and "% of the frame)" in photo  # the barista fills the most of it
     share = float(photo.split("barista (")[1].split("%")[0])
     assert share >= 5  # the barista fills a good part of the frame, not a corner of it

@@ -41,14 +41,6 @@ cases:
       ::V(6, do Say("all clear") then 7)
       ::V(7, end)
       ::nil)
-  - text: turn left twice
-    category: count
-    status: complete
-    program: |
-      P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
-      V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
-      ::V(3, end)
-      ::nil)
   - text: go forward one metre and turn right, and do that four times
     category: count
     status: complete

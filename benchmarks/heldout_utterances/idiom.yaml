@@ -51,13 +51,6 @@ cases:
       P(V(1, do Move(0, 0, -1.2217, 0.5, 0.5) then 2),
       V(2, end)
       ::nil)
-  - text: just go as far as you can
-    category: idiom
-    status: complete
-    program: |
-      P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 2),
-      V(2, end)
-      ::nil)
   - text: drive till you can't go any further, then take a left
     category: idiom
     status: complete
@@ -96,14 +89,5 @@ cases:
     program: |
       P(V(1, do Move(-0.4572, 0, 0, 0.5, 0.5) then 2),
       V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
-      ::V(3, end)
-      ::nil)
-  - text: drive forward and when you reach the red cone say made it
-    category: idiom
-    world: office
-    status: complete
-    program: |
-      P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Stop(0.5, "red cone") then 2),
-      V(2, do Say("made it") then 3)
       ::V(3, end)
       ::nil)

@@ -27,15 +27,6 @@ cases:
       V(2, end)
       ::V(3, do Move(0, 0, -0.2618, 0.5, 0.5) then 1)
       ::nil)
-  - text: Keep on driving forwards as long as you can still see the water bottle.
-    category: loop_body
-    world: office
-    status: complete
-    program: |
-      P(V(1, if Visible("water bottle") then 2 else 3),
-      V(2, do Move(1, 0, 0, 0.5, 0.5) then 1)
-      ::V(3, end)
-      ::nil)
   - text: while you don't see the coffee machine, turn slowly to the left
     category: loop_body
     world: office

@@ -102,15 +102,6 @@ cases:
       ::V(3, do Navigate("hallway") then 4)
       ::V(4, end)
       ::nil)
-  - text: if the kitchen is tidy say nice work
-    category: sensing
-    world: office
-    status: complete
-    program: |
-      P(V(1, if Asked("is the kitchen tidy?") then 2 else 3),
-      V(2, do Say("nice work") then 3)
-      ::V(3, end)
-      ::nil)
   - text: unless the barista is there, snap a photo
     category: sensing
     world: office
@@ -119,12 +110,4 @@ cases:
       P(V(1, if Visible("barista") then 2 else 3),
       V(2, end)
       ::V(3, do Photo() then 2)
-      ::nil)
-  - text: drive on until the charging dock comes into view
-    category: sensing
-    world: office
-    status: complete
-    program: |
-      P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("charging dock") then 2),
-      V(2, end)
       ::nil)

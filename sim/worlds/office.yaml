@@ -100,7 +100,7 @@ landmarks:
     pose: {x: 6.0, y: 2.8}
   - kind: body
     name: water bottle
-    aliases: [the water bottle, bottle, the bottle]
+    aliases: [the water bottle, bottle, the bottle, bottle of water, a bottle of water, the bottle of water]
     shape: cylinder
     size: [0.08, 0.08, 0.25]
     colour: cyan
