@@ -227,6 +227,8 @@ def compare_program_case(path: Path) -> list[str]:
 UTTERANCE_CATEGORIES = (
     "move", "turn", "compass", "photo", "navigate", "say", "wait", "until", "if", "while", "every", "repeat",
     "goto", "end", "sequence", "pronoun", "selfcorrection", "noise", "numbers", "holes", "not_instruction",
+    # issue 10: teaching speech
+    "loop_body", "sensing", "idiom", "count", "inner_correction", "coverage", "aimed_photo", "find", "teaching",
 )
 
 

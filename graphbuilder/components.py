@@ -96,8 +96,9 @@ class Normaliser:
             at_start = not any(keep[:i]) or lower[i - 1] in (",", ".", "!", "?", ";")
             nxt = lower[i + 1] if i + 1 < len(lower) else ""
             if w == "right":
-                # a direction, except as an opener: "right, go forward"
-                if at_start and (nxt in (",", ".") or lexicon().verb_kind(nxt) is not None):
+                # a direction, except as an opener: "right, go forward" (but "no, right, and …" corrects)
+                opener = i == 0 or lower[i - 1] in (".", "!", "?", ";") or not any(keep[:i])
+                if at_start and opener and (nxt in (",", ".") or lexicon().verb_kind(nxt) is not None):
                     keep[i] = False
             elif w in self.fillers or (at_start and w in self.start_only):
                 keep[i] = False
@@ -106,6 +107,9 @@ class Normaliser:
             elif i + 1 < len(lower) and lower[i + 1] == w and w.isalpha() and w not in ("that", "had") \
                     and not saying:
                 keep[i] = False  # "go go forward" (but "say beep beep" keeps its words)
+            elif i + 2 < len(lower) and lower[i + 1] == "," and lower[i + 2] == w and w.isalpha() and not saying \
+                    and lexicon().verb_kind(w) is not None:
+                keep[i] = keep[i + 1] = False  # "keep, keep turning left"
             i += 1
         # a trailing comma or "and" left alone by removals
         while keep and any(keep) and lower[max(i for i, k in enumerate(keep) if k)] in (",", "and"):
@@ -168,6 +172,11 @@ _CORRECTION_MARKERS = (("or", "actually", "no"), ("or", "actually"), ("actually"
 _DETERMINERS = ("the", "a", "an", "my", "your", "this", "that")
 
 
+def _value_of(word: str) -> float | None:
+    found = read_number([word], 0)
+    return None if found is None else float(found[0])
+
+
 class Corrections:
     """Speech self-corrections keep the later words: "two meters, no, one meter" → "one meter"."""
 
@@ -184,13 +193,16 @@ class Corrections:
                 if marker is None or not self._is_correction(lower, i, marker, numbers):
                     continue
                 start, after = self._around(lower, i, len(marker))
-                for lead in (("make", "it"), ("make", "that"), ("i", "mean"), ("i", "meant"), ("it", "'s"),
-                             ("it", "should", "be"), ("let", "'s", "say"), ("no",), ("not",)):
-                    if tuple(lower[after:after + len(lead)]) == lead:
-                        after += len(lead)  # "actually make it sixty": the new value is "sixty"
-                        while after < len(lower) and lower[after] == ",":
-                            after += 1
+                leads = (("make", "it"), ("make", "that"), ("i", "mean"), ("i", "meant"), ("it", "'s"),
+                         ("it", "should", "be"), ("let", "'s", "say"), ("no",), ("not",), ("sorry",), ("actually",),
+                         ("wait",), ("rather",))
+                for _ in range(3):  # "no sorry, the coffee machine", "actually make that one metre"
+                    lead = next((ld for ld in leads if tuple(lower[after:after + len(ld)]) == ld), None)
+                    if lead is None:
                         break
+                    after += len(lead)
+                    while after < len(lower) and lower[after] == ",":
+                        after += 1
                 replacement = words[after:self._end_of(lower, after)]
                 rep_lower = [w.lower() for w in replacement]
                 before = words[start:i]
@@ -218,7 +230,7 @@ class Corrections:
         if marker in (("actually",), ("sorry",), ("rather",), ("correction",), ("scratch", "that")):
             return prev == "," or nxt == ","
         if marker in (("make", "that"), ("make", "it")):
-            return prev == "," and (i + 2) in numbers
+            return prev == "," and ((i + 2) in numbers or nxt in _DETERMINERS)
         return True
 
     @staticmethod
@@ -251,7 +263,22 @@ class Corrections:
         if not rep:
             return before
         numeric = [k for k in range(len(before)) if start + k in numbers]
-        if rep_l[0][:1].isdigit() and numeric:
+        counts = ("once", "twice", "thrice")
+        if rep_l[0] in counts or rep_l[-1:] == ["times"]:
+            # "say hello three times, sorry, twice": the count is corrected
+            spot = next((k for k in range(len(before_l) - 1, -1, -1) if before_l[k] in counts
+                         or (before_l[k] == "times" and k > 0)), None)
+            if spot is not None:
+                first = spot if before_l[spot] in counts else spot - 1
+                return before[:first] + rep + before[spot + 1:]
+        rep_is_number = rep_l[0][:1].isdigit() or _value_of(rep_l[0]) is not None
+        if rep_is_number and not numeric and len(rep_l) > 1:
+            # "take a photo, no, two photos": the count of a thing said with "a"
+            noun = rep_l[-1].rstrip("s")
+            spot = next((k for k in range(len(before_l) - 1, -1, -1) if before_l[k].rstrip("s") == noun), None)
+            if spot is not None and spot > 0 and before_l[spot - 1] in ("a", "an", "one"):
+                return before[:spot - 1] + rep + before[spot + 1:]
+        if rep_is_number and numeric:
             k = numeric[-1]
             tail = k + 1
             if tail < len(before_l) and before_l[tail] in lex.units and len(rep_l) > 1 and rep_l[1] in lex.units:
@@ -262,6 +289,15 @@ class Corrections:
             if dirs:
                 k = dirs[-1]
                 return before[:k] + rep + before[k + 1:]
+        if len(rep_l) == 1 and rep_l[0] in lex.compass:  # "facing west, no, east"
+            headings = [k for k, w in enumerate(before_l) if w in lex.compass]
+            if headings:
+                k = headings[-1]
+                return before[:k] + rep + before[k + 1:]
+        says = [k for k, w in enumerate(before_l) if w in ("say", "tell", "announce", "shout", "yell")]
+        if says and lex.verb_kind(rep_l[0]) is None and rep_l[0] not in lex.photo_verbs and \
+                rep_l[0] not in _DETERMINERS:
+            return before[:says[-1] + 1] + rep  # "say hello, I mean good morning": the words said are corrected
         if lex.verb_kind(rep_l[0]) is None and rep_l[0] not in lex.photo_verbs:
             # "go to the kitchen, I mean the lab": the later noun phrase replaces the last one
             anchors = [k for k, w in enumerate(before_l) if w in _DETERMINERS] if rep_l[0] in _DETERMINERS \

@@ -11,6 +11,7 @@ boundaries, noun phrases, what a preposition governs.
 from __future__ import annotations
 
 import copy
+import re
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -76,6 +77,7 @@ class Step:
     scope: Literal["all", "last"] = "all"  # repeat: everything said before ("repeat that"), or the last step
     target: int | Literal["start", "previous"] | None = None  # goto: a step number, or a word
     words: str = ""
+    each: bool = False  # "… at each", "in every room": this step and the rest happen at every place just named
 
 
 @dataclass
@@ -96,6 +98,11 @@ def _starts_step(words: list[str], i: int) -> bool:
     if i >= len(words):
         return False
     w = words[i]
+    if words[i:i + 2] in (["at", "each"], ["in", "each"], ["at", "every"], ["in", "every"]):
+        return True  # "… and at each one say hi"
+    if w in ("hang", "hook", "take", "pull", "swing", "bang", "chuck") and words[i + 1:i + 2] == ["a"] and \
+            words[i + 2:i + 3] and words[i + 2] in ("left", "right", "u-turn", "uey"):
+        return True  # "…, hang a right"
     return (lex.verb_kind(w) is not None or w in lex.photo_verbs or w in lex.unable or w in CONDITION_MARKERS
             or _match(words, i, ELSE_MARKERS) is not None or w in ("repeat", "do", "stop", "start", "try",
                                                                     "then", "keep", "every")
@@ -227,6 +234,7 @@ class Reader:
                 self.open = None
             self._clause(clause, steps if self.open is None else self.open)
         _loop_steps(steps)  # now that every loop has all its body
+        _at_each(steps)
         return Reading(steps, self.unknown_verbs, self.unknown_landmarks)
 
     # -- a clause ---------------------------------------------------------------------------
@@ -314,17 +322,12 @@ class Reader:
                         self._clause(part, steps)
                 return
         actions = self._actions(clause)
-        each = any(words[k:k + 2] in (["at", "each"], ["in", "each"], ["at", "every"], ["in", "every"],
-                                     ["each", "one"], ["each", "place"], ["of", "them"], ["each", "time"])
-                   for k in range(len(words))) or "everywhere" in words
-        previous = steps[-1] if steps and steps[-1].kind == "actions" else None
-        places = [a for a in previous.actions if a.kind == "navigate"] if previous is not None else []
-        if actions and each and previous is not None and len(places) >= 2 and len(places) == len(previous.actions):
-            # "go to the kitchen and the lab and take a picture at each": the picture at every place
-            previous.actions = [x for place in places for x in (place, *copy.deepcopy(actions))]
-            return
         if actions:
-            steps.append(Step("actions", actions=actions, words=text))
+            each = bool(EACH.search(" ".join(words)))
+            for a in actions:
+                if a.kind == "say" and each:
+                    a.text = EACH.sub("", a.text).strip(" ,")  # "say hi at every one": the words are "hi"
+            steps.append(Step("actions", actions=actions, words=text, each=each))
 
     def _stop_when(self, rest: Span, steps: list[Step]) -> None:
         """ "go forward and stop when you see the crate": the move becomes a DoUntil."""
@@ -400,7 +403,8 @@ class Reader:
             if w == "stop" and (i + 1 == len(words) or words[i + 1] in (",", ".", "there")):
                 return i  # "if you see the crate stop, otherwise …"
             if w in ("keep", "continue") and i + 1 < len(words) and words[i + 1].endswith("ing") and \
-                    (lex.verb_kind(clause[i + 1].lemma_.lower()) or lex.verb_kind(words[i + 1][:-3])):
+                    (lex.verb_kind(clause[i + 1].lemma_.lower()) or lex.verb_kind(words[i + 1][:-3])
+                     or clause[i + 1].lemma_.lower() in lex.photo_verbs):
                 return i  # "as long as there's a crate ahead keep going": the body begins at "keep"
             acting = lex.verb_kind(w) is not None and w not in ("get", "come", "keep", "hold", "stay", "stop", "look",
                                                                "check", "find", "see", "reach")
@@ -411,12 +415,13 @@ class Reader:
 
     # -- conditions ---------------------------------------------------------------------------
     def _condition(self, span: Span) -> Condition:
-        words = [{"n't": "not", "ca": "can", "wo": "will", "'re": "are", "'m": "am"}.get(t.lower_, t.lower_)
-                 for t in span if t.lower_ not in (",", "then")]
+        spelled = {"n't": "not", "nt": "not", "ca": "can", "wo": "will", "'re": "are", "'m": "am"}
+        words = [spelled.get(t.lower_, t.lower_) for t in span if t.lower_ not in (",", "then")]
         lex = lexicon()
         negated = False
         for neg in (("do", "not"), ("don't",), ("dont",), ("can", "not"), ("can't",), ("cannot",), ("not",),
-                    ("doesn't",), ("isn't",), ("aren't",)):
+                    ("doesn't",), ("isn't",), ("aren't",), ("isnt",), ("cant",), ("doesnt",), ("arent",),
+                    ("out", "of", "sight"), ("out", "of", "view"), ("no", "longer"), ("nowhere",)):
             if any(tuple(words[i:i + len(neg)]) == neg for i in range(len(words))):
                 negated = True
                 break
@@ -440,7 +445,12 @@ class Reader:
             return Condition("obstacle", negated=negated and any(w in lex.see for w in words))
         within = self._within(span)
         if within is not None:
+            within.negated = negated  # "while you're not within two feet of the crate"
             return within
+        if ("out" in words and "sight" in words) or ("out" in words and "view" in words):
+            mark = self._landmark_in(span)
+            if mark is not None:  # "as long as the water bottle is out of sight"
+                return Condition("visible", landmark=mark[0], mention=mark[1], negated=True)
         if any(w in lex.see or (w.endswith("s") and w[:-1] in lex.see) for w in words):
             mark = self._landmark_in(span)
             if mark is not None:
@@ -448,6 +458,10 @@ class Reader:
                 return Condition("visible", landmark=name, mention=mention, negated=negated)
         reaching = any(w in lex.reach or w in ("get", "arrive", "at", "to", "next", "reached", "reaching")
                        or w.rstrip("es") in lex.reach for w in words)
+        people = ("someone", "somebody", "anyone", "anybody", "nobody", "no one", "everyone", "everybody", "people",
+                  "a person", "he", "she", "they")
+        if reaching and words[:1] and (words[0] in people or " ".join(words[:2]) in people):
+            reaching = False  # "if someone is at the door": where a person is, not where the robot is
         if reaching:
             mark = self._landmark_in(span)
             if mark is not None:
@@ -624,12 +638,16 @@ class Reader:
             if aimed is not None and aimed[0] is None and aimed[1].lower().split()[-1:] and \
                     aimed[1].lower().split()[-1] in generic:
                 aimed = None  # "a picture of the object on your left": no landmark to face
-            if aimed is not None and not any(x in generic[:5] for x in bwords[of:]):
-                # "take a picture of the barista": face the barista first, so the picture is of it
-                actions.append(Action("look_at", landmark=aimed[0], mention=aimed[1], words=text))
             count = next((int(x) for x in bwords[verb_at + 1:verb_at + 4] if x.isdigit() and 1 < int(x) <= 20), 1)
             if any(bwords[k:k + 3] == ["a", "couple", "of"] for k in range(verb_at, verb_at + 3)):
                 count = 2
+            if aimed is not None and not any(x in generic[:5] for x in bwords[of:]):
+                # "take a picture of the barista": face the barista first, so the picture is of it;
+                # "pictures of the red cone and the blue cone": each in turn
+                for name, mention in [aimed, *self._more_landmarks(body, aimed[1])]:
+                    actions.append(Action("look_at", landmark=name, mention=mention, words=text))
+                    actions += [Action("photo", words=text) for _ in range(count)]
+                return actions
             actions += [Action("photo", words=text) for _ in range(count)]  # "take two pictures"
             return actions
         if kind == "say":
@@ -651,7 +669,9 @@ class Reader:
                 if self.every is not None:  # "every two meters look for x": drive legs until it is seen
                     leg, self.every = self.every, None
                     return [Action("move", dx=leg, v=v, w=w, until=cond, words=text)]
-                return [Action("turn", dtheta=sign * 0.2618, v=v, w=w, until=cond, words=text)]
+                return [Action("turn", dtheta=sign * 0.2618, v=v, w=w, until=c, words=text)
+                        for c in [cond, *(Condition("visible", landmark=n, mention=m)
+                                          for n, m in self._more_landmarks(body, mark[1]))]]
             if "around" in directions:
                 return [Action("turn", dtheta=6.2832, v=v, w=w, words=text)]
             if directions and directions[0] in ("left", "right"):
@@ -745,14 +765,36 @@ class Reader:
         actions.append(action)
         return actions
 
+    def _more_landmarks(self, body: Span, mention: str) -> list[tuple[str | None, str]]:
+        """The landmarks said after `mention` and joined to it ("the red cone and the blue cone")."""
+        spans = [s for s in self.doc.spans["landmarks"] if body.start <= s.start < body.end]
+        first = next((k for k, s in enumerate(spans) if s.text == mention), None)
+        out: list[tuple[str | None, str]] = []
+        if first is None:
+            return out
+        prev = spans[first]
+        for s in spans[first + 1:]:
+            between = [t.lower_ for t in self.doc[prev.end:s.start]]
+            if not between or not all(t in ("and", ",", "then", "the", "also", "of", "one", "a") for t in between):
+                break
+            out.append((s._.landmark, s.text))
+            prev = s
+        return out
+
     def _verb(self, words: list[str], lemmas: list[str]) -> tuple[str | None, int]:
         lex = lexicon()
         for i, (w, lemma) in enumerate(zip(words, lemmas, strict=True)):
-            if w in lex.photo_verbs and any(x in lex.photo_nouns for x in words[i + 1:i + 5]):
+            if w in lex.photo_nouns and i <= 2 and (i == 0 or words[i - 1] in ("a", "an", "another", "one")) and \
+                    not any(lex.verb_kind(x) for x in words[:i]):
+                return "photo", i  # "then a picture of the crate": the verb said once for both
+            if (w in lex.photo_verbs or lemma in lex.photo_verbs) and \
+                    any(x in lex.photo_nouns for x in words[i + 1:i + 5]):
                 return "photo", i
             if w in lex.photo_nouns and w in ("photograph", "snap") and i == 0:
                 return "photo", i
             if w in ("keep", "continue") and i + 1 < len(words) and words[i + 1].endswith("ing"):
+                if lemmas[i + 1] in lex.photo_verbs and any(x in lex.photo_nouns for x in words[i + 2:i + 5]):
+                    return "photo", i + 1  # "keep taking pictures"
                 inner = lex.verb_kind(lemmas[i + 1]) or lex.verb_kind(words[i + 1][:-3])
                 if inner is not None:
                     return ("search" if inner == "look" else inner), i + 1
@@ -826,9 +868,34 @@ class Reader:
         return text
 
 
+EACH = re.compile(r"\b(?:at|in) (?:each|every)(?: one| of them| place| room| stop| spot| location)?\b|"
+                  r"\beach (?:one|place|room|time)\b|\beverywhere\b|\bat all of them\b")
+
+
+def _at_each(steps: list[Step]) -> None:
+    """ "go to the kitchen and the lab and take a picture at each": the places said just before, each followed
+    by the steps said with "at each" (and what comes after them)."""
+    at = next((i for i, s in enumerate(steps) if s.each), None)
+    if at is None:
+        return
+    j, places = at, []
+    while j > 0 and steps[j - 1].kind == "actions" and steps[j - 1].actions and \
+            all(a.kind == "navigate" for a in steps[j - 1].actions):
+        places = steps[j - 1].actions + places
+        j -= 1
+    if len(places) < 2:
+        return
+    tail = steps[at:]
+    rebuilt = steps[:j]
+    for place in places:
+        rebuilt.append(Step("actions", actions=[place], words=place.words))
+        rebuilt.extend(copy.deepcopy(tail))
+    steps[:] = rebuilt
+
+
 def _loop_steps(steps: list[Step], inside: bool = False) -> None:
     """Inside a while loop, an action with no amount is one step of the loop: driving a metre (no "how far?"),
-    turning 15° when it is said as going on ("keep rotating right")."""
+    turning 15° (the step of a turn until something is seen), to the left when no side is said."""
     for step in steps:
         if step.kind in ("if", "while"):
             _loop_steps(step.then, inside or step.kind == "while")
@@ -838,10 +905,12 @@ def _loop_steps(steps: list[Step], inside: bool = False) -> None:
         for a in step.actions if step.kind == "actions" else ():
             if a.kind == "move" and a.missing == "distance" and a.until is None:
                 a.missing = None
-            going_on = any(x in ("keep", "continue", "keeps") or x.endswith("ing") for x in a.words.split())
-            if a.kind == "turn" and a.until is None and abs(a.dtheta) == 1.5708 and going_on and \
-                    not any(x.isdigit() or x in ("degrees", "quarter") for x in a.words.split()):
-                a.dtheta = 0.2618 if a.dtheta > 0 else -0.2618
+            if a.kind == "turn" and a.until is None and a.missing == "direction" and \
+                    not any(x.isdigit() for x in a.words.split()):
+                a.dtheta, a.missing = 0.2618, None  # "keep turning while …": no side given, to the left
+            if a.kind == "turn" and a.until is None and abs(a.dtheta) == 1.5708 and \
+                    not any(x.isdigit() or x in ("degrees", "degree", "quarter", "ninety") for x in a.words.split()):
+                a.dtheta = 0.2618 if a.dtheta > 0 else -0.2618  # a loop turns a step at a time, looking
 
 
 def _describes(words: list[str]) -> bool:
@@ -915,7 +984,7 @@ def _is_number(word: str) -> bool:
 def _question(words: list[str]) -> str:
     """What no sensor can check, as a yes/no question: "the door is open" → "is the door open?"."""
     words = [w for w in words if w not in (",", ".", "?")]
-    for aux in ("is", "are", "was", "were", "can", "should", "will"):
+    for aux in ("is", "are", "was", "were", "has", "have", "can", "should", "will"):
         if aux in words:
             k = words.index(aux)
             subject = words[:k]
