@@ -22,3 +22,13 @@ floors:
   until: 1.00   # all
   wait: 1.00   # 12/12
   while: 1.00   # all
+  # issue 10: teaching speech (corpus/utterances; the held-out split is benchmarks/heldout_utterances)
+  loop_body: 1.00   # all
+  sensing: 1.00   # all
+  idiom: 0.95
+  count: 1.00   # all
+  inner_correction: 1.00   # all
+  coverage: 0.95
+  aimed_photo: 1.00   # all
+  find: 1.00   # all
+  teaching: 0.95

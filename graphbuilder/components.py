@@ -228,6 +228,8 @@ class Corrections:
         if marker == ("no",):
             return prev == "," or nxt == ","
         if marker in (("actually",), ("sorry",), ("rather",), ("correction",), ("scratch", "that")):
+            if marker == ("sorry",) and prev in ("say", "tell", "announce", "shout", "yell"):
+                return False  # "say sorry, otherwise …": the word said
             return prev == "," or nxt == ","
         if marker in (("make", "that"), ("make", "it")):
             return prev == "," and ((i + 2) in numbers or nxt in _DETERMINERS)

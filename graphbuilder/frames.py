@@ -166,8 +166,10 @@ def clauses(doc: Doc) -> list[Span]:
         elif w == "and" and i + 1 < len(words) and words[i + 1] == "face" and words[i - 1:i] == ["turn"] \
                 and (i == 1 or words[i - 2] in (",", ".", "then")):
             cuts.append((i - 1, i + 1))  # "turn and face south" is one step: Face
-        elif w in (",", "and") and _starts_step(words, i + 1):
-            cuts.append((i, i + 1))
+        elif w in (",", "and") and (_starts_step(words, i + 1) or (
+                w == "and" and i + 1 < len(doc) and doc[i + 1].pos_ == "VERB" and doc[i + 1].tag_ == "VB"
+                and words[i + 1] not in ("be", "have", "do", "see", "let", "make"))):
+            cuts.append((i, i + 1))  # "… and water the plants": a verb of its own starts a step of its own
         elif w == "," and i + 1 < len(words) and words[i + 1] == "and" and _starts_step(words, i + 2):
             cuts.append((i, i + 2))
             i += 2
@@ -240,10 +242,12 @@ class Reader:
     # -- a clause ---------------------------------------------------------------------------
     def _clause(self, clause: Span, steps: list[Step]) -> None:
         words = [t.lower_ for t in clause]
-        while words and words[0] in (",", "and", "so", "also", "now"):
+        while words and (words[0] in (",", "and", "so", "also", "now", "first", "finally", "lastly", "next") or
+                         (words[0] == "then" and len(words) > 1)):
             clause, words = clause[1:], words[1:]
         while len(words) > 1 and words[-1] in ("once", ".", "!") and words[-2] not in ("at",):
             clause, words = clause[:-1], words[:-1]  # "spin around once": once is how often, not a condition
+
         if not words:
             return
         text = " ".join(words)
@@ -402,6 +406,11 @@ class Reader:
                 continue  # "if you can go", "until I tell you to go": still the condition
             if w == "stop" and (i + 1 == len(words) or words[i + 1] in (",", ".", "there")):
                 return i  # "if you see the crate stop, otherwise …"
+            if words[i:i + 2] in (["try", "again"], ["start", "over"], ["start", "again"]):
+                return i  # "if you can't see the crate try again"
+            if lex.verb_kind(w) in ("turn", "move") and words[i + 1:i + 2] and \
+                    lex.direction(words[i + 1]) in ("left", "right", "forward", "back", "around"):
+                return i  # "if there's an obstacle turn right" (even when the parse made "obstacle turn" a noun)
             if w in ("keep", "continue") and i + 1 < len(words) and words[i + 1].endswith("ing") and \
                     (lex.verb_kind(clause[i + 1].lemma_.lower()) or lex.verb_kind(words[i + 1][:-3])
                      or clause[i + 1].lemma_.lower() in lex.photo_verbs):
@@ -584,7 +593,8 @@ class Reader:
         text = clause.text
         # until/when inside the clause belongs to the action
         until_at = next((i for i, w in enumerate(words) if w in ("until", "till", "til")
-                         or (w in ("when", "once") and i > 0)), None)
+                         or (w in ("when", "once") and i > 0 and words[i + 1:i + 2] not in (
+                             ["to"], ["more"], ["left"], ["right"], ["around"], [","], ["again"], ["and"]))), None)
         body = clause[:until_at] if until_at is not None else clause
         until = self._condition(clause[until_at + 1:]) if until_at is not None else None
         if until is not None and not any(not t.is_punct for t in clause[until_at + 1:]):  # type: ignore[operator]
@@ -625,6 +635,14 @@ class Reader:
                         and bwords[0] not in ("is", "are", "was", "there", "it", "i", "you", "we"):
                     self.unknown_verbs.append(bwords[0])
                     return [Action("unable", words=text)]
+                if self.top and len(bwords) <= 6 and clause[0].pos_ in ("VERB", "NOUN") and \
+                        clause[0].lower_ not in lex.fillers and any(t.pos_ == "NOUN" for t in clause[1:]) and \
+                        not _describes(bwords):
+                    # "go into the lab and water the plants": a verb the lexicon does not know, after steps it
+                    # did read, is said back as something it cannot do rather than dropped
+                    what = " ".join(bwords[:7]).strip(" ,.?!")
+                    self.unknown_verbs.append(what)
+                    return [Action("unable", text=what, words=text)]
                 return []
         action: Action
         if kind == "photo":
@@ -652,6 +670,10 @@ class Reader:
             return actions
         if kind == "say":
             said = self._say_text(clause, verb_at)
+            asked_for = re.match(r"^(?:(?:the|a|an) [\w ]+?|him|her|them|someone|somebody|anyone|people|everyone) "
+                                 r"for (.+)$", said, flags=re.IGNORECASE) if bwords[verb_at] == "ask" else None
+            if asked_for:  # "ask the barista for a latte": asking for it, of whoever is there
+                said = f"for {asked_for.group(1)}"
             if bwords[verb_at] == "ask" and said.lower().startswith("for "):
                 said = f"Can I get {said[4:]} please?"  # "ask for a coffee", as the paper's robot does
             return [Action("say", text=said, words=text, missing=None if said else "text")]
@@ -878,7 +900,7 @@ def _at_each(steps: list[Step]) -> None:
     at = next((i for i, s in enumerate(steps) if s.each), None)
     if at is None:
         return
-    j, places = at, []
+    j, places = at, list[Action]()
     while j > 0 and steps[j - 1].kind == "actions" and steps[j - 1].actions and \
             all(a.kind == "navigate" for a in steps[j - 1].actions):
         places = steps[j - 1].actions + places

@@ -32,7 +32,7 @@ filler_phrases:
   - all right
   - now i want you to
 # "right" is also a direction: it is only a filler at the very start ("right, go forward").
-start_only_fillers: [right, and, alright, so, okay, ok, now]
+start_only_fillers: [right, and, alright, so, okay, ok, now, listen, hey]
 
 # Transcript markers (regular expressions), removed.
 markers:

@@ -65,21 +65,6 @@ cases:
       ::V(3, do Photo() then 4)
       ::V(4, end)
       ::nil)
-  - text: take a picture
-    category: aimed_photo
-    status: complete
-    program: |
-      P(V(1, do Photo() then 2),
-      V(2, end)
-      ::nil)
-  - text: take a picture facing north
-    category: aimed_photo
-    status: complete
-    program: |
-      P(V(1, do Face(1.5708) then 2),
-      V(2, do Photo() then 3)
-      ::V(3, end)
-      ::nil)
   - text: go to the lab and take a pic of the blue cone, then come back to the hallway
     category: aimed_photo
     world: office

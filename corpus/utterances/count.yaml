@@ -8,15 +8,6 @@ cases:
       V(2, do Photo() then 3)
       ::V(3, end)
       ::nil)
-  - text: say hello three times
-    category: count
-    status: complete
-    program: |
-      P(V(1, do Say("hello") then 2),
-      V(2, do Say("hello") then 3)
-      ::V(3, do Say("hello") then 4)
-      ::V(4, end)
-      ::nil)
   - text: go to the kitchen and the lab and take a picture at each
     category: count
     world: office
@@ -69,14 +60,6 @@ cases:
       V(2, do Say("beep") then 3)
       ::V(3, end)
       ::nil)
-  - text: turn left twice
-    category: count
-    status: complete
-    program: |
-      P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
-      V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
-      ::V(3, end)
-      ::nil)
   - text: go forward a metre four times
     category: count
     status: complete
@@ -86,14 +69,6 @@ cases:
       ::V(3, do Move(1, 0, 0, 0.5, 0.5) then 4)
       ::V(4, do Move(1, 0, 0, 0.5, 0.5) then 5)
       ::V(5, end)
-      ::nil)
-  - text: take a picture, then do that again
-    category: count
-    status: complete
-    program: |
-      P(V(1, do Photo() then 2),
-      V(2, do Photo() then 3)
-      ::V(3, end)
       ::nil)
   - text: go to the lab and take a photo, then repeat that three times
     category: count

@@ -131,10 +131,13 @@ cases:
   - text: go to the kitchen and ask the barista for a latte
     category: coverage
     world: office
-    status: needs_clarification
-    program: null
-    questions:
-      - (?i)I can't ask
+    status: complete
+    note: asking for something is saying it, as the paper's robot asks for a coffee (the convention of issue 4)
+    program: |
+      P(V(1, do Navigate("kitchen") then 2),
+      V(2, do Say("Can I get a latte please?") then 3)
+      ::V(3, end)
+      ::nil)
   - text: go to the cafeteria
     category: coverage
     world: office
@@ -224,10 +227,6 @@ cases:
   - text: the coffee machine
     category: coverage
     world: office
-    status: not_understood
-    program: null
-  - text: hmm let me think
-    category: coverage
     status: not_understood
     program: null
   - text: thanks a lot

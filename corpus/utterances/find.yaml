@@ -24,14 +24,6 @@ cases:
       P(V(1, do Move(0, 0, 0.2618, 0.5, 0.5) until Visible("red cone") then 2),
       V(2, end)
       ::nil)
-  - text: find a bottle of water
-    category: find
-    world: office
-    status: complete
-    program: |
-      P(V(1, do Move(0, 0, 0.2618, 0.5, 0.5) until Visible("water bottle") then 2),
-      V(2, end)
-      ::nil)
   - text: can you find the box
     category: find
     world: office

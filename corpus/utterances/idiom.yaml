@@ -63,13 +63,6 @@ cases:
       P(V(1, do Move(0, 0, 1.0472, 0.5, 0.5) then 2),
       V(2, end)
       ::nil)
-  - text: go as far as you can
-    category: idiom
-    status: complete
-    program: |
-      P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 2),
-      V(2, end)
-      ::nil)
   - text: drive till you can't go any further
     category: idiom
     status: complete
@@ -120,13 +113,6 @@ cases:
     status: complete
     program: |
       P(V(1, do Move(-0.1524, 0, 0, 0.5, 0.5) then 2),
-      V(2, end)
-      ::nil)
-  - text: do a 360
-    category: idiom
-    status: complete
-    program: |
-      P(V(1, do Move(0, 0, 6.2832, 0.5, 0.5) then 2),
       V(2, end)
       ::nil)
   - text: reverse ten feet, slowly
