@@ -86,6 +86,8 @@ class Corrections(Teaching):
         valued = self._set_value(last.vertices, payload)
         if valued is not None:
             return valued
+        if _quantity(payload) is not None:  # a value the last step has no place for: whose is it? Ask.
+            return self._ask_whose_value(last, payload)
         new_words = self._corrected_words(last, payload)
         if new_words is None:
             return Reply(f"I'm not sure what to change. The last step is: {self._describe(last.vertices[-1])}. "
@@ -105,6 +107,28 @@ class Corrections(Teaching):
             self.pending = Pending(question, [], on_yes=go)
             return Reply(question)
         return self._replace_taught(last, new_words, translation)
+
+    def _ask_whose_value(self, last: Taught, payload: str) -> Reply:
+        """ "make it 45 degrees" just after a step that says something: the newest step that takes such a
+        value is offered, and nothing changes until the teacher says yes."""
+        kind = (_quantity(payload) or (None, 0.0, None))[0]
+        wanted = {"angle": "turn", "length": "move", "time": "Wait", None: None}[kind]
+        candidates = [v for v in sorted(self.task.graph.vertices, reverse=True) if v not in last.vertices and
+                      _kinds([self.task.graph.vertices[v]])[:1] and
+                      (wanted is None or _kinds([self.task.graph.vertices[v]])[0] == wanted)]
+        if not candidates:
+            return Reply(f"{self._describe(last.vertices[-1]).capitalize()} has no {payload} to change. "
+                         "Which step do you mean?")
+        vertex = candidates[0]
+        n = self._number_of(vertex)
+
+        def go() -> Reply:
+            applied = self._set_value([vertex], payload)
+            return applied if applied is not None else Reply("I couldn't set that value.")
+
+        question = f"Should I change step {n} ({self._describe(vertex)}) to {payload}?"
+        self.pending = Pending(question, [], on_yes=go)
+        return Reply(question)
 
     def _set_value(self, vertices: list[int], payload: str, verb: str = "Changed") -> Reply | None:
         """ "make it 10 seconds", "45 degrees", "no, 2.5", "five feet instead": a new value for the step that has one.

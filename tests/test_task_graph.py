@@ -78,13 +78,14 @@ def test_each_change_is_said_back_exactly(office: object, tmp_path: Path) -> Non
     s = session(office, tmp_path)
     said = [s.turn(t).text for t in ("go to the kitchen", "say hello", "turn left", "swap step two for a right turn",
                                      "lose the picture", "ahead of the turn, say ready", "the second one",
-                                     "make it 45 degrees", "delete step 9")]
+                                     "make it 45 degrees", "delete step 9", "undo")]
     assert said[0].startswith("Added step 1: go to the kitchen.")
     assert said[3].startswith('Replaced step 2: say "hello" → turn 90° right.')
     assert said[4].startswith("I can't find a step like 'the picture', so I changed nothing.")
     assert said[5] == "Do you mean step 2 (turn 90° right) or step 3 (turn 90° left)?"  # two turns: it asks
     assert said[6].startswith('Inserted before step 3: say "ready".')
-    assert said[7].startswith('Changed step 3: say "ready"') is False and "turn 45°" in said[7]
+    # the last step says something, so "45 degrees" is not its value: the turn it belongs to is asked about
+    assert said[7] == "Should I change step 2 (turn 90° right) to 45 degrees?"  # the turn taught or changed last
     assert said[8].startswith("There is no step 9: the task has 4 steps, so I changed nothing.")
 
 
