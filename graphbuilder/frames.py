@@ -326,6 +326,13 @@ class Reader:
                         self._clause(part, steps)
                 return
         actions = self._actions(clause)
+        if not actions and (steps is not self.top or self.top):
+            unread = _content_words(clause)
+            if unread and not _describes(words):
+                # a clause that made no step, among clauses that did: said back, never dropped in silence
+                what = " ".join(words[:7]).strip(" ,.?!")
+                self.unknown_verbs.append(what)
+                actions = [Action("unable", text=what, words=text)]
         if actions:
             each = bool(EACH.search(" ".join(words)))
             for a in actions:
@@ -913,6 +920,20 @@ def _at_each(steps: list[Step]) -> None:
         rebuilt.append(Step("actions", actions=[place], words=place.words))
         rebuilt.extend(copy.deepcopy(tail))
     steps[:] = rebuilt
+
+
+SPARE = {"please", "thanks", "thank", "okay", "ok", "robot", "there", "here", "now", "then", "again", "too", "also",
+         "just", "really", "way", "bit", "lot", "thing", "time", "moment", "second", "sec", "guess", "think", "mean",
+         "sure", "right", "alright", "yeah", "yes", "no", "stuff", "one", "cool", "great", "good", "nice",
+         "fine", "awesome", "perfect", "done", "finished", "go", "stop", "wait", "hello", "hi", "hey", "send", "end",
+         "over", "back", "s"}
+
+
+def _content_words(clause: Span) -> list[str]:
+    """The words of a clause that carry meaning (nouns, verbs, adjectives), fillers and politeness aside."""
+    lex = lexicon()
+    return [t.lower_ for t in clause if t.pos_ in ("VERB", "NOUN", "PROPN", "ADJ") and t.lower_ not in SPARE
+            and t.lower_ not in lex.fillers and not t.is_punct and len(t.lower_) > 1]
 
 
 def _loop_steps(steps: list[Step], inside: bool = False) -> None:
