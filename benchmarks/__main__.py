@@ -165,8 +165,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, conversation.acts_table(acts), args.markdown)
         held = conversation.heldout(log)
         report.show(out, conversation.heldout_table(held), args.markdown)
+        said = conversation.heldout_utterances(log)
+        report.show(out, conversation.utterances_table(said), args.markdown)
         raw["conversation"] = {"turns": [{"steps": x.steps, "kind": x.kind, "ms": x.ms} for x in times],
-                               "acts": acts.table, "heldout": held.results}
+                               "acts": acts.table, "heldout": held.results,
+                               "heldout_utterances": said.by_category}
     if args.json is not None:
         args.json.write_text(json.dumps(raw, indent=2) + "\n")
     return 0

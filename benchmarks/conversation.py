@@ -177,3 +177,39 @@ def heldout_table(h: Heldout) -> Table:
 
 def median(xs: list[float]) -> float:
     return statistics.median(xs) if xs else 0.0
+
+
+HELDOUT_UTTERANCES = Path(__file__).resolve().parent / "heldout_utterances"
+
+
+@dataclass
+class UtteranceScores:
+    by_category: dict[str, tuple[int, int]]  # category → (right, cases)
+
+
+def heldout_utterances(log: Callable[[str], None]) -> UtteranceScores:
+    """The builder on the held-out teaching utterances (issue 10), written apart and never tuned on."""
+    from dialogue.corpus import UtteranceCase, compare_utterance_case
+    from interpreter.datafile import read_yaml
+
+    out: dict[str, list[bool]] = {}
+    files = sorted(HELDOUT_UTTERANCES.glob("*.yaml"))
+    log(f"conversation: held-out utterances in {len(files)} files")
+    for path in files:
+        data = read_yaml(path, ValueError, "utterance cases")
+        for raw in data["cases"]:  # type: ignore[index]
+            case = UtteranceCase.model_validate(raw)
+            out.setdefault(case.category, []).append(not compare_utterance_case(case))
+    return UtteranceScores({k: (sum(v), len(v)) for k, v in sorted(out.items())})
+
+
+def utterances_table(scores: UtteranceScores) -> Table:
+    right = sum(r for r, _ in scores.by_category.values())
+    total = sum(n for _, n in scores.by_category.values())
+    t = Table(f"Held-out teaching utterances (`benchmarks/heldout_utterances`, never tuned on): {right} of {total} "
+              f"right ({right / max(1, total):.0%})", ["category", "right", "cases", "accuracy"], right={1, 2, 3})
+    for category, (r, n) in scores.by_category.items():
+        t.add(category, str(r), str(n), f"{r / n:.0%}")
+    t.note = ("Each utterance must give exactly the expected program, or the expected questions, or no program; "
+              "written by another author than the tuned split in corpus/utterances, from the same conventions.")
+    return t

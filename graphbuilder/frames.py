@@ -639,7 +639,8 @@ class Reader:
                 kind = "face"
             else:
                 if bwords and clause[0].pos_ == "VERB" and clause[0].dep_ == "ROOT" and len(bwords) <= 4 \
-                        and bwords[0] not in ("is", "are", "was", "there", "it", "i", "you", "we"):
+                        and bwords[0] not in ("is", "are", "was", "there", "it", "i", "you", "we", "thank", "thanks",
+                                              "cheers", "please", "sorry", "excuse", "hello", "hi", "bye"):
                     self.unknown_verbs.append(bwords[0])
                     return [Action("unable", words=text)]
                 if self.top and len(bwords) <= 6 and clause[0].pos_ in ("VERB", "NOUN") and \
