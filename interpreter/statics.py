@@ -19,6 +19,7 @@ returns all of its diagnostics at once, never only the first.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from .ast import Call, End, GoTo, If, Program, Vertex, calls
@@ -219,16 +220,21 @@ def loop_warnings(program: Program, source_map: SourceMap | None = None) -> list
     stuck = [i for i in range(n) if not can_end[i]]
     if not stuck:
         return []
+    return _cycle_warnings(program, where, _cycles(stuck, succ), "loop.never_ends", lambda ids, shown, first:
+                           f"this loop never ends: vertices {shown} can never reach an end" if len(ids) > 1
+                           else f"this loop never ends: vertex {ids[0]} goes back to itself and can never reach an end")
+
+
+def _cycle_warnings(program: Program, where: _Where, components: list[list[int]], code: str,
+                    message: Callable[[list[int], str, Vertex], str]) -> list[Diagnostic]:
+    """One warning for each cycle, at its first vertex in source order, naming its vertices."""
     out: list[Diagnostic] = []
-    for component in _cycles(stuck, succ):
+    for component in components:
         first = min(component)
         ids = [program.vertices[i].id for i in sorted(component)]
         shown = ", ".join(str(i) for i in ids[:8]) + (", …" if len(ids) > 8 else "")
-        out.append(Diagnostic(
-            "warning", "loop.never_ends",
-            f"this loop never ends: vertices {shown} can never reach an end" if len(ids) > 1
-            else f"this loop never ends: vertex {ids[0]} goes back to itself and can never reach an end",
-            where.vertex(first), program.vertices[first].id))
+        out.append(Diagnostic("warning", code, message(ids, shown, program.vertices[first]), where.vertex(first),
+                              program.vertices[first].id))
     return out
 
 
@@ -241,20 +247,13 @@ def busy_warnings(program: Program, source_map: SourceMap | None = None) -> list
     where = _Where(source_map)
     _, succ = _successors(program)
     idle = [i for i, v in enumerate(program.vertices) if isinstance(v.content, If | GoTo)]
-    out: list[Diagnostic] = []
-    for component in _cycles(idle, succ):
-        first = min(component)
-        ids = [program.vertices[i].id for i in sorted(component)]
-        shown = ", ".join(str(i) for i in ids[:8]) + (", …" if len(ids) > 8 else "")
-        out.append(Diagnostic(
-            "warning", "loop.busy",
-            (f"this loop does nothing: vertex {shown} goes back to itself with no action"
-             if isinstance(program.vertices[first].content, GoTo) else
-             f"this loop does nothing: vertex {shown} tests its condition again and again, with no action")
-            if len(ids) == 1 else f"this loop does nothing: vertices {shown} only test conditions and jump, with no "
-                                  f"action between",
-            where.vertex(first), program.vertices[first].id))
-    return out
+    return _cycle_warnings(program, where, _cycles(idle, succ), "loop.busy", lambda ids, shown, first:
+                           (f"this loop does nothing: vertex {shown} goes back to itself with no action"
+                            if isinstance(first.content, GoTo) else
+                            f"this loop does nothing: vertex {shown} tests its condition again and again, with no "
+                            "action") if len(ids) == 1 else
+                           f"this loop does nothing: vertices {shown} only test conditions and jump, with no action "
+                           "between")
 
 
 def _cycles(nodes: list[int], succ: list[tuple[int, ...]]) -> list[list[int]]:
