@@ -31,7 +31,12 @@ def _content_words(text: str) -> str:
                r"finally|also|one more time|with|by|finish|start|begin|followed by|go through|perform|execute)\b",
                " ", text)
     t = re.sub(r"[,.;!?]", " ", t).strip()
-    return text.strip(" ,.;") if t and _has_verb(t) else ""
+    if not t or not _has_verb(t):
+        return ""
+    joins = r"(?:and|then|after that|afterwards|do|run|again|once more|please|the|next|finally|also|followed by|" \
+            r"perform|execute|go through|[,.;!?])"
+    words = re.sub(rf"^(?:\s*{joins}\b)+|(?:\b{joins}\s*)+$", "", text.strip()).strip(" ,.;")
+    return words  # "go to the kitchen and then do …": the words of their own, without what joins them
 
 
 class Library(Teaching):
