@@ -45,7 +45,10 @@ YES_NO = re.compile(r"^(?:y|n|yes|yeah|yep|yup|ya|sure|ok|okay|correct|right|exa
                     r"affirmative|mhm|uh huh|no|nope|nah|not|never|negative|nay)\b")
 
 
-AMBIGUOUS_VERBS = {"take", "go", "run", "back", "start", "stop", "keep", "get", "come", "return", "show", "do", "try"}
+AMBIGUOUS_VERBS = {  # verbs that lead both instructions and session moves: which moves each can lead
+    "take": {"undo"}, "go": {"run", "readback"}, "run": {"run"}, "back": {"undo"}, "start": {"restart", "run"},
+    "stop": {"finish"}, "keep": {"save"}, "get": set(), "come": set(), "return": set(), "show": {"show", "readback"},
+    "do": {"run", "repeat", "restart"}, "try": {"run"}}
 
 
 RESTART = re.compile(r"\b(?:start|begin|do it|do everything|do the whole thing) (?:all )?(?:over|again|afresh|"
@@ -167,13 +170,19 @@ class Policy(Teaching):
             return Reading("undo", 1.0, scores)
         if re.search(r"\bthank(?:s| you)(?: so much| very much)? again\b", lower):
             return Reading("smalltalk", 1.0, scores)
-        if led and not whole_step and not (bare.split()[0] in AMBIGUOUS_VERBS and score >= 0.95 and
-                                           top in ("undo", "restart", "finish", "run", "readback", "show", "save")):
+        if whole_step and not (top in META and score >= 0.5) and not RESTART.search(lower) and \
+                not FINISH.search(lower) and payload and (_reads_as_steps(_read(payload, self.world)) or
+                                                          self._landmark_in(payload) is not None):
+            return Reading("correct", max(score, 0.6), scores, payload=payload)  # "no sorry, say good morning"
+        if top in ("use_task", "query_task") and not name:  # a saved task's act, but no saved task is named
+            top = "instruction" if steps else "not_instruction"
+        if led and not whole_step and not (score >= 0.95 and top in AMBIGUOUS_VERBS.get(bare.split()[0], set())):
             return Reading("instruction", score, scores)  # "back up", "say hello": an action verb leads
 
         if top in ("delete", "replace", "insert", "move") and steps and not shape:
             return Reading("instruction", score, scores)  # an edit's act with no edit's shape, and it reads as steps
-        if top in ("readback", "show") and re.search(r"\b(?:code|program|source|igl|syntax|raw)\b", lower):
+        if top in ("readback", "show") and re.search(r"\b(?:code|program|source|igl|syntax|raw)\b", lower) and \
+                not steps:
             return Reading("show", score, scores)
         if RESTART.search(lower) and not clean:
             return Reading("restart", max(score, 0.8), scores)
@@ -200,7 +209,7 @@ class Policy(Teaching):
                 top not in ("yes", "no", "smalltalk"):
             return Reading("answer", score, scores, payload=text)  # "four meters" with nothing asked: ask what for
         if steps:
-            if top == "not_instruction" and score >= 0.5:
+            if top == "not_instruction" and score >= 0.5 and not clean:
                 return Reading("not_instruction", score, scores)
             if _only_stop(translation):
                 return Reading("finish", max(score, 0.6), scores)

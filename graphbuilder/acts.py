@@ -36,6 +36,7 @@ def _key() -> str:
     digest = hashlib.sha256((FOLDER / "train.yaml").read_bytes())
     digest.update(about.__version__.encode())
     digest.update(Path(__file__).with_name("train_acts.py").read_bytes())
+    digest.update(Path(__file__).with_name("lexicon.yaml").read_bytes())  # the made instructions use its verbs
     return digest.hexdigest()[:16]
 
 
