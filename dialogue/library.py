@@ -18,7 +18,7 @@ from interpreter.syntax import parse
 
 from . import wording
 from .task import Task, Taught, fragment_of, inline_fragment
-from .teaching import Option, Pending, Reply, Teaching, _count_steps, _end, _has_verb, _read, _reads_as_steps
+from .teaching import Pending, Reply, Teaching, _count_steps, _end, _has_verb, _read, _reads_as_steps
 from .understand import (
     clean_name,
     strip,
@@ -74,11 +74,9 @@ class Library(Teaching):
 
     def _save(self, name: str) -> Reply:
         name = clean_name(name)
-        if not name:
-            self.pending = Pending("What should I call it?", [], on_yes=None)
-            self.pending.options = [Option("name", set(), None, lambda: Reply(""))]
-            self.pending = None
-            return Reply("What should I call it? Say: call this task NAME.")
+        if not name:  # "save it": the next words are its name
+            self.pending = Pending("What should I call it?", [], on_text=self._save)
+            return Reply("What should I call it?")
         if self.task.empty:
             return Reply("There is nothing to save yet.")
         hole = self.task.first_hole()

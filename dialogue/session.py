@@ -222,6 +222,10 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         """The answer to the robot's own question (which step, which act), or None: then it is a new turn."""
         bare = strip(text)
         words = set(words_of(bare))
+        if pending.on_text is not None:
+            if re.fullmatch(r"(?:no+|nope|nah|never ?mind|cancel|forget it|nothing|don't)\W*", bare):
+                return self._remind("OK, nothing changed.")
+            return pending.on_text(text)
         refusing = re.match(r"^(?:no+|nope|nah|neither|none|none of them|never ?mind|cancel|forget it|leave it|"
                             r"nothing|don't|no thanks)\b", bare) and \
             not any(o.number is not None and str(o.number) in words for o in pending.options)
