@@ -12,7 +12,6 @@
 
 from __future__ import annotations
 
-import statistics
 import tempfile
 import time
 from collections import Counter
@@ -173,10 +172,6 @@ def heldout_table(h: Heldout) -> Table:
     t.note = ("A dialogue is right when every reply it checks matches and the final program (and saved tasks) are "
               "exactly the expected ones. A dialogue carries the tags of every act in it.")
     return t
-
-
-def median(xs: list[float]) -> float:
-    return statistics.median(xs) if xs else 0.0
 
 
 HELDOUT_UTTERANCES = Path(__file__).resolve().parent / "heldout_utterances"

@@ -72,7 +72,6 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
     history: list[_Change] = field(default_factory=list)
     pending: Pending | None = None
     turns: int = 0
-    last_reading: Reading | None = None
 
     # -- the task, for the chat, the corpus and runs ------------------------------------------
     def final_program_text(self) -> str | None:
@@ -113,7 +112,6 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
                 self.task.first_hole() is None:
             return self._not_instruction(text, translation)  # emoji, "[noise]", "<no speech>": no words at all
         reading = self._understand(text, translation, scores)
-        self.last_reading = reading
         return self._act(reading, text, translation)
 
     def _resolve_pronouns(self, text: str) -> str:

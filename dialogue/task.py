@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from graphbuilder.assemble import PRIORITY
 from graphbuilder.translate import Translation
-from interpreter.ast import Call, Content, Do, DoUntil, End, GoTo, If, Program
+from interpreter.ast import Call, Content, Do, DoUntil, End, If, Program
 from interpreter.edit import Fragment, Graph
 from interpreter.outline import Outline, outline
 from interpreter.printer import print_program, renumber, renumbering
@@ -215,15 +215,6 @@ def inline_fragment(program: Program) -> Fragment:
     return Fragment(vertices, start, way_out)
 
 
-def calls_of(content: Content) -> list[Call]:
-    if isinstance(content, Do):
-        return [content.action]
-    if isinstance(content, DoUntil):
-        return [content.action, content.until]
-    if isinstance(content, If):
-        return [content.condition]
-    return []
-
 
 def with_argument(content: Content, old: str, new: str) -> Content:
     """The content with a string argument `old` (say, an unknown landmark) made `new`."""
@@ -239,5 +230,3 @@ def with_argument(content: Content, old: str, new: str) -> Content:
         return content.model_copy(update={"condition": swap(content.condition)})
     return content
 
-
-__all__ = ["GoTo", "Open", "Task", "Taught", "fragment_of", "inline_fragment", "otherwise_edge", "with_argument"]

@@ -201,9 +201,6 @@ def _count_steps(n: int) -> str:
     return f"{n} step" + ("s" if n != 1 else "")
 
 
-def _first_sentence(text: str) -> str:
-    return text.split(". ")[0].rstrip(".") + "."
-
 
 def _lower(text: str) -> str:
     return text[:1].lower() + text[1:]

@@ -111,23 +111,22 @@ REPLACE = [
                r"(?P<new>.+)$"),
     re.compile(r"^(?P<ref>.+?) should (?:really )?be (?P<new>.+?) instead$"),
 ]
+ADDING = r"(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|i want|have)"
+NUMBERED = r"(?:step|number) \w+|the (?:first|second|third|fourth|fifth|last|final|\w+th) (?:step|one)"  # "step 3"
 INSERT = [
-    re.compile(r"^(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|i want|have) "
-               r"(?P<new>.+?) as (?:the new |a new )?(?P<ref>step \w+|the \w+ step|number \w+)$"),
-    re.compile(r"^(?:insert|add|put|stick|throw in|slip in|include|squeeze in|pop in|place|do|i want|have) "
-               r"(?P<new>.+?) " + POSITION + r" (?P<ref>.+)$"),
-    re.compile(r"^(?P<new>.+?) " + POSITION + r" (?P<ref>(?:step|number) \w+|the (?:first|second|third|fourth|fifth|"
-               r"last|final|\w+th) (?:step|one))$"),
+    re.compile(r"^" + ADDING + r" (?P<new>.+?) as (?:the new |a new )?(?P<ref>step \w+|the \w+ step|number \w+)$"),
+    re.compile(r"^(?:" + ADDING + r"|do) (?P<new>.+?) " + POSITION + r" (?P<ref>.+)$"),
+    re.compile(r"^(?P<new>.+?) " + POSITION + r" (?P<ref>" + NUMBERED + r")$"),
     re.compile(r"^(?:and )?" + POSITION + r" (?P<rest>.+)$"),
     re.compile(r"^(?:at the (?P<start>start|beginning|very start|very beginning)|(?P<first>first of all)),? "
                r"(?:(?:add|insert|put) )?(?P<new>.+)$"),
 ]
 MOVE = [
     re.compile(r"^(?:move|put|shift|bring|place|push|pull|do|moving) (?P<ref>.+?) "
-               r"(?P<pos>to the end|to the start|to the beginning|at the end|at the start|at the beginning|to "
-               r"the front|"
-               r"to the back|first|last|up front|before|after|ahead of|in front of|right after|right before|"
-               r"to before|to after|to position|into position|to number|to step|to slot)(?: (?P<ref2>.+))?$"),
+               r"(?P<pos>to the end|to the start|to the beginning|at the end|at the start|at the beginning|"
+               r"to the front|to the back|first|last|up front|before|after|ahead of|in front of|right after|"
+               r"right before|to before|to after|to position|into position|to number|to step|to slot)"
+               r"(?: (?P<ref2>.+))?$"),
     re.compile(r"^(?P<ref>.+?),? (?:should|must|needs to|has to|can|will|ought to)? ?(?:really |actually )?"
                r"(?:come|go|goes|be|happen|happens|comes|be done|get done|be taken|go in|sit)"
                r" (?P<pos>before|after|first|last|at the end|at the start|at the beginning|the very first thing|"
