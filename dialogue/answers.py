@@ -52,6 +52,11 @@ def _answer_words(text: str) -> str:
     return " ".join(cleaned.split())
 
 
+LEAVE_OUT = re.compile(r"^(?:y|yes|yeah|yep|yup|ya|sure|ok|okay|fine|right|correct|please do|go ahead|do that|"
+                       r"leave it(?: out)?|skip(?: it)?|drop it|ignore it|forget (?:it|that)|never ?mind|"
+                       r"that's fine|thats fine|that is fine|just do (?:it|that)|just that)\b")
+
+
 class Answers(Teaching):
     """Answers to the question the task has open: how far, which way, what to say, what otherwise, which place."""
 
@@ -79,6 +84,8 @@ class Answers(Teaching):
             if translation.partial is None:
                 return Reply(f"I still can't follow that. {hole.question}")
             return self._replace_vertex(hole.vertex, text, translation, verb="Step {n} is now")
+        if hole.kind == "unread":
+            return self._answer_unread(hole, text, translation)
         if hole.kind == "bad_step":
             ref = read_reference(bare)
             number = ref.number
@@ -93,6 +100,23 @@ class Answers(Teaching):
             self._commit(said, before)
             return Reply(self._next_question(said))
         return self._answer_parameter(hole, text)
+
+    def _answer_unread(self, hole: Open, text: str, translation: Translation) -> Reply:
+        """ "I don't know what 'through the doorway' means … leave it out?": yes keeps the step as read;
+        the step said another way replaces it; anything else asks again, and nothing changes."""
+        bare = strip(text)
+        n = self._number_of(hole.vertex)
+        if re.fullmatch(r"(?:no+|nope|nah|don't|do not|no (?:don't|do not))\W*", bare):
+            return Reply(f"Then tell me step {n} another way (now: {self._describe(hole.vertex)}).")
+        if LEAVE_OUT.match(bare) or means_nothing(text):
+            before = self.task.copy()
+            self.task.holes.remove(hole)
+            said = f"Left out “{hole.parameter}”. Step {n} stays: {self._describe(hole.vertex)}."
+            self._commit(said, before)
+            return Reply(self._next_question(said))
+        if translation.partial is None:
+            return Reply(f"I still can't follow that. {hole.question}")
+        return self._replace_vertex(hole.vertex, text, translation, verb="Step {n} is now")
 
     def _unasked_answer(self, text: str, translation: Translation) -> Reply:
         """ "four meters", "the lab" with no question open: a change of the last step, or a new step? Ask."""

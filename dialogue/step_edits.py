@@ -93,7 +93,9 @@ class StepEdits(Teaching):
         """ "make the second turn a right one": where the reference ends, found against the task."""
         tokens = f"{edit.ref} {edit.new}".split()
         splits = [(" ".join(tokens[:k]), " ".join(tokens[k:])) for k in range(1, len(tokens))]
-        ranked = [sp for sp in splits if read_reference(sp[0]).words] + \
+        head = edit.ref.split()
+        kept = [(" ".join(head[:k]), edit.new) for k in range(len(head), 0, -1)] if edit.new else []
+        ranked = kept + [sp for sp in splits if read_reference(sp[0]).words] + \
             [sp for sp in splits if not read_reference(sp[0]).words and read_reference(sp[0]).number is not None]
         for ref, new in ranked:
             new = re.sub(r"\s*\binstead$", "", new)

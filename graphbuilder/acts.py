@@ -6,7 +6,7 @@ scores travel with the Doc through the components that rewrite it.  The scores c
 small trained `textcat` (see `train_acts.py`); which act the chat then takes, with the pending
 question and the task in view, is the dialogue's decision (`dialogue/understand.py`).
 
-The classifier is trained from `dialogue_acts/train.yaml` on first use (a few seconds) and
+The classifier is trained from `dialogue_acts/train.yaml` on first use (three seeds, about half a minute) and
 kept in the user's cache folder under a key made of the data and spaCy's version, so a
 changed training file or a new spaCy retrains it and nothing stale is ever read.
 """
@@ -19,13 +19,12 @@ import shutil
 import tempfile
 from functools import cache
 from pathlib import Path
-from typing import Any
 
 from spacy.language import Language
 from spacy.tokens import Doc
 
 from .act_data import FOLDER
-from .train_acts import featurise, train
+from .train_acts import Ensemble, featurise, train_ensemble
 
 SCORES = "igl_act_scores"
 
@@ -49,36 +48,34 @@ def _cache_dir() -> Path:
 
 
 @cache
-def classifier() -> Any:
-    """The trained textcat pipeline: from the cache, or trained now and cached (atomically)."""
-    import spacy
-
+def classifier() -> Ensemble:
+    """The trained textcat ensemble: from the cache, or trained now and cached (atomically)."""
     from .act_data import load_turns
 
     target = _cache_dir() / f"dialogue-acts-{_key()}"
     if (target / "meta.json").exists():
         try:
-            return spacy.load(target)
+            return Ensemble.from_disk(target)
         except Exception:  # a broken cache entry is retrained, not trusted
             shutil.rmtree(target, ignore_errors=True)
-    nlp = train(load_turns("train"))
+    model = train_ensemble(load_turns("train"))
     target.parent.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(dir=target.parent, prefix=".training-"))
-    nlp.to_disk(scratch)  # type: ignore[attr-defined]
+    model.to_disk(scratch)
     try:
         scratch.rename(target)
     except OSError:  # another process got there first: theirs is the same model
         shutil.rmtree(scratch, ignore_errors=True)
-    return nlp
+    return model
 
 
 class DialogueActs:
     """Sets `doc.user_data["igl_act_scores"]` (copied to `doc.cats` at the end of the pipeline)."""
 
     def __call__(self, doc: Doc) -> Doc:
-        scored = classifier()(featurise(doc.text))
-        doc.user_data[SCORES] = dict(scored.cats)
-        doc.cats = dict(scored.cats)
+        scored = classifier().scores(featurise(doc.text))
+        doc.user_data[SCORES] = scored
+        doc.cats = dict(scored)
         return doc
 
 
@@ -89,7 +86,7 @@ def make_dialogue_acts(nlp: Language, name: str) -> DialogueActs:
 
 def score_text(text: str) -> dict[str, float]:
     """The act scores of words outside a pipeline run (a turn with its politeness taken off, say)."""
-    return dict(classifier()(featurise(text)).cats)
+    return classifier().scores(featurise(text))
 
 
 def act_scores(doc: Doc) -> dict[str, float]:

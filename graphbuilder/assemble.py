@@ -25,10 +25,11 @@ from .frames import Action, Condition, Reading, Step
 ABILITIES = "I can move, turn, face a direction, go to a place, say something, take a picture and wait."
 
 HoleKind = Literal["missing_parameter", "missing_else", "next_step", "unknown_landmark", "unknown_verb",
-                   "ambiguous_step", "bad_step"]
+                   "ambiguous_step", "bad_step", "unread"]
 Expects = Literal["distance_or_condition", "distance", "direction", "heading", "landmark", "instruction", "text",
                   "duration", "step", "steps"]
-PRIORITY = {"unknown_verb": 0, "unknown_landmark": 1, "bad_step": 2, "ambiguous_step": 2, "missing_parameter": 3,
+PRIORITY = {"unknown_verb": 0, "unknown_landmark": 1, "bad_step": 2, "ambiguous_step": 2, "unread": 2,
+            "missing_parameter": 3,
             "missing_else": 4, "next_step": 5}
 
 

@@ -51,6 +51,7 @@ class Normaliser:
         self.phrases = sorted((p.split() for p in lex.filler_phrases), key=len, reverse=True)
         self.fillers = lex.fillers
         self.start_only = lex.start_only_fillers
+        self.misspellings = lex.misspellings
 
     def __call__(self, doc: Doc) -> Doc:
         original = doc.text
@@ -58,7 +59,7 @@ class Normaliser:
         text = text.replace("’", "'").replace("“", '"').replace("”", '"')
         text = re.sub(r"\s+", " ", text).strip()
         cleaned = self.tokenizer(text)
-        words = [t.text for t in cleaned]
+        words = [self.misspellings.get(t.lower_, t.text) for t in cleaned]
         spaces = [bool(t.whitespace_) for t in cleaned]
         keep = self._keep(words)
         out_w = [w for w, k in zip(words, keep, strict=True) if k]

@@ -680,11 +680,13 @@ class Reader:
             said = self._say_text(clause, verb_at)
             asked_for = re.match(r"^(?:(?:the|a|an) [\w ]+?|him|her|them|someone|somebody|anyone|people|everyone) "
                                  r"for (.+)$", said, flags=re.IGNORECASE) if bwords[verb_at] == "ask" else None
+            whom = ""
             if asked_for:  # "ask the barista for a latte": asking for it, of whoever is there
+                whom = said[:asked_for.start(1) - len(" for ")]
                 said = f"for {asked_for.group(1)}"
             if bwords[verb_at] == "ask" and said.lower().startswith("for "):
                 said = f"Can I get {said[4:]} please?"  # "ask for a coffee", as the paper's robot does
-            return [Action("say", text=said, words=text, missing=None if said else "text")]
+            return [Action("say", text=said, words=text, mention=whom, missing=None if said else "text")]
         if kind == "wait":
             if times:
                 return [Action("wait", seconds=round(times[0], 4), until=until, words=text)]

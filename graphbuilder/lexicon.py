@@ -23,6 +23,7 @@ class Lexicon(BaseModel):
 
     fillers: frozenset[str]
     filler_phrases: tuple[str, ...]
+    misspellings: dict[str, str]
     start_only_fillers: frozenset[str]
     markers: tuple[str, ...]
     verbs: dict[ActionKind, frozenset[str]]
@@ -35,6 +36,8 @@ class Lexicon(BaseModel):
     see: frozenset[str]
     reach: frozenset[str]
     blocked: frozenset[str]
+    reader_words: frozenset[str]
+    manner: frozenset[str]
     end_phrases: tuple[str, ...]
 
     def verb_kind(self, word: str) -> ActionKind | None:

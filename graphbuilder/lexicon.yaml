@@ -31,6 +31,10 @@ filler_phrases:
   - i think
   - all right
   - now i want you to
+# Common slips of typing, read as the word meant (whole words only).
+misspellings: {teh: the, hte: the, u: you, ur: your, pls: please, plz: please, thx: thanks, fwd: forward,
+               frwd: forward, foward: forward, forwrd: forward, untill: until, rigth: right, rihgt: right,
+               lfet: left}
 # "right" is also a direction: it is only a filler at the very start ("right, go forward").
 start_only_fillers: [right, and, alright, so, okay, ok, now, listen, hey]
 
@@ -42,11 +46,13 @@ markers:
   - '\bx{3,}\b'
   # "what I'd like you to do first is (to) go …": the framing around an instruction, not part of it
   - "\\bwhat (?:i'd|i would|i|we'd|we) (?:really |actually )?(?:like|want|need)(?: you| for you)?(?: to do)?(?: first| next| now| then)? is (?:for you )?(?:to )?"
+  - "\\b(?:so )?(?:here's|here is|this is) (?:the|my|our) (?:plan|idea|task|deal)\\b(?: for you)?:?"
+  - "\\b(?:so )?(?:the|my) (?:plan|idea) is(?: that| to| for you to)?\\b"
   - "\\bthe (?:first|next|last) thing (?:i want|i'd like|i would like|i need)(?: you)?(?: to do)? is (?:to )?"
 
 # Action verbs (lemmas or surface forms) and what they are.
 verbs:
-  move: [go, move, drive, walk, roll, travel, proceed, continue, advance, head, come, creep, scoot, inch, keep, get, pull, step, run, back, reverse, return, navigate, approach, visit, tour]
+  move: [go, move, drive, walk, roll, travel, slide, shift, strafe, sidestep, proceed, continue, advance, head, come, creep, scoot, inch, keep, get, pull, step, run, back, reverse, return, navigate, approach, visit, tour]
   turn: [turn, rotate, spin, pivot, swivel, swing, veer, yaw]
   face: [face, point, orient]
   photo: [photograph, snap, capture, shoot]
@@ -126,6 +132,25 @@ units:
   minutes: [time, 60.0]
   min: [time, 60.0]
   mins: [time, 60.0]
+
+# Words the frames reader keys on beyond the lists above (idioms, counts, loops, sensing): a word here is
+# read, not ignored, so the coverage check does not report it.
+reader_words: [hang, hook, bang, chuck, long, twice, thrice, repeat, start, over, away, visible, bump, try, again,
+               finally, lastly, first, next, quarter, view, sight, show, shows, appear, appears, present, clear,
+               blocked, stuck, once, more, another, couple, number, landmark, landmarks, times, time, until, till,
+               each, every, far, farther, further, possible, able, go, keep, stop, make, instead, sorry, actually,
+               mean, wait, rather, scratch, correction, oops, nope, last, previous, beginning, top, loop, forever,
+               continuously, constantly, infinitely, anymore, longer, whole, full, complete, circle, half, quarter,
+               ninety, degrees, picture, face, facing, heading, direction, side, u-turn, uey, in, out, view, ahead,
+               meter, distance, spot, turn, around, everywhere, place, places, room, rooms, area, exactly, roughly,
+               about, approximately, around, nearly, almost, precisely, little, small, tiny, bit, big, large, lot,
+               few, several, many, some, one, slightly, tad, more, less, okay, fine, good, thank, thanks, object,
+               objects, item, items, thing, things, stuff]
+# How a person says to do something (speed, care): the robot keeps its own speed, so these are heard, not used.
+manner: [slowly, slow, quickly, quick, fast, carefully, careful, gently, gentle, rapidly, speedily, softly, loudly,
+         quietly, immediately, straight, directly, right, away, smoothly, steadily, safely, cautiously, politely,
+         nicely, clearly, now, soon, asap, already, still, simply, basically, really, very, super, totally,
+         kindly, literally, probably, maybe, perhaps, please]
 
 # Condition verbs.
 see: [see, spot, find, notice, detect, spy, view, recognize, recognise, sight, observe]

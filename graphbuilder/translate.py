@@ -18,7 +18,8 @@ from interpreter.printer import print_program
 from interpreter.signature import turtlebot
 from interpreter.statics import check
 
-from .assemble import Hole, assemble
+from .assemble import PRIORITY, Assembly, Hole, assemble
+from .coverage import Coverage, cover, respelled
 from .frames import read_doc
 from .pipeline import load_pipeline
 
@@ -37,6 +38,7 @@ class Translation(BaseModel):
     normalised: str = ""  # the words after normalisation, for debugging and the chat
     sources: dict[int, str] = {}  # vertex id -> the normalised words of the clause it came from
     gotos: dict[int, int | str | None] = {}  # goto vertex -> the step it was told to go to ("start", a number)
+    unread: tuple[str, ...] = ()  # the phrases no step, filler or vocabulary accounts for (graphbuilder.coverage)
 
     @property
     def questions(self) -> list[str]:
@@ -85,18 +87,52 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
                            assumptions=("that looks like a program, not an instruction: "
                                         "`igl check` and `igl run` take programs",)), {}
     doc = parse_utterance(cleaned, world, acts=acts)
+    cats = doc.cats
     reading = read_doc(doc, world)
+    coverage = cover(doc, reading)
+    assumptions: list[str] = []
+    slips = respelled(doc, set(coverage.unread_at))
+    if slips:  # "go foward": read again with the word it is one slip from, and say so
+        words = [slips.get(t.i, t.text) + t.whitespace_ for t in doc]
+        again = parse_utterance("".join(words), world)
+        reread = read_doc(again, world)
+        if reread.steps:
+            assumptions += [f"I read “{doc[i].text}” as “{word}”." for i, word in sorted(slips.items())]
+            doc, reading, coverage = again, reread, cover(again, reread)
     normalised = doc.text
+    unread = coverage.unread
     if not reading.steps:
-        return Translation(status="not_understood", program=None, partial=None, normalised=normalised), doc.cats
+        return Translation(status="not_understood", program=None, partial=None, normalised=normalised,
+                           unread=unread), cats
     built = assemble(reading, world, whole_task)
-    assumptions = list(built.assumptions)
+    holes = _unread_holes(built, coverage)
+    assumptions += list(built.assumptions)
+    asked = {h.parameter for h in holes}
+    assumptions += [f"I didn't understand “{phrase}”, so I left it out." for phrase in unread if phrase not in asked]
     for d in check(built.program, turtlebot()).diagnostics:
         assumptions.append(d.message)
-    if built.holes:
+    if holes:
         return Translation(status="needs_clarification", program=None, partial=built.program,
-                           holes=tuple(built.holes), assumptions=tuple(assumptions), normalised=normalised,
-                           sources=built.sources, gotos=built.gotos), doc.cats
+                           holes=tuple(holes), assumptions=tuple(assumptions), normalised=normalised,
+                           sources=built.sources, gotos=built.gotos, unread=unread), cats
     return Translation(status="complete", program=built.program, partial=built.program,
                        assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
-                       gotos=built.gotos), doc.cats
+                       gotos=built.gotos, unread=unread), cats
+
+
+def _unread_holes(built: Assembly, coverage: Coverage) -> list[Hole]:
+    """The builder's holes, and a question for each unread phrase with a noun or a verb in it, on the step
+    whose words hold it: "through the doorway" may change the step, so it is asked about, not dropped."""
+    holes = list(built.holes)
+    taken = {h.vertex for h in holes if h.kind == "unknown_verb"}  # that step is already "I can't …"
+    for phrase in coverage.places:
+        vertex = next((v for v, words in sorted(built.sources.items()) if f" {phrase} " in f" {words} "
+                       and v not in taken), None)
+        if vertex is None:
+            continue
+        clause = built.sources[vertex]
+        holes.append(Hole(vertex=vertex, kind="unread", expects="instruction", parameter=phrase,
+                          question=f"I don't know what “{phrase}” means in “{clause}”. Should I leave it out? "
+                                   "(yes, or say that step another way)"))
+        taken.add(vertex)
+    return sorted(holes, key=lambda h: (PRIORITY[h.kind], h.vertex))

@@ -1012,3 +1012,32 @@
 - {text: "bingo", act: "yes"}
 - {text: "yes, do that", act: "yes"}
 - {text: "yeah that's right", act: "yes"}
+# added in the coverage wave: kinds a retrain showed borderline (each a kind, several phrasings)
+- {text: "forget it", act: undo}
+- {text: "nah forget that one", act: undo}
+- {text: "scrap that last bit", act: undo}
+- {text: "never mind that last step", act: undo}
+- {text: "take that back", act: undo}
+- {text: "i'm done teaching now", act: finish}
+- {text: "ok i think we're finished here", act: finish}
+- {text: "that's me done", act: finish}
+- {text: "we're all done with the teaching", act: finish}
+- {text: "nothing more to teach, that's the lot", act: finish}
+- {text: "what are your abilities", act: help}
+- {text: "what skills have you got", act: help}
+- {text: "which actions do you know", act: help}
+- {text: "what sort of things can you do for me", act: help}
+- {text: "wow, did you hear that?", act: not_instruction}
+- {text: "whoa look at that mess", act: not_instruction}
+- {text: "huh, did you notice that noise", act: not_instruction}
+- {text: "i'm alex by the way", act: smalltalk}
+- {text: "my name's jo", act: smalltalk}
+- {text: "i'm the new intern here", act: smalltalk}
+- {text: "nice to meet you, i'm priya", act: smalltalk}
+- {text: "can you read the steps back", act: readback}
+- {text: "could you read that back for me?", act: readback}
+- {text: "read back what you've got", act: readback}
+- {text: "can you read me the task so far", act: readback}
+- {text: "my name is kim", act: smalltalk}
+- {text: "hi, my name is maria and i'll be teaching you today", act: smalltalk}
+- {text: "my name's dave, nice to meet you", act: smalltalk}

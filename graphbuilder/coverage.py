@@ -1,0 +1,175 @@
+"""Coverage: every content word of an utterance is used by a step, a filler, or reported as not understood.
+
+The frames reader takes what it recognises and ignores the rest, which is how
+"go to the kitchen by the back stairs" became `Navigate("kitchen")` with no word
+about the stairs. This module accounts for each word after the reading: a word
+is *used* when a step holds it (a landmark a step names, a quantity, the words
+of a Say or of a question, a word of the reader's vocabulary), *filler* when it
+carries no instruction (function words, politeness, fillers, manner), and
+*unread* otherwise. The unread words, grouped into the phrases they stand in
+("by the back stairs"), are said back, and a phrase that names a place no step
+uses becomes a question rather than a silent drop.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from dataclasses import dataclass
+from functools import cache
+
+from spacy.tokens import Doc, Token
+
+from .frames import CONDITION_MARKERS, SPARE, Action, Condition, Reading, Step
+from .lexicon import lexicon
+
+
+@dataclass(frozen=True)
+class Coverage:
+    """What became of each word: `unread` holds the phrases no step, filler or vocabulary accounts for."""
+
+    used: tuple[str, ...]
+    unread: tuple[str, ...]  # phrases, in the order said ("by crossing the bathroom door")
+    places: tuple[str, ...]  # unread phrases with a noun or a verb: these are asked about, not only reported
+    unread_at: frozenset[int] = frozenset()  # the unread words' token indices
+
+    @property
+    def complete(self) -> bool:
+        return not self.unread
+
+
+@cache
+def spelling_words() -> tuple[str, ...]:
+    """The words a misspelling is most likely to be of: the verbs, directions, units, numbers and markers."""
+    from .numbers import ONES, TENS
+
+    lex = lexicon()
+    words: set[str] = set(ONES) | set(TENS) | set(CONDITION_MARKERS) | lex.see | lex.reach | lex.photo_nouns
+    for group in (*lex.verbs.values(), *lex.directions.values()):
+        words |= group
+    words |= {u for u in lex.units if len(u) > 3} | {"picture", "degrees", "meters", "metres", "until", "seconds"}
+    return tuple(sorted(w for w in words if len(w) > 3 and w.isalpha()))
+
+
+def respelled(doc: Doc, unread: set[int]) -> dict[int, str]:
+    """Unread words that are one slip from a word of the vocabulary ("foward", "nintety", "unti"): index → word."""
+    import difflib
+
+    out: dict[int, str] = {}
+    vocabulary = spelling_words()
+    for token in doc:
+        word = token.lower_
+        if token.i not in unread or len(word) < 4 or not word.isalpha() or word in known_words():
+            continue
+        match = difflib.get_close_matches(word, [w for w in vocabulary if w[0] == word[0]], n=1, cutoff=0.8)
+        if match:
+            out[token.i] = match[0]
+    return out
+
+
+@cache
+def known_words() -> frozenset[str]:
+    """The reader's vocabulary: the lexicon's words and the words the frames reader keys on."""
+    lex = lexicon()
+    words: set[str] = set()
+    for group in lex.verbs.values():
+        words |= group
+    for group in lex.directions.values():
+        words |= group
+    words |= lex.photo_nouns | lex.photo_verbs | lex.unable | lex.see | lex.reach | lex.blocked | lex.fillers
+    words |= set(lex.compass) | set(lex.units) | set(CONDITION_MARKERS) | SPARE | lex.reader_words | lex.manner
+    for phrase in (*lex.end_phrases, *lex.filler_phrases):
+        words |= set(phrase.split())
+    return frozenset(words)
+
+
+def _mentions(steps: list[Step]) -> Iterator[Action | Condition]:
+    for step in steps:
+        yield from step.actions
+        if step.condition is not None:
+            yield step.condition
+        yield from _mentions(step.then)
+        yield from _mentions(step.orelse or [])
+    for step in steps:
+        for action in step.actions:
+            if action.until is not None:
+                yield action.until
+
+
+def _step_words(reading: Reading) -> tuple[set[str], set[str]]:
+    """The landmark mentions and the free words (Say's text, a question) the steps hold."""
+    mentions: set[str] = set()
+    free: set[str] = set()
+    for item in _mentions(reading.steps):
+        if item.mention:
+            mentions.add(item.mention.lower())
+        if item.landmark:
+            mentions.add(item.landmark.lower())
+        if item.text:
+            free |= set(re.findall(r"[\w']+", item.text.lower()))
+    for name, _ in reading.unknown_landmarks:
+        mentions.add(name.lower())
+    for verb in reading.unknown_verbs:
+        free |= set(verb.lower().split())
+    return mentions, free
+
+
+def _is_content(token: Token) -> bool:
+    return token.is_alpha and len(token.text) > 1 and not token.is_stop and \
+        token.pos_ in ("NOUN", "PROPN", "VERB", "ADJ", "ADV")
+
+
+def cover(doc: Doc, reading: Reading) -> Coverage:
+    """Account for every content word of `doc` against what `reading` made of it."""
+    known = known_words()
+    mentions, free = _step_words(reading)
+    status: dict[int, str] = {}  # token index -> "used" | "unread"
+    for span in doc.spans.get("quantities", ()):
+        for k in range(span.start, span.end):
+            status[k] = "used"
+    for span in doc.spans.get("landmarks", ()):
+        said = span.text.lower()
+        used = said in mentions or (span._.landmark or "").lower() in mentions or \
+            any(said in m or m in said for m in mentions if m)
+        for k in range(span.start, span.end):
+            token = doc[k]
+            if used or not _is_content(token) or token.lower_ in known or token.lower_ in free:
+                status[k] = "used"
+            else:
+                status[k] = "unread_place"
+    for token in doc:
+        if token.i in status:
+            continue
+        word, lemma = token.lower_, token.lemma_.lower()
+        if not _is_content(token) or word in known or lemma in known or word in free or token._.number is not None:
+            status[token.i] = "used"
+        else:
+            status[token.i] = "unread"
+    return _phrases(doc, status)
+
+
+def _phrases(doc: Doc, status: dict[int, str]) -> Coverage:
+    """Group unread words into the phrase each stands in: from the preposition that leads it to its noun."""
+    unread: list[str] = []
+    places: list[str] = []
+    used = tuple(t.text for t in doc if status.get(t.i) == "used" and _is_content(t))
+    i = 0
+    while i < len(doc):
+        if not status.get(i, "").startswith("unread"):
+            i += 1
+            continue
+        start, end = i, i + 1
+        while end < len(doc) and (status.get(end, "").startswith("unread") or
+                                  (not doc[end].is_punct and not _is_content(doc[end]) and
+                                   end + 1 < len(doc) and status.get(end + 1, "").startswith("unread"))):
+            end += 1
+        while start > 0 and not doc[start - 1].is_punct and doc[start - 1].is_stop and \
+                doc[start - 1].lower_ not in ("and", "then", "or", "but") and start > i - 3:
+            start -= 1  # the words that lead it: "by crossing", "in the"
+        phrase = " ".join(t.lower_ for t in doc[start:end]).strip(" ,.")
+        unread.append(phrase)
+        if any(status.get(k) == "unread_place" or doc[k].pos_ in ("NOUN", "PROPN", "VERB") for k in range(i, end)):
+            places.append(phrase)  # a thing, a place or a doing: it may change the step, so it is asked about
+        i = end
+    at = frozenset(k for k, v in status.items() if v.startswith("unread"))
+    return Coverage(used=used, unread=tuple(unread), places=tuple(places), unread_at=at)
