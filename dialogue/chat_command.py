@@ -58,9 +58,13 @@ def _journal_dir() -> Path:
 def list_sessions(args: argparse.Namespace) -> int:
     folder = _journal_dir()
     journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime) if folder.exists() else []
-    tasks = sorted((home() / "tasks").glob("*.ig")) if (home() / "tasks").exists() else []
+    from .task_files import read_library
+
+    tasks, problems = read_library(home() / "tasks")
     if tasks:
-        print("Saved tasks: " + ", ".join(t.stem.replace("_", " ") for t in tasks))
+        print("Saved tasks: " + ", ".join(sorted(t.name for t in tasks)))
+    for problem in problems:
+        print(f"(task library: {problem})")
     if not journals:
         print("No sessions yet. Start one with: igl chat")
         return 0

@@ -8,8 +8,8 @@ A replayed journal (`--resume`) reads the turns again but never writes the libra
 
 from __future__ import annotations
 
-import json
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 from interpreter.ast import End, Program
@@ -18,6 +18,17 @@ from interpreter.syntax import parse
 
 from . import wording
 from .task import Task, Taught, fragment_of, inline_fragment
+from .task_files import (
+    MAX_NAME,
+    SavedTask,
+    file_for,
+    name_problem,
+    read_library,
+    read_task,
+    remove_or_restore,
+    tidy_name,
+    write_task,
+)
 from .teaching import Pending, Reply, Teaching, _count_steps, _end, _has_verb, _read, _reads_as_steps
 from .understand import (
     clean_name,
@@ -39,73 +50,81 @@ def _content_words(text: str) -> str:
     return words  # "go to the kitchen and then do …": the words of their own, without what joins them
 
 
+def parse_or_none(text: str) -> Program | None:
+    try:
+        return parse(text)
+    except Exception:  # a task file someone broke by hand is not a task: it is skipped, never trusted
+        return None
+
+
+def _restorer(path: Path, old: SavedTask | None) -> Callable[[], None]:
+    """How an undo puts the library back as it was before this save."""
+    return lambda: remove_or_restore(path, old.text if old else None, old.name if old else "")
+
+
 class Library(Teaching):
     """Saved tasks: saving closes the task and starts a new one; a saved name is found inside any instruction."""
 
     def saved_tasks(self) -> dict[str, str]:
-        if not self.library.exists():
-            return {}
-        return {self._name_of(p): p.read_text(encoding="utf-8") for p in sorted(self.library.glob("*.ig"))}
+        tasks, _problems = read_library(self.library)
+        return {t.name: t.text for t in tasks}
 
     # -- saved tasks --------------------------------------------------------------------------------
-    def _task_file(self, name: str) -> Path:
-        slug = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "task"
-        return self.library / f"{slug}.ig"
+    def _saved_names(self) -> dict[str, SavedTask]:
+        tasks, _problems = read_library(self.library)
+        return {t.name.lower(): t for t in tasks}
 
-    def _name_of(self, path: Path) -> str:
-        meta = path.with_suffix(".json")
-        if meta.exists():
-            try:
-                return str(json.loads(meta.read_text(encoding="utf-8"))["name"])
-            except (ValueError, KeyError):
-                pass
-        return path.stem.replace("_", " ")
-
-    def _saved_names(self) -> dict[str, Path]:
-        if not self.library.exists():
-            return {}
-        return {self._name_of(p).lower(): p for p in self.library.glob("*.ig")}
-
-    def _mentioned_task(self, bare: str, saved: dict[str, Path]) -> str | None:
+    def _mentioned_task(self, bare: str, saved: dict[str, SavedTask]) -> str | None:
         for name in sorted(saved, key=len, reverse=True):
-            if re.search(r"(?:^|\b)(?:the )?" + re.escape(name) + r"(?:\b|$)", bare):
+            if re.search(r"\w", name) and re.search(r"(?:^|\b)(?:the )?" + re.escape(name) + r"(?:\b|$)", bare):
                 return name
         return None
 
     def _save(self, name: str) -> Reply:
-        name = clean_name(name)
+        name = tidy_name(clean_name(name))
         if not name:  # "save it": the next words are its name
             self.pending = Pending("What should I call it?", [], on_text=self._save)
             return Reply("What should I call it?")
+        problem = name_problem(name)
+        if problem is not None:
+            self.pending = Pending("What should I call it?", [], on_text=self._save)
+            return Reply(f"I can't call it {name[:MAX_NAME]!r}: {problem}. What should I call it?")
         if self.task.empty:
             return Reply("There is nothing to save yet.")
         hole = self.task.first_hole()
         if hole is not None:
             return Reply(f"I can't save it yet: {hole.question}")
         program = self.task.program_text()
-        path = self._task_file(name)
+        path = file_for(self.library, name)
         steps = _count_steps(self.task.size)
+        old = read_task(path) if path.is_file() else None
+        replaced = ""
+        if old is not None:
+            mine = self.written.get(path)
+            old_program = parse_or_none(old.text)
+            old_steps = _count_steps(sum(not isinstance(v.content, End) for v in old_program.vertices)) \
+                if old_program is not None else "a task I cannot read"
+            if mine is not None and mine != old.text:
+                replaced = f" It replaces {old.name!r} ({old_steps}), which another session had changed since I " \
+                           "saved it; say \"undo\" to bring that version back."
+            else:
+                replaced = f" It replaces the task {old.name!r} you had ({old_steps}); say \"undo\" to bring it back."
         if not self.replaying:
-            self.library.mkdir(parents=True, exist_ok=True)
-            path.write_text(program, encoding="utf-8")
-            path.with_suffix(".json").write_text(json.dumps({"name": name}), encoding="utf-8")
+            write_task(path, name, program)
+            self.written[path] = program
         note = ""
         ordinary = _read(name, self.world)
         if ordinary.partial is not None and ordinary.status != "not_understood":
             note = f" Note: {name!r} is also something I understand on its own; in a task it will now mean yours."
-        self._push(f"saved {name!r} and started a new task")
+        restore = None if self.replaying else _restorer(path, old)
+        self._push(f"saved {name!r} and started a new task", restore=restore)
         self.task = Task()
-        return Reply(f"Saved {name!r} ({steps}, {path}) and started a new task.{note} "
+        return Reply(f"Saved {name!r} ({steps}, {path}) and started a new task.{replaced}{note} "
                      f"Use it by name, for example: \"then do {name}\". What should I do first?")
 
     def _load(self, name: str) -> Program | None:
-        path = self._saved_names().get(name.lower())
-        if path is None:
-            return None
-        try:
-            return parse(path.read_text(encoding="utf-8"))
-        except Exception:
-            return None
+        saved = self._saved_names().get(name.lower())
+        return parse_or_none(saved.text) if saved is not None else None
 
     def _use(self, name: str, text: str) -> Reply:
         if not name:

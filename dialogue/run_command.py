@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import shutil
@@ -86,8 +87,13 @@ def run(args: argparse.Namespace) -> int:
     options = RunOptions(budget=Budget(max_steps=args.max_steps, max_sim_time=args.max_time), run_dir=run_dir,
                          rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=speak,
                          tells=_tells(args.tell))
-    report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
-                         source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
+    try:
+        report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
+                             source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            run_dir.rmdir()  # nothing ran, so the folder it claimed stays empty: take it back
+        raise
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
     else:

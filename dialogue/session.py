@@ -72,6 +72,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
     history: list[_Change] = field(default_factory=list)
     pending: Pending | None = None
     turns: int = 0
+    written: dict[Path, str] = field(default_factory=dict)  # task files as this session last wrote them
 
     # -- the task, for the chat, the corpus and runs ------------------------------------------
     def final_program_text(self) -> str | None:
@@ -393,6 +394,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             return self._remind("There is nothing to undo.")
         change = self.history.pop()
         self.task = change.before
+        if change.restore is not None:
+            change.restore()
         self.pending = None
         return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}."))  # as it was said back
 

@@ -22,6 +22,7 @@ from interpreter.outline import Outline, outline
 from . import wording
 from .references import read_reference, resolve, words_of
 from .task import Open, Task, Taught
+from .task_files import SavedTask
 from .understand import (
     Edit,
     Reading,
@@ -60,6 +61,7 @@ class Pending:
 class _Change:
     before: Task
     said: str  # how it was said back, for "Undone: …"
+    restore: Callable[[], None] | None = None  # what else an undo puts back (the library, after a save)
 
 
 StopHandler = Callable[[int, str], "tuple[str, int] | None"]
@@ -213,6 +215,7 @@ class Teaching:
     library: Path
     runner: Runner | None
     replaying: bool
+    written: dict[Path, str]
     task: Task
     history: list[_Change]
     pending: Pending | None
@@ -252,10 +255,10 @@ class Teaching:
     def _replace_vertex(self, vertex: int, words: str, translation: Translation, verb: str) -> Reply:
         raise NotImplementedError
 
-    def _saved_names(self) -> dict[str, Path]:
+    def _saved_names(self) -> dict[str, SavedTask]:
         raise NotImplementedError
 
-    def _mentioned_task(self, bare: str, saved: dict[str, Path]) -> str | None:
+    def _mentioned_task(self, bare: str, saved: dict[str, SavedTask]) -> str | None:
         raise NotImplementedError
 
     def _save(self, name: str) -> Reply:
@@ -284,8 +287,8 @@ class Teaching:
 
     # -- saying back ----------------------------------------------------------------------------------
     # -- changes and how they are said back --------------------------------------------------
-    def _push(self, said: str) -> None:
-        self.history.append(_Change(self.task.copy(), said))
+    def _push(self, said: str, restore: Callable[[], None] | None = None) -> None:
+        self.history.append(_Change(self.task.copy(), said, restore))
 
     def _commit(self, said: str, before: Task) -> None:
         self.history.append(_Change(before, said))

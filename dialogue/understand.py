@@ -314,6 +314,8 @@ def clean_name(name: str) -> str:
     name = name.strip(" .!?\"'“”‘’")
     name = re.sub(r"^(?:the task |task |the routine |routine )", "", name)
     name = TRAILING.sub("", name).strip(" .!?\"'“”‘’,")
+    if name.lower() in ("task", "the task", "routine", "it", "this", "that", "this task", "this one"):
+        return ""  # "call this task ..": the name is still to come
     return name.removeprefix("the ") if len(name.split()) > 1 else name
 
 

@@ -8,6 +8,7 @@ simulated and wall time, how far it drove, what it said, what it photographed.
 from __future__ import annotations
 
 import math
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -86,9 +87,25 @@ def world_check(program: Program, world: World, source_map: SourceMap | None = N
     return result.diagnostics + landmark_diagnostics(program, signature, world, source_map)
 
 
-def default_run_dir(name: str) -> Path:
+def default_run_dir(name: str, root: Path | None = None) -> Path:
+    """A new folder of its own for one run, made now: two runs in the same second (two `igl run` at once,
+    several "go" in one scripted chat) never share a recording or a photo.
+
+    The folder is claimed with an exclusive `mkdir`, so processes racing for the same name each get
+    another (`…-2`, `…-3`); the path is absolute, so what the log says can be opened from anywhere.
+    """
+    base = (root or Path("runs")).absolute()
+    base.mkdir(parents=True, exist_ok=True)
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
-    return Path("runs") / f"{stamp}-{name}"
+    safe = re.sub(r"[^\w.-]+", "_", name).strip("._") or "run"
+    for n in range(1, 10_000):
+        folder = base / (f"{stamp}-{safe}" if n == 1 else f"{stamp}-{safe}-{n}")
+        try:
+            folder.mkdir()
+        except FileExistsError:
+            continue
+        return folder
+    raise OSError(f"cannot make a run folder under {base}: 10,000 runs this second")
 
 
 def run_program(program: Program, world: World, options: RunOptions | None = None, *,

@@ -1,0 +1,116 @@
+"""The task library on disk: a saved task is one `.ig` file that holds its name, written atomically.
+
+A name maps to a file name that is safe on every file system and never shared by two names:
+"patrol" is `patrol.ig`, while "café", "日本語" and "咖啡" (whose letters a plain slug would lose)
+get a short digest of the name as written (`cafe-3f2a9c1d.ig`, `task-8b1e…`).  The name itself is
+the file's first line, a comment the language ignores (`# task: café`), so the task and its name
+cannot drift apart the way a `.ig` and a side file can, and the file still runs on its own.
+Writes go to a temporary file in the same folder and are renamed over the old one, so a reader
+sees the old task or the new one, never half of either.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import os
+import re
+import tempfile
+import unicodedata
+from dataclasses import dataclass
+from pathlib import Path
+
+HEADER = "# task: "
+MAX_NAME = 60  # a name is something to say; a longer one is a paste
+
+
+@dataclass(frozen=True)
+class SavedTask:
+    name: str
+    path: Path
+    text: str  # the program, without its name line
+
+
+def name_problem(name: str) -> str | None:
+    """Why `name` cannot name a task, or None."""
+    if not re.search(r"\w", name):
+        return "a task's name needs a letter or a digit"
+    if len(name) > MAX_NAME:
+        return f"that name is {len(name)} characters; keep it under {MAX_NAME}"
+    return None
+
+
+def tidy_name(name: str) -> str:
+    """The name as it will be kept: one line, single spaces, no control characters."""
+    return " ".join("".join(ch if ch.isprintable() else " " for ch in name).split())
+
+
+def file_for(library: Path, name: str) -> Path:
+    folded = unicodedata.normalize("NFKD", name).encode("ascii", "ignore").decode().lower()
+    slug = re.sub(r"[^a-z0-9]+", "_", folded).strip("_")
+    if slug.replace("_", " ") != " ".join(name.lower().split()):  # letters lost: the digest keeps names apart
+        slug = f"{slug or 'task'}-{hashlib.sha256(name.casefold().encode()).hexdigest()[:8]}"
+    return library / f"{slug}.ig"
+
+
+def write_task(path: Path, name: str, program: str) -> None:
+    """Write the task atomically: to a temporary file beside it, then renamed over it."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, scratch = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}-", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(f"{HEADER}{name}\n{program}")
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(scratch, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(scratch)
+        raise
+    with contextlib.suppress(OSError):
+        path.with_suffix(".json").unlink()  # an older library's side file: the name now lives in the task
+
+
+def read_task(path: Path) -> SavedTask | None:
+    """The task in `path`, or None when it is not a readable text file."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    name = path.stem.replace("_", " ")
+    first, _, rest = text.partition("\n")
+    if first.startswith(HEADER):
+        return SavedTask(first[len(HEADER):].strip(), path, rest)
+    side = path.with_suffix(".json")  # a task saved before names moved into the file
+    with contextlib.suppress(OSError, ValueError, KeyError, TypeError, UnicodeDecodeError):
+        name = str(json.loads(side.read_text(encoding="utf-8"))["name"])
+    return SavedTask(name, path, text)
+
+
+def read_library(library: Path) -> tuple[list[SavedTask], list[str]]:
+    """Every task that can be read, and a line for each file that cannot (the rest are not lost for it)."""
+    if not library.is_dir():
+        return [], []
+    tasks: list[SavedTask] = []
+    problems: list[str] = []
+    for path in sorted(library.glob("*.ig")):
+        if not path.is_file():
+            problems.append(f"{path}: not a file, skipped")
+            continue
+        task = read_task(path)
+        if task is None:
+            problems.append(f"{path}: not readable UTF-8 text, skipped")
+            continue
+        if name_problem(task.name) is None:
+            tasks.append(task)
+    return tasks, problems
+
+
+def remove_or_restore(path: Path, text: str | None, name: str) -> None:
+    """Put the library back as it was before a save: the old task's text, or no file at all."""
+    if text is None:
+        with contextlib.suppress(OSError):
+            path.unlink()
+    else:
+        write_task(path, name, text)
