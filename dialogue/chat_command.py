@@ -10,6 +10,7 @@ comments skipped), which is how tests and corpora talk to it.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import re
@@ -19,6 +20,10 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from rich.markup import escape
+
+from interpreter.syntax import visible
 
 EXAMPLE = ("igl chat                      # the office world\n"
            "  igl chat --script lesson.txt --json\n"
@@ -69,10 +74,11 @@ def list_sessions(args: argparse.Namespace) -> int:
         print("No sessions yet. Start one with: igl chat")
         return 0
     for path in journals:
-        turns = [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
-        users = [t["user"] for t in turns if "user" in t]
+        entries, problems = read_journal(path)
+        users = [e["user"] for e in entries if "user" in e]
         first = users[0] if users else ""
-        print(f"{path.stem}  {len(users):3} turns  {first[:60]!r}")
+        note = f"  ({len(problems)} unreadable line(s) skipped)" if problems else ""
+        print(f"{path.stem}  {len(users):3} turns  {first[:60]!r}{note}")
     return 0
 
 
@@ -117,7 +123,13 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
     interjections: list[tuple[float, str]] = []  # "@12 stop, turn right instead": for the next run
 
     def runner(program_text: str, on_stop: Any) -> dict[str, Any]:
-        report = _run_program(program_text, world, spawn, console, lines, list(interjections), on_stop)
+        def changed(vertex: int, words: str) -> Any:
+            result = on_stop(vertex, words)
+            if result is not None:  # the task changed during the run: journalled, so a resume changes it too
+                _journal(journal, {"change": {"vertex": vertex, "words": words}})
+            return result
+
+        report = _run_program(program_text, world, spawn, console, lines, list(interjections), changed)
         interjections.clear()
         talk.runs.append(report)
         return report
@@ -142,19 +154,13 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 interjections.append((float(timed.group(1)), timed.group(2)))
                 talk.transcript.append({"user": said, "reply": f"(I'll hear that {timed.group(1)} s into the run.)"})
                 continue
-            if journal is not None:
-                journal.write(json.dumps({"user": said}) + "\n")  # before the reply: a kill loses nothing
-                journal.flush()
-                os.fsync(journal.fileno())
+            _journal(journal, {"user": said})  # before the reply: a kill loses nothing
             try:
                 text = talk.session.turn(said).text
             except Exception as err:  # an internal error is logged and the session goes on
-                if journal is not None:
-                    journal.write(json.dumps({"error": f"{type(err).__name__}: {err}"}) + "\n")
+                _journal(journal, {"error": f"{type(err).__name__}: {err}"})
                 text = "Sorry, something went wrong on my side; I have noted it. Please go on."
-            if journal is not None:
-                journal.write(json.dumps({"reply": text}) + "\n")
-                journal.flush()
+            _journal(journal, {"reply": text})
             talk.transcript.append({"user": said, "reply": text})
             talk.transcript += [{"user": a, "reply": "(the answer to my question during the run)"}
                                 for a in consumed[1:]]
@@ -167,6 +173,15 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
         if journal is not None:
             journal.close()
     return talk
+
+
+def _journal(journal: Any, entry: dict[str, Any]) -> None:
+    """One line of the journal, on disk before anything is said about it."""
+    if journal is None:
+        return
+    journal.write(json.dumps(entry, ensure_ascii=False) + "\n")
+    journal.flush()
+    os.fsync(journal.fileno())
 
 
 def run(args: argparse.Namespace) -> int:
@@ -183,18 +198,22 @@ def run(args: argparse.Namespace) -> int:
     folder.mkdir(parents=True, exist_ok=True)
     lines = _lines(args)
     talk = Conversation(Session(world, home() / "tasks"))
-    journal_path = _resume(args.resume, folder, talk.session, talk.transcript, console) if args.resume else \
-        folder / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.jsonl"
-    if not args.resume:
-        console.print(f"[bold]Teach me a task in the {world.name} world.[/] Say what to do; say \"that's all\" "
-                      "when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
-    view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
+    if args.resume:
+        journal_path = _journal_to_resume(args.resume, folder)
+        view = TeachingView(_fresh_recording(journal_path), spawn=args.spawn)
+        _resume(journal_path, talk.session, talk.transcript, console, view)
+    else:
+        journal_path = folder / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.jsonl"
+        console.print(f"[bold]Teach me a task in the {escape(world.name)} world.[/] Say what to do; say "
+                      "\"that's all\" when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
+        view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
     try:
         converse(world, home() / "tasks", lines, console, spawn=args.spawn, journal_path=journal_path, view=view,
                  show=not args.json or args.script is None, conversation=talk)
     finally:
         view.close()
-    console.print(f"(session saved: {journal_path.stem}; continue it with igl chat --resume {journal_path.stem})")
+    stem = escape(journal_path.stem)
+    console.print(f"(session saved: {stem}; continue it with igl chat --resume {stem})")
     if args.json:
         print(json.dumps({"transcript": talk.transcript, "program": talk.session.final_program_text(),
                           "tasks": talk.session.saved_tasks(), "runs": talk.runs}, indent=2, ensure_ascii=False))
@@ -230,35 +249,105 @@ def _show(console: Any, text: str) -> None:
         table.add_column("what I do")
         for line in lines:
             number, _, rest = line.partition(". ")
-            table.add_row(number, rest)
+            table.add_row(Text(number), Text(visible(rest)))
         console.print(table)
         return
-    console.print(f"[cyan]robot>[/] {text}")
+    console.print(Text("robot> ", style="cyan") + Text(visible(text)))
 
 
-def _resume(which: str, folder: Path, session: Any, transcript: list[dict[str, str]], console: Any) -> Path:
-    journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime)
+SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,80}$")
+
+
+def read_journal(path: Path) -> tuple[list[dict[str, Any]], list[str]]:
+    """The journal's entries that can be read, and a note for each line that cannot.
+
+    A journal is appended to by a process that may be killed at any byte, and it is a file a
+    person may edit: a torn last line, binary garbage, a NUL line or `{"user": 5}` is skipped
+    and named, and the rest of the session is kept.
+    """
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        return [], [f"cannot read {path}: {err.strerror or err}"]
+    entries: list[dict[str, Any]] = []
+    problems: list[str] = []
+    for number, raw in enumerate(data.split(b"\n"), 1):
+        if not raw.strip():
+            continue
+        try:
+            entry = json.loads(raw.decode("utf-8"))
+        except (UnicodeDecodeError, ValueError):
+            problems.append(f"line {number}: not a journal entry")
+            continue
+        if not isinstance(entry, dict) or not _well_formed(entry):
+            problems.append(f"line {number}: not a journal entry")
+            continue
+        entries.append(entry)
+    return entries, problems
+
+
+def _well_formed(entry: dict[str, Any]) -> bool:
+    if "user" in entry:
+        return isinstance(entry["user"], str)
+    if "change" in entry:
+        change = entry["change"]
+        return isinstance(change, dict) and isinstance(change.get("vertex"), int) and \
+            isinstance(change.get("words"), str)
+    return True  # replies and errors: read, not replayed
+
+
+def _journal_to_resume(which: str, folder: Path) -> Path:
+    """The journal `--resume` names: the newest, or one by its id (an id, never a path)."""
     if which == "last":
+        journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime)
         if not journals:
             raise SystemExit("igl chat: there is no session to resume yet")
-        path = journals[-1]
-    else:
-        path = folder / f"{which}.jsonl"
+        return journals[-1]
+    if not SESSION_ID.match(which):
+        raise SystemExit(f"igl chat: {which!r} is not a session id (ids are letters, digits, - and _; "
+                         "see: igl sessions)")
+    path = folder / f"{which}.jsonl"
+    if not path.is_file():
+        raise SystemExit(f"igl chat: there is no session {which!r} (see: igl sessions)")
+    return path
+
+
+def _fresh_recording(journal: Path) -> Path:
+    """A resumed session's teaching recording: a new file, so the one the earlier run wrote stays whole."""
+    for n in range(2, 10_000):
+        path = journal.with_name(f"{journal.stem}.{n}.rrd")
         if not path.exists():
-            raise SystemExit(f"igl chat: there is no session {which!r} (see: igl sessions)")
+            return path
+    return journal.with_name(f"{journal.stem}.{time.time_ns()}.rrd")
+
+
+def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console: Any, view: Any = None) -> None:
+    """Replay the journal's turns to the same task, history and undo stack (without the simulator)."""
+    entries, problems = read_journal(path)
     runner, session.runner = session.runner, None  # replaying does not run the simulator again
     session.replaying = True  # nor write the task library: what was saved then is not written over now
-    for line in path.read_text(encoding="utf-8").splitlines():
-        if not line.strip():
-            continue
-        entry = json.loads(line)
-        if "user" in entry:
-            reply = session.turn(entry["user"])
-            transcript.append({"user": entry["user"], "reply": reply.text})
-    session.runner = runner
-    session.replaying = False
-    console.print(f"Resumed {path.stem}: {len(transcript)} turns. " + session.where_we_are())
-    return path
+    failed = 0
+    try:
+        for entry in entries:
+            if "user" in entry:
+                try:
+                    reply = session.turn(entry["user"]).text
+                except Exception:  # a turn that failed then fails again: skipped, the rest replayed
+                    failed += 1
+                    continue
+                transcript.append({"user": entry["user"], "reply": reply})
+                if view is not None:
+                    now = session.translation()
+                    view.show(now.partial if now is not None else None, entry["user"], reply)
+            elif "change" in entry:  # a step changed during a run ("stop, turn right instead")
+                with contextlib.suppress(Exception):
+                    session.replace_running_step(entry["change"]["vertex"], entry["change"]["words"])
+    finally:
+        session.runner = runner
+        session.replaying = False
+    skipped = f" Skipped {len(problems)} unreadable journal line(s): {'; '.join(problems[:3])}." if problems else ""
+    lost = f" {failed} turn(s) failed again and were skipped." if failed else ""
+    console.print(escape(f"Resumed {path.stem}: {len(transcript)} turns.{skipped}{lost} " + session.where_we_are()))
 
 
 def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines: Iterator[str],
@@ -280,15 +369,15 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
 
     def progress(event: Event) -> None:
         if isinstance(event, VertexEntered) and event.content.kind not in ("end", "goto", "if"):
-            console.print(f"  [green]step {event.vertex}:[/] {content_label(event.content).lower()}")
+            console.print(f"  [green]step {event.vertex}:[/] {escape(content_label(event.content).lower())}")
         elif isinstance(event, ActionStarted) and event.action.name == "Say":
-            console.print(f"  [green]step {event.vertex}:[/] I said: {event.action.args[0]}")
+            console.print(f"  [green]step {event.vertex}:[/] I said: {escape(visible(str(event.action.args[0])))}")
         elif isinstance(event, ConditionChanged) and event.value:
-            console.print(f"  [green]step {event.vertex}:[/] {condition_label(event.condition)}: yes")
+            console.print(f"  [green]step {event.vertex}:[/] {escape(condition_label(event.condition))}: yes")
 
     def oracle(condition: Call, vertex: int) -> bool | None:
         question = str(condition.args[0]) if condition.args else condition.name
-        console.print(f"[cyan]robot>[/] {question[0].upper() + question[1:]} (yes/no)")
+        console.print(f"[cyan]robot>[/] {escape(visible(question[:1].upper() + question[1:]))} (yes/no)")
         answer = next(lines, "no")
         return answer.strip().lower().startswith(("y", "sure", "ok", "it is", "correct"))
 
@@ -350,7 +439,7 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             program_text, start = changed
             program = parse(program_text)
             now = re.sub(r"^\W*stop\W*|\s*\binstead\b\W*$", "", words, flags=re.IGNORECASE)
-            console.print(f"[cyan]robot>[/] Stopped at step {result.vertex}; step {start} is now {now!r}. "
+            console.print(f"[cyan]robot>[/] Stopped at step {result.vertex}; step {start} is now {escape(repr(now))}. "
                           "Going on from there.")
     finally:
         robot.close()

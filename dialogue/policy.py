@@ -100,6 +100,14 @@ def _said_inside(name: str, translation: Translation) -> bool:
                                  name in str(v.content.action.args[0]).lower() for v in p.vertices)
 
 
+def _only_goto(translation: Translation) -> bool:
+    """ "start again" read as an instruction: nothing but a jump back to the start."""
+    from interpreter.ast import Do, DoUntil, If
+
+    program = translation.partial
+    return program is not None and not any(isinstance(v.content, Do | DoUntil | If) for v in program.vertices)
+
+
 def _leads_with_unable(translation: Translation, bare: str) -> bool:
     """ "now dance", "fly to the office": a verb the robot can't do (one the lexicon knows), said as an instruction."""
     from graphbuilder.lexicon import lexicon
@@ -182,9 +190,10 @@ class Policy(Teaching):
         if top in ("delete", "replace", "insert", "move") and steps and not shape:
             return Reading("instruction", score, scores)  # an edit's act with no edit's shape, and it reads as steps
         if top in ("readback", "show") and re.search(r"\b(?:code|program|source|igl|syntax|raw)\b", lower) and \
-                not steps:
+                not clean:
             return Reading("show", score, scores)
-        if RESTART.search(lower) and not clean:
+        dropped = bool(re.search(r"\b(?:forget|scrap|ditch|bin|never ?mind)\b", lower))
+        if RESTART.search(lower) and (not clean or (dropped and _only_goto(translation))):
             return Reading("restart", max(score, 0.8), scores)
         if FINISH.search(lower) and (not clean or _only_stop(translation)) and top not in ("run",):
             return Reading("finish", max(score, 0.8), scores)

@@ -48,15 +48,21 @@ class Normaliser:
         lex = lexicon()
         self.tokenizer = nlp.tokenizer
         self.markers = re.compile("|".join(lex.markers), re.IGNORECASE)
-        self.phrases = sorted((p.split() for p in lex.filler_phrases), key=len, reverse=True)
+        # each phrase as written and as the tokenizer splits it ("i'd like you to" is i / 'd / like / you / to)
+        forms = {tuple(p.split()) for p in lex.filler_phrases} | \
+            {tuple(t.lower_ for t in nlp.tokenizer(p)) for p in lex.filler_phrases}
+        self.phrases = sorted((list(f) for f in forms), key=len, reverse=True)
         self.fillers = lex.fillers
         self.start_only = lex.start_only_fillers
         self.misspellings = lex.misspellings
+        self.rewrites = [(re.compile(p, re.IGNORECASE), r) for p, r in lex.rewrites.items()]
 
     def __call__(self, doc: Doc) -> Doc:
         original = doc.text
         text = self.markers.sub(" ", original)
         text = text.replace("’", "'").replace("“", '"').replace("”", '"')
+        for pattern, replacement in self.rewrites:
+            text = pattern.sub(replacement, text)
         text = re.sub(r"\s+", " ", text).strip()
         cleaned = self.tokenizer(text)
         words = [self.misspellings.get(t.lower_, t.text) for t in cleaned]
@@ -85,6 +91,9 @@ class Normaliser:
                 i += 1
                 continue
             phrase = next((p for p in self.phrases if lower[i:i + len(p)] == p), None)
+            if phrase is not None and phrase[0] == "you" and i > 0 and \
+                    lower[i - 1] not in (",", ".", "!", "?", ";", "and", "then", "so", "now", "okay", "ok"):
+                phrase = None  # "you can go" opens a request; in "if you can see the crate" it is the condition
             if phrase is not None:
                 for k in range(i, i + len(phrase)):
                     keep[k] = False
@@ -99,8 +108,11 @@ class Normaliser:
             if w == "right":
                 # a direction, except as an opener: "right, go forward" (but "no, right, and …" corrects)
                 opener = i == 0 or lower[i - 1] in (".", "!", "?", ";") or not any(keep[:i])
+                after = lower[i + 2] if i + 2 < len(lower) else ""
                 if at_start and opener and (nxt in (",", ".") or lexicon().verb_kind(nxt) is not None):
                     keep[i] = False
+                elif at_start and opener and nxt in ("then", "so", "okay", "ok") and after == ",":
+                    keep[i] = keep[i + 1] = False  # "right then, …": British for "well", not a turn
             elif w in self.fillers or (at_start and w in self.start_only):
                 keep[i] = False
             elif w.endswith("-") and len(w) > 1 and i + 1 < len(lower) and lower[i + 1].startswith(w[:-1]):
@@ -491,6 +503,19 @@ class Landmarks:
         return doc
 
 
+_ADVERBS = {"then", "now", "there", "here", "again", "away", "too", "also", "just", "very", "still", "not", "only",
+            "once", "twice", "please", "instead", "first", "next", "soon", "later", "quick", "fast", "slow", "more",
+            "less", "further", "farther", "home", "right", "left", "ever", "never", "maybe", "anyway"}
+
+
+def _misread_noun(doc: Doc, j: int) -> bool:
+    """A noun the small model tagged as an adverb because it never saw it ("the fire extinguisher")."""
+    lex = lexicon()
+    word = doc[j].lower_
+    return doc[j].pos_ == "ADV" and j > 0 and doc[j - 1].pos_ in ("NOUN", "ADJ") and word.isalpha() and \
+        not word.endswith("ly") and word not in _ADVERBS and lex.direction(word) is None
+
+
 def _noun_phrases(doc: Doc) -> list[tuple[int, int]]:
     """Noun phrases from the parse, plus "landmark N"; units, numbers and pronouns left out.
 
@@ -520,8 +545,9 @@ def _noun_phrases(doc: Doc) -> list[tuple[int, int]]:
     for i, tok in enumerate(doc):
         if tok.lower_ in ("the", "a", "an") and i + 1 < len(doc):
             j = i + 1
-            while j < len(doc) and doc[j].pos_ in ("NOUN", "PROPN", "ADJ") and doc[j].lower_ not in lex.units \
-                    and lexicon().verb_kind(doc[j].lower_) is None and doc[j].lower_ not in ("stop", "then"):
+            while j < len(doc) and (doc[j].pos_ in ("NOUN", "PROPN", "ADJ") or _misread_noun(doc, j)) and \
+                    doc[j].lower_ not in lex.units and lexicon().verb_kind(doc[j].lower_) is None and \
+                    doc[j].lower_ not in ("stop", "then"):
                 j += 1
             if j > i + 1:
                 out.append((i + 1, j))

@@ -39,7 +39,7 @@ class Coverage:
 
 
 @cache
-def spelling_words() -> tuple[str, ...]:
+def spelling_words() -> frozenset[str]:
     """The words a misspelling is most likely to be of: the verbs, directions, units, numbers and markers."""
     from .numbers import ONES, TENS
 
@@ -47,23 +47,43 @@ def spelling_words() -> tuple[str, ...]:
     words: set[str] = set(ONES) | set(TENS) | set(CONDITION_MARKERS) | lex.see | lex.reach | lex.photo_nouns
     for group in (*lex.verbs.values(), *lex.directions.values()):
         words |= group
-    words |= {u for u in lex.units if len(u) > 3} | {"picture", "degrees", "meters", "metres", "until", "seconds"}
-    return tuple(sorted(w for w in words if len(w) > 3 and w.isalpha()))
+    words |= {u for u in lex.units if len(u) > 3} | {"picture", "degrees", "meters", "metres", "until", "seconds",
+                                                    "first", "then", "take", "please", "around", "hello"}
+    return frozenset(w for w in words if len(w) > 2 and w.isalpha())
 
 
-def respelled(doc: Doc, unread: set[int]) -> dict[int, str]:
-    """Unread words that are one slip from a word of the vocabulary ("foward", "nintety", "unti"): index → word."""
-    import difflib
+def one_slip(typed: str, word: str) -> bool:
+    """Whether `typed` is `word` with one slip of the fingers: a letter swapped with its neighbour, replaced,
+    left out or doubled (Damerau's four), the first letter kept."""
+    if typed == word or typed[:1] != word[:1] or abs(len(typed) - len(word)) > 1:
+        return False
+    if len(typed) == len(word):
+        diff = [k for k in range(len(word)) if typed[k] != word[k]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1 and typed[diff[0]] == word[diff[1]]
+                                  and typed[diff[1]] == word[diff[0]])
+    short, long_ = (typed, word) if len(typed) < len(word) else (word, typed)
+    return any(long_[:k] + long_[k + 1:] == short for k in range(len(long_)))
 
+
+def respelled(doc: Doc, unread: set[int], unknown: set[int] = frozenset(),  # type: ignore[assignment]
+              names: frozenset[str] = frozenset()) -> dict[int, str]:
+    """Words one slip from a word of the vocabulary ("foward", "tunr", "nintety"): index → the word meant.
+
+    Candidates are the words nothing else read, and an unknown place's word where a clause opens ("and sya
+    hello"); a place's own name is never respelled ("kitchn" is asked about: "did you mean the kitchen?",
+    since driving to a wrong place costs more than a question).  Only when exactly one word fits."""
     out: dict[int, str] = {}
     vocabulary = spelling_words()
     for token in doc:
         word = token.lower_
-        if token.i not in unread or len(word) < 4 or not word.isalpha() or word in known_words():
+        if not word.isalpha() or word in known_words() or len(word) < 3 or word in names:
+            continue  # a word of a place's name is a real word, whatever it is one slip from ("cone", "come")
+        opens = token.i == 0 or doc[token.i - 1].lower_ in ("and", ",", "then", ".", "please")
+        if token.i not in unread and not (token.i in unknown and opens):
             continue
-        match = difflib.get_close_matches(word, [w for w in vocabulary if w[0] == word[0]], n=1, cutoff=0.8)
-        if match:
-            out[token.i] = match[0]
+        fits = {w for w in vocabulary if one_slip(word, w) and (len(word) > 3 or sorted(word) == sorted(w))}
+        if len(fits) == 1:
+            out[token.i] = fits.pop()
     return out
 
 

@@ -292,6 +292,18 @@ class Reader:
         if marker in ("if", "unless", "while"):
             self._conditional(clause, marker, steps)
             return
+        after = _trailing_condition(words) if marker is None else None
+        if after is not None:
+            # "take a picture if you see the crate", "say hi if the barista is there": the step, then its guard
+            condition = self._condition(clause[after + 1:])
+            if words[after] == "unless":
+                condition.negated = not condition.negated
+            guarded = Step("if", condition=condition, then=[], words=text)
+            self._clause(clause[:after], guarded.then)
+            if guarded.then:
+                steps.append(guarded)
+                self.open = guarded.then
+                return
         if marker == "until" and steps and steps[-1].kind == "actions" and steps[-1].actions:
             steps[-1].actions[-1].until = self._condition(clause[1:])
             return
@@ -326,6 +338,11 @@ class Reader:
                         self._clause(part, steps)
                 return
         actions = self._actions(clause)
+        if not actions and _unknown_verb_leads(clause):
+            # "wave to the barista", "make me a cup of tea": an order the robot cannot carry out, said so
+            what = " ".join(words[:7]).strip(" ,.?!")
+            self.unknown_verbs.append(what)
+            actions = [Action("unable", text=what, words=text)]
         if not actions and (steps is not self.top or self.top):
             unread = _content_words(clause)
             if unread and not _describes(words):
@@ -929,7 +946,7 @@ SPARE = {"please", "thanks", "thank", "okay", "ok", "robot", "there", "here", "n
          "just", "really", "way", "bit", "lot", "thing", "time", "moment", "second", "sec", "guess", "think", "mean",
          "sure", "right", "alright", "yeah", "yes", "no", "stuff", "one", "cool", "great", "good", "nice",
          "fine", "awesome", "perfect", "done", "finished", "go", "stop", "wait", "hello", "hi", "hey", "send", "end",
-         "over", "back", "s"}
+         "over", "back", "s", "cheers", "ta", "mate", "buddy", "pal", "lovely", "brilliant", "ace", "sweet"}
 
 
 def _content_words(clause: Span) -> list[str]:
@@ -957,6 +974,44 @@ def _loop_steps(steps: list[Step], inside: bool = False) -> None:
             if a.kind == "turn" and a.until is None and abs(a.dtheta) == 1.5708 and \
                     not any(x.isdigit() or x in ("degrees", "degree", "quarter", "ninety") for x in a.words.split()):
                 a.dtheta = 0.2618 if a.dtheta > 0 else -0.2618  # a loop turns a step at a time, looking
+
+
+SUBJECTS = {"you", "the", "there", "there's", "it", "it's", "anyone", "anybody", "someone", "somebody", "nobody",
+            "everyone", "a", "an", "they", "i", "we", "your", "its", "no", "nothing"}
+
+
+def _trailing_condition(words: list[str]) -> int | None:
+    """Where "A if C" turns from the step to its condition: an "if" or "unless" after an action, before a subject
+    ("say hi if you can see the barista"); None when the words have no such guard."""
+    for k in range(2, len(words) - 2):
+        if words[k] in ("if", "unless") and words[k + 1] in SUBJECTS and words[k - 1] not in ("as", "even", "what",
+                                                                                            "only", ","):
+            return k
+    return None
+
+
+# Verbs that lead what a person says about the session or the talk, not an order for the robot.
+TALK_VERBS = {"forget", "mind", "hang", "hold", "let", "guess", "imagine", "think", "mean", "know", "excuse", "pardon",
+              "thank", "cancel", "undo", "save", "name", "repeat", "start", "finish", "stop", "show", "read",
+              "listen", "look", "see", "wait", "relax", "calm", "chill", "remember", "store", "use", "run", "try",
+              "do", "delete", "remove", "change", "replace", "insert", "move", "swap", "put", "add", "skip", "drop",
+              "scrap", "ignore", "continue", "resume", "keep", "go", "say", "tell", "make", "get", "take", "have",
+              "be", "is", "are", "am", "sorry", "please", "thanks", "hi", "hello", "bye", "cheers", "nevermind",
+              "describe", "explain", "list", "help", "call", "redo", "restart", "reset", "clear", "erase", "end",
+              "shut", "quit", "exit", "pause", "play", "check", "hear", "trust", "believe", "wonder", "like",
+              "love", "want", "need", "hope", "bet", "suppose", "reckon", "consider", "note", "notice"}
+
+
+def _unknown_verb_leads(clause: Span) -> bool:
+    """Whether the clause is an order led by a verb the robot has no action for ("wave to the barista")."""
+    lex = lexicon()
+    first = clause[0]
+    word, lemma = first.lower_, first.lemma_.lower()
+    if first.tag_ != "VB" or not word.isalpha() or len(clause) < 2:
+        return False
+    if lex.verb_kind(word) is not None or lex.verb_kind(lemma) is not None or word in lex.photo_verbs:
+        return word == "make" and lemma == "make" and not any(t.lower_ in lex.photo_nouns for t in clause)
+    return word not in TALK_VERBS and lemma not in TALK_VERBS and word not in lex.fillers and word not in SPARE
 
 
 def _describes(words: list[str]) -> bool:
@@ -1030,6 +1085,8 @@ def _is_number(word: str) -> bool:
 def _question(words: list[str]) -> str:
     """What no sensor can check, as a yes/no question: "the door is open" → "is the door open?"."""
     words = [w for w in words if w not in (",", ".", "?")]
+    if not any(w in ("is", "are", "was", "were", "has", "have", "can", "should", "will") for w in words):
+        words = [{"'s": "is", "'re": "are"}.get(w, w) for w in words]  # "the door's locked": is the door locked?
     for aux in ("is", "are", "was", "were", "has", "have", "can", "should", "will"):
         if aux in words:
             k = words.index(aux)

@@ -24,6 +24,7 @@ class Lexicon(BaseModel):
     fillers: frozenset[str]
     filler_phrases: tuple[str, ...]
     misspellings: dict[str, str]
+    rewrites: dict[str, str]
     start_only_fillers: frozenset[str]
     markers: tuple[str, ...]
     verbs: dict[ActionKind, frozenset[str]]

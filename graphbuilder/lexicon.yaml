@@ -31,6 +31,20 @@ filler_phrases:
   - i think
   - all right
   - now i want you to
+# Spoken idioms said another way before parsing (regular expression: replacement), so the reader meets one
+# phrasing of each: "make your way to the lab" is "go to the lab".
+rewrites:
+  "\\bmake (?:your|ur|yer) way\\b": "go"
+  "\\bpop (?:over |round |down |up |back )?to\\b": "go to"
+  "\\bnip (?:over |round |down |back )?to\\b": "go to"
+  "\\bhave a (?:look|scout|hunt|search|peek)(?: around| round| about)?\\b": "look around"
+  "\\btake a look (?:around|round|about)\\b": "look around"
+  "\\bdo a (?:360|three sixty|full circle|full turn|full spin)\\b": "spin around"
+  "\\bso long as\\b": "as long as"
+  "\\b(?:keep|carry|go) on (?=\\w+ing\\b)": "keep "
+  "\\b(?:is|are) nowhere to be (?:seen|found)\\b": "is not in view"
+  "\\b(?:so )?what (?:you do|you're gonna do|you are going to do|i want you to do|you'll do) is(?: that)?(?: you)?\\b": ""
+  "^(?:so )?(?:basically )?you(?:'re| are) (?:gonna|going to)\\b": ""
 # Common slips of typing, read as the word meant (whole words only).
 misspellings: {teh: the, hte: the, u: you, ur: your, pls: please, plz: please, thx: thanks, fwd: forward,
                frwd: forward, foward: forward, forwrd: forward, untill: until, rigth: right, rihgt: right,

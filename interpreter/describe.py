@@ -10,6 +10,7 @@ import math
 
 from .ast import Call, Do, DoUntil, End, GoTo, If, Vertex
 from .printer import format_call, format_number
+from .syntax import visible
 
 COMPASS = {0: "east", 45: "north-east", 90: "north", 135: "north-west", 180: "west",
            -180: "west", -135: "south-west", -90: "south", -45: "south-east"}
@@ -23,7 +24,7 @@ def _deg(rad: float) -> str:
     return f"{_num(math.degrees(rad), 0)}°"
 
 
-def action_label(call: Call) -> str:
+def _action_label(call: Call) -> str:
     a = call.args
     nums = all(isinstance(x, float | int) for x in a)
     if call.name == "Move" and len(a) == 5 and nums:
@@ -57,7 +58,7 @@ def action_label(call: Call) -> str:
     return format_call(call)
 
 
-def condition_label(call: Call) -> str:
+def _condition_label(call: Call) -> str:
     a = call.args
     if call.name == "Stop" and len(a) == 2 and isinstance(a[1], str) and not isinstance(a[0], str):
         return f"within {_num(float(a[0]))} m of {a[1]}"
@@ -70,6 +71,15 @@ def condition_label(call: Call) -> str:
     if call.name == "Asked" and len(a) == 1 and isinstance(a[0], str):
         return f'answer yes to "{_short(a[0])}"'
     return format_call(call)
+
+
+def action_label(call: Call) -> str:
+    """A person's words for an action; characters a terminal would act on are shown as escapes."""
+    return visible(_action_label(call))
+
+
+def condition_label(call: Call) -> str:
+    return visible(_condition_label(call))
 
 
 def _short(text: str, limit: int = 40) -> str:

@@ -124,7 +124,7 @@ class Parsed(NamedTuple):
 
 
 _ESCAPES = {'"': '"', "\\": "\\", "n": "\n", "t": "\t"}
-_ESCAPE = re.compile(r"\\(.)", re.DOTALL)
+_ESCAPE = re.compile(r"\\(u[0-9A-Fa-f]{4}|U[0-9A-Fa-f]{8}|.)", re.DOTALL)
 
 
 class _BadEscape(Exception):
@@ -145,8 +145,11 @@ def decode_string(literal: str, offset: int = 0) -> str:
         return body
 
     def one(m: re.Match[str]) -> str:
+        code = m.group(1)
+        if len(code) > 1 and int(code[1:], 16) <= 0x10FFFF:  # \u001b, \U0001f600: any character, by number
+            return chr(int(code[1:], 16))
         try:
-            return _ESCAPES[m.group(1)]
+            return _ESCAPES[code]
         except KeyError:
             raise _BadEscape(offset + 1 + m.start(), m.group(1)) from None
 
@@ -154,9 +157,25 @@ def decode_string(literal: str, offset: int = 0) -> str:
 
 
 def encode_string(text: str) -> str:
-    """The inverse of `decode_string`: a literal that reads back as `text`."""
-    return '"' + (text.replace("\\", "\\\\").replace('"', '\\"')
-                  .replace("\n", "\\n").replace("\t", "\\t")) + '"'
+    """The inverse of `decode_string`: a literal that reads back as `text`.
+
+    A character a terminal would act on (ESC, a form feed, U+2028, a lone CR) is written as a
+    numbered escape, so printing a program never changes the screen or the title.
+    """
+    out = text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n").replace("\t", "\\t")
+    return '"' + (_UNPRINTABLE.sub(_numbered, out) if _UNPRINTABLE.search(out) else out) + '"'
+
+
+_UNPRINTABLE = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u2028\u2029\u200b-\u200f\u202a-\u202e\u2066-\u2069\ufeff]")
+
+
+def _numbered(m: re.Match[str]) -> str:
+    return f"\\u{ord(m.group(0)):04x}"
+
+
+def visible(text: str) -> str:
+    """`text` with every character a terminal would act on shown as its escape (for logs and messages)."""
+    return _UNPRINTABLE.sub(_numbered, text) if _UNPRINTABLE.search(text) else text
 
 
 class _Reject(Exception):

@@ -24,7 +24,8 @@ def _env(home: Path) -> dict[str, str]:
     return {**os.environ, "IGL_HOME": str(home)}
 
 
-def chat(home: Path, *turns: str, extra: tuple[str, ...] = (), cwd: Path | None = None) -> tuple[dict[str, object], str]:
+def chat(home: Path, *turns: str, extra: tuple[str, ...] = (),
+         cwd: Path | None = None) -> tuple[dict[str, object], str]:
     script = home.parent / f"script-{time.monotonic_ns()}.txt"
     script.write_text("\n".join(turns) + "\n", encoding="utf-8")
     done = subprocess.run([IGL, "chat", "--script", str(script), "--json", *extra], capture_output=True, text=True,
@@ -47,7 +48,7 @@ def test_resume_replays_a_save_without_writing_the_library(tmp_path: Path) -> No
     (task,) = (home / "tasks").glob("*.ig")
     newer = task.read_text(encoding="utf-8")
     assert '"two"' in newer
-    data, _ = chat(home, extra=("--resume", session_id(first)))
+    chat(home, extra=("--resume", session_id(first)))
     assert task.read_text(encoding="utf-8") == newer  # session A's old k1 did not come back over B's
 
 
@@ -105,7 +106,7 @@ def test_another_sessions_change_is_said_when_saving_over_it(tmp_path: Path) -> 
         time.sleep(0.1)
     chat(home, "say two", "call this task shared")
     a.stdin.write("say three\ncall this task shared\n")
-    out, err = a.communicate(timeout=300)
+    out, _ = a.communicate(timeout=300)
     said = [t["reply"] for t in json.loads(out)["transcript"]]
     assert "another session had changed" in said[-1], said[-1]
     assert '"three"' in task.read_text(encoding="utf-8")
@@ -137,7 +138,7 @@ def test_saves_are_atomic_under_two_writers_and_a_reader(tmp_path: Path) -> None
             try:
                 assert text.startswith("# task: shared\n")
                 parse(text)
-            except Exception as err:  # noqa: BLE001 - every broken read is a finding
+            except Exception as err:  # every broken read is a finding
                 bad.append(f"{err!r}: {text[:80]!r}")
 
     watcher = threading.Thread(target=reader)
