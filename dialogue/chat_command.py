@@ -25,6 +25,8 @@ from rich.markup import escape
 
 from interpreter.syntax import visible
 
+from .interrupts import first_press_only
+
 EXAMPLE = ("igl chat                      # the office world\n"
            "  igl chat --script lesson.txt --json\n"
            "  igl chat --resume             # the last session, as it was")
@@ -88,10 +90,13 @@ def _lines(args: argparse.Namespace) -> Iterator[str]:
     if args.script:
         stream = sys.stdin if args.script == "-" else open(args.script, encoding="utf-8", errors="replace")  # noqa: SIM115
         with stream:
-            for line in stream:
-                line = line.rstrip("\n")
-                if line.strip() and not line.lstrip().startswith("#"):
-                    yield line
+            try:
+                for line in stream:
+                    line = line.rstrip("\n")
+                    if line.strip() and not line.lstrip().startswith("#"):
+                        yield line
+            except KeyboardInterrupt:  # Ctrl-C while waiting for the next line: the session ends, as at EOF
+                return
         return
     from prompt_toolkit import PromptSession
     from prompt_toolkit.history import FileHistory
@@ -393,8 +398,11 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
     program, start = parse(program_text), None
     wall0 = time.monotonic()
     result = None
+    scope = contextlib.ExitStack()
+    armed = scope.enter_context(first_press_only())  # one Ctrl-C stops a part; more while it winds down are ignored
     try:
         for part in range(1, 10):
+            armed.rearm()
             recorder = Recorder(run_dir / ("run.rrd" if part == 1 else f"run-{part}.rrd"), world, program,
                                 spawn=spawn, name=f"igl chat run {part}")
             recorder.attach(robot)
@@ -443,6 +451,7 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
                           "Going on from there.")
     finally:
         robot.close()
+        scope.close()
     assert result is not None
     x, y, yaw = robot.trajectory[-1][1:]
     said = [s for _, s in robot.said]

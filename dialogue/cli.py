@@ -144,6 +144,15 @@ def _check(args: argparse.Namespace) -> int:
             if not args.json:
                 print(err.render(), file=sys.stderr)
             continue
+        except OSError as err:  # a folder, a missing or unreadable file: said, and the other files still checked
+            failed = True
+            message = f"cannot read {path}: {err.strerror or err}"
+            report[path] = {"ok": False, "diagnostics": [{"severity": "error", "code": "file.unreadable",
+                                                          "message": message, "line": None, "column": None,
+                                                          "vertex": None}]}
+            if not args.json:
+                print(f"igl check: {message}", file=sys.stderr)
+            continue
         result = check(parsed.program, signature, parsed.source_map)
         failed |= not result.ok
         report[path] = {"ok": result.ok, "vertices": len(parsed.program),
@@ -163,14 +172,19 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _fmt(args: argparse.Namespace) -> int:
-    from interpreter.printer import print_program, renumber
+    from interpreter.comments import comments_of
+    from interpreter.printer import print_program, relabel, renumbering
 
     parsed = _load(args.file)
     program = parsed.program
+    comments = comments_of(parsed.text, parsed.source_map)  # kept: a comment is the author's, not the layout's
     if args.canonical:
         _valid_or_exit(parsed)
-        program = renumber(program)
-    text = print_program(program)
+        new_id = renumbering(program)
+        program = relabel(program, new_id)
+        index_of = {new_id[v.id]: i for i, v in enumerate(parsed.program.vertices)}
+        comments = comments.reordered([index_of[v.id] for v in program.vertices])
+    text = print_program(program, comments)
     if args.check:
         if text != parsed.text:
             print(f"{parsed.filename}: not in {'canonical' if args.canonical else 'standard'} form "
@@ -299,6 +313,18 @@ class _Usage(Exception):
     pass
 
 
+def _os_problem(err: OSError) -> str:
+    """What went wrong with a file, as a person would say it: reading and writing told apart."""
+    import errno
+    import os
+
+    name = err.filename or "the input"
+    path = Path(err.filename) if err.filename is not None else None
+    writing = err.errno in (errno.ENOSPC, errno.EROFS, errno.EDQUOT, errno.EFBIG) or \
+        (isinstance(err, PermissionError) and path is not None and path.exists() and os.access(path, os.R_OK))
+    return f"cannot {'write' if writing else 'read'} {name}: {err.strerror or err}"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     from interpreter.diagnostics import IGLError
     from interpreter.signature import SignatureError
@@ -328,8 +354,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except OSError as err:
         if isinstance(err, BrokenPipeError):  # `igl graph big.ig | head`
             return 0
-        print(f"igl: cannot read {err.filename or 'the input'}: {err.strerror or err}", file=sys.stderr)
+        print(f"igl: {_os_problem(err)}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:  # Ctrl-C before a command had its own handler (start-up, a prompt): no traceback
+        print("igl: interrupted", file=sys.stderr)
+        return 130
     except _Usage as err:
         parser.exit(2, f"igl {args.command}: {err}\n")
     return 0

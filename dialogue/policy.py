@@ -45,6 +45,11 @@ YES_NO = re.compile(r"^(?:y|n|yes|yeah|yep|yup|ya|sure|ok|okay|correct|right|exa
                     r"affirmative|mhm|uh huh|no|nope|nah|not|never|negative|nay)\b")
 
 
+UNFINISHED_EDIT = re.compile(r"^(?:change|replace|swap|switch|edit|modify|make|set|turn)\s+(?P<ref>(?:step|number)\s+"
+                             r"\w+|the (?:\w+ )?(?:step|one|turn|move|photo|picture|wait|say)|it|that|this)"
+                             r"(?:\s+(?:to|into|with|for|so that it is))?\s*$")
+
+
 AMBIGUOUS_VERBS = {  # verbs that lead both instructions and session moves: which moves each can lead
     "take": {"undo"}, "go": {"run", "readback"}, "run": {"run"}, "back": {"undo"}, "start": {"restart", "run"},
     "stop": {"finish"}, "keep": {"save"}, "get": set(), "come": set(), "return": set(), "show": {"show", "readback"},
@@ -100,6 +105,14 @@ def _said_inside(name: str, translation: Translation) -> bool:
                                  name in str(v.content.action.args[0]).lower() for v in p.vertices)
 
 
+def _has_action(translation: Translation) -> bool:
+    """Whether the words make a step that does something (not only a condition, or a value)."""
+    from interpreter.ast import Do, DoUntil
+
+    program = translation.partial
+    return program is not None and any(isinstance(v.content, Do | DoUntil) for v in program.vertices)
+
+
 def _only_goto(translation: Translation) -> bool:
     """ "start again" read as an instruction: nothing but a jump back to the start."""
     from interpreter.ast import Do, DoUntil, If
@@ -128,6 +141,9 @@ class Policy(Teaching):
         shape, edit, _, name, _ = read_shape(text)
         if shape == "save":
             return Reading("save", 1.0, scores, name=name)
+        unfinished = UNFINISHED_EDIT.match(bare)
+        if unfinished and not self.task.empty:  # "change step 2 to": the new step is still to come
+            return Reading("replace", 1.0, scores, edit=Edit("replace", unfinished.group("ref"), new=""))
         saved = self._saved_names()
         query = QUERY.match(re.sub(r"^(?:remind me|tell me|so|and|ok|okay|hey|wait|quick question)[,:] ", "", bare))
         asked = clean_name(re.sub(r"^(?:in|inside|of|about|on|for) ", "", query.group("name"))) if query else ""
@@ -163,6 +179,9 @@ class Policy(Teaching):
                 return Reading("finish", score, scores)
             if top in ("undo", "restart") and score >= SURE and not self._fills(hole, text, translation):
                 return Reading(top, score, scores)
+            if hole.kind == "missing_parameter" and re.match(r"(?:if|whenever|unless|while|as long as)\b", bare) and \
+                    _has_action(translation):
+                return Reading("instruction", score, scores)  # "how far?" — "if you see the crate take a picture"
             return Reading("answer", score, scores, payload=text)
         clean = steps and not any(h.kind not in ("next_step",) for h in translation.holes)
         lower = text.lower()

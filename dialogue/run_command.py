@@ -5,11 +5,14 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import math
 import os
 import shutil
 import sys
 from collections.abc import Callable
 from pathlib import Path
+
+from .interrupts import first_press_only
 
 EXAMPLE = ("igl run corpus/programs/getcoffee.ig --world coffee\n"
            "  igl run patrol.ig --tell 12:stop --json --rrd patrol.rrd")
@@ -24,8 +27,8 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--gui", action="store_true", help="open pybullet's window (needs a display)")
     p.add_argument("--json", action="store_true", help="print the report as one JSON object on stdout")
-    p.add_argument("--max-time", type=float, default=300.0, metavar="S", help="simulated-time budget (300 s)")
-    p.add_argument("--max-steps", type=int, default=10_000, metavar="N", help="step budget (10000)")
+    p.add_argument("--max-time", type=seconds, default=300.0, metavar="S", help="simulated-time budget (300 s)")
+    p.add_argument("--max-steps", type=count, default=10_000, metavar="N", help="step budget (10000)")
     p.add_argument("--tell", action="append", default=[], metavar="T:WORDS",
                    help="say WORDS to the robot at simulated time T s (for Told conditions); repeatable")
     p.add_argument("--answers", default="", metavar="yes,no,...",
@@ -36,6 +39,27 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.set_defaults(run=run)
 
 
+def seconds(text: str) -> float:
+    """A time in seconds: a finite, non-negative number ("nan", "inf" and 1e400 would remove the budget)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite, non-negative number of seconds")
+    return value
+
+
+def count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is negative")
+    return value
+
+
 def _tells(items: list[str]) -> list[tuple[float, str]]:
     out = []
     for item in items:
@@ -43,9 +67,10 @@ def _tells(items: list[str]) -> list[tuple[float, str]]:
         try:
             if not sep or not words.strip():
                 raise ValueError
-            out.append((float(at), words.strip()))
-        except ValueError:
-            print(f"igl run: --tell {item!r}: write it as SECONDS:WORDS, e.g. --tell 12:stop", file=sys.stderr)
+            out.append((seconds(at), words.strip()))
+        except (ValueError, argparse.ArgumentTypeError):
+            print(f"igl run: --tell {item!r}: write it as SECONDS:WORDS with finite SECONDS, e.g. --tell 12:stop",
+                  file=sys.stderr)
             raise SystemExit(2) from None
     return out
 
@@ -58,6 +83,10 @@ def run(args: argparse.Namespace) -> int:
     from sim.run import RunOptions, default_run_dir, run_program
     from sim.world import load_world
 
+    if args.rrd is not None and args.rrd.is_dir():
+        print(f"igl run: --rrd {args.rrd} is a folder; give a file name, e.g. --rrd {args.rrd / 'run.rrd'}",
+              file=sys.stderr)
+        return 2
     world = load_world(args.world)
     name = "<stdin>" if args.file == "-" else args.file
     parsed = parse_source(read_text(args.file), name)
@@ -87,15 +116,16 @@ def run(args: argparse.Namespace) -> int:
     options = RunOptions(budget=Budget(max_steps=args.max_steps, max_sim_time=args.max_time), run_dir=run_dir,
                          rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=speak,
                          tells=_tells(args.tell))
-    try:
-        report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
-                             source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            run_dir.rmdir()  # nothing ran, so the folder it claimed stays empty: take it back
-        raise
-    if args.json:
-        print(json.dumps(report.to_dict(), indent=2))
-    else:
-        print(report.text())
+    with first_press_only():  # a second Ctrl-C cannot break the report or the recording
+        try:
+            report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
+                                 source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                run_dir.rmdir()  # nothing ran, so the folder it claimed stays empty: take it back
+            raise
+        if args.json:
+            print(json.dumps(report.to_dict(), indent=2))
+        else:
+            print(report.text())
     return 0 if report.status == "terminated" else 3

@@ -52,6 +52,15 @@ class StepEdits(Teaching):
         if edit.verb == "move" and not self._names_steps(edit.ref, o) and _has_verb(as_instruction(edit.ref)):
             # "put a wait after step 1": a new step, not one of the task's
             edit = Edit("insert", edit.ref2, new=as_instruction(edit.ref), position=edit.position)
+        if edit.verb == "replace" and not edit.new:  # "change step 2 to": ask for the new step, change nothing yet
+            named = edit.ref
+
+            def replace_with(words: str) -> Reply:
+                return self._edit(Edit("replace", named, new=as_instruction(words)))
+
+            question = f"What should {named} be instead? (for example: turn right)"
+            self.pending = Pending(question, [], on_text=replace_with)
+            return Reply(question)
         if edit.verb == "replace" and not self._names_steps(edit.ref, o):
             edit = self._split_replace(edit, o)
         steps = [(i.number, i.content) for i in o.steps() if i.number]

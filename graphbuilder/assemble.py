@@ -217,7 +217,11 @@ class _Builder:
                       parameter="condition")
 
     def _action_holes(self, label: int, a: Action) -> None:
-        if a.kind == "unable":
+        if a.kind == "unable" and a.missing == "number":
+            advice = "" if "for example" in a.text else " Say that step again with an amount I can use (for " \
+                "example: move forward 2 meters, turn left 45 degrees, wait 5 seconds)."
+            self.hole(label, "unknown_verb", f"I can't {a.text}.{advice}", "instruction", parameter=a.text)
+        elif a.kind == "unable":
             verb = a.text or (a.words.split()[0] if a.words else "do that")
             self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
         elif a.kind in ("navigate", "look_at") and a.landmark is None and self.world is not None:
@@ -309,8 +313,20 @@ def _reachable(program: Program) -> set[int]:
     return seen
 
 
+MAX_TIMES = 50  # copies a repeat may unroll to; more is a loop to say ("keep going until …"), or a mistake
+MAX_UNROLLED = 2000  # vertices a whole utterance may unroll to
+
+
+def _size(step: Step) -> int:
+    return max(len(step.actions), 1) + sum(_size(s) for s in step.then) + sum(_size(s) for s in step.orelse or [])
+
+
 def unroll(steps: list[Step]) -> list[Step]:
-    """`repeat that N times` and friends become copies of the step before them."""
+    """`repeat that N times` and friends become copies of the step before them.
+
+    A count past `MAX_TIMES` (or copies past `MAX_UNROLLED` steps) is refused as a step of its own, said
+    back ("I can't repeat that 100000000 times …"), so memory stays bounded on any count.
+    """
     out: list[Step] = []
     for step in steps:
         if step.kind == "repeat":
@@ -318,6 +334,12 @@ def unroll(steps: list[Step]) -> list[Step]:
                 body = [s for s in out if s.kind in ("actions", "if", "while")]
             else:
                 body = [s for s in out[-1:] if s.kind in ("actions", "if", "while")]
+            size = sum(_size(s) for s in body)
+            if step.count + 1 > MAX_TIMES or size * (step.count + 1) > MAX_UNROLLED:
+                what = f"do that {step.count + 1:,} times: I repeat steps at most {MAX_TIMES} times"
+                out.append(Step("actions", actions=[Action("unable", text=what, words=step.words)],
+                                words=step.words))
+                continue
             for _ in range(step.count):
                 out.extend(copy.deepcopy(body))
             continue

@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
@@ -117,6 +118,10 @@ class Normaliser:
                 keep[i] = False
             elif w.endswith("-") and len(w) > 1 and i + 1 < len(lower) and lower[i + 1].startswith(w[:-1]):
                 keep[i] = False  # "tu- turn"
+            elif len(w) >= 2 and w.isalpha() and w not in STOP_WORDS and i + 1 < len(lower) and \
+                    len(lower[i + 1]) > len(w) and lower[i + 1].startswith(w) and not saying and \
+                    lexicon().verb_kind(w) is None and lexicon().direction(w) is None and w not in lexicon().units:
+                keep[i] = False  # "five fe feet" (a cut-off word, once the transcript's <disfl> is gone)
             elif i + 1 < len(lower) and lower[i + 1] == w and w.isalpha() and w not in ("that", "had") \
                     and not saying:
                 keep[i] = False  # "go go forward" (but "say beep beep" keeps its words)
@@ -423,7 +428,9 @@ _NOT_LANDMARKS = {"it", "that", "this", "them", "there", "here", "me", "you", "y
                   "way", "picture", "photo", "image", "pic", "snapshot", "shot", "something", "anything", "left",
                   "right", "forward", "step", "steps", "time", "times", "task", "turn", "what", "where", "room",
                   "i", "we", "they", "one", "side", "direction", "end", "front", "back", "speed", "moment",
-                  "second", "seconds", "minute", "minutes", "look", "degree", "degrees", "bit", "little"}
+                  "second", "seconds", "minute", "minutes", "look", "degree", "degrees", "bit", "little",
+                  "north", "south", "east", "west", "northeast", "northwest", "southeast", "southwest",
+                  "north-east", "north-west", "south-east", "south-west"}
 _LANDMARK_N = re.compile(r"^landmark (?:number )?(\d+)$")
 
 

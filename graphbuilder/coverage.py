@@ -65,8 +65,19 @@ def one_slip(typed: str, word: str) -> bool:
     return any(long_[:k] + long_[k + 1:] == short for k in range(len(long_)))
 
 
+@cache
+def noun_spellings() -> frozenset[str]:
+    """The vocabulary's nouns: what a word inside a noun phrase may be a slip of ("a pictrue", "three meteres")."""
+    from .numbers import ONES, TENS
+
+    lex = lexicon()
+    return frozenset(w for w in lex.photo_nouns | set(lex.units) | set(ONES) | set(TENS) |
+                     {"picture", "degrees", "meters", "metres", "seconds"} if len(w) > 3)
+
+
 def respelled(doc: Doc, unread: set[int], unknown: set[int] = frozenset(),  # type: ignore[assignment]
-              names: frozenset[str] = frozenset()) -> dict[int, str]:
+              names: frozenset[str] = frozenset(), phrases: set[int] = frozenset()  # type: ignore[assignment]
+              ) -> dict[int, str]:
     """Words one slip from a word of the vocabulary ("foward", "tunr", "nintety"): index → the word meant.
 
     Candidates are the words nothing else read, and an unknown place's word where a clause opens ("and sya
@@ -79,9 +90,13 @@ def respelled(doc: Doc, unread: set[int], unknown: set[int] = frozenset(),  # ty
         if not word.isalpha() or word in known_words() or len(word) < 3 or word in names:
             continue  # a word of a place's name is a real word, whatever it is one slip from ("cone", "come")
         opens = token.i == 0 or doc[token.i - 1].lower_ in ("and", ",", "then", ".", "please")
-        if token.i not in unread and not (token.i in unknown and opens):
+        if token.i in unread or (token.i in unknown and opens):
+            pool = vocabulary
+        elif token.i in phrases:
+            pool = noun_spellings()  # inside a noun phrase only a noun: "the cone" is never "the come"
+        else:
             continue
-        fits = {w for w in vocabulary if one_slip(word, w) and (len(word) > 3 or sorted(word) == sorted(w))}
+        fits = {w for w in pool if one_slip(word, w) and (len(word) > 3 or sorted(word) == sorted(w))}
         if len(fits) == 1:
             out[token.i] = fits.pop()
     return out

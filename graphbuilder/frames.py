@@ -11,6 +11,7 @@ boundaries, noun phrases, what a preposition governs.
 from __future__ import annotations
 
 import copy
+import math
 import re
 from dataclasses import dataclass, field
 from typing import Literal
@@ -669,6 +670,9 @@ class Reader:
                     self.unknown_verbs.append(what)
                     return [Action("unable", text=what, words=text)]
                 return []
+        problem = _unusable(kind, lengths, angles, times)
+        if problem is not None:  # "turn left zero degrees", "move forward minus three meters": asked, not guessed
+            return [Action("unable", text=problem, missing="number", words=text)]
         action: Action
         if kind == "photo":
             actions: list[Action] = []
@@ -746,7 +750,8 @@ class Reader:
             if angles:
                 theta = angles[0]
                 if sign == 0.0:
-                    if "around" in directions and not any(d in ("left", "right") for d in directions):
+                    if ("around" in directions and not any(d in ("left", "right") for d in directions)) or \
+                            round(theta, 4) in (3.1416, 6.2832):  # half and whole turns end the same either way
                         return [Action("turn", dtheta=round(theta, 4), v=v, w=w, words=text)]
                     return [Action("turn", dtheta=round(theta, 4), v=v, w=w, missing="direction", words=text)]
                 return [Action("turn", dtheta=round(sign * theta, 4), v=v, w=w, words=text)]
@@ -760,6 +765,10 @@ class Reader:
                 return [Action("turn", dtheta=(sign or 1.0) * 6.2832, v=v, w=w, words=text)]
             if "around" in directions or "back" in directions:
                 return [Action("turn", dtheta=(-1.0 if sign < 0 else 1.0) * 3.1416, v=v, w=w, words=text)]
+            if sign and any(x in SMALL for x in bwords):  # "turn slightly right": not a quarter turn; how far?
+                return [Action("unable", text="tell how far “" + next(x for x in bwords if x in SMALL) +
+                               "” is: say the angle, for example turn right 15 degrees", missing="number",
+                               words=text)]
             if sign:
                 return [Action("turn", dtheta=sign * 1.5708, v=v, w=w, words=text)]
             return [Action("turn", missing="direction", v=v, w=w, words=text)]
@@ -1061,6 +1070,31 @@ def _compass(words: list[str]) -> list[float]:
             out.append(lex.compass[w])
         i += 1
     return out
+
+
+SMALL = {"slightly", "bit", "little", "tad", "touch", "smidge", "fraction"}
+LIMITS = {"length": 1000.0, "angle": 62.8319, "time": 86400.0}  # a kilometre, ten full turns, a day
+
+
+def _unusable(kind: str | None, lengths: list[float], angles: list[float], times: list[float]) -> str | None:
+    """What is wrong with the amount said for this step, if the robot cannot use it as said."""
+    said = {"move": lengths, "turn": angles, "wait": times}.get(kind or "", [])
+    if not said:
+        return None
+    value = said[0]
+    assert kind is not None
+    unit = {"move": "m", "turn": "°", "wait": "s"}[kind]
+    shown = round(math.degrees(value)) if kind == "turn" else round(value, 2)
+    verb = {"move": "move", "turn": "turn", "wait": "wait"}[kind]
+    if value < 0:
+        return f"{verb} a negative amount ({shown:g} {unit}); say which way and how much"
+    if value == 0:
+        return f"{verb} 0 {unit}: that would do nothing"
+    limit = LIMITS[{"move": "length", "turn": "angle", "wait": "time"}[kind]]
+    if value > limit:
+        most = {"move": "1000 m", "turn": "3600° (ten full turns)", "wait": "a day (86400 s)"}[kind]
+        return f"{verb} {shown:g} {unit}: that is more than {most}"
+    return None
 
 
 def _trailing_count(words: list[str]) -> tuple[int, int] | None:

@@ -6,6 +6,7 @@ spaCy component `igl_numbers`.
 
 from __future__ import annotations
 
+import math
 import re
 
 ONES = {"zero": 0, "oh": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
@@ -18,7 +19,7 @@ FRACTIONS = {"half": 0.5, "quarter": 0.25, "third": 1 / 3}
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
             "ninth": 9, "tenth": 10}
 TIMES = {"once": 1, "twice": 2, "thrice": 3}
-DIGITS = re.compile(r"^[+-]?(\d+(,\d{3})*(\.\d+)?|\.\d+)$")
+DIGITS = re.compile(r"^[+-]?(\d+(,\d{3})*(\.\d+)?|\.\d+)([eE][+-]?\d+)?$")
 # After these, "one" is a pronoun ("the red one"), not a number.
 _ONE_PRONOUN = {"the", "that", "this", "which", "each", "every", "another", "other", "any", "no", "a", "an",
                 "red", "blue", "green", "big", "small", "next", "last", "same", "first", "second"}
@@ -76,8 +77,13 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
     """
     w = words[i]
     prev = words[i - 1] if i > 0 else ""
+    if w in ("minus", "negative") and i + 1 < len(words) and words[i + 1] != "minus":
+        found = read_number(words, i + 1)  # "minus three meters": said, so kept, and refused where it is used
+        return (-found[0], found[1]) if found is not None else None
     if DIGITS.match(w):
         value, j = float(w.replace(",", "")), i + 1
+        if not math.isfinite(value):
+            return None  # "1e400": no amount the robot could use
     elif w in ("half",):
         j = i + 1
         if j < len(words) and words[j] in ("a", "an"):

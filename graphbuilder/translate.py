@@ -9,6 +9,7 @@ program.
 
 from __future__ import annotations
 
+import re
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict
@@ -24,6 +25,8 @@ from .frames import read_doc
 from .pipeline import load_pipeline
 
 Status = Literal["complete", "needs_clarification", "not_understood"]
+# terminal control sequences (CSI "ESC [ … final", OSC "ESC ] … BEL/ST", and two-character escapes)
+TERMINAL_ESCAPE = re.compile(r"\x1b\[[0-?]*[ -/]*[@-~]|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?|\x1b[@-Z\\-_]|[\x80-\x9f]")
 MAX_CHARS = 2000  # a paste longer than this is not one spoken instruction
 
 
@@ -77,6 +80,7 @@ def translate(text: str, world: Any = None, *, whole_task: bool = True) -> Trans
 def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
               acts: bool = False) -> tuple[Translation, dict[str, float]]:
     """`translate`, and with `acts` the dialogue-act scores of the same words, from one pass of the pipeline."""
+    text = TERMINAL_ESCAPE.sub(" ", text)  # "\x1b[31m" is a colour, not "31 m": the whole sequence goes
     cleaned = "".join(ch if ch.isprintable() or ch in "\n\t" else " " for ch in text)
     if len(cleaned) > MAX_CHARS:
         return Translation(status="not_understood", program=None, partial=None,
@@ -91,9 +95,13 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
     reading = read_doc(doc, world)
     coverage = cover(doc, reading)
     assumptions: list[str] = []
+    phrases = {k for span in doc.spans.get("landmarks", ()) for k in range(span.start, span.end)
+               if k > span.start or (k > 0 and doc[k - 1].pos_ in ("DET", "PRON", "ADJ", "NUM"))}
     unknown = {k for span in doc.spans.get("landmarks", ()) if span._.landmark is None and world is not None
                for k in range(span.start, span.end)}
-    slips = respelled(doc, set(coverage.unread_at), unknown, _name_words(world))
+    # a noun phrase's words are the person's names for things ("the cone" is not "the come"): never respelled
+    slips = respelled(doc, set(coverage.unread_at) - phrases, unknown, _name_words(world),
+                      phrases & set(coverage.unread_at))
     if slips:  # "go foward": read again with the word it is one slip from, and say so
         words = [slips.get(t.i, t.text) + t.whitespace_ for t in doc]
         again = parse_utterance("".join(words), world)
@@ -103,7 +111,7 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
             doc, reading, coverage = again, reread, cover(again, reread)
     normalised = doc.text
     unread = coverage.unread
-    if not reading.steps:
+    if all(step.kind == "repeat" for step in reading.steps):  # "twice twice twice": a count of nothing
         return Translation(status="not_understood", program=None, partial=None, normalised=normalised,
                            unread=unread), cats
     built = assemble(reading, world, whole_task)

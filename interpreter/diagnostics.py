@@ -8,7 +8,9 @@ error.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Literal
 
 Severity = Literal["error", "warning"]
@@ -53,20 +55,30 @@ class Diagnostic:
         }
 
 
+@lru_cache(maxsize=4)
+def _line_starts(text: str) -> tuple[int, ...]:
+    """Where each line begins, counting lines as the parser does (at "\\n" only, so a form feed, U+2028 or a
+    lone CR inside a line does not shift the excerpt).  Cached: a file with 90,000 errors is split once."""
+    return (0, *(m.end() for m in re.finditer("\n", text)))
+
+
 def excerpt(text: str, position: Position, width: int = 100) -> str:
     """The source line holding `position` with a caret under the column.
 
     Long lines (a one-line million-vertex program) are cut to a window around
-    the column so that a message stays readable.
+    the column so that a message stays readable; characters a terminal would
+    act on are shown as "·", one column each, so the caret stays in place.
     """
-    lines = text.splitlines() or [""]
-    index = min(max(position.line - 1, 0), len(lines) - 1)
-    line = lines[index].expandtabs(1)
+    starts = _line_starts(text)
+    index = min(max(position.line - 1, 0), len(starts) - 1)
+    end = starts[index + 1] - 1 if index + 1 < len(starts) else len(text)
     col = max(position.column - 1, 0)
+    begin = starts[index]
     start = 0
-    if len(line) > width:
-        start = max(0, min(col - width // 2, len(line) - width))
-        line = line[start : start + width]
+    if end - begin > width:
+        start = max(0, min(col - width // 2, end - begin - width))
+    line = text[begin + start: min(end, begin + start + width)]
+    line = "".join(" " if ch == "\t" else ch if ch.isprintable() else "·" for ch in line)
     prefix = f"{position.line:>5} | "
     return f"{prefix}{line}\n{' ' * (len(prefix) - 2)}| {' ' * (col - start)}^"
 

@@ -8,8 +8,13 @@ line after `::`, and `::nil)` last.  Numbers print as the shortest decimal that 
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from .ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
 from .syntax import encode_string
+
+if TYPE_CHECKING:
+    from .comments import Comments
 
 
 def format_number(value: float) -> str:
@@ -41,12 +46,24 @@ def format_vertex(vertex: Vertex) -> str:
     return f"V({vertex.id}, {format_content(vertex.content)})"
 
 
-def print_program(program: Program) -> str:
-    """The canonical text, ending in a newline, laid out as the paper writes it."""
+def print_program(program: Program, comments: Comments | None = None) -> str:
+    """The canonical text, ending in a newline, laid out as the paper writes it.
+
+    With `comments` (from `interpreter.comments.comments_of`, indexed like `program.vertices`), each
+    comment is kept: on its own line before its vertex, or after its vertex on the vertex's line.
+    """
     start, *rest = program.vertices
     lines = [f"P({format_vertex(start)},"]
     lines.extend(format_vertex(v) if i == 0 else "::" + format_vertex(v) for i, v in enumerate(rest))
+    if comments:
+        kept: list[str] = []
+        for i, line in enumerate(lines):
+            kept += comments.leading.get(i, [])
+            kept.append("  ".join([line, *comments.trailing.get(i, [])]))
+        lines = kept
     lines.append("::nil)" if rest else "nil)")
+    if comments:
+        lines += comments.footer
     return "\n".join(lines) + "\n"
 
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 import bisect
 import math
 import re
-import sys
 from array import array
 from functools import cache
 from pathlib import Path
@@ -30,6 +29,7 @@ from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, 
 from lark.exceptions import UnexpectedToken, VisitError
 
 from .ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from .datafile import TooLarge, read_bounded
 from .diagnostics import Diagnostic, IGLError, Position
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
@@ -240,7 +240,8 @@ class _Build(Transformer[Token, object]):
     def vertex_id(self, children: list[Token]) -> int:
         tok = children[0]
         if not tok.value.isdigit():
-            raise _Reject("syntax.vertex_id", f"vertex ids are integers, not {_short(tok.value)}", tok.start_pos or 0)
+            raise _Reject("syntax.vertex_id", f"vertex ids are non-negative whole numbers, not {_short(tok.value)}",
+                          tok.start_pos or 0)
         digits = tok.value.lstrip("0") or "0"  # leading zeros count neither here nor for int()'s limit
         if len(digits) > MAX_ID_DIGITS:
             raise _Reject("syntax.vertex_id", f"vertex id {_short(tok.value)} is too large "
@@ -382,6 +383,7 @@ def parse_source(text: str, filename: str = "<input>") -> Parsed:
     """
     from ._fastpath import Deferred, fast_parse_or_defer
 
+    text = text.removeprefix("\ufeff")  # a byte-order mark is the editor's, not the program's
     fast = fast_parse_or_defer(text)
     if isinstance(fast, Deferred):
         rest = _lark_read(fast.prefix + text[fast.offset:])
@@ -398,9 +400,17 @@ def parse(text: str, filename: str = "<input>") -> Program:
     return parse_source(text, filename).program
 
 
+MAX_PROGRAM_BYTES = 256 * 2**20  # ten times the largest program the benchmarks build
+
+
 def read_text(path: str | Path) -> str:
     """A program file's text; undecodable bytes become an error with a position."""
-    data = sys.stdin.buffer.read() if str(path) == "-" else Path(path).read_bytes()
+    try:
+        data = read_bounded(path, MAX_PROGRAM_BYTES)
+    except TooLarge as err:
+        raise _error("syntax.size", str(err).split(": ", 1)[1], 0, "", str(path)) from None
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]  # a byte-order mark some editors write: not part of the program
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:

@@ -29,6 +29,8 @@ from .sensing import Frame, in_line_of_sight, obstacle_within, pixels_of, render
 from .turtlebot import RobotDims, turtlebot2
 from .world import Body, Doorway, Marker, Place, World
 
+ODOMETER_STEP = 0.02  # metres: moves smaller than this (the wobble of a turn in place) are not counted as driving
+
 TickListener = Callable[["SimRobot"], None]
 
 
@@ -72,6 +74,7 @@ class SimRobot:
         self.distance = 0.0  # metres driven
         self.turned = 0.0  # radians turned, unwrapped (counter-clockwise positive)
         x, y, yaw = self.pose()
+        self._odometer = (x, y)  # where the distance was last counted from
         self.trajectory: list[tuple[float, float, float, float]] = [(0.0, x, y, yaw)]
         self.said: list[tuple[float, str]] = []
         self.photos: list[Photo] = []
@@ -129,8 +132,11 @@ class SimRobot:
         self.ticks += 1
         self.time = round(self.ticks * self.dt, 9)
         x, y, yaw = self.pose()
-        _, px, py, pyaw = self.trajectory[-1]
-        self.distance += math.hypot(x - px, y - py)
+        pyaw = self.trajectory[-1][3]
+        ox, oy = self._odometer
+        if math.hypot(x - ox, y - oy) >= ODOMETER_STEP:  # the base's wobble while turning in place is not driving
+            self.distance += math.hypot(x - ox, y - oy)
+            self._odometer = (x, y)
         self.turned += wrap(yaw - pyaw)
         self.trajectory.append((self.time, x, y, yaw))
         ax, ay, ayaw = self._anchor

@@ -49,9 +49,9 @@ def test_fmt_and_fmt_check(capsys: pytest.CaptureFixture[str], tmp_path: Path) -
     messy = tmp_path / "messy.ig"
     messy.write_text("P( V(3, goto 1),\n   V(1,   end) :: nil)  # comment\n")
     code, out, _ = igl(capsys, "fmt", str(messy))
-    assert code == 0 and out == "P(V(3, goto 1),\nV(1, end)\n::nil)\n"
+    assert code == 0 and out == "P(V(3, goto 1),\nV(1, end)  # comment\n::nil)\n"  # the comment is kept
     code, out, _ = igl(capsys, "fmt", "--canonical", str(messy))
-    assert out == "P(V(1, goto 2),\nV(2, end)\n::nil)\n"
+    assert out == "P(V(1, goto 2),\nV(2, end)  # comment\n::nil)\n"
     code, _, err = igl(capsys, "fmt", "--check", str(messy))
     assert code == 1 and "not in standard form" in err
     assert igl(capsys, "fmt", "--check", COFFEE)[0] == 0
@@ -92,7 +92,7 @@ def test_trace_bad_input_is_a_usage_error(capsys: pytest.CaptureFixture[str]) ->
 
 def test_missing_file_is_a_clear_error(capsys: pytest.CaptureFixture[str]) -> None:
     code, _, err = igl(capsys, "check", "no/such.ig")
-    assert code == 1 and err.strip() == "igl: cannot read no/such.ig: No such file or directory"
+    assert code == 1 and err.strip() == "igl check: cannot read no/such.ig: No such file or directory"
 
 
 def test_every_command_has_help_with_an_example(capsys: pytest.CaptureFixture[str]) -> None:

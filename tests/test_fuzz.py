@@ -141,11 +141,12 @@ def test_random_bytes(tmp_path_factory: pytest.TempPathFactory) -> None:
     def one(data: bytes) -> None:
         path = directory / "program.ig"
         path.write_bytes(data)
+        body = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark is dropped, not read as a character
         try:
-            expected: str | None = data.decode("utf-8")
+            expected: str | None = body.decode("utf-8")
         except UnicodeDecodeError as bad:
             expected = None
-            good = data[:bad.start].decode("utf-8")
+            good = body[:bad.start].decode("utf-8")
             where = (good.count("\n") + 1, len(good) - (good.rfind("\n") + 1) + 1)
         try:
             text = read_text(path)

@@ -150,3 +150,36 @@ def test_saves_are_atomic_under_two_writers_and_a_reader(tmp_path: Path) -> None
     stop.set()
     watcher.join()
     assert seen and not bad, bad[:3]
+
+
+def test_a_change_made_during_a_run_survives_a_resume(tmp_path: Path) -> None:
+    home = tmp_path / "home"
+    data, err = chat(home, "move forward 3 meters", "take a picture", "that's all", "@1 stop, turn right instead",
+                     "go")
+    changed = data["program"]
+    assert isinstance(changed, str) and "Move(0, 0, -1.5708" in changed and "Move(3, 0, 0" not in changed
+    resumed, _ = chat(home, extra=("--resume", session_id(err)))
+    assert resumed["program"] == changed  # the step changed during the run, not the one taught before it
+
+
+def _turns_in(recording: Path) -> int:
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(recording)
+    seen: set[int] = set()
+    for chunk in reader.stream(store=reader.recordings()[0]):
+        if chunk.entity_path == "/chat" and "turn" in chunk.timeline_names:
+            seen |= set(chunk.to_record_batch().column("turn").to_pylist())
+    return len(seen)
+
+
+def test_resume_keeps_the_teaching_recording_and_continues_it_in_a_new_one(tmp_path: Path) -> None:
+    home = tmp_path / "home"
+    _, err = chat(home, "turn left", "take a picture")
+    first = home / "sessions" / f"{session_id(err)}.rrd"
+    before = first.read_bytes()
+    assert _turns_in(first) == 2
+    chat(home, "say hello", "that's all", extra=("--resume", session_id(err)))
+    assert first.read_bytes() == before  # the earlier recording is whole
+    [second] = (home / "sessions").glob(f"{session_id(err)}.*.rrd")
+    assert _turns_in(second) == 4  # the replayed turns, then the new ones

@@ -79,7 +79,7 @@ def error_of(text: str) -> IGLError:
 def test_a_fractional_vertex_id_is_an_error_that_says_so() -> None:
     err = error_of("P(V(1.5, end), nil)")
     d = err.diagnostics[0]
-    assert "vertex ids are integers" in d.message and "1.5" in d.message
+    assert "vertex ids are non-negative whole numbers" in d.message and "1.5" in d.message
     assert (d.position.line, d.position.column) == (1, 5)  # type: ignore[union-attr]
 
 

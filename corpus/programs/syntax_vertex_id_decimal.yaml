@@ -3,4 +3,4 @@ program: syntax_vertex_id_decimal.ig
 tags: [invalid, syntax]
 check:
   errors:
-    - {code: syntax.vertex_id, message: 'vertex ids are integers, not 1\.5', line: 2, column: 27}
+    - {code: syntax.vertex_id, message: 'vertex ids are non-negative whole numbers, not 1\.5', line: 2, column: 27}
