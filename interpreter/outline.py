@@ -68,6 +68,7 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
         return item
 
     reached: list[int | None] = [None]  # where the outermost reading stopped
+    early = [False]  # the end is reached from inside a block read before the last step
 
     def read(start: int, stop: int | None, outer: bool = False) -> list[Item]:
         items: list[Item] = []
@@ -81,6 +82,8 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
                 if k != end:
                     placed.add(k)
                     items.append(number(Item("stop", k, content=content)))
+                elif not outer and stop != end:
+                    early[0] = True  # a loop's body or a branch leaves for the end before the reading does
                 break
             placed.add(k)
             if isinstance(content, GoTo):
@@ -114,7 +117,7 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
         return items
 
     items = read(graph.start if start is None else start, None, outer=True)
-    ends_last = reached[0] == end and end is not None
+    ends_last = reached[0] == end and end is not None and not early[0]
     if start is None:  # whatever the reading did not reach in order (a jump into a branch) still gets its number
         for k in sorted(graph.reachable() - placed - {end}):
             if k not in placed:

@@ -147,8 +147,9 @@ def _interrupt(args: list[str], after: float, presses: int = 1, gap: float = 0.0
 
 
 def test_ctrl_c_during_start_up_prints_no_traceback(tmp_path: Path) -> None:
-    _, err = _interrupt(["translate", "turn left"], after=0.3, cwd=tmp_path)
-    assert "Traceback" not in err
+    for after in (0.05, 0.1, 0.15, 0.3, 0.6):  # while the imports run, then while the model loads
+        _, err = _interrupt(["translate", "turn left"], after=after, cwd=tmp_path)
+        assert "Traceback" not in err, after
 
 
 def test_ctrl_c_while_a_script_waits_for_input_ends_the_session(tmp_path: Path) -> None:

@@ -183,3 +183,30 @@ def test_resume_keeps_the_teaching_recording_and_continues_it_in_a_new_one(tmp_p
     assert first.read_bytes() == before  # the earlier recording is whole
     [second] = (home / "sessions").glob(f"{session_id(err)}.*.rrd")
     assert _turns_in(second) == 4  # the replayed turns, then the new ones
+
+
+def test_a_kill_during_saves_leaves_a_whole_task_and_a_resumable_journal(tmp_path: Path) -> None:
+    home = tmp_path / "home"
+    turns = []
+    for i in range(60):
+        turns += [f"say hello {i}", "call this task shared"]
+    script = tmp_path / "saves.txt"
+    script.write_text("\n".join(turns) + "\n", encoding="utf-8")
+    child = subprocess.Popen([IGL, "chat", "--script", str(script)], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=_env(home), cwd=tmp_path)
+    task = home / "tasks" / "shared.ig"
+    deadline = time.monotonic() + 120
+    while not task.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)
+    child.kill()  # SIGKILL, somewhere in the middle of the saves
+    child.wait(timeout=60)
+    text = task.read_text(encoding="utf-8")
+    assert text.startswith("# task: shared\n") and parse(text)  # the old task or the new one, never half
+    [journal] = (home / "sessions").glob("*.jsonl")
+    said = [json.loads(line)["user"] for line in journal.read_text(encoding="utf-8").splitlines()
+            if line.startswith('{"user"')]
+    resumed, _ = chat(home, "what's the plan", extra=("--resume", journal.stem))
+    replayed = [t["user"] for t in resumed["transcript"]]  # type: ignore[index, union-attr]
+    assert replayed[:len(said)] == said  # every turn the killed chat had acknowledged
+    assert task.read_text(encoding="utf-8") == text  # and the replay wrote nothing
