@@ -26,6 +26,9 @@ class Behaviour:
         self.name = name
         self.status = Status.INVALID
         self.feedback = ""  # a short human-readable note: why it failed, how far it got
+        # Set by the executor when the same action follows at once (a DoUntil whose condition has not held):
+        # the behaviour may then end without coming to rest, so one repetition blends into the next.
+        self.repeats = False
 
     def initialise(self) -> None:
         """Called once before the first update."""
@@ -48,7 +51,10 @@ class Behaviour:
         return status
 
     def stop(self, new_status: Status = Status.INVALID) -> None:
-        """End a running behaviour early (its condition held, a budget ran out, Ctrl-C)."""
-        if self.status is Status.RUNNING:
+        """End a running behaviour early (its condition held, a budget ran out, Ctrl-C).
+
+        A repetition stopped before its first tick still terminates: the one before it handed on the
+        robot in motion, and this is what brings it to rest."""
+        if self.status is Status.RUNNING or self.repeats:
             self.terminate(new_status)
         self.status = new_status

@@ -238,14 +238,27 @@ class Graph:
         content = self.vertices[vertex]
         assert isinstance(content, If)
         if self.loops_back(vertex):
-            body, leave = (content.then, content.orelse) if vertex in self.reachable(content.then) else \
-                (content.orelse, content.then)
-            inside = self.reachable(body, avoid=vertex) - self.reachable(leave)
+            # the body is the branch that comes back and that only this loop's head leads into; inside an
+            # outer loop the way out comes back too (round the outer loop), but the outer head leads into it
+            def body_of(branch: int) -> bool:
+                return vertex in self.reachable(branch) and self._back_edge(branch, vertex)
+
+            then_body, else_body = body_of(content.then), body_of(content.orelse)
+            if then_body == else_body:  # both come back: the way out is the one that can still get to an end
+                def ends(branch: int) -> bool:
+                    return any(isinstance(self.vertices[k], End) for k in self.reachable(branch, avoid=vertex))
+
+                then_body = ends(content.orelse) and not ends(content.then) if ends(content.then) != \
+                    ends(content.orelse) else vertex in self.reachable(content.then)
+            body, leave = (content.then, content.orelse) if then_body else (content.orelse, content.then)
+            # what the way out reaches without passing this loop's head again: inside an outer loop, the way
+            # out leads back round to this loop, and its body is still its own
+            inside = self.reachable(body, avoid=vertex) - self.reachable(leave, avoid=vertex)
             return inside | {vertex}, leave
         join = self.join(vertex)
         inside = (self.reachable(content.then, avoid=join) | self.reachable(content.orelse, avoid=join))
         if join is not None:
-            inside -= self.reachable(join)
+            inside -= self.reachable(join, avoid=vertex)
         return inside | {vertex}, join
 
     def delete(self, vertex: int, end: int) -> set[int]:

@@ -275,6 +275,7 @@ class Executor:
         while True:  # one pass per run of the action (until-false starts it again)
             answered: dict[Call, bool] = {}
             behaviour = self.robot.behaviour(action)
+            behaviour.repeats = until is not None  # do a until C: it runs again at once while C does not hold
             self._actions.append(action)
             self._emit(ActionStarted(self.robot.now(), n, action))
             try:

@@ -106,7 +106,8 @@ class Move(_Motion):
             ahead = (gx - x) * math.cos(yaw) + (gy - y) * math.sin(yaw)
             along = -ahead if self.reverse else ahead
             if remaining > POSITION_TOLERANCE and along > 0.005:
-                speed = self.drive_speed(along, self.v)
+                # a repetition that another follows drives through its end at speed (no slowing to a stop)
+                speed = self.v if self.flows() else self.drive_speed(along, self.v)
                 w = max(-self.w, min(self.w, 2.0 * error)) if self.w > 0 else 0.0
                 robot.command = (-speed if self.reverse else speed, w)
                 return Status.FAILURE if self.blocked() else Status.RUNNING
@@ -118,8 +119,19 @@ class Move(_Motion):
                 return Status.FAILURE
             robot.command = (0.0, self.turn_speed(remaining_turn, self.w))
             return Status.FAILURE if self.blocked() else Status.RUNNING
-        robot.command = (0.0, 0.0)
+        if not self.flows():
+            robot.command = (0.0, 0.0)
         return Status.SUCCESS
+
+    def flows(self) -> bool:
+        """Whether this move hands on to the next repetition moving: a straight drive that repeats (a turn at
+        the end, or a turn in place, still comes to rest, to keep its heading exact)."""
+        return self.repeats and self.dtheta == 0 and math.hypot(self.dx, self.dy) > POSITION_TOLERANCE
+
+    def terminate(self, new_status: Status) -> None:
+        if new_status is Status.SUCCESS and self.flows():
+            return  # the next repetition takes over the wheels as they are
+        super().terminate(new_status)
 
 
 class Face(Move):

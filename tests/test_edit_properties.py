@@ -144,3 +144,32 @@ def test_an_edge_back_to_a_loop_is_not_moved_by_an_insert_before_the_loop() -> N
     assert graph.vertices[body] == Do(action=ACTIONS[0], then=head)  # the body still loops to the test
     assert isinstance(graph.vertices[graph.start], Do)  # the new step comes first, once
     assert isinstance(graph.vertices[end], End)
+
+
+def _run_ops(ops: list[tuple[str, Fragment, int]]) -> tuple[Graph, int]:
+    graph = Graph.empty()
+    end = graph.start
+    for op, frag, pick in ops:
+        apply(graph, end, op, frag, pick)
+        assert end in graph.vertices and graph.start in graph.vertices
+        assert all(t in graph.vertices for c in graph.vertices.values() for t in c.targets())  # defined
+    return graph, end
+
+
+def test_deleting_a_loop_nested_in_a_loop_takes_only_its_own_body() -> None:
+    """Found by the law above: the inner loop's way out leads round the outer loop and back, so
+    "what the way out reaches" had swallowed the body, and the delete left a step looping on itself."""
+    _run_ops([("append", fragment("while", 1), 0), ("append", fragment("row", 1), 0),
+              ("replace", fragment("while", 1), 1), ("delete", fragment("row", 1), 2)])
+    _run_ops([("append", fragment("while", 1), 0), ("append", fragment("row", 3), 0),
+              ("set_edge", fragment("while", 1), 0), ("delete", fragment("row", 1), 2455)])
+
+
+def test_the_end_reached_inside_an_earlier_loop_is_not_read_last() -> None:
+    """Found by the numbering law: a loop's body that leaves for the task's end means steps added
+    there are read inside the loop, not after the last step."""
+    from interpreter.syntax import parse
+
+    graph = Graph.of(parse('P(V(3, if Visible("crate") then 10 else 6), V(6, if Visible("crate") then 4 else 1)'
+                           '::V(4, do Photo() then 3)::V(10, do Say("hi") then 1)::V(1, end)::nil)'))
+    assert not outline(graph, 1).ends_last

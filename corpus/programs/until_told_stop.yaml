@@ -15,5 +15,5 @@ run:
   status: terminated
   vertex: 3
   said: ["stopped"]
-  near: {point: [2.55, 5.25], within: 0.3}
+  near: {point: [2.98, 5.25], within: 0.3}  # driving on through each repetition: ~1.5 m in 3 s at 0.5 m/s
   tells: [[3.0, "stop"]]
