@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: chat demo test bench clean
+.PHONY: chat demo test bench clean screenshots
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -26,6 +26,20 @@ demo: $(STAMP)
 	@cat runs/demo.ig
 	$(BIN)/igl run runs/demo.ig --world office
 	$(BIN)/igl run corpus/programs/getcoffee.ig --world coffee --quiet
+
+# The recordings as a person sees them in rerun's own viewer (1600x1000, headless, software rendering):
+# a shot mid-run and one at the end of the README's demo and of the get-coffee program, in docs/screenshots.
+SCREENSHOT ?= ../shared/tools/rrd-screenshot
+SHOTS := docs/screenshots
+screenshots: $(STAMP)
+	@mkdir -p runs $(SHOTS)
+	$(BIN)/igl translate --world office "$(SAY)" > runs/demo.ig
+	$(BIN)/igl run runs/demo.ig --world office --quiet --rrd runs/demo.rrd
+	$(BIN)/igl run corpus/programs/getcoffee.ig --world coffee --quiet --rrd runs/getcoffee.rrd
+	$(SCREENSHOT) runs/demo.rrd $(SHOTS)/demo-mid.png --at 14 --python $(BIN)/python
+	$(SCREENSHOT) runs/demo.rrd $(SHOTS)/demo-end.png --at end --python $(BIN)/python
+	$(SCREENSHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-mid.png --at 12 --python $(BIN)/python
+	$(SCREENSHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-end.png --at end --python $(BIN)/python
 
 test: $(STAMP)
 	$(BIN)/ruff check .

@@ -160,6 +160,7 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 talk.transcript.append({"user": said, "reply": f"(I'll hear that {timed.group(1)} s into the run.)"})
                 continue
             _journal(journal, {"user": said})  # before the reply: a kill loses nothing
+            ran_before = len(talk.runs)
             try:
                 text = talk.session.turn(said).text
             except Exception as err:  # an internal error is logged and the session goes on
@@ -174,6 +175,9 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             if view is not None:
                 now = talk.session.translation()
                 view.show(now.partial if now is not None else None, said, text)
+                if talk.runs and len(talk.runs) > ran_before:  # this turn ran the task: its outcome, on the graph
+                    last = talk.runs[-1]
+                    view.show_run(str(last.get("status")), last.get("vertex"), str(last.get("summary", "")))
     finally:
         if journal is not None:
             journal.close()

@@ -19,6 +19,7 @@ from .geometry import centre_of, wrap
 
 if TYPE_CHECKING:
     from .robot import SimRobot
+    from .world import Place
 
 BLOCKED_AFTER = 2.0  # s without progress while commanded to move
 POSITION_TOLERANCE = 0.02  # m
@@ -225,17 +226,40 @@ class Navigate(_Motion):
         return Status.FAILURE if self.blocked() else Status.RUNNING
 
     def _face_landmark(self) -> Status:
-        from .world import Body
+        from .world import Body, Place
 
         item = self.robot.world.find(self.landmark)
-        if not isinstance(item, Body):
+        x, y, yaw = self.robot.pose()
+        if isinstance(item, Place):
+            heading = self._into(item, x, y)
+            if heading is None:
+                self.robot.command = (0.0, 0.0)
+                return Status.SUCCESS
+        elif isinstance(item, Body):
+            cx, cy = centre_of(self.robot.world, item)
+            heading = math.atan2(cy - y, cx - x)
+        else:
             self.robot.command = (0.0, 0.0)
             return Status.SUCCESS
-        x, y, yaw = self.robot.pose()
-        cx, cy = centre_of(self.robot.world, item)
-        self.facing = Move(self.robot, 0.0, 0.0, wrap(math.atan2(cy - y, cx - x) - yaw), 0.0, self.TURN)
+        self.facing = Move(self.robot, 0.0, 0.0, wrap(heading - yaw), 0.0, self.TURN)
         self.facing.initialise()
         return self.facing.update()
+
+
+    def _into(self, room: Place, x: float, y: float) -> float | None:
+        """The heading that looks into `room` from where the robot stopped: toward its centre when that is
+        still some way off, else on along the way it came in; None when it never left the room."""
+        cx, cy = room.centre
+        if math.hypot(cx - x, cy - y) > 0.4:
+            return math.atan2(cy - y, cx - x)
+
+        def inside(p: tuple[float, float]) -> bool:
+            return room.min[0] <= p[0] <= room.max[0] and room.min[1] <= p[1] <= room.max[1]
+
+        entry = next((p for p in self.path if inside(p)), None)
+        if entry is None or inside(self.path[0]) or math.dist(entry, (x, y)) < 0.2:
+            return None
+        return math.atan2(y - entry[1], x - entry[0])
 
 
 class Hold(Behaviour):

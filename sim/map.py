@@ -9,8 +9,12 @@ module stays cheap and drawing works without a display.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
+
+import numpy as np
 
 from sim.world import Body, Marker, Place, Vec2, World
 
@@ -100,19 +104,86 @@ def draw_map(world: World, path_png: str | Path, path_xy: list[Vec2] | None = No
     their colours with their names, places as translucent labelled rectangles, and the robot's
     start as an arrow.  `path_xy`, if given (a plan's waypoints, a driven trace), is drawn as a line.
     """
+    fig, _, _ = _figure(world, path_xy, bare=False)
+    out = Path(path_png)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, format="png")
+    return out
+
+
+@dataclass(frozen=True)
+class MapPicture:
+    """The floor plan as an image, and where a point of the world falls on it (pixels, y down)."""
+
+    rgb: np.ndarray
+    origin: Vec2  # the world point at the image's top-left corner
+    pixels_per_metre: float
+    taken: tuple[Box, ...]  # what the drawing's labels, walls and things cover (metres)
+
+    def to_px(self, x: float, y: float) -> Vec2:
+        return ((x - self.origin[0]) * self.pixels_per_metre, (self.origin[1] - y) * self.pixels_per_metre)
+
+    def label_spot(self, x: float, y: float, text: str, placed: list[Box]) -> Vec2:
+        """Where, in pixels, a label for the point (x, y) overlaps none of the drawing's labels nor `placed`
+        (pixel boxes of labels placed before, which the chosen one joins)."""
+        px, py = self.to_px(x, y)
+        w, h = 7.5 * len(text) + 8, 18.0  # the viewer's label font, about 7.5 px a character
+        boxes = [self._px_box(b) for b in self.taken] + placed + [(px - 12, py - 12, px + 12, py + 12)]
+        spots = [(px, py - 24), (px, py + 24), (px + w / 2 + 14, py), (px - w / 2 - 14, py),
+                 (px + w / 2 + 10, py - 22), (px - w / 2 - 10, py + 22), (px + w / 2 + 10, py + 22),
+                 (px - w / 2 - 10, py - 22), (px, py - 42), (px, py + 42)]
+        for sx, sy in spots:
+            box = (sx - w / 2, sy - h / 2, sx + w / 2, sy + h / 2)
+            if all(box[2] <= b[0] or box[0] >= b[2] or box[3] <= b[1] or box[1] >= b[3] for b in boxes):
+                placed.append(box)
+                return sx, sy
+        placed.append((spots[0][0] - w / 2, spots[0][1] - h / 2, spots[0][0] + w / 2, spots[0][1] + h / 2))
+        return spots[0]
+
+    def _px_box(self, box: Box) -> Box:
+        (x0, y0), (x1, y1) = self.to_px(box[0], box[3]), self.to_px(box[2], box[1])
+        return (x0, y0, x1, y1)
+
+
+@lru_cache(maxsize=8)
+def map_picture(world: World, width_px: int = 880) -> MapPicture:
+    """The plan a recording shows under the robot: the map's drawing with no title or axes, `width_px` wide,
+    so that its text is at the size a map panel shows it.  Drawn once per world in a process."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig, (xlim, ylim), taken = _figure(world, None, bare=True, width_px=width_px)
+    canvas = fig.canvas
+    assert isinstance(canvas, FigureCanvasAgg)
+    canvas.draw()  # type: ignore[no-untyped-call]
+    rgba = np.asarray(canvas.buffer_rgba())  # type: ignore[no-untyped-call]
+    return MapPicture(rgba[:, :, :3].copy(), (xlim[0], ylim[1]), rgba.shape[1] / (xlim[1] - xlim[0]), tuple(taken))
+
+
+def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
+            width_px: int = 880) -> tuple[Any, Any, list[Box]]:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.patches import Circle, FancyArrow, Polygon, Rectangle
 
     (x0, y0), (x1, y1) = world.floor.min, world.floor.max
     width, height = x1 - x0, y1 - y0
-    inches = 11.0 / max(width, height)  # inches per metre: the long side 11 inches across
-    fig = Figure(figsize=(width * inches + 1.2, height * inches + 1.0), dpi=110)
-    FigureCanvasAgg(fig)
-    ax = fig.add_axes((0.6 / (width * inches + 1.2), 0.5 / (height * inches + 1.0),
-                       width * inches / (width * inches + 1.2), height * inches / (height * inches + 1.0)))
-    labels = _Labels(ax, 1 / (inches * 72))
     pad = 0.3
+    if bare:  # the axes are the whole figure, so a pixel maps straight to a point of the floor
+        dpi = 100.0
+        inches = width_px / dpi / (width + 2 * pad)
+        fig = Figure(figsize=((width + 2 * pad) * inches, (height + 2 * pad) * inches), dpi=dpi)
+        FigureCanvasAgg(fig)
+        ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+        ax.set_axis_off()
+        grow = 1.45  # text at the size a person reads on screen, not on paper
+    else:
+        inches = 11.0 / max(width, height)  # inches per metre: the long side 11 inches across
+        fig = Figure(figsize=(width * inches + 1.2, height * inches + 1.0), dpi=110)
+        FigureCanvasAgg(fig)
+        ax = fig.add_axes((0.6 / (width * inches + 1.2), 0.5 / (height * inches + 1.0),
+                           width * inches / (width * inches + 1.2), height * inches / (height * inches + 1.0)))
+        grow = 1.0
+    labels = _Labels(ax, 1 / (inches * 72))
     ax.set_xlim(x0 - pad, x1 + pad)
     ax.set_ylim(y0 - pad, y1 + pad)
     ax.set_aspect("equal")
@@ -120,10 +191,11 @@ def draw_map(world: World, path_png: str | Path, path_xy: list[Vec2] | None = No
     ax.add_patch(Rectangle((x0, y0), width, height, facecolor="#f4f1ea", edgecolor="none", zorder=0))
     ax.grid(True, color="#dddddd", linewidth=0.5, zorder=0.5)
     ax.set_axisbelow(True)
-    ax.set_xlabel("x (m), east")
-    ax.set_ylabel("y (m), north")
-    title = world.name + (f": {world.description}" if world.description else "")
-    ax.set_title(title, fontsize=10)
+    if not bare:
+        ax.set_xlabel("x (m), east")
+        ax.set_ylabel("y (m), north")
+        title = world.name + (f": {world.description}" if world.description else "")
+        ax.set_title(title, fontsize=10)
 
     places = [lm for lm in world.landmarks if isinstance(lm, Place)]
     for room in places:
@@ -131,7 +203,7 @@ def draw_map(world: World, path_png: str | Path, path_xy: list[Vec2] | None = No
         ax.add_patch(Rectangle(room.min, w, h, facecolor=(*room.rgb, 0.12), edgecolor=(*room.rgb, 0.5),
                                linewidth=0.8, linestyle="--", zorder=1))
     for room in places:  # room names in the corner, in italics, kept clear of the other labels
-        size = 9.0
+        size = 9.0 * grow
         ax.text(room.min[0] + 0.15, room.max[1] - 0.15, room.name, fontsize=size, style="italic", ha="left",
                 va="top", color=_darker(room.rgb, 0.5), zorder=5)
         labels.taken.append(labels.box(room.min[0] + 0.15, room.max[1] - 0.15, room.name, size, "left", "top"))
@@ -155,7 +227,7 @@ def draw_map(world: World, path_png: str | Path, path_xy: list[Vec2] | None = No
         ax.plot([a[0], b[0]], [a[1], b[1]], color="#2a9d8f", linewidth=2.5, linestyle=(0, (2, 1.5)), zorder=3.5)
         # The name beside the gap (on the wall's left), so the gap itself stays visible.
         lx, ly = cx - uy * (wall.thickness / 2 + 0.22), cy + ux * (wall.thickness / 2 + 0.22)
-        size = 6.5
+        size = 6.5 * grow
         ax.text(lx, ly, d.name, fontsize=size, ha="center", va="center", color="#1d6f65", zorder=6,
                 bbox={"boxstyle": "round,pad=0.2", "facecolor": "white", "edgecolor": "#2a9d8f", "linewidth": 0.6})
         labels.taken.append(labels.box(lx, ly, d.name, size, "center", "center"))
@@ -190,21 +262,19 @@ def draw_map(world: World, path_png: str | Path, path_xy: list[Vec2] | None = No
         text += " (marker)" if marker else ""
         pending.append((centre, text, reach, "#222222" if isinstance(lm, Body) else "#444444"))
     for centre, text, reach, colour in pending:
-        labels.add(centre[0], centre[1], text, reach, color=colour)
+        labels.add(centre[0], centre[1], text, reach, size=7.0 * grow, color=colour)
 
     if path_xy:
         ax.plot([q[0] for q in path_xy], [q[1] for q in path_xy], color="#e76f51", linewidth=1.8, marker="o",
                 markersize=3, zorder=7)
 
+    if bare:  # the recording draws the robot itself, where it is
+        return fig, (ax.get_xlim(), ax.get_ylim()), labels.taken
     length = 0.6
     ax.add_patch(FancyArrow(s.x, s.y, length * math.cos(s.heading), length * math.sin(s.heading),
                             width=0.08, head_width=0.3, head_length=0.22, length_includes_head=True,
                             facecolor="#e63946", edgecolor="#7a1d24", zorder=8))
     ax.add_patch(Circle((s.x, s.y), robot, facecolor="none", edgecolor="#e63946", linewidth=1.2, zorder=8))
     labels.add(s.x, s.y, f"start ({s.x:g}, {s.y:g})", (0.2, 0.2), size=7.0, color="#a4161a")
-
-    out = Path(path_png)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, format="png")
-    return out
+    return fig, (ax.get_xlim(), ax.get_ylim()), labels.taken
 

@@ -63,7 +63,8 @@ from interpreter.executor import (
 from interpreter.exports import edges
 
 from .geometry import distance_to
-from .robot import SimRobot
+from .map import map_picture
+from .robot import Photo, SimRobot
 from .sensing import render
 from .world import Body, Marker, Place, World
 
@@ -72,16 +73,25 @@ TIMELINE = "sim_time"
 RGB = tuple[int, int, int]
 
 # Graph colours.  Kinds of vertex get calm colours; the active vertex a loud one.
-_VERTEX_COLOURS: dict[str, RGB] = {"do": (70, 110, 170), "do_until": (70, 110, 170), "if": (130, 80, 170),
-                                   "goto": (120, 120, 120), "end": (60, 60, 60)}
+# Not yet reached: calm colours; visited: the same, brighter; now: loud orange and large; failed: red.
+_VERTEX_COLOURS: dict[str, RGB] = {"do": (60, 95, 150), "do_until": (60, 95, 150), "if": (115, 75, 150),
+                                   "goto": (110, 110, 110), "end": (175, 175, 175)}
+_VISITED_COLOURS: dict[str, RGB] = {"do": (90, 170, 255), "do_until": (90, 170, 255), "if": (190, 130, 255),
+                                    "goto": (200, 200, 200), "end": (60, 200, 90)}
 _ACTIVE: RGB = (255, 140, 0)
-_DONE: RGB = (40, 160, 60)
-_FAILED: RGB = (210, 40, 40)
+_DONE: RGB = (40, 200, 80)
+_FAILED: RGB = (230, 40, 40)
 _EDGE_COLOURS: dict[str, RGB] = {"then": (46, 125, 50), "else": (198, 40, 40), "until": (21, 101, 192)}
-_VERTEX_RADIUS, _ACTIVE_RADIUS, _EDGE_LABEL_RADIUS = 8.0, 14.0, 3.0
-_DX, _DY = 340.0, 150.0  # graph layout: spacing of vertices within a layer, and between layers
+_TAKEN_COLOURS: dict[str, RGB] = {"then": (90, 230, 100), "else": (255, 90, 90), "until": (80, 160, 255)}
+_VERTEX_RADIUS, _ACTIVE_RADIUS, _EDGE_LABEL_RADIUS, _TAKEN_RADIUS = 9.0, 22.0, 3.0, 7.0
+_DX, _DY = 230.0, 62.0  # graph layout: spacing of vertices within a layer, and between layers; compact, so that
+# the view, which zooms to fit the whole graph, shows its labels near their own size
+_LABEL_CHARS = 30  # a vertex label longer than this is cut, so the layout stays narrow
 
 _TRAIL: RGB = (255, 120, 0)
+# Segmentation overlay: bright, distinct, unlike the objects' own colours (which would vanish on them).
+_OVERLAY: tuple[RGB, ...] = ((255, 0, 255), (0, 255, 255), (255, 255, 0), (255, 64, 64), (64, 255, 64),
+                             (64, 128, 255), (255, 160, 0), (160, 64, 255), (0, 255, 160), (255, 128, 200))
 
 
 def _rgb(colour: tuple[float, float, float]) -> RGB:
@@ -112,15 +122,19 @@ class GraphLayout:
         self.labels: list[str] = []
         self.base_colours: list[RGB] = []
         self.base_radii: list[float] = []
+        self.visited_colours: list[RGB] = []
         self.edge_kinds: list[str] = []  # per edge-label node
+        self.edge_label: dict[tuple[int, int, str], int] = {}  # (src, dst, kind) -> index of its label node
         for v in program.vertices:
             if v.id in seen:
                 continue  # the executor uses the first vertex with an id; so does the picture
             seen[v.id] = len(self.node_ids)
             self.vertex_ids.append(v.id)
             self.node_ids.append(str(v.id))
-            self.labels.append(vertex_label(v))
+            label = vertex_label(v)
+            self.labels.append(label if len(label) <= _LABEL_CHARS else label[:_LABEL_CHARS - 1] + "…")
             self.base_colours.append(_VERTEX_COLOURS.get(v.content.kind, (120, 120, 120)))
+            self.visited_colours.append(_VISITED_COLOURS.get(v.content.kind, (200, 200, 200)))
             self.base_radii.append(_VERTEX_RADIUS)
         self.index = seen
         contents = {v.id: v.content for v in reversed(program.vertices)}
@@ -140,26 +154,37 @@ class GraphLayout:
             label_id = f"{kind}:{src}->{dst}"
             (x0, y0), (x1, y1) = positions[src], positions[dst]
             if src == dst:  # the until loop: beside the vertex, clear of its (long) label
-                x, y = x0 + max(90.0, 4.2 * len(self.labels[seen[src]]) + 50.0), y0 - _DY * 0.3
+                x, y = x0 + max(80.0, 3.6 * len(self.labels[seen[src]]) + 40.0), y0 - _DY * 0.3
             else:
                 x, y = (x0 + x1) / 2, (y0 + y1) / 2
                 if y1 <= y0:  # an edge back up (a loop) or sideways: keep its label off the forward edges
                     x += _DX * 0.4
             while (round(x), round(y)) in used:
-                y += 28.0
+                y += 20.0
             used.add((round(x), round(y)))
+            self.edge_label[(src, dst, kind)] = len(self.node_ids)
             self.node_ids.append(label_id)
             self.labels.append(kind)
             self.base_colours.append(_EDGE_COLOURS.get(kind, (120, 120, 120)))
+            self.visited_colours.append(_TAKEN_COLOURS.get(kind, (200, 200, 200)))
             self.base_radii.append(_EDGE_LABEL_RADIUS)
             self.edge_kinds.append(kind)
             pos.append((x, y))
             self.edges += [(str(src), label_id), (label_id, str(dst))]
         self.positions = pos
 
-    def highlight(self, vertex: int | None, colour: RGB = _ACTIVE) -> tuple[list[RGB], list[float]]:
-        """Colours and radii with `vertex` (if any) standing out."""
+    def highlight(self, vertex: int | None, colour: RGB = _ACTIVE, visited: set[int] | None = None,
+                  taken: set[tuple[int, int, str]] | None = None) -> tuple[list[RGB], list[float]]:
+        """Colours and radii that tell the run so far: the vertices it went through and the branches it took
+        brighter, `vertex` (if any) loud and large."""
         colours, radii = list(self.base_colours), list(self.base_radii)
+        for n in visited or ():
+            if n in self.index:
+                colours[self.index[n]] = self.visited_colours[self.index[n]]
+        for edge in taken or ():
+            if edge in self.edge_label:
+                i = self.edge_label[edge]
+                colours[i], radii[i] = self.visited_colours[i], _TAKEN_RADIUS
         if vertex is not None and vertex in self.index:
             i = self.index[vertex]
             colours[i], radii[i] = colour, _ACTIVE_RADIUS
@@ -241,6 +266,16 @@ class Recorder:
         self.pose_hz = pose_hz
         self._said = self._heard = self._photos = 0
         self.counts: dict[str, int] = {"ticks": 0, "frames": 0, "segments": 0}
+        self.map = map_picture(world)
+        self._visited: set[int] = set()
+        self._taken: set[tuple[int, int, str]] = set()
+        self._contents = {v.id: v.content for v in reversed(program.vertices)}
+        self._plan: object = None  # the Navigate whose path the map shows
+        self._map_point: tuple[float, float] | None = None
+        self._failure: tuple[int, str] | None = None  # where the run failed, and why
+        self._photo_points: list[tuple[float, float]] = []
+        self._photo_labels: list[tuple[float, float]] = []
+        self._placed: list[tuple[float, float, float, float]] = []  # photo labels on the map (pixels)
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.rec = rr.RecordingStream("igl")
@@ -270,27 +305,34 @@ class Recorder:
     def _blueprint(self) -> rrb.Blueprint:
         (x0, y0), (x1, y1) = self.world.floor.min, self.world.floor.max
         span = max(x1 - x0, y1 - y0)
-        eye = rrb.EyeControls3D(position=((x0 + x1) / 2, y0 - 0.45 * span, 0.75 * span),
+        # from high above the south side, looking steeply down: into the rooms, over the walls
+        eye = rrb.EyeControls3D(position=((x0 + x1) / 2, y0 - 0.2 * span, 1.15 * span),
                                 look_target=((x0 + x1) / 2, (y0 + y1) / 2, 0.0), eye_up=(0.0, 0.0, 1.0))
         trail = rrb.VisibleTimeRanges([rrb.VisibleTimeRange(TIMELINE, start=rrb.TimeRangeBoundary.infinite(),
                                                             end=rrb.TimeRangeBoundary.cursor_relative())])
+        map_view = rrb.Spatial2DView(name="Map", origin="map", overrides={"/map/trail": trail})
         world_view = rrb.Spatial3DView(
-            name="World", origin="world",
+            name="World (3D)", origin="world",
             # The camera images have a view of their own; in the 3D view only the frustum shows.
             contents=["+ $origin/**", "- /world/robot/camera/image", "- /world/robot/camera/segmentation"],
             eye_controls=eye,
             # Everything else is shown as it is at the time cursor; the trail as all it has been so far.
             overrides={"/world/trajectory": trail},
         )
-        plots = rrb.Horizontal(rrb.TimeSeriesView(name="Speed (m/s, rad/s)", origin="plots/speed"),
-                               rrb.TimeSeriesView(name="Distance to the landmark (m)", origin="plots/distance"))
-        right = rrb.Vertical(rrb.GraphView(name="Instruction graph", origin="graph"),
-                             rrb.Spatial2DView(name="Camera", origin="world/robot/camera"),
-                             rrb.TextLogView(name="Log", origin="log"), row_shares=[3, 2, 3])
+        plots = rrb.Vertical(rrb.TimeSeriesView(name="Speed (m/s, rad/s)", origin="plots/speed"),
+                             rrb.TimeSeriesView(name="Distance to the landmark (m)", origin="plots/distance"))
+        # the map and the graph side by side, each as large as the window allows; below them what the robot
+        # sees and has photographed, the log and the plots
+        top = rrb.Horizontal(rrb.Tabs(map_view, world_view, active_tab=0),
+                             rrb.GraphView(name="Instruction graph", origin="graph"), column_shares=[1, 1])
+        bottom = rrb.Horizontal(rrb.TextLogView(name="Log", origin="log"),
+                                rrb.Spatial2DView(name="Camera", origin="world/robot/camera"),
+                                rrb.Spatial2DView(name="Latest photo", origin="photos"), plots,
+                                column_shares=[9, 3, 3, 3])
         return rrb.Blueprint(
-            rrb.Horizontal(rrb.Vertical(world_view, plots, row_shares=[3, 1]), right, column_shares=[3, 2]),
+            rrb.Vertical(top, bottom, row_shares=[13, 7]),
             rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
-            rrb.TimePanel(state="expanded", timeline=TIMELINE),
+            rrb.TimePanel(state="collapsed", timeline=TIMELINE),
         )
 
     # -- the static scene ---------------------------------------------------------
@@ -302,9 +344,9 @@ class Recorder:
             self._robot = robot
             self._log_world(robot)
             self._log_robot(robot)
-            self._log_graph()
             self._now = robot.time
-            self.rec.set_time(TIMELINE, duration=robot.time)
+            self.rec.set_time(TIMELINE, duration=robot.time)  # before the graph: its labels change on the timeline
+            self._log_graph()
             self._log_highlight(self._vertex)
             x, y, _ = robot.pose()
             self._last_point = (x, y)
@@ -342,6 +384,9 @@ class Recorder:
                                                   radii=0.06, show_labels=True), static=True)
         for lm in w.landmarks:
             rec.log(["world", "landmarks", lm.name], _landmark(lm), static=True)
+        # the map: the floor plan as drawn by `igl world show`, and on it (in its pixels) the robot's run
+        rec.log("map/plan", rr.Image(self.map.rgb, draw_order=-10.0), static=True)
+        rec.log("map/trail", rr.LineStrips2D.from_fields(colors=[_TRAIL], radii=[2.5], draw_order=5.0), static=True)
 
     def _log_robot(self, robot: SimRobot) -> None:
         b, d, cam = robot.dims.base, robot.dims.deck, robot.dims.camera
@@ -368,15 +413,14 @@ class Recorder:
         scene = robot.scene
         classes: list[rr.AnnotationInfo] = [rr.AnnotationInfo(id=0, label="nothing", color=(0, 0, 0, 0))]
         landmarks = {lm.name: lm for lm in self.world.landmarks}
-        for body, label in sorted(scene.names.items()):
+        for k, (body, label) in enumerate(sorted(scene.names.items())):
             if body in scene.landmark_ids.values() and label in landmarks:
-                colour: tuple[int, ...] = (*_rgb(landmarks[label].rgb), 255)
-            elif body in scene.wall_ids:
-                colour = (150, 150, 165, 255)
+                # a colour of its own, not the object's: the overlay must stand out against the picture
+                colour: tuple[int, ...] = (*_OVERLAY[k % len(_OVERLAY)], 170)
             else:
-                colour = (0, 0, 0, 0)
+                colour = (0, 0, 0, 0)  # walls and the floor stay clear: the mask shows what can be named
             classes.append(rr.AnnotationInfo(id=body + 1, label=label, color=colour))
-        classes.append(rr.AnnotationInfo(id=scene.robot.id + 1, label="the robot", color=(40, 40, 40, 255)))
+        classes.append(rr.AnnotationInfo(id=scene.robot.id + 1, label="the robot", color=(0, 0, 0, 0)))
         rec.log("world/robot/camera/segmentation", rr.AnnotationContext(classes), static=True)
         rec.log("world/trajectory", rr.LineStrips3D.from_fields(colors=[_TRAIL], radii=[0.02]), static=True)
         rec.log("plots/speed/linear", rr.SeriesLines(names="forward speed (m/s)", colors=[(31, 119, 180)]),
@@ -392,10 +436,11 @@ class Recorder:
 
     def _log_graph(self) -> None:
         g = self.graph
-        # Ids, labels and positions never change: static.  Colours and radii are logged on the
-        # timeline only (static values would hide every later change).
-        self.rec.log("graph", rr.GraphNodes(g.node_ids, labels=g.labels, positions=g.positions, show_labels=True),
+        # Ids and positions never change: static.  Labels (a failed vertex says why), colours and radii
+        # are logged on the timeline only (static values would hide every later change).
+        self.rec.log("graph", rr.GraphNodes(g.node_ids, positions=g.positions, show_labels=True),
                      rr.GraphEdges(g.edges, graph_type="directed"), static=True)
+        self.rec.log("graph", rr.GraphNodes.from_fields(labels=g.labels))
 
     # -- following the run -------------------------------------------------------
     def on_event(self, event: Event) -> None:
@@ -406,6 +451,15 @@ class Recorder:
             self._now = max(self._now, event.time)
             self.rec.set_time(TIMELINE, duration=event.time)
             if isinstance(event, VertexEntered):
+                previous = self._vertex
+                branch = self._contents.get(previous) if previous is not None else None
+                if isinstance(branch, If):  # the branch the run took, marked on its edge
+                    kind = "then" if branch.then == event.vertex else "else"
+                    self._taken.add((previous, event.vertex, kind))  # type: ignore[arg-type]
+                elif isinstance(branch, DoUntil) and previous == event.vertex:
+                    self._taken.add((previous, event.vertex, "until"))
+                if previous is not None:
+                    self._visited.add(previous)
                 self._vertex = event.vertex
                 if self._robot is not None and self._target is not None:
                     self._log_distance(self._robot)  # the old target's last distance, before the plot moves on
@@ -414,36 +468,45 @@ class Recorder:
                     self._log_highlight(event.vertex, _DONE)
                 else:
                     self._log_highlight(event.vertex)
-                self._text("log/program", f"→ {event.vertex}: {content_label(event.content)}", "INFO")
+                self._text("log", f"→ {event.vertex}: {content_label(event.content)}", "INFO")
                 if self._robot is not None:
                     self._log_distance(self._robot)
             elif isinstance(event, ActionStarted):
-                self._text("log/actions", f"{event.vertex}: start {action_label(event.action)}", "INFO")
+                pass  # the vertex line just said it: one line a step, not two
             elif isinstance(event, ActionFinished):
                 self._log_finished(event)
             elif isinstance(event, ConditionChanged):
                 value = {True: "yes", False: "no", None: "cannot tell yet"}[event.value]
-                self._text("log/sensing", f"{event.vertex}: {condition_label(event.condition)}? {value}", "INFO")
+                self._text("log", f"{event.vertex}: {condition_label(event.condition)}? {value}", "INFO")
             elif isinstance(event, Waiting):
-                self._text("log/sensing", f"{event.vertex}: waiting for an answer: "
+                self._text("log", f"{event.vertex}: waiting for an answer: "
                                           f"{condition_label(event.condition)}?", "WARN")
             elif isinstance(event, RunFinished):
                 result = event.result
                 level = {"terminated": "INFO", "budget": "WARN", "interrupted": "WARN"}.get(result.status, "ERROR")
-                self._text("log/program", f"run {result.summary()} after {result.sim_time:.2f} s "
-                                          f"({result.steps} steps)", level)
+                self._text("log", f"run {result.summary()} after {result.sim_time:.2f} s "
+                                  f"({result.steps} steps)", level)
+                if self._vertex is not None:
+                    self._visited.add(self._vertex)
                 if result.status != "terminated":
-                    self._log_highlight(result.vertex, _FAILED)
+                    self._fail(result.vertex, result.reason or result.status)
 
     def _log_finished(self, event: ActionFinished) -> None:
         what = action_label(event.action)
         note = f" ({event.feedback})" if event.feedback else ""
         if event.status is Status.SUCCESS:
-            self._text("log/actions", f"{event.vertex}: done {what}{note}", "INFO")
+            if event.feedback and event.action.name != "Photo":  # a plain "done" repeats the vertex line
+                # (and a photo has a line of its own: what is in it and where it is saved)
+                self._text("log", f"{event.vertex}: done {what}{note}", "INFO")
         elif event.status is Status.FAILURE:
-            self._text("log/actions", f"{event.vertex}: FAILED {what}{note}", "ERROR")
-        else:
-            self._text("log/actions", f"{event.vertex}: stopped {what}{note}", "INFO")
+            self._text("log", f"{event.vertex}: FAILED {what}{note}", "ERROR")
+        elif "condition holds" not in event.feedback:
+            self._text("log", f"{event.vertex}: stopped {what}{note}", "INFO")
+
+    def _fail(self, vertex: int, reason: str) -> None:
+        """The vertex where the run failed: red, with the reason in its label."""
+        self._failure = (vertex, reason if len(reason) <= 60 else reason[:59] + "…")
+        self._log_highlight(vertex, _FAILED)
 
     def on_tick(self, robot: SimRobot) -> None:
         """A robot tick listener: pose, trail, speeds, distance, speech; a camera frame now and then."""
@@ -459,23 +522,21 @@ class Recorder:
                 self._log_motion(robot)
                 self._next_pose = (math.floor(robot.time * self.pose_hz + 1e-6) + 1) / self.pose_hz
             for t, text in robot.said[self._said:]:
-                self._text("log/speech", f"robot says: “{text}”", "INFO", t)
+                self._text("log", f"robot says: “{text}”", "INFO", t)
             for t, text in robot.heard[self._heard:]:
-                self._text("log/speech", f"person says: “{text}”", "INFO", t)
-            for photo in robot.photos[self._photos:]:
-                where = f" ({photo.path})" if photo.path else ""
-                self._text("log/actions", f"photo taken at ({photo.pose[0]:.2f}, {photo.pose[1]:.2f}): "
-                           f"{photo.caption()}{where}",
-                           "INFO", photo.time)
+                self._text("log", f"person says: “{text}”", "INFO", t)
+            for number, photo in enumerate(robot.photos[self._photos:], self._photos + 1):
+                self._log_photo(number, photo, robot.photos[:number])
             self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
             self._log_camera(robot)
+            self._log_plan(robot)
 
     def log_text(self, text: str, level: str = "INFO") -> None:
         """A line from outside the run (the chat: what the person said, what the robot answered)."""
         with self._lock:
             if self._closed:
                 return
-            self._text("log/chat", text, level, self._now)
+            self._text("log", text, level, self._now)
 
     def close(self) -> Path:
         """Flush and close the file (it gets its footer, so readers can index it); return its path."""
@@ -511,8 +572,53 @@ class Recorder:
         self.rec.set_time(TIMELINE, duration=self._now)
 
     def _log_highlight(self, vertex: int | None, colour: RGB = _ACTIVE) -> None:
-        colours, radii = self.graph.highlight(vertex, colour)
-        self.rec.log("graph", rr.GraphNodes.from_fields(colors=colours, radii=radii))
+        g = self.graph
+        colours, radii = g.highlight(vertex, colour, self._visited, self._taken)
+        # the marks say it without colour too: ▶ where the run is, ✓ where it has been, ✗ and why it failed
+        labels = list(g.labels)
+        for n in self._visited:
+            if n in g.index:
+                labels[g.index[n]] = f"✓ {labels[g.index[n]]}"
+        if vertex is not None and vertex in g.index:
+            labels[g.index[vertex]] = f"▶ {g.labels[g.index[vertex]]}"
+        if self._failure is not None and self._failure[0] in g.index:
+            at = g.index[self._failure[0]]
+            labels[at] = f"✗ {g.labels[at]}: {self._failure[1]}"
+        self.rec.log("graph", rr.GraphNodes.from_fields(colors=colours, radii=radii, labels=labels))
+
+    def _log_photo(self, number: int, photo: Photo, so_far: list[Photo]) -> None:
+        """A photo as an image at the moment it was taken, with what is in it, and on the map where."""
+        self.rec.set_time(TIMELINE, duration=photo.time)
+        if photo.image is not None:
+            self.rec.log("photos", rr.Image(photo.image))
+        x, y = photo.pose[0], photo.pose[1]
+        self._photo_points.append(self.map.to_px(x, y))
+        self._photo_labels.append(self.map.label_spot(x, y, f"photo {number}", self._placed))
+        self.rec.log("map/photos", rr.Points2D(self._photo_points, radii=6.0, colors=[(230, 57, 70)],
+                                               draw_order=8.0))
+        # the labels at spots of their own, clear of the plan's labels and each other
+        self.rec.log("map/photos/labels", rr.Points2D(self._photo_labels, radii=0.1, colors=[(230, 57, 70)],
+                                                      labels=[f"photo {k}" for k in range(1, number + 1)],
+                                                      show_labels=True, draw_order=9.0))
+        if photo.image is not None:  # what is in it, written on it (a spatial view shows no text documents)
+            self.rec.log("photos/caption", rr.Points2D([(photo.image.shape[1] / 2, 14.0)], radii=0.1,
+                                                       colors=[(255, 255, 255)],
+                                                       labels=[f"photo {number}: {photo.caption()}"],
+                                                       show_labels=True))
+        self._text("log", f"photo {number}: {photo.caption()}", "INFO", photo.time)
+        if photo.path:
+            self._text("log", f"photo {number} saved: {photo.path}", "INFO", photo.time)
+        self.rec.set_time(TIMELINE, duration=self._now)
+
+    def _log_plan(self, robot: SimRobot) -> None:
+        """A Navigate's planned path on the map, from when it is planned until the next one."""
+        active = robot.active
+        path = getattr(active, "path", None)
+        if active is self._plan or not path:
+            return
+        self._plan = active
+        self.rec.log("map/path", rr.LineStrips2D([[self.map.to_px(x, y) for x, y in path]], colors=[(42, 157, 143)],
+                                                 radii=1.5, draw_order=4.0))
 
     def _log_motion(self, robot: SimRobot) -> None:
         self._log_pose(robot)
@@ -532,6 +638,16 @@ class Recorder:
             self.rec.log("world/trajectory", rr.LineStrips3D.from_fields(strips=[[(px, py, 0.01), (x, y, 0.01)]]))
             self.counts["segments"] += 1
         self._last_point = (x, y)
+        px, py = self.map.to_px(x, y)
+        scale = self.map.pixels_per_metre
+        radius = robot.dims.base.radius * scale
+        self.rec.log("map/robot", rr.Points2D([(px, py)], radii=radius, colors=[(30, 30, 30)], draw_order=10.0),
+                     rr.Arrows2D(origins=[(px, py)],
+                                 vectors=[(2.2 * radius * math.cos(yaw), -2.2 * radius * math.sin(yaw))],
+                                 colors=[_ACTIVE], radii=2.5, draw_order=11.0))
+        if self._map_point is not None and self._map_point != (px, py):
+            self.rec.log("map/trail", rr.LineStrips2D.from_fields(strips=[[self._map_point, (px, py)]]))
+        self._map_point = (px, py)
 
     def _log_distance(self, robot: SimRobot) -> None:
         if self._target is None:
@@ -613,22 +729,45 @@ class TeachingView:
                 self.rec.save(self.path)
         else:
             self.rec.save(self.path)
-        self.rec.send_blueprint(rrb.Blueprint(rrb.Horizontal(
-            rrb.GraphView(origin="task", name="The task as taught"),
-            rrb.TextLogView(origin="chat", name="Chat"))), make_active=True, make_default=True)
+        self.rec.send_blueprint(rrb.Blueprint(
+            rrb.Horizontal(rrb.GraphView(origin="task", name="The task as taught"),
+                           rrb.Vertical(rrb.TextDocumentView(origin="turn", name="This turn"),
+                                        rrb.TextLogView(origin="chat", name="Chat"), row_shares=[2, 3]),
+                           column_shares=[3, 2]),
+            rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
+            rrb.TimePanel(state="collapsed", timeline="turn")), make_active=True, make_default=True)
         self.rec.send_recording_name(name)
+        self.program: Program | None = None
 
     def show(self, program: Program | None, said: str, reply: str) -> None:
         self.turns += 1
         self.rec.set_time("turn", sequence=self.turns)
         self.rec.log("chat", rr.TextLog(f"teacher: {said}"))
         self.rec.log("chat", rr.TextLog(f"robot: {reply}"))
+        # the turn in full, wrapped (a log row cuts a long reply at the width of its column)
+        self.rec.log("turn", rr.TextDocument(f"**You:** {said}\n\n**Robot:** {reply}", media_type="text/markdown"))
+        self.program = program
+        self._log_task(program)
+
+    def show_run(self, status: str, vertex: int | None, reason: str = "") -> None:
+        """A run's outcome on the graph: where it ended, green when it got to an end, red (and why) when not."""
+        if self.program is None:
+            return
+        self._log_task(self.program, vertex, _DONE if status == "terminated" else _FAILED,
+                       "" if status == "terminated" else reason or status)
+
+    def _log_task(self, program: Program | None, vertex: int | None = None, colour: RGB = _ACTIVE,
+                  why: str = "") -> None:
         if program is None:
             self.rec.log("task", rr.GraphNodes([], labels=[]), rr.GraphEdges([], graph_type="directed"))
             return
         g = GraphLayout(program)
-        colours, radii = g.highlight(None)
-        self.rec.log("task", rr.GraphNodes(g.node_ids, labels=g.labels, positions=g.positions, colors=colours,
+        colours, radii = g.highlight(vertex, colour)
+        labels = list(g.labels)
+        if vertex is not None and vertex in g.index:
+            mark = "✓" if colour == _DONE else "✗"
+            labels[g.index[vertex]] = f"{mark} {labels[g.index[vertex]]}" + (f": {why[:60]}" if why else "")
+        self.rec.log("task", rr.GraphNodes(g.node_ids, labels=labels, positions=g.positions, colors=colours,
                                            radii=radii, show_labels=True),
                      rr.GraphEdges(g.edges, graph_type="directed"))
 

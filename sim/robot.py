@@ -40,6 +40,7 @@ class Photo:
     path: Path | None
     pose: tuple[float, float, float]
     landmarks: dict[str, float] = field(default_factory=dict)  # landmark → share of the frame it fills (0-1)
+    image: np.ndarray | None = field(default=None, repr=False, compare=False)  # the picture (for the recording)
 
     def caption(self) -> str:
         """ "barista (18% of the frame), red cone (2%)": what is in the picture, by the segmentation mask."""
@@ -72,6 +73,7 @@ class SimRobot:
         self.command: tuple[float, float] = (0.0, 0.0)  # wanted (v, w), set by behaviours
         self.applied: tuple[float, float] = (0.0, 0.0)  # after acceleration limits
         self.distance = 0.0  # metres driven
+        self.active: Behaviour | None = None
         self.turned = 0.0  # radians turned, unwrapped (counter-clockwise positive)
         x, y, yaw = self.pose()
         self._odometer = (x, y)  # where the distance was last counted from
@@ -92,6 +94,10 @@ class SimRobot:
         return self.time
 
     def behaviour(self, action: Call) -> Behaviour:
+        self.active = self._behaviour(action)  # what the wheels are doing now (a recording shows a Navigate's plan)
+        return self.active
+
+    def _behaviour(self, action: Call) -> Behaviour:
         a = action.args
         name = action.name
         if name == "Move":
@@ -242,7 +248,8 @@ class SimRobot:
             frame = self.frame()
         total = frame.segmentation.size
         seen = {name: pixels_of(frame, body) / total for name, body in self.scene.landmark_ids.items()}
-        photo = Photo(self.time, path, pose, {n: round(s, 4) for n, s in seen.items() if s > 0})
+        photo = Photo(self.time, path.absolute() if path else None, pose,
+                      {n: round(s, 4) for n, s in seen.items() if s > 0}, np.ascontiguousarray(frame.rgb))
         self.photos.append(photo)
         return f"{'saved ' + str(path) if path else 'taken'}: {photo.caption()}"
 

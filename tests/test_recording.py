@@ -127,7 +127,7 @@ def test_the_entities_a_person_looks_at_are_there(short: Run) -> None:
         f"/world/landmarks/{part('landmark[1]')}", "/world/landmarks/crate", "/world/landmarks/kitchen",
         "/world/robot", "/world/robot/body", "/world/robot/heading", "/world/robot/camera",
         "/world/robot/camera/image", "/world/robot/camera/segmentation", "/world/trajectory",
-        "/graph", "/log/program", "/log/actions", "/log/sensing", "/log/speech",
+        "/graph", "/log", "/map/plan", "/map/robot", "/map/trail",
         "/plots/speed/linear", "/plots/speed/angular", f"/plots/distance/{part('landmark[1]')}",
     }
     assert expected <= set(short.data)
@@ -149,10 +149,13 @@ def test_walls_and_landmarks_are_coloured_labelled_bodies(short: Run) -> None:
 def test_the_graph_has_a_labelled_node_per_vertex_and_kind_nodes_on_branching_edges(short: Run) -> None:
     graph = short.data["/graph"].static
     program = parse(SHORT)
-    ids, labels = graph["GraphNodes:node_ids"], graph["GraphNodes:labels"]
+    ids, labels = graph["GraphNodes:node_ids"], short.data["/graph"].column("GraphNodes:labels")[0]
     vertex_nodes = dict(zip(ids[: len(program)], labels[: len(program)], strict=True))
-    assert vertex_nodes == {str(v.id): vertex_label(v) for v in program.vertices}
-    assert vertex_nodes["1"] == "1: Move 2 m until within 0.1 m of landmark[1]"
+    def cut(label: str) -> str:  # long labels are cut, to keep the layout narrow and readable
+        return label if len(label) <= 30 else label[:29] + "…"
+
+    assert vertex_nodes == {str(v.id): cut(vertex_label(v)) for v in program.vertices}
+    assert vertex_nodes["1"] == "1: Move 2 m until within 0.1 …"
     kinds = dict(zip(ids[len(program):], labels[len(program):], strict=True))
     assert kinds == {"until:1->1": "until", "then:2->3": "then", "else:2->4": "else"}
     edges = {(e["first"], e["second"]) for e in graph["GraphEdges:edges"]}
@@ -171,7 +174,7 @@ def test_the_active_vertex_is_highlighted_as_time_passes(short: Run) -> None:
         big = [ids[i] for i, r in enumerate(radii) if r == max(radii)] if len(set(radii[:4])) > 1 else []
         active.append((big[0] if big else None, rgba(colours[ids.index(big[0])])[:3] if big else None))
     assert [a for a, _ in active] == [None, "1", "2", "3", "4"]
-    assert active[-1][1] == (40, 160, 60)  # the end, reached: green
+    assert active[-1][1] == (40, 200, 80)  # the end, reached: green
     times = graph.times("GraphNodes:colors")
     assert times[2] == pytest.approx(2.75, abs=0.06)  # vertex 2 once the marker is reached
     assert times == sorted(times) and times[-1] == pytest.approx(short.result.sim_time)
@@ -211,21 +214,20 @@ def test_the_blueprint_lays_out_the_views_and_keeps_the_trail(short: Run) -> Non
              for e in blueprint.values() if "ViewBlueprint:class_identifier" in e.static}
     assert {"3D", "Graph", "2D", "TimeSeries", "TextLog"} <= set(views)
     assert views["Graph"] == ["Instruction graph"]
+    names = {n for e in blueprint.values() for n in (e.static.get("ViewBlueprint:display_name") or [])}
+    assert {"Map", "World (3D)", "Instruction graph", "Camera", "Latest photo", "Log"} <= names
     assert any(p.endswith("/overrides/world/trajectory/visualizers") for p in blueprint)
+    assert any(p.endswith("/overrides/map/trail/visualizers") for p in blueprint)
     assert any(e.static.get("TimePanelBlueprint:timeline") == ["sim_time"] for e in blueprint.values())
 
 
 # -- log and plots ------------------------------------------------------------------------
 def test_the_text_log_has_actions_conditions_and_speech(short: Run) -> None:
-    speech = short.data["/log/speech"].values("TextLog:text")
-    assert speech == ["robot says: “hello”"]
-    actions = short.data["/log/actions"].values("TextLog:text")
-    assert '3: start Say "hello"' in actions and any(a.startswith("1: stopped Move 2 m") for a in actions)
-    sensing = short.data["/log/sensing"].values("TextLog:text")
-    assert "2: see crate? yes" in sensing
-    program = short.data["/log/program"].values("TextLog:text")
-    assert program[0] == "→ 1: Move 2 m until within 0.1 m of landmark[1]"
-    assert program[-1].startswith("run terminated at vertex 4")
+    lines = short.data["/log"].values("TextLog:text")
+    assert lines[0] == "→ 1: Move 2 m until within 0.1 m of landmark[1]"
+    assert "robot says: “hello”" in lines and "2: see crate? yes" in lines
+    assert lines[-1].startswith("run terminated at vertex 4")
+    assert len(lines) == len(set(lines))  # each once: no "start" beside the vertex line, no "stopped" for an until
 
 
 def test_speed_and_distance_to_the_named_landmark_are_plotted(short: Run) -> None:
@@ -291,8 +293,8 @@ def test_two_recordings_in_one_process_do_not_mix(tmp_path: Path) -> None:
     da, db = read(tmp_path / "a.rrd"), read(tmp_path / "b.rrd")
     assert "/world/landmarks/crate" in da and "/world/landmarks/crate" not in db
     assert "/world/landmarks/spot" in db
-    assert da["/log/chat"].values("TextLog:text") == ["first"]
-    assert db["/log/chat"].values("TextLog:text") == ["second"]
+    assert da["/log"].values("TextLog:text")[-1] == "first" and "second" not in da["/log"].values("TextLog:text")
+    assert db["/log"].values("TextLog:text")[-1] == "second" and "first" not in db["/log"].values("TextLog:text")
     assert len(db["/graph"].static["GraphNodes:node_ids"]) == 2
     assert RrdReader(tmp_path / "a.rrd").recordings()[0].recording_id != \
         RrdReader(tmp_path / "b.rrd").recordings()[0].recording_id
@@ -308,10 +310,11 @@ def test_chat_lines_land_at_the_current_simulated_time(tmp_path: Path) -> None:
         recorder.log_text("robot: done", level="WARN")
     recorder.on_tick(robot)  # after close: ignored, no error
     recorder.log_text("late")
-    chat = read(tmp_path / "chat.rrd")["/log/chat"]
-    assert chat.values("TextLog:text") == ["person: wait a second", "robot: done"]
-    assert chat.times("TextLog:text") == pytest.approx([0.0, robot.time])
-    assert chat.values("TextLog:level") == ["INFO", "WARN"]
+    log = read(tmp_path / "chat.rrd")["/log"]
+    lines = log.values("TextLog:text")
+    assert lines[0] == "person: wait a second" and lines[-1] == "robot: done"
+    assert [log.times("TextLog:text")[0], log.times("TextLog:text")[-1]] == pytest.approx([0.0, robot.time])
+    assert [log.values("TextLog:level")[0], log.values("TextLog:level")[-1]] == ["INFO", "WARN"]
     assert recorder.close() == tmp_path / "chat.rrd"  # closing twice is fine
     assert recorder.on_tick not in robot.tick_listeners
 
@@ -331,7 +334,7 @@ def test_a_viewer_that_cannot_start_leaves_the_file_recording(tmp_path: Path,
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         path = recorder.close()
-    assert read(path)["/log/speech"].values("TextLog:text") == ["robot says: “hi”"]
+    assert "robot says: “hi”" in read(path)["/log"].values("TextLog:text")
 
 
 def test_the_coffee_world_records_every_landmark(tmp_path: Path) -> None:
@@ -363,3 +366,95 @@ def summary(data: dict[str, Entity]) -> str:
             if entity.rows:
                 yield f"{path}: {len(entity.rows)}"
     return ", ".join(rows())
+
+
+# -- what a person sees (issue 12) ---------------------------------------------------------------
+def test_the_map_is_the_floor_plan_with_the_robot_and_its_trail_on_it(short: Run) -> None:
+    from sim.map import map_picture
+
+    picture = map_picture(ROOM)
+    plan = short.data["/map/plan"].static
+    assert plan["Image:format"][0]["width"] == picture.rgb.shape[1]  # the drawn plan, as an image
+    robot = short.data["/map/robot"]
+    last = robot.column("Points2D:positions")[-1][0]
+    assert last == pytest.approx(list(picture.to_px(*short.pose[:2])), abs=0.5)  # where the robot is, in its pixels
+    heading = robot.column("Arrows2D:vectors")[-1][0]
+    assert math.atan2(-heading[1], heading[0]) == pytest.approx(short.pose[2], abs=1e-3)  # pointing its way
+    strips = short.data["/map/trail"].column("LineStrips2D:strips")
+    assert strips and strips[0][0][0] == pytest.approx(list(picture.to_px(ROOM.start.x, ROOM.start.y)), abs=0.5)
+
+
+def test_visited_vertices_and_taken_branches_are_marked_as_the_run_goes(short: Run) -> None:
+    labels = short.data["/graph"].column("GraphNodes:labels")
+    ids = short.data["/graph"].static["GraphNodes:node_ids"]
+    final = dict(zip(ids, labels[-1], strict=True))
+    assert final["1"].startswith("✓ 1:") and final["2"].startswith("✓ 2:") and final["3"].startswith("✓ 3:")
+    assert final["4"].startswith("▶ 4:")  # where the run is (its end)
+    radii = dict(zip(ids, short.data["/graph"].column("GraphNodes:radii")[-1], strict=True))
+    assert radii["then:2->3"] > radii["else:2->4"]  # the crate was seen: the then branch taken, and marked
+
+
+def test_a_failed_vertex_is_red_and_says_why(tmp_path: Path) -> None:
+    run = record(tmp_path / "fail.rrd", 'P(V(1, do Navigate("nowhere at all") then 2), V(2, end)::nil)')
+    assert run.result.status == "action_failed"
+    graph = run.data["/graph"]
+    ids = graph.static["GraphNodes:node_ids"]
+    label = dict(zip(ids, graph.column("GraphNodes:labels")[-1], strict=True))["1"]
+    assert label.startswith("✗ 1: Go to nowhere at all:") and "failed" in label
+    colour = dict(zip(ids, graph.column("GraphNodes:colors")[-1], strict=True))["1"]
+    assert rgba(colour)[:3] == (230, 40, 40)
+
+
+def test_photos_are_images_with_what_is_in_them_and_where_on_the_map(tmp_path: Path) -> None:
+    run = record(tmp_path / "photo.rrd", 'P(V(1, do LookAt("crate") then 2), V(2, do Photo() then 3)::V(3, end)::nil)')
+    photo = run.data["/photos"]
+    [(when, _)] = [(t, cols) for t, cols in photo.rows if cols.get("Image:buffer") is not None]
+    assert when == pytest.approx(run.robot.photos[0].time)
+    caption = run.data["/photos/caption"].column("Points2D:labels")[-1][0]
+    assert caption.startswith("photo 1: crate (")
+    assert run.data["/map/photos"].column("Points2D:positions")[-1]
+    assert run.data["/map/photos/labels"].column("Points2D:labels")[-1] == ["photo 1"]
+    assert any(line.startswith("photo 1: crate") for line in run.data["/log"].values("TextLog:text"))
+
+
+def test_map_labels_for_photos_keep_clear_of_the_plans_labels() -> None:
+    from sim.map import map_picture
+
+    office = load_world("office")
+    picture = map_picture(office)
+    placed: list[tuple[float, float, float, float]] = []
+    taken = [picture._px_box(b) for b in picture.taken]
+    for x, y in [(2.75, 8.25), (2.8, 8.3), (5.0, 5.25), (6.0, 4.2)]:  # beside the barista, twice; the red cone
+        picture.label_spot(x, y, "photo 9", placed)
+    for box in placed:
+        assert all(box[2] <= b[0] or box[0] >= b[2] or box[3] <= b[1] or box[1] >= b[3] for b in taken + [
+            p for p in placed if p is not box])
+
+
+def test_repetitions_of_a_drive_blend_without_stopping(tmp_path: Path) -> None:
+    office = load_world("office")
+    program = parse('P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Obstacle(0.5) then 2), V(2, end)::nil)')
+    robot = SimRobot(office)
+    speeds: list[tuple[float, float, float]] = []
+    robot.tick_listeners.append(lambda r: speeds.append((r.time, r.applied[0], r.pose()[0])))
+    result = Executor(program, robot, budget=Budget(max_sim_time=60)).run()
+    robot.close()
+    assert result.status == "terminated"
+    cruising = [i for i, (_, v, _) in enumerate(speeds) if v >= 0.49]
+    first, last = cruising[0], cruising[-1]
+    assert speeds[last][2] - speeds[first][2] > 5.0  # more than 5 m, several repetitions of the 1 m leg
+    assert min(v for _, v, _ in speeds[first:last + 1]) > 0.25  # above half the set speed the whole way
+
+
+@pytest.mark.parametrize("room", ["kitchen", "lab", "office", "hallway"])
+def test_navigate_to_a_room_ends_facing_into_it(room: str) -> None:
+    office = load_world("office")
+    robot = SimRobot(office)
+    result = Executor(parse(f'P(V(1, do Navigate("{room}") then 2), V(2, end)::nil)'), robot,
+                      budget=Budget(max_sim_time=120)).run()
+    x, y, yaw = robot.pose()
+    robot.close()
+    assert result.status == "terminated"
+    place = office.find(room)
+    ahead = (x + math.cos(yaw), y + math.sin(yaw))
+    assert place.min[0] <= ahead[0] <= place.max[0] and place.min[1] <= ahead[1] <= place.max[1]  # type: ignore[union-attr]
