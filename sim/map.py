@@ -128,10 +128,11 @@ class MapPicture:
         (pixel boxes of labels placed before, which the chosen one joins)."""
         px, py = self.to_px(x, y)
         w, h = 7.5 * len(text) + 8, 18.0  # the viewer's label font, about 7.5 px a character
-        boxes = [self._px_box(b) for b in self.taken] + placed + [(px - 12, py - 12, px + 12, py + 12)]
-        spots = [(px, py - 24), (px, py + 24), (px + w / 2 + 14, py), (px - w / 2 - 14, py),
-                 (px + w / 2 + 10, py - 22), (px - w / 2 - 10, py + 22), (px + w / 2 + 10, py + 22),
-                 (px - w / 2 - 10, py - 22), (px, py - 42), (px, py + 42)]
+        # keep clear of the point itself and of the robot standing on it (about 20 px across)
+        boxes = [self._px_box(b) for b in self.taken] + placed + [(px - 16, py - 16, px + 16, py + 16)]
+        spots = [(px, py - 34), (px, py + 34), (px + w / 2 + 20, py), (px - w / 2 - 20, py),
+                 (px + w / 2 + 16, py - 30), (px - w / 2 - 16, py + 30), (px + w / 2 + 16, py + 30),
+                 (px - w / 2 - 16, py - 30), (px, py - 54), (px, py + 54)]
         for sx, sy in spots:
             box = (sx - w / 2, sy - h / 2, sx + w / 2, sy + h / 2)
             if all(box[2] <= b[0] or box[0] >= b[2] or box[3] <= b[1] or box[1] >= b[3] for b in boxes):

@@ -6,17 +6,24 @@ neither the executor nor the robot knows it exists.  Everything is logged on
 one timeline, `sim_time` (simulated seconds), and the recording carries a
 blueprint that lays the views out for a person:
 
-* the 3D world (``world/...``): floor, walls, doorways, landmarks as coloured
-  bodies with their names, the robot moving over time and the trail it drove;
-* the instruction graph (``graph``): one node per vertex, labelled the way the
-  chat describes it ("3: Move 5 m"), with the active vertex highlighted;
-* the robot's camera (``world/robot/camera``): colour image and segmentation;
-* a text log (``log/...``): vertices, actions, conditions, speech, chat lines;
-* plots (``plots/...``): speed, and distance to the landmark the current
-  vertex names.
+* a map (``map/...``): the world's floor plan as drawn by `sim.map` (an image), and on it, in its
+  pixels, the robot (a disc and an arrow), its trail, the Navigate plan, where photos were taken;
+* the 3D world (``world/...``), one tab behind the map: floor, walls, landmarks, the robot, its trail;
+* the instruction graph (``graph``): one node per vertex, labelled the way the chat describes it
+  ("3: Move 5 m"), marked as the run goes (▶ now, ✓ visited, taken branches lit, ✗ failed and why);
+* the robot's camera (``world/robot/camera``): colour image and a segmentation overlay, and the
+  latest photo (``photos``) with what is in it;
+* a text log (``log``): one line per vertex, condition, word said, photo;
+* plots (``plots/...``): speed, and distance to the landmark the current vertex names.
 
 Entity layout (names in angle brackets are escaped entity-path parts):
 
+    map/plan                      Image: the floor plan, static
+    map/robot                     Points2D + Arrows2D per pose: where the robot is and faces
+    map/trail                     LineStrips2D: one segment per pose
+    map/path                      LineStrips2D: the current Navigate's planned path
+    map/photos, map/photos/labels Points2D: where each photo was taken, labelled clear of the plan's labels
+    photos, photos/caption        Image of the latest photo at the time it was taken, and what is in it
     world                         view coordinates (z up), static
     world/floor                   Boxes3D, static
     world/walls                   Boxes3D, one box per built wall piece, static
@@ -29,9 +36,9 @@ Entity layout (names in angle brackets are escaped entity-path parts):
     world/robot/camera/image      Image, `camera_hz` per simulated second
     world/robot/camera/segmentation  SegmentationImage (+ AnnotationContext), likewise
     world/trajectory              LineStrips3D: one two-point segment per tick
-    graph                         GraphNodes (static ids, labels, positions;
-                                  colours and radii per vertex change) + GraphEdges
-    log/program, log/actions, log/sensing, log/speech, log/chat   TextLog
+    graph                         GraphNodes (static ids and positions; labels, colours and radii
+                                  per change of the run's state) + GraphEdges
+    log                           TextLog
     plots/speed/linear, plots/speed/angular      Scalars per tick
     plots/distance/<landmark>                    Scalars per tick while a vertex names it
 """

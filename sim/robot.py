@@ -48,7 +48,11 @@ class Photo:
         if not seen:
             return "no landmark in view"
         first, *rest = seen
-        return ", ".join([f"{first[0]} ({first[1]:.0%} of the frame)", *(f"{n} ({s:.0%})" for n, s in rest)])
+
+        def share(s: float) -> str:
+            return "under 1%" if s < 0.005 else f"{s:.0%}"
+
+        return ", ".join([f"{first[0]} ({share(first[1])} of the frame)", *(f"{n} ({share(s)})" for n, s in rest)])
 
 
 class SimRobot:
