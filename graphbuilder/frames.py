@@ -715,16 +715,27 @@ class Reader:
                 return [Action("wait", seconds=1.0, until=until, words=text)]
             return [Action("wait", missing="duration", words=text)]
         if kind == "search":
-            mark = self._landmark_in(body, after=body.start + verb_at)
+            # "search in the corridor for the jar": what is looked for follows "for", wherever it comes
+            sought = next((k for k in range(verb_at + 1, len(bwords)) if bwords[k] == "for"), verb_at)
+            mark = self._landmark_in(body, after=body.start + sought) or \
+                self._landmark_in(body, after=body.start + verb_at)
             sign = -1.0 if "right" in directions else 1.0
+            where = self._landmark_in(body[:sought], after=body.start + verb_at) if sought != verb_at else None
+            going: list[Action] = []
+            if mark is not None and where is not None and where[1] != mark[1]:
+                # "search the kitchen for the barista": go there, then look around for it
+                go = Action("navigate", landmark=where[0], mention=where[1], words=text)
+                if where[0] is None:
+                    self.unknown_landmarks.append((where[1], go))
+                going = [go]
             if mark is not None:
                 cond = Condition("visible", landmark=mark[0], mention=mark[1])
                 if self.every is not None:  # "every two meters look for x": drive legs until it is seen
                     leg, self.every = self.every, None
                     return [Action("move", dx=leg, v=v, w=w, until=cond, words=text)]
-                return [Action("turn", dtheta=sign * 0.2618, v=v, w=w, until=c, words=text)
-                        for c in [cond, *(Condition("visible", landmark=n, mention=m)
-                                          for n, m in self._more_landmarks(body, mark[1]))]]
+                return going + [Action("turn", dtheta=sign * 0.2618, v=v, w=w, until=c, words=text)
+                                for c in [cond, *(Condition("visible", landmark=n, mention=m)
+                                                  for n, m in self._more_landmarks(body, mark[1]))]]
             if "around" in directions:
                 return [Action("turn", dtheta=6.2832, v=v, w=w, words=text)]
             if directions and directions[0] in ("left", "right"):
@@ -879,6 +890,8 @@ class Reader:
                     if i + 1 < len(words) and words[i + 1] in ("for", "at", "around", "left", "right", "if",
                                                                 "whether", "out"):
                         return "search", i
+                    if w in ("search", "scan", "explore", "hunt") and "for" in words[i + 1:i + 8]:
+                        return "search", i  # "search in the corridor for the jar"
                     continue
                 if kind == "move" and w in ("get",) and not (i + 1 < len(words) and words[i + 1] in ("to", "back")):
                     continue
@@ -1003,8 +1016,8 @@ def _trailing_condition(words: list[str]) -> int | None:
 TALK_VERBS = {"forget", "mind", "hang", "hold", "let", "guess", "imagine", "think", "mean", "know", "excuse", "pardon",
               "thank", "cancel", "undo", "save", "name", "repeat", "start", "finish", "stop", "show", "read",
               "listen", "look", "see", "wait", "relax", "calm", "chill", "remember", "store", "use", "run", "try",
-              "do", "delete", "remove", "change", "replace", "insert", "move", "swap", "put", "add", "skip", "drop",
-              "scrap", "ignore", "continue", "resume", "keep", "go", "say", "tell", "make", "get", "take", "have",
+              "do", "delete", "remove", "change", "replace", "insert", "move", "swap", "add", "skip",
+              "scrap", "ignore", "continue", "resume", "keep", "go", "say", "tell", "make", "get", "have",
               "be", "is", "are", "am", "sorry", "please", "thanks", "hi", "hello", "bye", "cheers", "nevermind",
               "describe", "explain", "list", "help", "call", "redo", "restart", "reset", "clear", "erase", "end",
               "shut", "quit", "exit", "pause", "play", "check", "hear", "trust", "believe", "wonder", "like",
@@ -1019,7 +1032,10 @@ def _unknown_verb_leads(clause: Span) -> bool:
     if first.tag_ != "VB" or not word.isalpha() or len(clause) < 2:
         return False
     if lex.verb_kind(word) is not None or lex.verb_kind(lemma) is not None or word in lex.photo_verbs:
-        return word == "make" and lemma == "make" and not any(t.lower_ in lex.photo_nouns for t in clause)
+        # "make me a tea", "take the knife", "grab the mug": a photo verb with no picture is an order it can't do
+        # ("send it to me" after a photo is the same photo: not an order of its own)
+        return word in ("take", "make", "grab") and not any(t.lower_ in lex.photo_nouns for t in clause) and \
+            not (len(clause) > 1 and clause[1].lower_ in REFERENCE_WORDS)
     return word not in TALK_VERBS and lemma not in TALK_VERBS and word not in lex.fillers and word not in SPARE
 
 

@@ -97,3 +97,18 @@ def test_no_asks_for_the_step_again_and_the_next_words_replace_it() -> None:
     reply = s.turn("go to the kitchen door").text
     assert reply.startswith("Step 1 is now: go to the kitchen door.")
     assert not s.task.holes
+
+
+def test_an_order_led_by_a_verb_the_robot_lacks_is_refused_not_ignored() -> None:
+    for text, verb in (("please make me a cup of tea", "make"), ("put the mug in the living room", "put"),
+                       ("could you take the knife on the cutting board", "take"), ("water the plants", "water")):
+        t = translate(text)
+        assert t.status == "needs_clarification" and t.questions[0].startswith(f"I can't {verb}"), (text, t.text)
+    assert translate("take a picture and send it to me").status == "complete"  # the photo, sent: one step
+
+
+def test_searching_a_place_for_a_thing_goes_there_then_looks() -> None:
+    t = translate("search the kitchen for the barista", OFFICE)
+    assert t.text is not None and t.text.startswith('P(V(1, do Navigate("kitchen") then 2),\nV(2, do Move(0, 0, 0.2618')
+    assert 'until Visible("barista")' in t.text
+    assert 'Visible("jar")' in (translate("search in the corridor for the jar").text or "")
