@@ -94,6 +94,7 @@ _VERTEX_RADIUS, _ACTIVE_RADIUS, _EDGE_LABEL_RADIUS, _TAKEN_RADIUS = 9.0, 22.0, 3
 _DX, _DY = 230.0, 62.0  # graph layout: spacing of vertices within a layer, and between layers; compact, so that
 # the view, which zooms to fit the whole graph, shows its labels near their own size
 _LABEL_CHARS = 30  # a vertex label longer than this is cut, so the layout stays narrow
+_ROWS, _COLUMN_GAP = 10, 330.0  # layers in a column before the graph wraps into the next, and the gap between
 
 _TRAIL: RGB = (255, 120, 0)
 # Segmentation overlay: bright, distinct, unlike the objects' own colours (which would vanish on them).
@@ -221,10 +222,14 @@ def _layers(program: Program, ids: Sequence[int]) -> dict[int, tuple[float, floa
     rows: dict[int, list[int]] = {}
     for n in order:
         rows.setdefault(depth[n], []).append(n)
+    # A long task wraps into columns of at most `_ROWS` layers, side by side, so the graph keeps the shape
+    # of its panel (wider than tall) instead of a thin column the view must shrink to fit.
+    width = max((len(row) - 1) * _DX for row in rows.values()) + _COLUMN_GAP
     out: dict[int, tuple[float, float]] = {}
     for d, row in rows.items():
+        column, layer = divmod(d, _ROWS)
         for i, n in enumerate(row):
-            out[n] = ((i - (len(row) - 1) / 2) * _DX, d * _DY)
+            out[n] = (column * width + (i - (len(row) - 1) / 2) * _DX, layer * _DY)
     return out
 
 
@@ -281,7 +286,9 @@ class Recorder:
         self._map_point: tuple[float, float] | None = None
         self._failure: tuple[int, str] | None = None  # where the run failed, and why
         self._photo_points: list[tuple[float, float]] = []
-        self._photo_labels: list[tuple[float, float]] = []
+        # photos taken at one spot: (where, photo numbers, index of its label box in `_placed`)
+        self._photo_groups: list[tuple[tuple[float, float], list[int], int]] = []
+        self._photo_spots: dict[tuple[float, float], tuple[tuple[float, float], str]] = {}
         self._placed: list[tuple[float, float, float, float]] = []  # photo labels on the map (pixels)
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -600,13 +607,28 @@ class Recorder:
             self.rec.log("photos", rr.Image(photo.image))
         x, y = photo.pose[0], photo.pose[1]
         self._photo_points.append(self.map.to_px(x, y))
-        self._photo_labels.append(self.map.label_spot(x, y, f"photo {number}", self._placed))
+        # photos taken at one spot share one label ("photos 1-4"), placed again as it grows
+        group = next((g for g in self._photo_groups if math.dist(g[0], (x, y)) < 0.3), None)
+        if group is None:
+            group = ((x, y), [], -1)
+            self._photo_groups.append(group)
+        else:
+            self._placed.pop(group[2])
+            self._photo_groups[:] = [(g[0], g[1], g[2] - (g[2] > group[2])) for g in self._photo_groups]
+            group = next(g for g in self._photo_groups if g[0] == group[0])
+        group[1].append(number)
+        text = _photo_names(group[1])
+        spot = self.map.label_spot(x, y, text, self._placed)
+        at = self._photo_groups.index(group)
+        self._photo_groups[at] = (group[0], group[1], len(self._placed) - 1)
+        self._photo_spots[group[0]] = (spot, text)
         self.rec.log("map/photos", rr.Points2D(self._photo_points, radii=6.0, colors=[(230, 57, 70)],
                                                draw_order=8.0))
         # the labels at spots of their own, clear of the plan's labels and each other
-        self.rec.log("map/photos/labels", rr.Points2D(self._photo_labels, radii=0.1, colors=[(230, 57, 70)],
-                                                      labels=[f"photo {k}" for k in range(1, number + 1)],
-                                                      show_labels=True, draw_order=9.0))
+        spots = list(self._photo_spots.values())
+        self.rec.log("map/photos/labels", rr.Points2D([p for p, _ in spots], radii=0.1, colors=[(230, 57, 70)],
+                                                      labels=[t for _, t in spots], show_labels=True,
+                                                      draw_order=9.0))
         if photo.image is not None:  # what is in it, written on it (a spatial view shows no text documents)
             self.rec.log("photos/caption", rr.Points2D([(photo.image.shape[1] / 2, 14.0)], radii=0.1,
                                                        colors=[(255, 255, 255)],
@@ -677,6 +699,15 @@ class Recorder:
                      rr.SegmentationImage((frame.segmentation + 1).astype(np.uint16)))
         self.counts["frames"] += 1
         self._next_frame = (math.floor(robot.time * self.camera_hz + 1e-6) + 1) / self.camera_hz
+
+
+def _photo_names(numbers: list[int]) -> str:
+    """ "photo 3", "photos 1-4", "photos 1, 2, 5": the photos a map label stands for."""
+    if len(numbers) == 1:
+        return f"photo {numbers[0]}"
+    if numbers == list(range(numbers[0], numbers[-1] + 1)):
+        return f"photos {numbers[0]}-{numbers[-1]}"
+    return "photos " + ", ".join(str(n) for n in numbers)
 
 
 def _landmark(lm: Body | Marker | Place) -> rr.Boxes3D | rr.Cylinders3D | rr.Ellipsoids3D:

@@ -458,3 +458,20 @@ def test_navigate_to_a_room_ends_facing_into_it(room: str) -> None:
     place = office.find(room)
     ahead = (x + math.cos(yaw), y + math.sin(yaw))
     assert place.min[0] <= ahead[0] <= place.max[0] and place.min[1] <= ahead[1] <= place.max[1]  # type: ignore[union-attr]
+
+
+def test_photos_taken_at_one_spot_share_one_label(tmp_path: Path) -> None:
+    run = record(tmp_path / "three.rrd", 'P(V(1, do Photo() then 2), V(2, do Photo() then 3)::V(3, do Photo() then 4)'
+                                         '::V(4, end)::nil)')
+    assert run.data["/map/photos/labels"].column("Points2D:labels")[-1] == ["photos 1-3"]
+    assert len(run.data["/map/photos"].column("Points2D:positions")[-1]) == 3  # each photo still has its point
+
+
+def test_a_long_task_wraps_into_columns_to_keep_its_labels_readable() -> None:
+    from sim.recording import GraphLayout
+
+    steps = "".join(f"::V({i}, do Wait(1) then {i + 1})" for i in range(2, 25))
+    layout = GraphLayout(parse(f"P(V(1, do Wait(1) then 2), V(25, end){steps}::nil)"))
+    xs = [x for x, _ in layout.positions[:25]]
+    ys = [y for _, y in layout.positions[:25]]
+    assert max(ys) - min(ys) < 10 * 62.0 and max(xs) - min(xs) > 2 * 300  # three columns, not one tall one
