@@ -21,10 +21,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from rich.markup import escape
-
-from interpreter.syntax import visible
-
 from .interrupts import first_press_only
 
 EXAMPLE = ("igl chat                      # the office world\n"
@@ -175,7 +171,7 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             if view is not None:
                 now = talk.session.translation()
                 view.show(now.partial if now is not None else None, said, text)
-                if talk.runs and len(talk.runs) > ran_before:  # this turn ran the task: its outcome, on the graph
+                if len(talk.runs) > ran_before:  # this turn ran the task: its outcome, on the graph
                     last = talk.runs[-1]
                     view.show_run(str(last.get("status")), last.get("vertex"), str(last.get("summary", "")))
     finally:
@@ -185,16 +181,19 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
 
 
 def _journal(journal: Any, entry: dict[str, Any]) -> None:
-    """One line of the journal, on disk before anything is said about it."""
+    """One line of the journal.  What a resume replays (the teacher's words, a change made during a run) is
+    on disk before anything is said about it; replies and errors are for reading and only flushed."""
     if journal is None:
         return
     journal.write(json.dumps(entry, ensure_ascii=False) + "\n")
     journal.flush()
-    os.fsync(journal.fileno())
+    if "user" in entry or "change" in entry:
+        os.fsync(journal.fileno())
 
 
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
+    from rich.markup import escape
 
     from sim.recording import TeachingView
     from sim.world import load_world
@@ -242,6 +241,8 @@ def _show(console: Any, text: str) -> None:
     """A reply for a person: programs with colours, plans as a table, the rest as it is."""
     from rich.table import Table
     from rich.text import Text
+
+    from interpreter.syntax import visible
 
     if text.startswith("P(V("):
         styled = Text(text)
@@ -332,6 +333,8 @@ def _fresh_recording(journal: Path) -> Path:
 
 def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console: Any, view: Any = None) -> None:
     """Replay the journal's turns to the same task, history and undo stack (without the simulator)."""
+    from rich.markup import escape
+
     entries, problems = read_journal(path)
     runner, session.runner = session.runner, None  # replaying does not run the simulator again
     session.replaying = True  # nor write the task library: what was saved then is not written over now
@@ -368,10 +371,12 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
     the run also feed `Told` conditions.  After a replacement the run goes on from the new step, with
     the robot where it stopped.
     """
+    from rich.markup import escape
+
     from interpreter.ast import Call
     from interpreter.describe import condition_label, content_label
     from interpreter.executor import ActionStarted, Budget, ConditionChanged, Event, Executor, VertexEntered
-    from interpreter.syntax import parse
+    from interpreter.syntax import parse, visible
     from sim.recording import Recorder
     from sim.robot import SimRobot
     from sim.run import default_run_dir

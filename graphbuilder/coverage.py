@@ -16,7 +16,8 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
+from typing import Any
 
 from spacy.tokens import Doc, Token
 
@@ -75,14 +76,20 @@ def noun_spellings() -> frozenset[str]:
                      {"picture", "degrees", "meters", "metres", "seconds"} if len(w) > 3)
 
 
-def respelled(doc: Doc, unread: set[int], unknown: set[int] = frozenset(),  # type: ignore[assignment]
-              names: frozenset[str] = frozenset(), phrases: set[int] = frozenset()  # type: ignore[assignment]
-              ) -> dict[int, str]:
+def respelled(doc: Doc, coverage: Coverage, world: Any = None) -> dict[int, str]:
     """Words one slip from a word of the vocabulary ("foward", "tunr", "nintety"): index → the word meant.
 
     Candidates are the words nothing else read, and an unknown place's word where a clause opens ("and sya
-    hello"); a place's own name is never respelled ("kitchn" is asked about: "did you mean the kitchen?",
-    since driving to a wrong place costs more than a question).  Only when exactly one word fits."""
+    hello").  Inside a noun phrase a word may only be a slip of a noun ("a pictrue"), never of a verb ("the
+    cone" is not "the come"); a place's own name is never respelled ("kitchn" is asked about: "did you mean
+    the kitchen?", since driving to a wrong place costs more than a question).  Only when one word fits."""
+    spans = doc.spans.get("landmarks", ())
+    unread = set(coverage.unread_at)
+    phrases = {k for span in spans for k in range(span.start, span.end)
+               if k > span.start or (k > 0 and doc[k - 1].pos_ in ("DET", "PRON", "ADJ", "NUM"))}
+    unknown = {k for span in spans if span._.landmark is None and world is not None
+               for k in range(span.start, span.end)}
+    names = name_words(world)
     out: dict[int, str] = {}
     vocabulary = spelling_words()
     for token in doc:
@@ -90,16 +97,25 @@ def respelled(doc: Doc, unread: set[int], unknown: set[int] = frozenset(),  # ty
         if not word.isalpha() or word in known_words() or len(word) < 3 or word in names:
             continue  # a word of a place's name is a real word, whatever it is one slip from ("cone", "come")
         opens = token.i == 0 or doc[token.i - 1].lower_ in ("and", ",", "then", ".", "please")
-        if token.i in unread or (token.i in unknown and opens):
+        if (token.i in unread and token.i not in phrases) or (token.i in unknown and opens):
             pool = vocabulary
-        elif token.i in phrases:
-            pool = noun_spellings()  # inside a noun phrase only a noun: "the cone" is never "the come"
+        elif token.i in phrases and token.i in unread:
+            pool = noun_spellings()
         else:
             continue
         fits = {w for w in pool if one_slip(word, w) and (len(word) > 3 or sorted(word) == sorted(w))}
         if len(fits) == 1:
             out[token.i] = fits.pop()
     return out
+
+
+@lru_cache(maxsize=8)
+def name_words(world: Any) -> frozenset[str]:
+    """The words of the world's names and aliases (none without a world)."""
+    if world is None:
+        return frozenset()
+    names = [n for item in (*world.landmarks, *world.doorways) for n in (item.name, *item.aliases)]
+    return frozenset(w for n in names for w in n.lower().split() if len(w) > 3 and w.isalpha())
 
 
 @cache

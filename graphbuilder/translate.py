@@ -95,13 +95,7 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
     reading = read_doc(doc, world)
     coverage = cover(doc, reading)
     assumptions: list[str] = []
-    phrases = {k for span in doc.spans.get("landmarks", ()) for k in range(span.start, span.end)
-               if k > span.start or (k > 0 and doc[k - 1].pos_ in ("DET", "PRON", "ADJ", "NUM"))}
-    unknown = {k for span in doc.spans.get("landmarks", ()) if span._.landmark is None and world is not None
-               for k in range(span.start, span.end)}
-    # a noun phrase's words are the person's names for things ("the cone" is not "the come"): never respelled
-    slips = respelled(doc, set(coverage.unread_at) - phrases, unknown, _name_words(world),
-                      phrases & set(coverage.unread_at))
+    slips = respelled(doc, coverage, world)
     if slips:  # "go foward": read again with the word it is one slip from, and say so
         words = [slips.get(t.i, t.text) + t.whitespace_ for t in doc]
         again = parse_utterance("".join(words), world)
@@ -128,13 +122,6 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
     return Translation(status="complete", program=built.program, partial=built.program,
                        assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
                        gotos=built.gotos, unread=unread), cats
-
-
-def _name_words(world: Any) -> frozenset[str]:
-    if world is None:
-        return frozenset()
-    names = [n for item in (*world.landmarks, *world.doorways) for n in (item.name, *item.aliases)]
-    return frozenset(w for n in names for w in n.lower().split() if len(w) > 3 and w.isalpha())
 
 
 def _unread_holes(built: Assembly, coverage: Coverage) -> list[Hole]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -129,7 +129,7 @@ class MapPicture:
         px, py = self.to_px(x, y)
         w, h = 7.5 * len(text) + 8, 18.0  # the viewer's label font, about 7.5 px a character
         # keep clear of the point itself and of the robot standing on it (about 20 px across)
-        boxes = [self._px_box(b) for b in self.taken] + placed + [(px - 16, py - 16, px + 16, py + 16)]
+        boxes = [*self.taken_px, *placed, (px - 16, py - 16, px + 16, py + 16)]
         spots = [(px, py - 34), (px, py + 34), (px + w / 2 + 20, py), (px - w / 2 - 20, py),
                  (px + w / 2 + 16, py - 30), (px - w / 2 - 16, py + 30), (px + w / 2 + 16, py + 30),
                  (px - w / 2 - 16, py - 30), (px, py - 54), (px, py + 54)]
@@ -140,6 +140,11 @@ class MapPicture:
                 return sx, sy
         placed.append((spots[0][0] - w / 2, spots[0][1] - h / 2, spots[0][0] + w / 2, spots[0][1] + h / 2))
         return spots[0]
+
+    @cached_property
+    def taken_px(self) -> tuple[Box, ...]:
+        """`taken` in the picture's pixels."""
+        return tuple(self._px_box(b) for b in self.taken)
 
     def _px_box(self, box: Box) -> Box:
         (x0, y0), (x1, y1) = self.to_px(box[0], box[3]), self.to_px(box[2], box[1])

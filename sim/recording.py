@@ -286,10 +286,7 @@ class Recorder:
         self._map_point: tuple[float, float] | None = None
         self._failure: tuple[int, str] | None = None  # where the run failed, and why
         self._photo_points: list[tuple[float, float]] = []
-        # photos taken at one spot: (where, photo numbers, index of its label box in `_placed`)
-        self._photo_groups: list[tuple[tuple[float, float], list[int], int]] = []
-        self._photo_spots: dict[tuple[float, float], tuple[tuple[float, float], str]] = {}
-        self._placed: list[tuple[float, float, float, float]] = []  # photo labels on the map (pixels)
+        self._photo_groups: dict[tuple[float, float], list[int]] = {}  # where photos were taken → their numbers
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.rec = rr.RecordingStream("igl")
@@ -607,25 +604,15 @@ class Recorder:
             self.rec.log("photos", rr.Image(photo.image))
         x, y = photo.pose[0], photo.pose[1]
         self._photo_points.append(self.map.to_px(x, y))
-        # photos taken at one spot share one label ("photos 1-4"), placed again as it grows
-        group = next((g for g in self._photo_groups if math.dist(g[0], (x, y)) < 0.3), None)
-        if group is None:
-            group = ((x, y), [], -1)
-            self._photo_groups.append(group)
-        else:
-            self._placed.pop(group[2])
-            self._photo_groups[:] = [(g[0], g[1], g[2] - (g[2] > group[2])) for g in self._photo_groups]
-            group = next(g for g in self._photo_groups if g[0] == group[0])
-        group[1].append(number)
-        text = _photo_names(group[1])
-        spot = self.map.label_spot(x, y, text, self._placed)
-        at = self._photo_groups.index(group)
-        self._photo_groups[at] = (group[0], group[1], len(self._placed) - 1)
-        self._photo_spots[group[0]] = (spot, text)
+        # photos taken at one spot share one label ("photos 1-4"); the labels are placed afresh each time
+        where = next((g for g in self._photo_groups if math.dist(g, (x, y)) < 0.3), (x, y))
+        self._photo_groups.setdefault(where, []).append(number)
+        placed: list[tuple[float, float, float, float]] = []
+        spots = [(self.map.label_spot(gx, gy, _photo_names(numbers), placed), _photo_names(numbers))
+                 for (gx, gy), numbers in self._photo_groups.items()]
         self.rec.log("map/photos", rr.Points2D(self._photo_points, radii=6.0, colors=[(230, 57, 70)],
                                                draw_order=8.0))
         # the labels at spots of their own, clear of the plan's labels and each other
-        spots = list(self._photo_spots.values())
         self.rec.log("map/photos/labels", rr.Points2D([p for p, _ in spots], radii=0.1, colors=[(230, 57, 70)],
                                                       labels=[t for _, t in spots], show_labels=True,
                                                       draw_order=9.0))

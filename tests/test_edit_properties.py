@@ -7,6 +7,8 @@ is reachable from the start, and the read-back numbers each step exactly once.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -70,6 +72,18 @@ def apply(graph: Graph, end: int, op: str, frag: Fragment, pick: int) -> None:
         graph.collect(keep=end)
 
 
+def built(ops: list[tuple[str, Fragment, int]],
+          after_each: Callable[[Graph, int], None] | None = None) -> tuple[Graph, int]:
+    """The task the edits make from an empty one (and its open end), checked after each edit if asked."""
+    graph = Graph.empty()
+    end = graph.start
+    for op, frag, pick in ops:
+        apply(graph, end, op, frag, pick)
+        if after_each is not None:
+            after_each(graph, end)
+    return graph, end
+
+
 @settings(max_examples=300, deadline=None)
 @given(operations)
 def test_edits_keep_the_graph_defined_connected_and_reachable(ops: list[tuple[str, Fragment, int]]) -> None:
@@ -90,10 +104,7 @@ def test_edits_keep_the_graph_defined_connected_and_reachable(ops: list[tuple[st
 @settings(max_examples=300, deadline=None)
 @given(operations)
 def test_the_read_back_numbers_every_step_once_in_order(ops: list[tuple[str, Fragment, int]]) -> None:
-    graph = Graph.empty()
-    end = graph.start
-    for op, frag, pick in ops:
-        apply(graph, end, op, frag, pick)
+    graph, end = built(ops)
     o = outline(graph, end)
     steps = [k for k in graph.reachable() if k != end]
     numbered = o.numbers
@@ -106,10 +117,7 @@ def test_the_read_back_numbers_every_step_once_in_order(ops: list[tuple[str, Fra
 @given(operations, fragments)
 def test_steps_added_at_the_end_get_the_numbers_the_whole_read_back_gives(
         ops: list[tuple[str, Fragment, int]], last: Fragment) -> None:
-    graph = Graph.empty()
-    end = graph.start
-    for op, frag, pick in ops:
-        apply(graph, end, op, frag, pick)
+    graph, end = built(ops)
     if end not in graph.reachable():
         return  # the task never gets to its end: nothing can be added there
     before = len([k for k in graph.vertices if k != end])
@@ -147,13 +155,11 @@ def test_an_edge_back_to_a_loop_is_not_moved_by_an_insert_before_the_loop() -> N
 
 
 def _run_ops(ops: list[tuple[str, Fragment, int]]) -> tuple[Graph, int]:
-    graph = Graph.empty()
-    end = graph.start
-    for op, frag, pick in ops:
-        apply(graph, end, op, frag, pick)
+    def defined(graph: Graph, end: int) -> None:
         assert end in graph.vertices and graph.start in graph.vertices
-        assert all(t in graph.vertices for c in graph.vertices.values() for t in c.targets())  # defined
-    return graph, end
+        assert all(t in graph.vertices for c in graph.vertices.values() for t in c.targets())
+
+    return built(ops, defined)
 
 
 def test_deleting_a_loop_nested_in_a_loop_takes_only_its_own_body() -> None:

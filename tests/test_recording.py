@@ -423,7 +423,7 @@ def test_map_labels_for_photos_keep_clear_of_the_plans_labels() -> None:
     office = load_world("office")
     picture = map_picture(office)
     placed: list[tuple[float, float, float, float]] = []
-    taken = [picture._px_box(b) for b in picture.taken]
+    taken = list(picture.taken_px)
     for x, y in [(2.75, 8.25), (2.8, 8.3), (5.0, 5.25), (6.0, 4.2)]:  # beside the barista, twice; the red cone
         picture.label_spot(x, y, "photo 9", placed)
     for box in placed:
