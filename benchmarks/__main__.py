@@ -3,8 +3,12 @@
     python -m benchmarks                      everything: 1k..1M vertices, the lark reference, the machine, the sim
     python -m benchmarks --quick              a short run (1k and 10k vertices, 100,000 machine steps, 20 s drives)
     python -m benchmarks --sizes 1000,10000   chosen sizes (leave out 1000000 to skip the slowest runs)
-    python -m benchmarks --only machine       one part: parse, lark, earlier, machine, sim, corpora, latency
-                                              (comma separated)
+    python -m benchmarks --only machine       one part: parse, lark, earlier, machine, sim, recording, corpora,
+                                              latency (comma separated)
+    python -m benchmarks --only recording     recording a run: bare and recording side by side, chains of 1k..100k
+                                              vertices (ms per step, MB), the chat's recording at 10..10,000 turns
+    python -m benchmarks --only navigation    every ordered pair of landmarks driven in every world (rooms in the
+                                              building), tours in random orders, random starts (~20 min)
     python -m benchmarks --only corpora       every line of the real corpora in ../shared/corpora
     python -m benchmarks --only corpus        the regression corpus (igl corpus) with 1 and 2 jobs
     python -m benchmarks --only conversation  chat turn latency at 10/100/500 steps, the act classifier,
@@ -25,11 +29,12 @@ from pathlib import Path
 
 from rich.console import Console
 
-from . import anchor, conversation, corpora, corpus_run, environment, machine, report, sim
+from . import anchor, conversation, corpora, corpus_run, environment, machine, navigation, recording, report, sim
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine", "sim", "corpora", "latency", "corpus", "conversation")
+PARTS = ("parse", "lark", "earlier", "machine", "sim", "recording", "navigation", "corpora", "latency", "corpus",
+         "conversation")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -77,7 +82,8 @@ def arguments(argv: Sequence[str] | None = None) -> argparse.Namespace:
     p.add_argument("--only", type=_names(PARTS), default=list(PARTS), help=f"parts to run (default {','.join(PARTS)})")
     p.add_argument("--quick", action="store_true",
                    help="short run: sizes 1000,10000; lark at 1000; 100000 machine steps, one repeat; "
-                        "20 s simulated drives and fewer sensing calls; 500 lines a corpus, 2 cold starts each")
+                        "20 s simulated drives and fewer sensing calls; recorded chains to 10,000 vertices and "
+                        "1,000 chat turns; 500 lines a corpus, 2 cold starts each")
     p.add_argument("--no-gc", action="store_true", help="parse and check with the cyclic garbage collector off")
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--json", type=Path, default=None, help="also write every measurement to this JSON file")
@@ -137,6 +143,19 @@ def main(argv: Sequence[str] | None = None) -> int:
         raw["sim"] = {"runs": [{**asdict(r), "case": {"name": r.case.name, "world": r.case.world,
                                                       "recorded": r.case.record}} for r in runs],
                       "sensing": [asdict(c) for c in costs], "planning": [asdict(c) for c in plans]}
+    if "recording" in args.only:
+        side_by_side = recording.run_pairs(args.sim_time, args.repeat, log)
+        report.show(out, recording.runs_table(side_by_side), args.markdown)
+        chains = recording.chain_costs(recording.CHAIN_SIZES[:2] if args.quick else recording.CHAIN_SIZES, log)
+        report.show(out, recording.chains_table(chains), args.markdown)
+        teaching = recording.teaching_costs(recording.TURNS[:2] if args.quick else recording.TURNS, log)
+        report.show(out, recording.teaching_table(teaching), args.markdown)
+        raw["recording"] = recording.raw(side_by_side, chains, teaching)
+    if "navigation" in args.only:
+        drives = navigation.run_all(log)
+        report.show(out, navigation.table(drives), args.markdown)
+        raw["navigation"] = [{"world": d.world, "what": d.what, "legs": len(d.legs), "arrived": d.ok,
+                              "failed": [asdict(leg) for leg in d.legs if not leg.ok]} for d in drives]
     if "corpora" in args.only:
         covered = corpora.run_all(args.corpus_lines, log, args.samples)
         report.show(out, corpora.corpora_table(covered), args.markdown)

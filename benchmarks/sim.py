@@ -306,14 +306,14 @@ def planning_costs(repeat: int, log: Callable[[str], None]) -> list[PlanCost]:
     def lazy() -> None:
         fresh = planner.Grid(world)
         t0 = _clock()
-        _ = fresh.components, fresh.padded_free
+        _ = fresh.components, fresh.weights
         lazy_times.append(_clock() - t0)
 
     lazy_times: list[float] = []
     for _ in range(calls):
         lazy()
     out.append(PlanCost("regions + A* bytes (1st plan)", calls, statistics.median(lazy_times) * 1e3,
-                        min(lazy_times) * 1e3, detail="components, padded_free"))
+                        min(lazy_times) * 1e3, detail="components, weights"))
 
     def cold() -> list[Vec2]:
         planner.grid_for.cache_clear()

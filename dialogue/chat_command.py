@@ -389,7 +389,16 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
         elif isinstance(event, ConditionChanged) and event.value:
             console.print(f"  [green]step {event.vertex}:[/] {escape(condition_label(event.condition))}: yes")
 
-    def oracle(condition: Call, vertex: int) -> bool | None:
+    def oracle(condition: Call, vertex: int) -> bool | str | None:
+        if condition.name == "Ask" and len(condition.args) == 3 and isinstance(condition.args[2], tuple):
+            # a person had no answer the world knows: the teacher says what they said
+            choices = condition.args[2]
+            who = str(condition.args[0]) or "The person here"
+            asked = escape(visible(str(condition.args[1])))
+            console.print(f"[cyan]robot>[/] {escape(visible(who))} was asked \"{asked}\" and I don't know their "
+                          f"answer. Which was it: {escape(' or '.join(choices))}?")
+            said = next(lines, "").strip().lower()
+            return next((c for c in choices if c.lower() in said), choices[-1])
         question = str(condition.args[0]) if condition.args else condition.name
         console.print(f"[cyan]robot>[/] {escape(visible(question[:1].upper() + question[1:]))} (yes/no)")
         answer = next(lines, "no")
@@ -415,7 +424,7 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             recorder = Recorder(run_dir / ("run.rrd" if part == 1 else f"run-{part}.rrd"), world, program,
                                 spawn=spawn, name=f"igl chat run {part}")
             recorder.attach(robot)
-            executor = Executor(program, robot, oracle=oracle, budget=Budget(max_sim_time=robot.time + 300.0),
+            executor = Executor(program, robot, oracle=oracle, budget=Budget(max_sim_time=robot.time + 1800.0),
                                 listeners=[recorder.on_event, progress])
             stop_words: list[str] = []
             current: list[Any] = [None]  # the vertex's content now: is it listening for "stop"?

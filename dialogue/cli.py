@@ -58,6 +58,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("files", nargs="+", metavar="FILE", help="program files ('-' for stdin)")
     p.add_argument("--signature", metavar="FILE", help="a robot signature file (default: the TurtleBot)")
     p.add_argument("--json", action="store_true", help="print the diagnostics as one JSON object")
+    p.add_argument("--world", metavar="WORLD", help="also check against a world (office, coffee, building, or a "
+                                                    "world file): landmarks it has, places the robot can reach")
     p.set_defaults(run=_check)
 
     p = command("fmt", "Print a program in canonical form.")
@@ -133,6 +135,11 @@ def _check(args: argparse.Namespace) -> int:
     from interpreter.statics import check
 
     signature = _signature(args.signature)
+    world = None
+    if args.world:
+        from sim.world import load_world
+
+        world = load_world(args.world)
     failed = False
     report: dict[str, object] = {}
     for path in args.files:
@@ -154,6 +161,10 @@ def _check(args: argparse.Namespace) -> int:
                 print(f"igl check: {message}", file=sys.stderr)
             continue
         result = check(parsed.program, signature, parsed.source_map)
+        if world is not None:
+            from sim.checks import landmark_diagnostics
+
+            result.diagnostics.extend(landmark_diagnostics(parsed.program, signature, world, parsed.source_map))
         failed |= not result.ok
         report[path] = {"ok": result.ok, "vertices": len(parsed.program),
                         "diagnostics": [d.to_dict() for d in result.diagnostics]}

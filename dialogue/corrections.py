@@ -13,7 +13,7 @@ import re
 from typing import Any
 
 from graphbuilder.translate import Translation
-from interpreter.ast import Do, DoUntil
+from interpreter.ast import Do, DoUntil, as_float
 
 from .task import Taught, fragment_of
 from .teaching import Pending, Reply, Teaching, _calls, _diff, _flip, _has_verb, _kinds, _read, _summary_of, _tidy
@@ -56,7 +56,7 @@ def _sideways_or_turning(content: Any) -> bool:
     """A Move that turns or goes sideways: a step a direction alone can correct."""
     if not isinstance(content, Do | DoUntil) or content.action.name != "Move" or len(content.action.args) != 5:
         return False
-    return bool(float(content.action.args[2]) or float(content.action.args[1]))
+    return bool(as_float(content.action.args[2]) or as_float(content.action.args[1]))
 
 
 def _is_direction(payload: str) -> bool:
@@ -149,7 +149,7 @@ class Corrections(Teaching):
             if call.name == "Wait" and kind in ("time", None):
                 args = [amount]
             elif call.name == "Move" and len(args) == 5:
-                dx, dy, dtheta = (float(a) for a in args[:3])
+                dx, dy, dtheta = (as_float(a) for a in args[:3])
                 if dtheta and not (dx or dy) and kind in ("angle", None):
                     sign = direction if direction is not None else (1.0 if dtheta > 0 else -1.0)
                     args[2] = round(sign * (amount if kind == "angle" else math.radians(amount)), 4)
@@ -189,7 +189,7 @@ class Corrections(Teaching):
         vertex = turns[-1]
         content = self.task.graph.vertices[vertex]
         assert isinstance(content, Do | DoUntil)
-        dx, dy, dtheta, v, w = (float(x) for x in content.action.args)
+        dx, dy, dtheta, v, w = (as_float(x) for x in content.action.args)
         want = {"left": 1.0, "anticlockwise": 1.0, "counterclockwise": 1.0, "counter clockwise": 1.0,
                 "anti clockwise": 1.0, "right": -1.0, "clockwise": -1.0}.get(p)
         if dtheta:
@@ -198,7 +198,7 @@ class Corrections(Teaching):
         else:
             sign = want if want is not None else (-1.0 if dy > 0 else 1.0)
             args = (dx, abs(dy) * sign, dtheta, v, w)
-        if args == tuple(float(x) for x in content.action.args):
+        if args == tuple(as_float(x) for x in content.action.args):
             return Reply(f"Step {self._number_of(vertex)} already goes {p}: "
                          f"{self._describe(vertex)}. What should be different?")
         new_action = content.action.model_copy(update={"args": tuple(_tidy(a) for a in args)})

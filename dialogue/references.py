@@ -12,7 +12,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from interpreter.ast import Content, Do, DoUntil, End, GoTo, If
+from interpreter.ast import Content, Do, DoUntil, End, GoTo, If, as_float
 
 ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4, "fifth": 5,
             "5th": 5, "sixth": 6, "6th": 6, "seventh": 7, "7th": 7, "eighth": 8, "8th": 8, "ninth": 9, "9th": 9,
@@ -99,7 +99,7 @@ def keywords(c: Content | None) -> set[str]:
         out.add(call.name.lower())
         a = call.args
         if call.name == "Move" and len(a) == 5:
-            dx, dy, dtheta = (float(x) for x in a[:3])
+            dx, dy, dtheta = (as_float(x) for x in a[:3])
             if dx or dy:
                 out |= {"move", "meter", "feet", "distance"}
                 out.add("forward" if dx > 0 else "back" if dx < 0 else "left" if dy > 0 else "right")
@@ -119,7 +119,7 @@ def keywords(c: Content | None) -> set[str]:
         elif call.name == "Say" and a:
             out |= {"say"} | set(words_of(str(a[0])))
         elif call.name == "Wait" and a:
-            out |= {"wait", "second", _fmt(float(a[0]))}
+            out |= {"wait", "second", _fmt(as_float(a[0]))}
         elif call.name == "Face" and a:
             out |= {"face", "north", "south", "east", "west", "direction", "heading", "compass"}
         elif call.name == "LookAt" and a:

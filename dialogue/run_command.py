@@ -27,12 +27,14 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--gui", action="store_true", help="open pybullet's window (needs a display)")
     p.add_argument("--json", action="store_true", help="print the report as one JSON object on stdout")
-    p.add_argument("--max-time", type=seconds, default=300.0, metavar="S", help="simulated-time budget (300 s)")
+    p.add_argument("--max-time", type=seconds, default=1800.0, metavar="S",
+                   help="simulated-time budget (1800 s: an errand round the building takes minutes)")
     p.add_argument("--max-steps", type=count, default=10_000, metavar="N", help="step budget (10000)")
     p.add_argument("--tell", action="append", default=[], metavar="T:WORDS",
                    help="say WORDS to the robot at simulated time T s (for Told conditions); repeatable")
     p.add_argument("--answers", default="", metavar="yes,no,...",
-                   help="answers to Asked questions in order; after them, ask at the keyboard if there is one")
+                   help="answers to Asked questions (yes/no) and to what a person had no answer for (a choice), "
+                        "in order; after them, ask at the keyboard if there is one")
     p.add_argument("--speak", action=argparse.BooleanOptionalAction, default=None,
                    help="speak Say lines with espeak-ng (default: when it is installed and this is a terminal)")
     p.add_argument("--quiet", action="store_true", help="no live log, only the report")
@@ -90,14 +92,22 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(args.world)
     name = "<stdin>" if args.file == "-" else args.file
     parsed = parse_source(read_text(args.file), name)
-    answers = [a.strip().lower() in ("y", "yes", "1", "true") for a in args.answers.split(",") if a.strip()]
+    answers = [a.strip() for a in args.answers.split(",") if a.strip()]
     log = sys.stderr if args.json else sys.stdout
 
-    def oracle(condition: Call, vertex: int) -> bool | None:
+    def oracle(condition: Call, vertex: int) -> bool | str | None:
+        """The teacher: an Asked question (yes or no), or what a person had no answer for (one of its choices)."""
+        choices = condition.args[2] if condition.name == "Ask" and len(condition.args) == 3 else None
         if answers:
-            return answers.pop(0)
+            said = answers.pop(0)
+            return said if isinstance(choices, tuple) else said.lower() in ("y", "yes", "1", "true")
         if not sys.stdin.isatty() or args.file == "-":
             return None  # nobody to ask: the run waits until a budget ends it
+        if isinstance(choices, tuple):
+            who = str(condition.args[0]) or "whoever is here"
+            reply = input(f"vertex {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the answer "
+                          f"({' / '.join(choices)}): ").strip()
+            return next((c for c in choices if c.lower() == reply.lower()), None)
         question = str(condition.args[0]) if condition.args else condition.name
         reply = input(f"vertex {vertex} asks: {question} [y/n] ").strip().lower()
         return reply.startswith("y")
@@ -107,6 +117,11 @@ def run(args: argparse.Namespace) -> int:
         if line is not None and not args.quiet:
             print(line, file=log, flush=True)
 
+    from sim.run import world_check
+
+    for d in world_check(parsed.program, world, parsed.source_map):
+        if d.severity == "warning":  # the run goes ahead; the person hears first what will not work
+            print(d.render(parsed.text, parsed.filename), file=sys.stderr)
     gui = args.gui
     if gui and not os.environ.get("DISPLAY"):
         print("igl run: no display here, so no pybullet window; running headless", file=sys.stderr)

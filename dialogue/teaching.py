@@ -16,7 +16,7 @@ from typing import Any
 
 from graphbuilder.assemble import ABILITIES
 from graphbuilder.translate import Translation, read_turn
-from interpreter.ast import Do, DoUntil, End, GoTo, If, Program
+from interpreter.ast import Do, DoUntil, End, GoTo, If, Program, as_float
 from interpreter.outline import Outline, outline
 
 from . import wording
@@ -152,7 +152,7 @@ def _flip(content: Any) -> str | None:
     """The opposite direction of a turn or a move, in words."""
     if not isinstance(content, Do | DoUntil) or content.action.name != "Move":
         return None
-    dx, dy, dtheta = (float(x) for x in content.action.args[:3])
+    dx, dy, dtheta = (as_float(x) for x in content.action.args[:3])
     if dtheta:
         return "right" if dtheta > 0 else "left"
     if dy:
@@ -360,8 +360,31 @@ class Teaching:
         where = f"step {numbers[0]}" if len(numbers) == 1 else f"steps {numbers[0]}-{numbers[-1]}"
         return where, text
 
+    def _unreachable(self, vertices: list[int]) -> str | None:
+        """ "I can't get to the storeroom: it is locked …" when a new step goes where the robot cannot."""
+        if self.world is None or not hasattr(self.world, "wall_pieces"):
+            return None
+        from sim.planner import PlanError, why_unreachable
+
+        for v in vertices:
+            for call in _calls(self.task.graph.vertices.get(v)):
+                if call.name != "Navigate" or not call.args:
+                    continue
+                try:
+                    why = why_unreachable(self.world, str(call.args[0]))
+                except PlanError as err:
+                    why = str(err)
+                if why:
+                    item = self.world.find(str(call.args[0]))
+                    name = item.name if item is not None else str(call.args[0])
+                    return f"I can't get to the {name}: {why}."
+        return None
+
     def _said_added(self, added: list[int], before: Task, prefix: str = "", when: str = "",
                     cannot: str = "", entry: int | None = None) -> Reply:
+        blocked = self._unreachable(added)
+        if blocked is not None:  # taught as said, and said at once that it cannot be done as it stands
+            cannot = f"{cannot} But {blocked} A run would stop there."
         o = self._numbers() if entry is None else self._numbers_from(entry, before.size)
         where, steps = self._steps_line(added, o)
         said = f"{prefix}Added {where}{when}: {_end(steps)}" if where else f"{prefix}Nothing to add."

@@ -105,6 +105,8 @@ REPLACE = [
     re.compile(r"^(?:in|for|at|on) (?P<ref>step \w+|the \w+ step|number \w+)[,:]? (?P<new>.+?)(?:,? instead)?$"),
     re.compile(r"^(?P<ref>step \w+)[,:]? (?P<new>.+?),? instead$"),
     re.compile(r"^(?P<new>.+?),? (?:instead of|rather than) (?P<ref>.+)$"),
+    # "make the second turn a right one": the new part starts at "a"/"an" when there is one (before "… one")
+    re.compile(r"^make (?P<ref>.+?) (?:into )?(?P<new>(?:a|an) .+)$"),
     re.compile(r"^make (?P<ref>.+?) (?:into )?(?P<new>(?:a|an) .+|left|right|longer|shorter|.+ one|\d.*|"
                r"(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty|forty|fifty|sixty|ninety)\b.*)$"),
     re.compile(r"^(?P<ref>(?:step|number) \w+|the (?:first|second|third|fourth|fifth|last|\w+th) .+?) should be "

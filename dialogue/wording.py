@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from interpreter.ast import Call, Content, Do, DoUntil, End, GoTo, If
+from interpreter.ast import Call, Content, Do, DoUntil, End, GoTo, If, as_float
 from interpreter.outline import Item, Outline
 from interpreter.printer import format_number
 
@@ -35,7 +35,7 @@ def action(call: Call, until: bool = False) -> str:
     """An action in the robot's words, lower case."""
     a = call.args
     if call.name == "Move" and len(a) == 5 and all(isinstance(x, int | float) for x in a):
-        dx, dy, dtheta = float(a[0]), float(a[1]), float(a[2])
+        dx, dy, dtheta = as_float(a[0]), as_float(a[1]), as_float(a[2])
         parts = []
         if until and (dx or dy) and not dtheta:  # the step of a repeated move: "move forward until …"
             return "move " + ("forward" if dx > 0 else "back" if dx < 0 else "left" if dy > 0 else "right")
@@ -73,9 +73,9 @@ def condition(call: Call, holds: bool = True) -> str:
     if call.name == "Visible" and a:
         return f"I {'see' if holds else 'don’t see'} {_place(str(a[0]))}".replace("’", "'")
     if call.name == "Stop" and len(a) == 2:
-        return f"I am {'' if holds else 'not '}within {_num(float(a[0]))} m of {_place(str(a[1]))}"
+        return f"I am {'' if holds else 'not '}within {_num(as_float(a[0]))} m of {_place(str(a[1]))}"
     if call.name == "Obstacle" and a:
-        return f"{'something' if holds else 'nothing'} is within {_num(float(a[0]))} m"
+        return f"{'something' if holds else 'nothing'} is within {_num(as_float(a[0]))} m"
     if call.name == "Told" and a:
         return f"you {'say' if holds else 'don' + chr(39) + 't say'} \"{a[0]}\""
     if call.name == "Asked" and a:
@@ -92,8 +92,8 @@ def content(c: Content | None, missing: str | None = None) -> str:
         if missing in ("distance", "condition") and c.action.name == "Move":
             text = action(c.action, until=True)
         elif missing == "direction":
-            text = "turn" + (f" {_num(math.degrees(abs(float(c.action.args[2]))))}°"
-                             if c.action.args and abs(float(c.action.args[2])) not in (0.0, 1.5708) else "")
+            text = "turn" + (f" {_num(math.degrees(abs(as_float(c.action.args[2]))))}°"
+                             if c.action.args and abs(as_float(c.action.args[2])) not in (0.0, 1.5708) else "")
         elif missing == "text":
             text = "say something"
         elif missing == "seconds":

@@ -102,8 +102,9 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
             and prev in ("a", "the", "turn", "spin", "do", "full", "make"):
         return ONES[w] * 100 + TENS[words[i + 1]], i + 2  # "do a one eighty", "turn three sixty"
     else:
-        if w == "one" and prev in _ONE_PRONOUN:
-            return None
+        if w == "one" and (prev in _ONE_PRONOUN or
+                           (prev in ("left", "right") and i >= 2 and words[i - 2] in ("a", "the", "that"))):
+            return None  # "the red one", "make it a right one" ("move right one metre" is a number)
         found = _integer(words, i)
         if found is None:
             return None

@@ -6,6 +6,7 @@ the paper finds each production here:
     P(v, vs)                  -> Program(vertices=(v, *vs)); the first is the start
     V(n, c)                   -> Vertex(id=n, content=c)
     do a then n               -> Do(action=a, then=n)
+    do a -> K then n          -> Do(action=a, then=n, keep=K)     (beyond the paper: a's result kept as K)
     do a until cnd then n     -> DoUntil(action=a, until=cnd, then=n)
     if cnd then n else n'     -> If(condition=cnd, then=n, orelse=n')
     goto n                    -> GoTo(target=n)
@@ -26,7 +27,11 @@ from pydantic import BaseModel, ConfigDict, Field
 
 VertexId: TypeAlias = Annotated[
     int, Field(ge=0, lt=10**18, description="A vertex id n: a natural number of at most 18 digits.")]
-Argument: TypeAlias = float | str
+Argument: TypeAlias = float | str | tuple[str, ...]
+"""A number, a string, or a list of strings (an `Ask`'s choices: `["yes", "no"]`)."""
+KEY_PATTERN = r"^[^\s{}=*][^{}=*]*$"
+"""A memory key ("meeting/Priya", "kit/meeting room 2"): no braces, `=` or `*`, which templates use;
+`/` groups keys ("kit/…") for counting."""
 
 
 class _Node(BaseModel):
@@ -44,6 +49,8 @@ class Do(_Node):
     kind: Literal["do"] = "do"
     action: Call
     then: VertexId
+    keep: str | None = Field(default=None, pattern=KEY_PATTERN, max_length=200,
+                             description="remember the action's result under this key (its answer, what it saw)")
 
     def targets(self) -> tuple[int, ...]:
         return (self.then,)
@@ -108,7 +115,8 @@ class Program(_Node):
         return len(self.vertices)
 
     def to_json(self, *, indent: int | None = None) -> str:
-        return self.model_dump_json(indent=indent)
+        # No field but `keep` can be None: a program with nothing kept reads as it always has.
+        return self.model_dump_json(indent=indent, exclude_none=True)
 
     @classmethod
     def from_json(cls, text: str | bytes) -> Program:
@@ -132,3 +140,10 @@ def calls(content: Do | DoUntil | If | GoTo | End) -> tuple[Call, ...]:
     if isinstance(content, If):
         return (content.condition,)
     return ()
+
+
+def as_float(value: Argument) -> float:
+    """A numeric argument as a float (a checked program's numbers are numbers; a list is not one)."""
+    if isinstance(value, tuple):
+        raise TypeError(f"a list of choices is not a number: {value!r}")
+    return float(value)

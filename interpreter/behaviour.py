@@ -29,6 +29,9 @@ class Behaviour:
         # Set by the executor when the same action follows at once (a DoUntil whose condition has not held):
         # the behaviour may then end without coming to rest, so one repetition blends into the next.
         self.repeats = False
+        # What the action found out, for `do a -> K` to keep: an answer heard, "yes" or "no" for a look.
+        # None when it has none (then the executor asks its oracle).
+        self.result: str | None = None
 
     def initialise(self) -> None:
         """Called once before the first update."""

@@ -7,6 +7,7 @@ as written, so a program for another robot still gets honest labels.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from .ast import Call, Do, DoUntil, End, GoTo, If, Vertex
 from .printer import format_call, format_number
@@ -25,7 +26,7 @@ def _deg(rad: float) -> str:
 
 
 def _action_label(call: Call) -> str:
-    a = call.args
+    a: tuple[Any, ...] = call.args
     nums = all(isinstance(x, float | int) for x in a)
     if call.name == "Move" and len(a) == 5 and nums:
         dx, dy, dtheta = float(a[0]), float(a[1]), float(a[2])
@@ -55,11 +56,15 @@ def _action_label(call: Call) -> str:
         return f"Face {COMPASS.get(deg, _deg(float(a[0])))}"
     if call.name == "Wait" and len(a) == 1 and nums:
         return f"Wait {_num(float(a[0]))} s"
+    if call.name == "Ask" and len(a) == 3 and isinstance(a[0], str) and isinstance(a[1], str):
+        return f'Ask {a[0] or "whoever is here"} "{_short(a[1])}"'
+    if call.name == "LookFor" and len(a) == 1 and isinstance(a[0], str):
+        return f"Look for {a[0]}"
     return format_call(call)
 
 
 def _condition_label(call: Call) -> str:
-    a = call.args
+    a: tuple[Any, ...] = call.args
     if call.name == "Stop" and len(a) == 2 and isinstance(a[1], str) and not isinstance(a[0], str):
         return f"within {_num(float(a[0]))} m of {a[1]}"
     if call.name == "Visible" and len(a) == 1 and isinstance(a[0], str):
@@ -70,6 +75,8 @@ def _condition_label(call: Call) -> str:
         return f'told "{_short(a[0])}"'
     if call.name == "Asked" and len(a) == 1 and isinstance(a[0], str):
         return f'answer yes to "{_short(a[0])}"'
+    if call.name == "Is" and len(a) == 2 and isinstance(a[0], str) and isinstance(a[1], str):
+        return f"{a[0]} is {a[1]}"
     return format_call(call)
 
 
@@ -89,7 +96,8 @@ def _short(text: str, limit: int = 40) -> str:
 
 def content_label(content: Do | DoUntil | If | GoTo | End) -> str:
     if isinstance(content, Do):
-        return action_label(content.action)
+        kept = f" → {visible(content.keep)}" if content.keep is not None else ""
+        return action_label(content.action) + kept
     if isinstance(content, DoUntil):
         return f"{action_label(content.action)} until {condition_label(content.until)}"
     if isinstance(content, If):
@@ -105,7 +113,7 @@ def vertex_label(vertex: Vertex) -> str:
 
 def event_line(event: object) -> str | None:
     """One line for a live log of a run ("  3.25 s  vertex 2  start: Turn 90° right"), or None to skip."""
-    from .executor import ActionFinished, ActionStarted, ConditionChanged, RunFinished, VertexEntered, Waiting
+    from .executor import ActionFinished, ActionStarted, ConditionChanged, Kept, RunFinished, VertexEntered, Waiting
 
     if isinstance(event, VertexEntered):
         return f"{event.time:8.2f} s  vertex {event.vertex}: {content_label(event.content)}"
@@ -119,7 +127,10 @@ def event_line(event: object) -> str | None:
         state = {True: "yes", False: "no", None: "unknown"}[event.value]
         return f"{event.time:8.2f} s    {condition_label(event.condition)}? {state}"
     if isinstance(event, Waiting):
-        return f"{event.time:8.2f} s    waiting: {condition_label(event.condition)}?"
+        what = action_label(event.condition) if event.condition.name == "Ask" else condition_label(event.condition)
+        return f"{event.time:8.2f} s    waiting: {what}?"
+    if isinstance(event, Kept):
+        return f"{event.time:8.2f} s    kept {visible(event.key)} = {visible(event.value)}"
     if isinstance(event, RunFinished):
         return f"{event.time:8.2f} s  {event.result.summary()}"
     return None

@@ -9,6 +9,10 @@ booleans.  A robot acts in time instead, so the executor refines the rules
   `c` holds, stop `a` and go to n'.  When `a` finishes and `c` does not hold,
   start `a` again (the paper's until-false rule, which stays at n).
 * `if c then n' else n''`: sense `c` once.
+* `do a -> K then n'`: run `a`; when it succeeds, keep its `result` under K.  An action with no result
+  of its own (a person who has no answer to the question) asks the oracle, as a condition would.
+* `Is(K, v)` is read from memory, never sensed; a string argument's `{K}` holes are filled from
+  memory when the action starts (`memory.filled`).
 * A condition the robot cannot sense yet (`sense` returns None: an `Asked`
   question, a sensor not ready) makes the configuration *waiting*: the robot
   is halted and the oracle is asked; the executor waits, without moving,
@@ -28,6 +32,7 @@ from typing import Literal, Protocol
 
 from .ast import Call, Do, DoUntil, End, GoTo, If, Program
 from .behaviour import Behaviour, Status
+from .memory import IS, filled
 from .signature import Signature
 from .statics import require_valid
 
@@ -53,8 +58,9 @@ class Robot(Protocol):
         """Stop all motion at once: the safe state."""
 
 
-Oracle = Callable[[Call, int], bool | None]
-"""Asked for a condition the robot cannot sense, with the vertex; None means no answer yet."""
+Oracle = Callable[[Call, int], bool | str | None]
+"""Asked for a condition the robot cannot sense, or for the result an action could not give (an Ask whose
+person has no answer), with the vertex; None means no answer yet.  A yes/no answer may be a bool."""
 
 
 # -- events ------------------------------------------------------------------
@@ -97,12 +103,23 @@ class Waiting:
 
 
 @dataclass(frozen=True)
+class Kept:
+    """A result kept in memory: `do a -> key` finished with `value`."""
+
+    time: float
+    vertex: int
+    key: str
+    value: str
+    action: Call
+
+
+@dataclass(frozen=True)
 class RunFinished:
     time: float
     result: RunResult
 
 
-Event = VertexEntered | ActionStarted | ActionFinished | ConditionChanged | Waiting | RunFinished
+Event = VertexEntered | ActionStarted | ActionFinished | ConditionChanged | Waiting | Kept | RunFinished
 Listener = Callable[[Event], None]
 
 
@@ -128,6 +145,7 @@ class RunResult:
     wall_time: float
     actions: list[Call] = field(default_factory=list)  # in the order they were started
     reason: str = ""
+    memory: dict[str, str] = field(default_factory=dict)  # what was kept, in the order it was first kept
 
     def summary(self) -> str:
         if self.status == "terminated":
@@ -163,6 +181,7 @@ class Executor:
         self.contents = {v.id: v.content for v in reversed(program.vertices)}
         self._stop_reason: str | None = None
         self._values: dict[tuple[int, Call], bool | None] = {}
+        self.memory: dict[str, str] = {}
 
     def add_listener(self, listener: Listener) -> None:
         self.listeners.append(listener)
@@ -207,7 +226,7 @@ class Executor:
         finally:
             self.robot.halt()
         result = RunResult(status, self._vertex, self._steps, self.robot.now(),
-                           time.monotonic() - self._wall0, self._actions, reason)
+                           time.monotonic() - self._wall0, self._actions, reason, dict(self.memory))
         self._emit(RunFinished(result.sim_time, result))
         return result
 
@@ -217,7 +236,9 @@ class Executor:
         if isinstance(content, If):
             return content.then if self._evaluate(n, content.condition) else content.orelse
         if isinstance(content, Do):
-            self._run_action(n, content.action, None)
+            result = self._run_action(n, content.action, None)
+            if content.keep is not None:
+                self._keep(n, content.keep, content.action, result)
             return content.then
         self._run_action(n, content.action, content.until)
         return content.then
@@ -237,7 +258,33 @@ class Executor:
                 time.monotonic() - self._wall0 >= self.budget.max_wall_time:
             raise _BudgetExceeded(f"{self.budget.max_wall_time:g} s of wall time (the wall-time budget)")
 
+    def _keep(self, n: int, key: str, action: Call, result: str | None) -> None:
+        """The keep rule: the action's result, or (when it had none) the oracle's answer, is kept as `key`."""
+        if result is None:
+            asked = filled(action, self.memory)
+            self.robot.halt()
+            self._emit(Waiting(self.robot.now(), n, asked))
+            while True:
+                answer = self.oracle(asked, n) if self.oracle is not None else None
+                if answer is not None:
+                    result = ("yes" if answer else "no") if isinstance(answer, bool) else str(answer)
+                    break
+                self._tick()
+        self.memory.pop(key, None)  # a key kept again moves to the end: the order is the order of the news
+        self.memory[key] = result
+        self._emit(Kept(self.robot.now(), n, key, result, action))
+
     def _sense(self, n: int, condition: Call, answered: dict[Call, bool]) -> bool | None:
+        if condition.name == IS and len(condition.args) == 2:
+            held = self.memory.get(str(condition.args[0]))
+            value: bool | None = held == condition.args[1] if held is not None else None
+            key = (n, condition)
+            if self._values.get(key, "unset") != value:
+                self._values[key] = value
+                self._emit(ConditionChanged(self.robot.now(), n, condition, value))
+            if value is None:  # the checker rules this out; never ask a person about the robot's memory
+                raise _ActionFailed(f"{condition.args[0]!r} was tested before anything was kept as it")
+            return value
         value = self.robot.sense(condition)
         if value is None:
             value = answered.get(condition)
@@ -253,8 +300,9 @@ class Executor:
         self._emit(Waiting(self.robot.now(), n, condition))
         while True:
             if self.oracle is not None:
-                answer = self.oracle(condition, n)
-                if answer is not None:
+                said = self.oracle(condition, n)
+                if said is not None:
+                    answer = said if isinstance(said, bool) else said.strip().lower() in ("yes", "y", "true")
                     answered[condition] = answer
                     self._emit(ConditionChanged(self.robot.now(), n, condition, answer))
                     self._values[(n, condition)] = answer
@@ -271,9 +319,11 @@ class Executor:
             return self._wait_for(n, condition, answered)
         return value
 
-    def _run_action(self, n: int, action: Call, until: Call | None) -> None:
+    def _run_action(self, n: int, written: Call, until: Call | None) -> str | None:
+        """Run the action (again while `until` does not hold); its result, for `do a -> K`."""
         while True:  # one pass per run of the action (until-false starts it again)
             answered: dict[Call, bool] = {}
+            action = filled(written, self.memory)  # the words it says, with what it has kept so far
             behaviour = self.robot.behaviour(action)
             behaviour.repeats = until is not None  # do a until C: it runs again at once while C does not hold
             self._actions.append(action)
@@ -288,7 +338,7 @@ class Executor:
                             behaviour.stop(Status.INVALID)
                             self._emit(ActionFinished(self.robot.now(), n, action, Status.INVALID,
                                                       "stopped: the condition holds"))
-                            return
+                            return None
                     status = behaviour.tick()
                     if status is Status.SUCCESS:
                         self._emit(ActionFinished(self.robot.now(), n, action, status, behaviour.feedback))
@@ -302,7 +352,7 @@ class Executor:
                 self._emit(ActionFinished(self.robot.now(), n, action, Status.INVALID, "stopped"))
                 raise
             if until is None:
-                return
+                return behaviour.result
             self._tick()  # an action that finishes at once must still let time pass
 
 

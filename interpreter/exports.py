@@ -89,6 +89,6 @@ def to_json_graph(program: Program) -> str:
         "start": program.start.id,
         "nodes": [{"id": v.id, "kind": v.content.kind, "label": vertex_label(v)} for v in program.vertices],
         "edges": [{"source": s, "target": t, "kind": k} for s, t, k in edges(program)],
-        "program": program.model_dump(mode="json"),
+        "program": program.model_dump(mode="json", exclude_none=True),
     }
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from .ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from .ast import Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex
 from .syntax import encode_string
 
 if TYPE_CHECKING:
@@ -25,13 +25,22 @@ def format_number(value: float) -> str:
     return repr(value)
 
 
+def format_argument(a: Argument) -> str:
+    if isinstance(a, str):
+        return encode_string(a)
+    if isinstance(a, tuple):
+        return "[" + ", ".join(encode_string(s) for s in a) + "]"
+    return format_number(a)
+
+
 def format_call(call: Call) -> str:
-    args = ", ".join(encode_string(a) if isinstance(a, str) else format_number(a) for a in call.args)
-    return f"{call.name}({args})"
+    return f"{call.name}({', '.join(format_argument(a) for a in call.args)})"
 
 
 def format_content(content: Do | DoUntil | If | GoTo | End) -> str:
     if isinstance(content, Do):
+        if content.keep is not None:
+            return f"do {format_call(content.action)} -> {encode_string(content.keep)} then {content.then}"
         return f"do {format_call(content.action)} then {content.then}"
     if isinstance(content, DoUntil):
         return f"do {format_call(content.action)} until {format_call(content.until)} then {content.then}"

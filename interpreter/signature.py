@@ -24,11 +24,13 @@ class Parameter(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
 
     name: str
-    type: Literal["number", "string"]
+    type: Literal["number", "string", "choices"]
     unit: str | None = None
     min: float | None = None
     max: float | None = None
     landmark: bool = Field(default=False, description="a string naming a landmark of the world")
+    person: bool = Field(default=False, description="a string naming a person of the world ('' for whoever is here)")
+    kind: bool = Field(default=False, description="a string naming a kind of thing or room of the world")
     meaning: str = ""
 
     def describe_range(self) -> str:
@@ -50,6 +52,8 @@ class Operation(BaseModel):
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
     meaning: str
     params: tuple[Parameter, ...] = ()
+    result_values: tuple[str, ...] = Field(default=(), description="values `do a -> K` may keep")
+    result_from: str | None = Field(default=None, description="a choices parameter whose values it may keep too")
 
     def usage(self) -> str:
         return f"{self.name}({', '.join(p.name for p in self.params)})"

@@ -8,7 +8,8 @@ is defined and every vertex is reachable from the start.  The paper states
 both recursively; here they are loops over explicit worklists, linear in the
 size of the program, so a million-vertex chain is as fine as a short one.
 
-Beyond the paper, `well_typed` checks calls against a robot signature, and
+Beyond the paper, `well_typed` checks calls against a robot signature, `remembered`
+(memory.py) that every key read is kept on every path before it, and
 `loop_warnings` / `branch_warnings` point out programs that are valid yet
 probably not what the teacher meant.  Warnings never block a run.
 
@@ -24,6 +25,7 @@ from dataclasses import dataclass, field
 
 from .ast import Call, End, GoTo, If, Program, Vertex, calls
 from .diagnostics import Diagnostic, IGLError, Position
+from .memory import IS, IS_OPERATION, remembered
 from .signature import Operation, Signature, did_you_mean
 from .syntax import SourceMap
 
@@ -150,6 +152,8 @@ def well_typed(program: Program, signature: Signature,
 def _problems(call: Call, is_action: bool, signature: Signature) -> list[Problem]:
     role = "action" if is_action else "condition"
     op = signature.action(call.name) if is_action else signature.condition(call.name)
+    if op is None and not is_action and call.name == IS:
+        op = IS_OPERATION  # memory is the language's, whatever the robot
     if op is None:
         return [_unknown(call, role, signature)]
     return _arguments(call, op)
@@ -177,15 +181,23 @@ def _arguments(call: Call, op: Operation) -> list[Problem]:
                  None, ())]
     out: list[Problem] = []
     for i, (value, param) in enumerate(zip(call.args, op.params, strict=True)):
+        given = "a list" if isinstance(value, tuple) else "a string" if isinstance(value, str) else "a number"
         if param.type == "number":
-            if isinstance(value, str):
-                out.append(("typing.type", f"{op.name}'s {param.name} is a number, not a string", i, ()))
+            if not isinstance(value, float | int):
+                out.append(("typing.type", f"{op.name}'s {param.name} is a number, not {given}", i, ()))
             elif not math.isfinite(value) or (param.min is not None and value < param.min) \
                     or (param.max is not None and value > param.max):
                 out.append(("typing.range",
                             f"{op.name}'s {param.name} must be {param.describe_range()}, not {value:g}", i, ()))
+        elif param.type == "choices":
+            if not isinstance(value, tuple):
+                out.append(("typing.type", f"{op.name}'s {param.name} is a list of strings "
+                                           f'(["yes", "no"]), not {given}', i, ()))
+            elif len(value) < 2 or len(set(value)) != len(value) or not all(v.strip() for v in value):
+                out.append(("typing.choices", f"{op.name}'s {param.name} needs two or more different, "
+                                              "non-empty choices", i, ()))
         elif not isinstance(value, str):
-            out.append(("typing.type", f"{op.name}'s {param.name} is a string, not a number", i, ()))
+            out.append(("typing.type", f"{op.name}'s {param.name} is a string, not {given}", i, ()))
     return out
 
 
@@ -345,8 +357,11 @@ def check(program: Program, signature: Signature | None = None,
     be guesses about edges that do not exist.
     """
     diagnostics = valid(program, source_map)
+    graph_ok = not diagnostics
     if signature is not None:
         diagnostics += well_typed(program, signature, source_map)
+    if graph_ok:  # which keys reach a vertex is a question about its paths: only asked of a valid graph
+        diagnostics += remembered(program, signature, source_map)
     if not diagnostics:
         diagnostics += loop_warnings(program, source_map) + busy_warnings(program, source_map) + \
             branch_warnings(program, source_map)

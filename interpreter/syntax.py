@@ -28,11 +28,12 @@ from typing import Any, NamedTuple
 from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from lark.exceptions import UnexpectedToken, VisitError
 
-from .ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from .ast import KEY_PATTERN, Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex
 from .datafile import TooLarge, read_bounded
 from .diagnostics import Diagnostic, IGLError, Position
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
+_KEY = re.compile(KEY_PATTERN)
 KEYWORDS = frozenset({"P", "V", "nil", "do", "then", "until", "if", "else", "goto", "end"})
 
 # Per vertex, six offsets into the text (-1 where a vertex has no such part):
@@ -98,7 +99,8 @@ MAX_ID_DIGITS = 18
 STRING = r'"(?:[^"\\\n]|\\.)*"'
 NAME = r"[A-Za-z_][A-Za-z0-9_]*"
 _CALL_OPEN = re.compile(NAME + GAP + r"\(")
-_ARGUMENT = re.compile(GAP + f"({NUMBER}|{STRING})" + GAP + r"(,?)")
+_LIST = r"\[" + GAP + f"(?:{STRING}" + GAP + r",?" + GAP + r")*+\]"
+_ARGUMENT = re.compile(GAP + f"({NUMBER}|{STRING}|{_LIST})" + GAP + r"(,?)")
 
 
 def _argument_offsets(text: str, name: int) -> list[int]:
@@ -210,9 +212,9 @@ class CallCache:
     """Identical calls share one frozen node: a chain of a million `Move(1, 0, 0, 0.5, 0.5)` holds one."""
 
     def __init__(self) -> None:
-        self._calls: dict[tuple[str, tuple[float | str, ...]], Call] = {}
+        self._calls: dict[tuple[str, tuple[Argument, ...]], Call] = {}
 
-    def get(self, name: str, args: tuple[float | str, ...]) -> Call:
+    def get(self, name: str, args: tuple[Argument, ...]) -> Call:
         key = (name, args)
         call = self._calls.get(key)
         if call is None:
@@ -249,15 +251,28 @@ class _Build(Transformer[Token, object]):
         self._ids.append(tok.start_pos or 0)
         return int(digits)
 
-    def call(self, children: list[Token]) -> Call:
+    def call(self, children: list[Any]) -> Call:
         name, *args = children
-        values = tuple(string(t.value, t.start_pos or 0) if t.type == "STRING" else number(t.value, t.start_pos or 0)
+        values = tuple(t if isinstance(t, tuple) else
+                       string(t.value, t.start_pos or 0) if t.type == "STRING" else number(t.value, t.start_pos or 0)
                        for t in args)
         self._calls.append(name.start_pos or 0)
         return self.cache.get(name.value, values)
 
+    def choices(self, children: list[Token | None]) -> tuple[str, ...]:
+        return tuple(string(t.value, t.start_pos or 0) for t in children if t is not None)
+
     def do(self, c: list[Any]) -> Do:
         return Do.model_construct(action=c[0], then=c[1])
+
+    def do_keep(self, c: list[Any]) -> Do:
+        action, key, then = c
+        text = string(key.value, key.start_pos or 0)
+        if not _KEY.match(text) or len(text) > 200:
+            raise _Reject("syntax.key", f"{_short(text)!r} cannot be a memory key: write it without braces, "
+                                        "'=' or '*', not starting with a space, at most 200 characters",
+                          key.start_pos or 0)
+        return Do.model_construct(action=action, then=then, keep=text)
 
     def do_until(self, c: list[Any]) -> DoUntil:
         return DoUntil.model_construct(action=c[0], until=c[1], then=c[2])
@@ -304,6 +319,7 @@ _EXPECTED_NAMES = {
     "NUMBER": "a number", "STRING": "a string", "NAME": "a name", "VERTEX": '"V"',
     "DO": "do", "THEN": "then", "UNTIL": "until", "IF": "if", "ELSE": "else",
     "GOTO": "goto", "END": "end", "P": '"P"', "$END": "the end of the text",
+    "LSQB": '"["', "RSQB": '"]"', "__ANON_1": '"->"',
 }
 
 

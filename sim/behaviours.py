@@ -8,6 +8,7 @@ not moved for `BLOCKED_AFTER` seconds, naming where and what it is against.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import shutil
 import subprocess
@@ -16,6 +17,7 @@ from typing import TYPE_CHECKING
 from interpreter.behaviour import Behaviour, Status
 
 from .geometry import centre_of, wrap
+from .world import Body, Marker
 
 if TYPE_CHECKING:
     from .robot import SimRobot
@@ -174,31 +176,58 @@ class LookAt(Move):
 
 
 class Navigate(_Motion):
-    """Navigate(landmark): follow an A* path over the world's occupancy grid, then face the landmark."""
+    """Navigate(landmark): follow an A* path over the world's occupancy grid, then face the landmark.
 
-    LOOKAHEAD = 0.35  # m, pure pursuit
+    The follower tracks the plan's line, leg by leg: the carrot is a point a little ahead on the current
+    leg, never beyond its end, so the robot goes round a door frame where the plan does, not across it;
+    at a sharp corner it stops and turns in place.  When it is blocked anyway (a body it brushed, a
+    person in the way) it backs off and plans again from where it is, `RETRIES` times, before failing
+    with where it is and what it is against.
+    """
+
+    LOOKAHEAD = 0.3  # m ahead on the current leg
+    SWITCH = 0.12  # m from a leg's end: go on with the next leg
+    SHARP = 0.5  # rad: a turn onto the next leg sharper than this is made in place
     SPEED = 0.5  # m/s
     TURN = 1.5  # rad/s
+    RETRIES = 2  # back off and plan again this many times before failing
+    BACK_OFF = 0.25  # m
 
     def __init__(self, robot: SimRobot, landmark: str) -> None:
         super().__init__("Navigate", robot)
         self.landmark = landmark
         self.path: list[tuple[float, float]] = []
-        self.index = 0
+        self.index = 0  # the current leg runs from path[index] to path[index + 1]
         self.facing: Move | None = None
+        self.backing: Move | None = None
+        self.retries = 0
+        self.why = ""  # what blocked it, for the failure after the last retry
 
     def initialise(self) -> None:
-        from .planner import PlanError, plan_to
-
         super().initialise()
         self.facing = None
+        self.backing = None
+        self.retries = 0
+        self.why = ""
+        self._plan()
+
+    def _plan(self) -> bool:
+        from .planner import PlanError, plan_to, why_unreachable
+
         self.index = 0
         x, y, _ = self.robot.pose()
         try:
             self.path = plan_to(self.robot.world, (x, y), self.landmark)
         except PlanError as err:
-            self.feedback = str(err)
+            reason = str(err)
+            with contextlib.suppress(PlanError):
+                why = why_unreachable(self.robot.world, self.landmark)
+                if why and not self.why:  # the world says why ("the storeroom is locked …")
+                    reason = f"I can't get to {self.landmark!r}: {why}"
+            self.feedback = f"{self.why}; then {reason}" if self.why else reason
             self.path = []
+            return False
+        return True
 
     def update(self) -> Status:
         robot = self.robot
@@ -208,22 +237,61 @@ class Navigate(_Motion):
             status = self.facing.update()
             self.feedback = self.facing.feedback
             return status
+        if self.backing is not None:
+            return self._back_off()
         x, y, yaw = robot.pose()
-        # Advance along the path to the first waypoint farther than the lookahead.
-        while self.index < len(self.path) - 1 and math.dist((x, y), self.path[self.index]) < self.LOOKAHEAD:
+        # Onto the next leg once this one's end is near or passed.
+        while self.index < len(self.path) - 2:
+            a, b = self.path[self.index], self.path[self.index + 1]
+            if math.dist((x, y), b) > self.SWITCH and _along(a, b, (x, y)) < 1.0:
+                break
             self.index += 1
-        tx, ty = self.path[self.index]
-        last = self.index == len(self.path) - 1
+        a, b = self.path[self.index], self.path[self.index + 1] if len(self.path) > 1 else self.path[0]
+        last = self.index >= len(self.path) - 2
         remaining = math.dist((x, y), self.path[-1])
         if last and remaining < 0.05:
             return self._face_landmark()
+        tx, ty = _carrot(a, b, (x, y), self.LOOKAHEAD)
         error = wrap(math.atan2(ty - y, tx - x) - yaw)
-        if abs(error) > 0.6:
+        if abs(error) > self.SHARP:
             robot.command = (0.0, self.turn_speed(error, self.TURN))
         else:
-            speed = self.drive_speed(remaining, self.SPEED) if last else self.SPEED
+            to_corner = math.dist((x, y), b)
+            slow = remaining if last else (to_corner if self._sharp_after(self.index) else math.inf)
+            speed = min(self.SPEED, self.drive_speed(slow, self.SPEED)) if math.isfinite(slow) else self.SPEED
             robot.command = (speed * max(0.3, math.cos(error)), max(-self.TURN, min(self.TURN, 2.5 * error)))
-        return Status.FAILURE if self.blocked() else Status.RUNNING
+        if self.blocked():
+            return self._recover()
+        return Status.RUNNING
+
+    def _sharp_after(self, index: int) -> bool:
+        """Whether the turn from leg `index` onto the next is made in place (so the robot slows for it)."""
+        if index + 2 >= len(self.path):
+            return False
+        (ax, ay), (bx, by), (cx, cy) = self.path[index:index + 3]
+        return abs(wrap(math.atan2(cy - by, cx - bx) - math.atan2(by - ay, bx - ax))) > self.SHARP
+
+    def _recover(self) -> Status:
+        """Blocked: back off a little and plan again, or fail saying where and against what."""
+        if self.retries >= self.RETRIES:
+            self.feedback += f"; backed off and planned again {self.RETRIES} times"
+            return Status.FAILURE
+        self.retries += 1
+        self.why = self.feedback
+        self.backing = Move(self.robot, -self.BACK_OFF, 0.0, 0.0, 0.3, self.TURN)
+        self.backing.initialise()
+        return self._back_off()
+
+    def _back_off(self) -> Status:
+        assert self.backing is not None
+        status = self.backing.update()
+        if status is Status.RUNNING:
+            return status
+        self.backing.terminate(status)
+        self.backing = None
+        self.robot.reset_progress()
+        # Backed off, or could not (something behind too): either way, plan again from here.
+        return Status.RUNNING if self._plan() else Status.FAILURE
 
     def _face_landmark(self) -> Status:
         from .world import Body, Place
@@ -260,6 +328,25 @@ class Navigate(_Motion):
         if entry is None or inside(self.path[0]) or math.dist(entry, (x, y)) < 0.2:
             return None
         return math.atan2(y - entry[1], x - entry[0])
+
+
+def _along(a: tuple[float, float], b: tuple[float, float], p: tuple[float, float]) -> float:
+    """Where p projects onto the leg a-b: 0 at a, 1 at b."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length2 = dx * dx + dy * dy
+    return 1.0 if length2 < 1e-12 else ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2
+
+
+def _carrot(a: tuple[float, float], b: tuple[float, float], p: tuple[float, float],
+            lookahead: float) -> tuple[float, float]:
+    """The point `lookahead` metres past p's projection on the leg a-b, but never beyond b."""
+    length = math.dist(a, b)
+    if length < 1e-9:
+        return b
+    t = max(0.0, _along(a, b, p)) * length + lookahead
+    if t >= length:
+        return b
+    return (a[0] + (b[0] - a[0]) * t / length, a[1] + (b[1] - a[1]) * t / length)
 
 
 class Hold(Behaviour):
@@ -310,3 +397,157 @@ class Photo(Hold):
     def initialise(self) -> None:
         super().initialise()
         self.feedback = self.robot.take_photo()
+
+
+class Ask(Behaviour):
+    """Ask(person, question, choices): face the person, ask, and hear their answer (its `result`).
+
+    The person is the world's simulated one: present or away today, answering from their `answers`.
+    "" is whoever is in the room with the robot.  Nobody there: the result is "not here".  A question
+    they have no answer for among the choices leaves the result None, and the executor asks the
+    teacher.  A person who is in today but in another room is not shouted to: the action fails,
+    saying where they are (the task should have gone there first).
+    """
+
+    THINK = 1.0  # s the person takes to answer
+
+    def __init__(self, robot: SimRobot, person: str, question: str, choices: tuple[str, ...]) -> None:
+        super().__init__("Ask")
+        self.robot = robot
+        self.person = person
+        self.question = question
+        self.choices = choices
+        self.facing: Move | None = None
+        self.until = 0.0
+        self.who: str | None = None
+        self.failure = ""
+
+    def initialise(self) -> None:
+        from interpreter.memory import NOT_HERE
+
+        robot, world = self.robot, self.robot.world
+        self.result = None
+        self.facing = None
+        self.failure = ""
+        x, y, yaw = robot.pose()
+        here = world.room_of(x, y)
+        body: Body | None = None
+        if self.person.strip():
+            person = world.person(self.person)
+            if person is None:
+                self.failure = f"there is no one called {self.person!r} in the {world.name} world"
+                return
+            self.who = person.name
+            found = world.find(person.name) if person.present else None
+            body = found if isinstance(found, Body) else None
+            if body is not None and here is not None and world.room_of(body.pose.x, body.pose.y) is not here \
+                    and math.dist((x, y), (body.pose.x, body.pose.y)) > 2.5:
+                room = world.room_of(body.pose.x, body.pose.y)
+                self.failure = (f"{person.name} is in the {room.name if room else 'building'}, not here: "
+                                f"go to {person.name} first")
+                return
+        else:
+            near = [b for b in world.landmarks if isinstance(b, Body) and b.category == "person"
+                    and (here is None or world.room_of(b.pose.x, b.pose.y) is here)]
+            body = min(near, key=lambda b: math.dist((x, y), (b.pose.x, b.pose.y)), default=None)
+            self.who = body.name if body is not None else None
+        if body is None:
+            self.result = NOT_HERE
+            whom = self.who or "anyone"
+            robot.conversations.append((robot.time, self.who or "", self.question, NOT_HERE))
+            robot.heard.append((robot.time, f"(no answer: {whom} is not here)"))
+            self.until = robot.time + 0.5
+            return
+        bx, by = body.pose.x, body.pose.y
+        self.facing = Move(robot, 0.0, 0.0, wrap(math.atan2(by - y, bx - x) - yaw), 0.0, 1.5)
+        self.facing.initialise()
+
+    def update(self) -> Status:
+        robot = self.robot
+        if self.failure:
+            self.feedback = self.failure
+            return Status.FAILURE
+        if self.facing is not None:
+            status = self.facing.update()
+            if status is Status.RUNNING:
+                return status
+            self.facing = None
+            if status is Status.FAILURE:
+                self.feedback = self.facing_feedback()
+                return Status.FAILURE
+            question = self.question
+            if self.who and question[:1].isupper() and not question.startswith(("I ", "I'")):
+                question = question[0].lower() + question[1:]  # "Priya, can you …?"
+            words = f"{self.who}, {question}" if self.who else question
+            robot.said.append((robot.time, words))
+            self.until = robot.time + max(0.5, len(words.split()) / 2.5) + self.THINK
+            return Status.RUNNING
+        robot.command = (0.0, 0.0)
+        if robot.time < self.until - 1e-9:
+            return Status.RUNNING
+        if self.result is None and self.who is not None:
+            person = robot.world.person(self.who)
+            answer = person.answer(self.question) if person is not None else None
+            chosen = next((c for c in self.choices if answer is not None and c.lower() == answer.lower()), None)
+            self.result = chosen
+            robot.conversations.append((robot.time, self.who, self.question, chosen))
+            if chosen is not None:
+                robot.heard.append((robot.time, f"{self.who}: {chosen}"))
+                self.feedback = f"{self.who} said {chosen}"
+            else:
+                self.feedback = f"{self.who} has no answer I know of: asking the teacher"
+        return Status.SUCCESS
+
+    def facing_feedback(self) -> str:
+        return f"could not turn to {self.who}"
+
+    def terminate(self, new_status: Status) -> None:
+        self.robot.command = (0.0, 0.0)
+
+
+class LookFor(Behaviour):
+    """LookFor(kind): turn round once where it stands, watching the camera for a thing of that kind in
+    this room; the result is "yes" or "no".  What the camera saw is real (the segmentation mask): a kit
+    hidden behind a desk is not found."""
+
+    def __init__(self, robot: SimRobot, kind: str) -> None:
+        super().__init__("LookFor")
+        self.robot = robot
+        self.kind = kind
+        self.turn: Move | None = None
+        self.targets: dict[int, str] = {}
+        self.seen: list[str] = []
+
+    def initialise(self) -> None:
+        robot, world = self.robot, self.robot.world
+        x, y, _ = robot.pose()
+        here = world.room_of(x, y)
+        self.seen = []
+        self.result = None
+        self.targets = {robot.scene.landmark_ids[lm.name]: lm.name for lm in world.of_kind(self.kind)
+                        if isinstance(lm, Body | Marker) and lm.name in robot.scene.landmark_ids
+                        and (here is None or world.room_of(lm.pose.x, lm.pose.y) is here)}
+        self.turn = Move(robot, 0.0, 0.0, 2 * math.pi, 0.0, 1.2)
+        self.turn.initialise()
+
+    def update(self) -> Status:
+        from .sensing import pixels_of
+
+        assert self.turn is not None
+        if self.targets:
+            frame = self.robot.frame()
+            for body, name in self.targets.items():
+                if name not in self.seen and pixels_of(frame, body) >= self.robot.dims.camera.visible_min_pixels:
+                    self.seen.append(name)
+        status = self.turn.update()
+        if status is Status.RUNNING and not self.seen:
+            return status
+        if status is Status.FAILURE:
+            self.feedback = self.turn.feedback
+            return status
+        self.result = "yes" if self.seen else "no"
+        self.feedback = f"saw {', '.join(self.seen)}" if self.seen else f"no {self.kind} here"
+        return Status.SUCCESS
+
+    def terminate(self, new_status: Status) -> None:
+        self.robot.command = (0.0, 0.0)

@@ -204,21 +204,32 @@ def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
         ax.set_title(title, fontsize=10)
 
     places = [lm for lm in world.landmarks if isinstance(lm, Place)]
+    away: list[tuple[Vec2, str]] = []
     for room in places:
         w, h = room.max[0] - room.min[0], room.max[1] - room.min[1]
         ax.add_patch(Rectangle(room.min, w, h, facecolor=(*room.rgb, 0.12), edgecolor=(*room.rgb, 0.5),
                                linewidth=0.8, linestyle="--", zorder=1))
     for room in places:  # room names in the corner, in italics, kept clear of the other labels
         size = 9.0 * grow
-        ax.text(room.min[0] + 0.15, room.max[1] - 0.15, room.name, fontsize=size, style="italic", ha="left",
+        # what kind of room it is, when its name does not say ("office 3 · office" says nothing more)
+        kind = room.category if room.category and room.category.lower() not in room.name.lower() \
+            and room.category != "home" else None
+        name = f"{room.name} · {kind}" if kind else room.name
+        ax.text(room.min[0] + 0.15, room.max[1] - 0.15, name, fontsize=size, style="italic", ha="left",
                 va="top", color=_darker(room.rgb, 0.5), zorder=5)
-        labels.taken.append(labels.box(room.min[0] + 0.15, room.max[1] - 0.15, room.name, size, "left", "top"))
+        labels.taken.append(labels.box(room.min[0] + 0.15, room.max[1] - 0.15, name, size, "left", "top"))
+    for person in world.people:  # who works where: present ones are bodies below; the away ones said here
+        room = world.find(person.room)
+        if person.present or not isinstance(room, Place):
+            continue
+        cx, cy = room.centre
+        ax.add_patch(Circle((cx, cy), 0.25, facecolor="none", edgecolor="#888888", linewidth=1.0,
+                            linestyle=":", zorder=4))
+        labels.taken.append((cx - 0.25, cy - 0.25, cx + 0.25, cy + 0.25))
+        away.append(((cx, cy), f"{person.name} (away)"))
 
-    for wall, a, b in world.wall_segments():
-        heading = math.atan2(b[1] - a[1], b[0] - a[0])
-        half = (math.dist(a, b) / 2, wall.thickness / 2)
-        centre = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
-        corners = _corners(centre, half, heading)
+    for piece in world.wall_pieces():
+        corners = _corners(piece.centre, piece.half_extents, piece.heading)
         ax.add_patch(Polygon(corners, closed=True, facecolor="#3b3b3b", edgecolor="#3b3b3b", linewidth=0.5,
                              zorder=3))
         xs, ys = [c[0] for c in corners], [c[1] for c in corners]
@@ -241,7 +252,7 @@ def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
     s = world.start
     robot = 0.176
     labels.taken.append((s.x - robot, s.y - robot, s.x + robot, s.y + robot))
-    pending: list[tuple[Vec2, str, Vec2, str]] = []  # labelled once every shape's place is known
+    pending: list[tuple[Vec2, str, Vec2, str]] = [(c, t, (0.25, 0.25), "#777777") for c, t in away]
     for lm in world.landmarks:
         if isinstance(lm, Place):
             continue
@@ -266,6 +277,7 @@ def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
         # "landmark[3]" says little on a map: add what a person would call it.
         text = f"{lm.name}: {lm.aliases[0]}" if "[" in lm.name and lm.aliases else lm.name
         text += " (marker)" if marker else ""
+        text += " (in today)" if lm.category == "person" else ""
         pending.append((centre, text, reach, "#222222" if isinstance(lm, Body) else "#444444"))
     for centre, text, reach, colour in pending:
         labels.add(centre[0], centre[1], text, reach, size=7.0 * grow, color=colour)

@@ -13,7 +13,6 @@ point.  Markers and places are flat, so they are free.
 
 from __future__ import annotations
 
-import heapq
 import itertools
 import math
 from collections.abc import Callable, Sequence
@@ -21,15 +20,27 @@ from functools import cache, cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
+import pyastar2d
 import yaml
 from numpy.typing import NDArray
 
-from sim.world import Body, Doorway, Marker, Place, Vec2, World
+from sim.world import Body, Doorway, Marker, Place, Vec2, WallPiece, World
 
 RESOLUTION = 0.05
-"""Metres per grid cell: a tenth of a doorway's free width after inflation, fine enough for a 0.9 m door."""
-MARGIN = 0.05
-"""Clearance beyond the robot's radius, so a path does not graze walls the controller may overshoot."""
+"""Metres per grid cell: fine enough that a 0.9 m door keeps several free cells after inflation."""
+MARGIN = 0.08
+"""Clearance beyond the robot's radius that no path may give up: the follower's cross-track error and a
+corner it takes a little wide stay inside it (the robot is 0.35 m across, a door 0.9-1.2 m)."""
+COMFORT = 0.30
+"""Clearance beyond the inflation that a path prefers: cells closer to a wall than this cost more to cross,
+so a path goes through the middle of a doorway and keeps off walls where the room allows."""
+PENALTY = 4.0
+"""What crossing a cell right at the inflation's edge costs, on top of its length (1 = a cell's length)."""
+MAX_CELLS = 4_000_000
+"""The most cells a grid may have (about 20 MB of arrays).  A larger floor is planned on a coarser grid,
+down to `COARSEST`; past that it is refused with a clear error, never a memory error."""
+COARSEST = 0.1
+"""The coarsest grid a plan may use: cells of 10 cm still leave a 0.9 m doorway passable."""
 STANDOFF = 0.35
 """How far from a body's surface "go to the crate" ends: the robot's centre, 0.17 m of air before its shell."""
 SNAP = 0.5
@@ -73,11 +84,9 @@ Shape = tuple[Callable[[FloatArray, FloatArray], FloatArray], tuple[float, float
 """A distance function over points and the shape's bounding box (x0, y0, x1, y1)."""
 
 
-def _wall_shape(start: Vec2, end: Vec2, thickness: float) -> Shape:
-    """A built wall piece: a box along the segment, as thick as the wall, ending flat at a doorway."""
-    centre = ((start[0] + end[0]) / 2, (start[1] + end[1]) / 2)
-    half = (math.dist(start, end) / 2, thickness / 2)
-    heading = math.atan2(end[1] - start[1], end[0] - start[0])
+def _wall_shape(piece: WallPiece) -> Shape:
+    """A built wall piece, exactly as the scene builds it (`World.wall_pieces`)."""
+    centre, half, heading = piece.centre, piece.half_extents, piece.heading
     r = math.hypot(*half)
     return (lambda x, y: _box_distance(x, y, centre, half, heading),
             (centre[0] - r, centre[1] - r, centre[0] + r, centre[1] + r))
@@ -108,27 +117,32 @@ class Grid:
 
     def __init__(self, world: World, resolution: float = RESOLUTION, inflation: float | None = None) -> None:
         self.world = world
-        self.resolution = resolution
-        self.inflation = robot_radius() + MARGIN if inflation is None else inflation
-        self.origin: Vec2 = world.floor.min
         x0, y0 = world.floor.min
         x1, y1 = world.floor.max
+        resolution = grid_resolution(world, resolution)
+        self.resolution = resolution
+        self.inflation = robot_radius() + MARGIN if inflation is None else inflation
+        self.comfort = self.inflation + COMFORT
+        self.origin: Vec2 = world.floor.min
         self.cols = math.ceil((x1 - x0) / resolution - 1e-9)
         self.rows = math.ceil((y1 - y0) / resolution - 1e-9)
         self.xs: FloatArray = x0 + (np.arange(self.cols, dtype=np.float64) + 0.5) * resolution
         self.ys: FloatArray = y0 + (np.arange(self.rows, dtype=np.float64) + 0.5) * resolution
         self.occupied: BoolArray = np.zeros((self.rows, self.cols), dtype=bool)
-        self.blocked: BoolArray = np.zeros((self.rows, self.cols), dtype=bool)
+        # Distance from each cell's centre to the nearest obstacle's surface, known up to `comfort` (beyond
+        # it nothing depends on the exact value).  The floor's edge counts: no wall may stand there.
+        cap = self.comfort + resolution
+        edge_x = np.minimum(self.xs - x0, x1 - self.xs)
+        edge_y = np.minimum(self.ys - y0, y1 - self.ys)
+        self.clearance: NDArray[np.float32] = np.minimum(
+            np.minimum(edge_y[:, None], edge_x[None, :]), cap).astype(np.float32)
         for distance, box in self.shapes():
             self._stamp(distance, box)
-        # The floor ends: the centre keeps the robot's radius from its edge even where no wall stands.
-        edge = self.inflation
-        self.blocked[:, (self.xs < x0 + edge) | (self.xs > x1 - edge)] = True
-        self.blocked[(self.ys < y0 + edge) | (self.ys > y1 - edge), :] = True
+        self.blocked: BoolArray = self.clearance <= self.inflation
 
     def shapes(self) -> list[Shape]:
         """Every obstacle: the built pieces of the walls (doorways cut out) and the bodies."""
-        out = [_wall_shape(a, b, wall.thickness) for wall, a, b in self.world.wall_segments()]
+        out = [_wall_shape(piece) for piece in self.world.wall_pieces()]
         out += [_body_shape(lm) for lm in self.world.landmarks if isinstance(lm, Body)]
         return out
 
@@ -144,11 +158,20 @@ class Grid:
 
     def _stamp(self, distance: Callable[[FloatArray, FloatArray], FloatArray],
                box: tuple[float, float, float, float]) -> None:
-        rows, cols = self._window(box, self.inflation + self.resolution)
+        rows, cols = self._window(box, self.comfort + self.resolution)
         x, y = np.meshgrid(self.xs[cols], self.ys[rows])
         d = distance(x, y)
         self.occupied[rows, cols] |= d <= 0.0
-        self.blocked[rows, cols] |= d <= self.inflation
+        np.minimum(self.clearance[rows, cols], d.astype(np.float32), out=self.clearance[rows, cols])
+
+    @cached_property
+    def weights(self) -> NDArray[np.float32]:
+        """What entering each cell costs: 1 where the robot has room, rising to 1 + `PENALTY` at the edge of
+        the inflation (so the middle of a doorway wins), infinite where it cannot be."""
+        tight = np.clip((self.comfort - self.clearance) / (self.comfort - self.inflation), 0.0, 1.0)
+        weights: NDArray[np.float32] = (1.0 + PENALTY * tight**2).astype(np.float32)
+        weights[self.blocked] = np.inf
+        return weights
 
     def distance_to(self, body: Body) -> tuple[FloatArray, BoolArray, tuple[slice, slice]]:
         """Distances from cell centres near `body` to its surface, over a window of the grid.
@@ -217,13 +240,6 @@ class Grid:
         result: NDArray[np.int32] = roots[labels]
         return result
 
-    @cached_property
-    def padded_free(self) -> bytes:
-        """Free cells as bytes, row by row, with a blocked border one cell wide: what A* walks on."""
-        padded = np.zeros((self.rows + 2, self.cols + 2), dtype=np.uint8)
-        padded[1:-1, 1:-1] = ~self.blocked
-        return padded.tobytes()
-
     def region(self, xy: Vec2) -> int:
         """The connected free region of a point (0 when it is blocked)."""
         return int(self.components[self.cell(xy)])
@@ -251,7 +267,11 @@ class Grid:
         return (float(x[best]), float(y[best]))
 
     def line_is_free(self, a: Vec2, b: Vec2) -> bool:
-        """Whether the segment a-b crosses only free cells: every cell it passes through, exactly.
+        """Whether the segment a-b crosses only free cells: every cell it passes through, exactly."""
+        return self.line_clearance(a, b) > self.inflation
+
+    def line_clearance(self, a: Vec2, b: Vec2) -> float:
+        """The least clearance of the cells the segment a-b passes through (0 off the floor).
 
         The segment is cut where it crosses grid lines; the midpoint of each piece lies in one cell,
         and together they are every cell the segment enters (touching a corner alone is not entering).
@@ -269,8 +289,22 @@ class Grid:
         cols = np.floor(ax + (bx - ax) * mid).astype(np.int64)
         rows = np.floor(ay + (by - ay) * mid).astype(np.int64)
         if (cols < 0).any() or (rows < 0).any() or (cols >= self.cols).any() or (rows >= self.rows).any():
-            return False
-        return not bool(self.blocked[rows, cols].any())
+            return 0.0
+        return float(self.clearance[rows, cols].min())
+
+
+def grid_resolution(world: World, finest: float = RESOLUTION) -> float:
+    """The finest grid of at most `MAX_CELLS` cells for the world's floor; PlanError past `COARSEST`."""
+    (x0, y0), (x1, y1) = world.floor.min, world.floor.max
+    width, height = x1 - x0, y1 - y0
+    resolution = finest
+    if width * height / resolution**2 > MAX_CELLS:
+        resolution = math.ceil(math.sqrt(width * height / MAX_CELLS) * 1000) / 1000
+    if resolution > COARSEST + 1e-12:
+        side = math.sqrt(MAX_CELLS) * COARSEST
+        raise PlanError(f"the floor of world {world.name!r} is {width:g} x {height:g} m: too large to plan a way "
+                        f"across (up to about {side:g} x {side:g} m)")
+    return resolution
 
 
 @lru_cache(maxsize=8)
@@ -279,76 +313,60 @@ def grid_for(world: World) -> Grid:
     return Grid(world)
 
 
-# -- search ------------------------------------------------------------------------
-_SQRT2 = math.sqrt(2.0)
-
-
+# -- search ----------------------------------------------------------------------
 def _astar(grid: Grid, start: tuple[int, int], goal: tuple[int, int]) -> list[tuple[int, int]] | None:
-    """Cells from start to goal, 8-connected without cutting corners; None when there is no way.
+    """Cells from start to goal over the grid's weights, 8-connected; None when there is no way.
 
-    Works on the flat, padded grid (a blocked border, so no bounds checks) with bytes and lists
-    rather than numpy scalars: the inner loop is the whole cost of planning.
+    pyastar2d's A* (C++, a hundred times faster than one in Python: a plan across the building world
+    takes tens of milliseconds, not seconds).  It lets a diagonal step pass between two blocked cells;
+    blocked cells are inflated by the robot's radius and `MARGIN`, so the centre still clears by more
+    than the radius there, and `_shortcut` keeps only legs whose clearance the line check has measured.
     """
-    width = grid.cols + 2
-    free = grid.padded_free
-    s = (start[0] + 1) * width + start[1] + 1
-    g_idx = (goal[0] + 1) * width + goal[1] + 1
-    # Octile distance to the goal for every cell, nudged up by 0.1% so that among equal-cost cells
-    # the search prefers the one nearer the goal (far fewer expansions in open rooms).
-    rr, cc = np.divmod(np.arange(len(free)), width)
-    dr, dc = np.abs(rr - (goal[0] + 1)), np.abs(cc - (goal[1] + 1))
-    h: list[float] = ((dr + dc + (_SQRT2 - 2) * np.minimum(dr, dc)) * 1.001).tolist()
-
-    orthogonal = (1, -1, width, -width)
-    diagonal = ((width + 1, width, 1), (width - 1, width, -1), (-width + 1, -width, 1), (-width - 1, -width, -1))
-    g: dict[int, float] = {s: 0.0}
-    came: dict[int, int] = {}
-    closed = bytearray(len(free))
-    heap: list[tuple[float, int]] = [(h[s], s)]
-    push, pop = heapq.heappush, heapq.heappop
-    while heap:
-        _, cur = pop(heap)
-        if closed[cur]:
-            continue
-        if cur == g_idx:
-            cells = [cur]
-            while cur in came:
-                cur = came[cur]
-                cells.append(cur)
-            cells.reverse()
-            return [(i // width - 1, i % width - 1) for i in cells]
-        closed[cur] = 1
-        base = g[cur]
-        for off in orthogonal:
-            nb = cur + off
-            if free[nb] and not closed[nb]:
-                cost = base + 1.0
-                if cost < g.get(nb, math.inf):
-                    g[nb] = cost
-                    came[nb] = cur
-                    push(heap, (cost + h[nb], nb))
-        for off, a, b in diagonal:
-            nb = cur + off
-            if free[nb] and free[cur + a] and free[cur + b] and not closed[nb]:
-                cost = base + _SQRT2
-                if cost < g.get(nb, math.inf):
-                    g[nb] = cost
-                    came[nb] = cur
-                    push(heap, (cost + h[nb], nb))
-    return None
+    cells = pyastar2d.astar_path(grid.weights, start, goal, allow_diagonal=True)
+    if cells is None:
+        return None
+    return [(int(r), int(c)) for r, c in cells]
 
 
 def _shortcut(grid: Grid, points: Sequence[Vec2]) -> list[Vec2]:
-    """Keep only the turns: drop every point the previous kept one can see past (string pulling)."""
+    """Keep only the turns: from each kept point, the farthest point ahead that a straight leg reaches
+    (string pulling).
+
+    A straight leg may replace a stretch of the searched path only if it keeps as much room as that
+    stretch had (up to `comfort`): the search went through the middle of a doorway, and so does the leg.
+    The farthest reachable point is found by galloping then bisecting, a few line checks a leg rather
+    than one per cell; every leg kept has been checked.
+    """
     if len(points) <= 2:
         return list(points)
+    rows, cols = zip(*(grid.cell(p) for p in points), strict=True)
+    room = np.minimum(grid.clearance[list(rows), list(cols)], grid.comfort)
+
+    def fits(i: int, j: int) -> bool:
+        return grid.line_clearance(points[i], points[j]) >= float(room[i:j + 1].min()) - 1e-6
+
     out = [points[0]]
-    anchor = 0
-    for j in range(2, len(points)):
-        if not grid.line_is_free(points[anchor], points[j]):
-            anchor = j - 1
-            out.append(points[anchor])
-    out.append(points[-1])
+    anchor, last = 0, len(points) - 1
+    while anchor < last:
+        good, step = anchor + 1, 2
+        bad = None
+        while good < last:
+            probe = min(anchor + step, last)
+            if fits(anchor, probe):
+                good = probe
+                step *= 2
+            else:
+                bad = probe
+                break
+        if bad is not None:
+            while bad - good > 1:
+                mid = (good + bad) // 2
+                if fits(anchor, mid):
+                    good = mid
+                else:
+                    bad = mid
+        anchor = good
+        out.append(points[anchor])
     return out
 
 
@@ -445,3 +463,45 @@ def plan_to(world: World, start_xy: Vec2, name: str) -> list[Vec2]:
         raise PlanError(f"there is no way from ({start_xy[0]:.2f}, {start_xy[1]:.2f}) to {item.name!r} "
                         f"at ({goal[0]:.2f}, {goal[1]:.2f}): it is walled off")
     return path
+
+
+# -- what cannot be reached ------------------------------------------------------------
+@lru_cache(maxsize=8)
+def unreachable(world: World) -> dict[str, str]:
+    """Every landmark the robot cannot get to from its start, with why, as the robot would say it.
+
+    The world may say why (a place's `unreachable`: "the storeroom is locked"); a thing inside such a
+    place says the same of its room; anything else cut off is "walled off".
+    """
+    grid = grid_for(world)
+    snapped = grid.nearest_free((world.start.x, world.start.y))
+    region = grid.region(snapped) if snapped is not None else -1
+    out: dict[str, str] = {}
+    for name in world.landmark_names():
+        item = world.find(name)
+        try:  # reachable when where "go to X" ends is in the start's free region: no search needed
+            goal = goal_for(world, name)
+            if grid.is_free(goal) and grid.region(goal) == region:
+                continue
+            reason = "walled off"
+        except PlanError as err:
+            reason = str(err)
+        if isinstance(item, Place) and item.unreachable:
+            out[name] = item.unreachable
+            continue
+        if isinstance(item, Body | Marker):
+            room = world.room_of(item.pose.x, item.pose.y)
+            if room is not None and room.unreachable:
+                out[name] = f"it is in the {room.name}, and {room.unreachable}"
+                continue
+        out[name] = "there is no way there: it is walled off" if "walled off" in reason else reason
+    return out
+
+
+def why_unreachable(world: World, name: str) -> str | None:
+    """Why "go to <name>" cannot be done in `world`, or None when it can (or there is no such landmark)."""
+    item = world.find(name)
+    if item is None:
+        return None
+    return unreachable(world).get(item.name)
+

@@ -15,6 +15,7 @@ import time as wallclock
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -84,10 +85,12 @@ class SimRobot:
         self.trajectory: list[tuple[float, float, float, float]] = [(0.0, x, y, yaw)]
         self.said: list[tuple[float, str]] = []
         self.photos: list[Photo] = []
-        self.heard: list[tuple[float, str]] = []  # everything told, for the report
+        self.heard: list[tuple[float, str]] = []  # everything told, and every answer heard, for the report
+        self.conversations: list[tuple[float, str, str, str | None]] = []  # (time, who, question, answer)
         self._unread: list[str] = []  # told words not yet consumed by a Told condition
         self._scheduled: list[tuple[float, str]] = []
         self._frame: Frame | None = None
+        self._offered: Frame | None = None  # a frame someone else rendered at this tick (`offer_frame`)
         self.tick_listeners: list[TickListener] = []
         self.progress_time = 0.0
         self._anchor = (x, y, yaw)
@@ -102,7 +105,7 @@ class SimRobot:
         return self.active
 
     def _behaviour(self, action: Call) -> Behaviour:
-        a = action.args
+        a: tuple[Any, ...] = action.args
         name = action.name
         if name == "Move":
             return behaviours.Move(self, *(float(v) for v in a))
@@ -118,10 +121,16 @@ class SimRobot:
             return behaviours.Photo(self)
         if name == "Wait":
             return behaviours.Wait(self, float(a[0]))
+        if name == "Ask":
+            choices = a[2] if isinstance(a[2], tuple) else (str(a[2]),)
+            return behaviours.Ask(self, str(a[0]), str(a[1]), choices)
+        if name == "LookFor":
+            return behaviours.LookFor(self, str(a[0]))
         raise ValueError(f"the TurtleBot has no action {name}")  # the checker prevents this
 
     def sense(self, condition: Call) -> bool | None:
-        name, a = condition.name, condition.args
+        name = condition.name
+        a: tuple[Any, ...] = condition.args
         if name == "Stop":
             item = self.world.find(str(a[1]))
             x, y, _ = self.pose()
@@ -205,8 +214,21 @@ class SimRobot:
     def frame(self) -> Frame:
         """The camera image, rendered at most `camera_hz` times a simulated second."""
         if self._frame is None or self.time - self._frame.time >= self.camera_period - 1e-9:
-            self._frame = render(self.scene, time=self.time)
+            offered = self._offered
+            self._frame = offered if offered is not None and offered.time == self.time \
+                else render(self.scene, time=self.time)
+            self._offered = None
         return self._frame
+
+    def offer_frame(self, frame: Frame) -> None:
+        """A camera frame rendered by someone else (the recorder) at this tick, after its physics.
+
+        If the robot needs a new frame before the next tick, it takes this one instead of rendering the same
+        picture again: nothing moves between ticks, so it is the very frame it would render.  A frame it does
+        not need now is not kept (it would change when the robot next renders, and so what it senses).
+        """
+        if frame.time == self.time:
+            self._offered = frame
 
     def visible(self, name: str) -> bool:
         item = self.world.find(name)

@@ -30,7 +30,7 @@ from .world import World
 
 @dataclass
 class RunOptions:
-    budget: Budget = field(default_factory=lambda: Budget(max_steps=10_000, max_sim_time=300.0))
+    budget: Budget = field(default_factory=lambda: Budget(max_steps=10_000, max_sim_time=1800.0))
     run_dir: Path | None = None  # photos and, unless `rrd` says otherwise, the recording
     rrd: Path | None = None
     record: bool = True
@@ -59,6 +59,8 @@ class RunReport:
     heard: list[str]
 
     photo_landmarks: list[str] = field(default_factory=list)  # what each photo shows: "barista (20% of the frame)"
+    asked: list[str] = field(default_factory=list)  # each question and its answer: "Priya: Can you …? → yes"
+    kept: dict[str, str] = field(default_factory=dict)  # what the run remembered, in the order it was kept
 
     def to_dict(self) -> dict[str, Any]:
         return dict(self.__dict__)
@@ -75,6 +77,10 @@ class RunReport:
                 f"\n    photo {i}: {caption} ({path})" for i, (path, caption) in
                 enumerate(zip(self.photos, self.photo_landmarks or [""] * len(self.photos), strict=True), 1)),
         ]
+        if self.asked:
+            lines.append("  asked:" + "".join(f"\n    {line}" for line in self.asked))
+        if self.kept:
+            lines.append("  kept:" + "".join(f"\n    {key} = {value}" for key, value in self.kept.items()))
         if self.recording:
             lines.append(f"  recording: {self.recording}  (open it with: rerun {self.recording})")
         return "\n".join(lines)
@@ -156,4 +162,12 @@ def run_program(program: Program, world: World, options: RunOptions | None = Non
         photo_landmarks=[p.caption() for p in robot.photos],
         pose={"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)},
         world=world.name, recording=recording, heard=[w for _, w in robot.heard],
+        asked=[_asked(who, question, answer, result.memory) for _, who, question, answer in robot.conversations],
+        kept=dict(result.memory),
     )
+
+
+def _asked(who: str, question: str, answer: str | None, memory: dict[str, str]) -> str:
+    """ "Priya: Can you make it? → yes"; an answer the teacher gave says so."""
+    heard = answer if answer is not None else "no answer I know of: asked you"
+    return f"{who or 'whoever is here'}: {question} → {heard}"

@@ -8,7 +8,6 @@ collision shape: the robot drives over them and the camera still sees them.
 from __future__ import annotations
 
 import contextlib
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -56,14 +55,13 @@ def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = Fals
     client.changeDynamics(floor, -1, lateralFriction=1.0)
     robot = TurtleBotBody(client, dims or turtlebot2(), world.start.x, world.start.y, world.start.heading)
     scene = Scene(world, client, robot, 1.0 / physics_hz, names={floor: "the floor"})
-    for wall, a, b in world.wall_segments():
-        length = math.dist(a, b)
-        half = [length / 2 + wall.thickness / 2, wall.thickness / 2, wall.height / 2]
-        yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+    for piece in world.wall_pieces():  # the planner's pieces too: one geometry
+        wall = piece.wall
+        half = [*piece.half_extents, wall.height / 2]
         col = client.createCollisionShape(p.GEOM_BOX, halfExtents=half)
         vis = client.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.93, 0.92, 0.88, 1])
-        wid = client.createMultiBody(0, col, vis, basePosition=[(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, wall.height / 2],
-                                     baseOrientation=client.getQuaternionFromEuler([0, 0, yaw]))
+        wid = client.createMultiBody(0, col, vis, basePosition=[*piece.centre, wall.height / 2],
+                                     baseOrientation=client.getQuaternionFromEuler([0, 0, piece.heading]))
         scene.names[wid] = f"the wall {wall.name!r}"
         scene.wall_ids.add(wid)
     for lm in world.landmarks:

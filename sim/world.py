@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from functools import cache
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, NamedTuple
 
 from pydantic import (
     BaseModel,
@@ -98,6 +98,7 @@ class _Landmark(_Model):
     name: str
     aliases: tuple[str, ...] = ()
     colour: Colour = "grey"
+    category: str | None = Field(default=None, description="what kind of room or thing: 'office', 'first-aid kit'")
 
     @property
     def rgb(self) -> tuple[float, float, float]:
@@ -137,10 +138,123 @@ class Place(_Landmark):
     kind: Literal["place"] = "place"
     min: Vec2
     max: Vec2
+    unreachable: str | None = Field(
+        default=None, description="why the robot cannot get in, as it would say it: 'the storeroom is locked'")
 
     @property
     def centre(self) -> Vec2:
         return ((self.min[0] + self.max[0]) / 2, (self.min[1] + self.max[1]) / 2)
+
+
+class Answer(_Model):
+    """What a simulated person says when asked a question that contains one of `about` (whole words)."""
+
+    about: tuple[str, ...] = Field(min_length=1)
+    says: str = Field(min_length=1)
+
+    def fits(self, question: str) -> bool:
+        words = f" {_plain(question)} "
+        return any(f" {_plain(phrase)} " in words for phrase in self.about)
+
+
+def _plain(text: str) -> str:
+    """Lower case, punctuation as spaces (apostrophes kept): how questions and topics are compared."""
+    return " ".join("".join(ch if ch.isalnum() or ch == "'" else " " for ch in text.lower()).split())
+
+
+PERSON_SIZE = (0.5, 0.5, 1.7)
+"""A person stands as a cylinder this big: the robot goes round them and the camera sees them."""
+
+
+class Spot(_Model):
+    x: float
+    y: float
+
+
+class Person(_Model):
+    """Someone who works here: in a room, in today or not, with the answers they give when asked."""
+
+    name: str
+    aliases: tuple[str, ...] = ()
+    room: str
+    present: bool = True
+    spot: Spot | None = Field(default=None, description="where they stand when present; default the room's centre")
+    colour: Colour = "green"
+    answers: tuple[Answer, ...] = ()
+
+    def answer(self, question: str) -> str | None:
+        """Their answer to `question`, or None: a question they have no answer for goes to the teacher."""
+        return next((a.says for a in self.answers if a.fits(question)), None)
+
+
+HOME = "home"
+"""The landmark every world has: where the teacher is ("come back", "return to me")."""
+HOME_ALIASES = ("where you started", "the start", "your start", "the teacher")
+HOME_SIZE = 0.6
+"""Home is a small place (no body, nothing the camera sees) of this side, around the teacher's spot."""
+
+
+def _people_as_landmarks(data: Any) -> Any:
+    """A world file's people and home made into what everything else already knows: landmarks.
+
+    A present person is a body (a cylinder at their spot, `category: person`), so the planner goes round
+    them, the camera sees them and "go to Priya" has somewhere to end; their room gets the names people
+    use for it ("Priya's office", "Priya's room"); home is a floor marker (or extra names for a landmark).
+    Done on the raw data, before validation, so that mistakes are still reported where they are written.
+    """
+    if not isinstance(data, dict):
+        return data
+    people = data.get("people")
+    home = data.get("home")
+    landmarks = data.get("landmarks")
+    if not isinstance(landmarks, list):
+        return data
+    data = dict(data)
+    landmarks = [dict(lm) if isinstance(lm, dict) else lm for lm in landmarks]
+    rooms = {lm.get("name"): lm for lm in landmarks if isinstance(lm, dict) and lm.get("kind") == "place"}
+    for person in people if isinstance(people, list) else ():
+        if not isinstance(person, dict) or not isinstance(person.get("name"), str):
+            continue
+        name = person["name"]
+        room = rooms.get(person.get("room"))
+        if room is not None and isinstance(room.get("aliases", []), list | tuple):
+            kind = room.get("category") or "room"
+            own = [f"{name}'s {kind}", f"{name}'s room"] if kind != "room" else [f"{name}'s room"]
+            room["aliases"] = [*room.get("aliases", []), *(a for a in own if a not in room.get("aliases", []))]
+        if person.get("present", True) is True and room is not None:
+            spot = person.get("spot")
+            if spot is None and isinstance(room.get("min"), list | tuple) and isinstance(room.get("max"), list | tuple):
+                try:
+                    spot = [(room["min"][0] + room["max"][0]) / 2, (room["min"][1] + room["max"][1]) / 2]
+                except (TypeError, IndexError):
+                    spot = None
+            if isinstance(spot, list | tuple) and len(spot) == 2:
+                spot = {"x": spot[0], "y": spot[1]}
+            if isinstance(spot, dict) and "x" in spot and "y" in spot:
+                landmarks.append({"kind": "body", "name": name, "aliases": list(person.get("aliases", [])),
+                                  "shape": "cylinder", "size": list(PERSON_SIZE), "category": "person",
+                                  "colour": person.get("colour", "green"),
+                                  "pose": {"x": spot["x"], "y": spot["y"]}})
+    names = {str(lm.get("name", "")).lower() for lm in landmarks if isinstance(lm, dict)}
+    if HOME not in names:
+        start = data.get("start")
+        if isinstance(home, str):
+            for lm in landmarks:
+                if isinstance(lm, dict) and str(lm.get("name", "")).lower() == home.lower():
+                    lm["aliases"] = [*lm.get("aliases", []), HOME, *HOME_ALIASES]
+        else:
+            where = home if isinstance(home, dict) else start
+            if isinstance(where, dict) and "x" in where and "y" in where:
+                try:
+                    x, y, h = float(where["x"]), float(where["y"]), HOME_SIZE / 2
+                except (TypeError, ValueError):
+                    x = y = math.nan
+                if math.isfinite(x) and math.isfinite(y):
+                    landmarks.append({"kind": "place", "name": HOME, "aliases": list(HOME_ALIASES),
+                                      "colour": "white", "category": "home", "min": [x - h, y - h],
+                                      "max": [x + h, y + h]})
+    data["landmarks"] = landmarks
+    return data
 
 
 def _kind(value: Any) -> str | None:
@@ -175,7 +289,15 @@ class World(_Model):
     walls: tuple[Wall, ...] = ()
     doorways: tuple[Doorway, ...] = ()
     landmarks: tuple[Landmark, ...] = ()
+    people: tuple[Person, ...] = ()
+    home: Pose | str | None = Field(default=None, description="where the teacher is: a pose, a landmark's "
+                                                               "name, or (unset) the robot's start")
     start: Pose
+
+    @model_validator(mode="before")
+    @classmethod
+    def _with_people(cls, data: Any) -> Any:
+        return _people_as_landmarks(data)
 
     @model_validator(mode="after")
     def _consistent(self) -> World:
@@ -214,11 +336,48 @@ class World(_Model):
                 problems.append((f"{_label('landmarks', i, lm.name)}.pose", "outside the floor"))
         if not (x0 < self.start.x < x1 and y0 < self.start.y < y1):
             problems.append(("start", "the robot's start is outside the floor"))
+        rooms = {lm.name for lm in self.landmarks if isinstance(lm, Place)}
+        people: set[str] = set()
+        for i, person in enumerate(self.people):
+            where = _label("people", i, person.name)
+            if person.name.lower() in people:
+                problems.append((f"{where}.name", f"another person is also called {person.name!r}"))
+            people.add(person.name.lower())
+            if person.room not in rooms:
+                problems.append((f"{where}.room", f"there is no place called {person.room!r} "
+                                                  f"(places: {', '.join(sorted(rooms)) or 'none'})"))
+        if isinstance(self.home, str) and self.find(self.home) is None:
+            problems.append(("home", f"there is no landmark called {self.home!r}"))
+        if isinstance(self.home, Pose) and not (x0 < self.home.x < x1 and y0 < self.home.y < y1):
+            problems.append(("home", "outside the floor"))
+        for i, lm in enumerate(self.landmarks):
+            if isinstance(lm, Place) and not (lm.max[0] > lm.min[0] and lm.max[1] > lm.min[1]):
+                problems.append((f"{_label('landmarks', i, lm.name)}.max", "must be above and to the right of min"))
         if problems:
             raise _Problems(problems)
         return self
 
     # -- lookups -------------------------------------------------------------------
+    def person(self, name: str) -> Person | None:
+        """Someone by their name or an alias, ignoring case."""
+        key = " ".join(name.lower().split())
+        return next((p for p in self.people
+                     if key == p.name.lower() or key in (" ".join(a.lower().split()) for a in p.aliases)), None)
+
+    def of_kind(self, category: str) -> list[Body | Marker | Place]:
+        """The rooms or things of a kind ("office", "first-aid kit"), in the file's order."""
+        key = " ".join(category.lower().split())
+        return [lm for lm in self.landmarks if lm.category is not None and " ".join(lm.category.lower().split()) == key]
+
+    def categories(self) -> list[str]:
+        return list(dict.fromkeys(lm.category for lm in self.landmarks if lm.category is not None))
+
+    def room_of(self, x: float, y: float) -> Place | None:
+        """The smallest place that holds the point (a room inside a wing is the room)."""
+        holding = [lm for lm in self.landmarks if isinstance(lm, Place) and lm.category != "home"
+                   and lm.min[0] <= x <= lm.max[0] and lm.min[1] <= y <= lm.max[1]]
+        return min(holding, key=lambda p: (p.max[0] - p.min[0]) * (p.max[1] - p.min[1]), default=None)
+
     def landmark_names(self) -> list[str]:
         return [lm.name for lm in self.landmarks] + [d.name for d in self.doorways]
 
@@ -248,10 +407,46 @@ class World(_Model):
                 cursor = max(cursor, b)
         return out
 
+    def wall_pieces(self) -> list[WallPiece]:
+        """The wall pieces as built, the one geometry the scene, the planner, the map and the recording share.
+
+        A piece ends flat at a doorway, so the gap is exactly as wide as the file says; at a wall's own
+        ends it runs on by half its thickness, so that two walls meeting at a corner close it.
+        """
+        out = []
+        for wall, a, b in self.wall_segments():
+            length = math.dist(a, b)
+            ux, uy = (b[0] - a[0]) / length, (b[1] - a[1]) / length
+            grow = wall.thickness / 2
+            head = grow if math.dist(a, wall.start) < 1e-6 else 0.0
+            tail = grow if math.dist(b, wall.end) < 1e-6 else 0.0
+            out.append(WallPiece(wall, (a[0] - ux * head, a[1] - uy * head), (b[0] + ux * tail, b[1] + uy * tail)))
+        return out
+
     def doorway_centre(self, doorway: Doorway) -> Vec2:
         wall = next(w for w in self.walls if w.name == doorway.wall)
         t = doorway.at / wall.length
         return (wall.start[0] + (wall.end[0] - wall.start[0]) * t, wall.start[1] + (wall.end[1] - wall.start[1]) * t)
+
+
+class WallPiece(NamedTuple):
+    """One built box of a wall: from `start` to `end` along its centre line, `wall.thickness` across."""
+
+    wall: Wall
+    start: Vec2
+    end: Vec2
+
+    @property
+    def centre(self) -> Vec2:
+        return ((self.start[0] + self.end[0]) / 2, (self.start[1] + self.end[1]) / 2)
+
+    @property
+    def half_extents(self) -> Vec2:
+        return (math.dist(self.start, self.end) / 2, self.wall.thickness / 2)
+
+    @property
+    def heading(self) -> float:
+        return math.atan2(self.end[1] - self.start[1], self.end[0] - self.start[0])
 
 
 class WorldError(Exception):

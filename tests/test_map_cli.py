@@ -57,8 +57,8 @@ def test_draw_map_writes_a_png_with_a_path(tmp_path: Path) -> None:
 def test_igl_worlds_lists_office_and_coffee(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = igl(capsys, "worlds")
     assert code == 0 and err == ""
-    assert "office: 16 x 10 m; 15 landmarks (9 bodies, 1 marker, 5 places), 3 doorways" in out
-    assert "coffee: 10 x 7 m; 6 landmarks (3 bodies, 2 markers, 1 place), 0 doorways" in out
+    assert "office: 16 x 10 m; 16 landmarks (9 bodies, 1 marker, 6 places), 3 doorways" in out
+    assert "coffee: 10 x 7 m; 7 landmarks (3 bodies, 2 markers, 2 places), 0 doorways" in out
     assert load_world("office").description in out
 
 

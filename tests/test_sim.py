@@ -228,7 +228,8 @@ def test_office_visible_in_view_and_hidden_by_a_wall() -> None:
 def test_office_navigate_somewhere_walled_off_fails_clearly() -> None:
     report = go(program('do Navigate("storeroom") then 2', "end"), OFFICE)
     assert report.status == "action_failed"
-    assert "no way from (1.50, 5.25) to 'storeroom'" in report.reason and "walled off" in report.reason
+    # the world says why: not a bare "no way", but what a person would be told
+    assert "I can't get to 'storeroom': the storeroom is locked, and I can't open doors" in report.reason
 
 
 def test_a_picture_of_the_barista_is_a_picture_of_the_barista(tmp_path: Path) -> None:

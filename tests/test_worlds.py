@@ -203,7 +203,7 @@ def _write(tmp_path: Path, data: object, name: str = "world.yaml") -> Path:
 
 def test_a_good_test_world_loads(tmp_path: Path) -> None:
     world = load_world_file(_write(tmp_path, _base()))
-    assert [lm.name for lm in world.landmarks] == ["left room", "spot", "crate"]
+    assert [lm.name for lm in world.landmarks] == ["left room", "spot", "crate", "home"]  # home: the start
 
 
 def _error(path: Path) -> str:

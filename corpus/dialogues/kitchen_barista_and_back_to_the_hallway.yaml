@@ -20,6 +20,6 @@ run:
   world: office
   status: terminated
   vertex: 5
-  said: []
+  said: ["good morning"]  # Navigate into the kitchen ends facing into it, and the barista is in there, in view
   photos: 0
   near: {landmark: "hallway", within: 0.5}

@@ -7,7 +7,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 1, match: 'I don''t know a sofa here\. I know: barista, coffee machine, red cone, crate, water bottle, charging dock, hard hats, shovel, blue cone, door, kitchen, lab, office, hallway, storeroom, kitchen door, lab door, office door\.'}
+  - {turn: 1, match: 'I don''t know a sofa here\. I know: barista, coffee machine, red cone, crate, water bottle, charging dock, hard hats, shovel, blue cone, door, kitchen, lab, office, hallway, storeroom, home, kitchen door, lab door, office door\.'}
   - {turn: 2, match: 'Step 1 is now: go to the kitchen\.'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),

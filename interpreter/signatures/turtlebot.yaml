@@ -34,6 +34,24 @@ actions:
     meaning: stand still
     params:
       - {name: seconds, type: number, unit: s, min: 0, meaning: how long}
+  - name: Ask
+    meaning: >-
+      ask a person a question and hear their answer, one of the choices; the person is named, or '' for whoever
+      is here.  Keep the answer with `-> K`; it is "not here" when nobody was there to answer, and a question
+      the person has no answer for goes to the teacher
+    params:
+      - {name: person, type: string, person: true, meaning: "who to ask ('' for whoever is here)"}
+      - {name: question, type: string, meaning: what to ask}
+      - {name: choices, type: choices, meaning: "the answers it takes, e.g. [\"yes\", \"no\"]"}
+    result_from: choices
+    result_values: [not here]
+  - name: LookFor
+    meaning: >-
+      turn round once where it stands, looking with the camera for anything of a kind (a first-aid kit, a
+      person) in the room; keep yes or no with `-> K`
+    params:
+      - {name: kind, type: string, kind: true, meaning: "what kind of thing, e.g. first-aid kit, person"}
+    result_values: ["yes", "no"]
 conditions:
   - name: Stop
     meaning: the robot is within d metres of the landmark

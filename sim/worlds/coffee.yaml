@@ -70,6 +70,6 @@ landmarks:
     size: [0.4, 0.4, 0.6]
     colour: black
     pose: {x: 9.4, y: 0.5}
-  - {kind: place, name: café, aliases: [cafe, the café, the cafe], colour: beige, min: [0, 0], max: [10, 7]}
+  - {kind: place, name: café, category: café, aliases: [cafe, the café, the cafe], colour: beige, min: [0, 0], max: [10, 7]}
 
 start: {x: 1.0, y: 4.0, heading: 0.0}

@@ -145,13 +145,13 @@ landmarks:
     pose: {x: 13.25, y: 6.58}
 
   # -- places ----------------------------------------------------------------------
-  - {kind: place, name: kitchen, aliases: [the kitchen], colour: beige, min: [0, 6.5], max: [5.5, 10]}
-  - {kind: place, name: lab, aliases: [the lab, laboratory, the laboratory], colour: cyan,
+  - {kind: place, name: kitchen, category: kitchen, aliases: [the kitchen], colour: beige, min: [0, 6.5], max: [5.5, 10]}
+  - {kind: place, name: lab, category: lab, aliases: [the lab, laboratory, the laboratory], colour: cyan,
      min: [5.5, 6.5], max: [16, 10]}
-  - {kind: place, name: office, aliases: [the office], colour: green, min: [0, 0], max: [16, 4]}
-  - {kind: place, name: hallway, aliases: [the hallway, corridor, the corridor, hall, the hall], colour: grey,
+  - {kind: place, name: office, category: office, aliases: [the office], colour: green, min: [0, 0], max: [16, 4]}
+  - {kind: place, name: hallway, category: corridor, aliases: [the hallway, corridor, the corridor, hall, the hall], colour: grey,
      min: [0, 4], max: [10.5, 6.5]}
-  - {kind: place, name: storeroom, aliases: [the storeroom, store room, the store room], colour: brown,
-     min: [10.5, 4], max: [16, 6.5]}
+  - {kind: place, name: storeroom, category: store cupboard, aliases: [the storeroom, store room, the store room], colour: brown,
+     min: [10.5, 4], max: [16, 6.5], unreachable: "the storeroom is locked, and I can't open doors"}
 
 start: {x: 1.5, y: 5.25, heading: 0.0}
