@@ -78,7 +78,8 @@ def _parser() -> argparse.ArgumentParser:
     p = command("trace", "Run the paper's abstract machine, printing each configuration and rule.")
     p.add_argument("file", metavar="FILE", help="program file ('-' for stdin)")
     p.add_argument("--input", default="", metavar="BITS",
-                   help="the condition inputs I, e.g. 1,0,1 (also true/false, yes/no)")
+                   help="the inputs I, e.g. 1,0,1 (also true/false, yes/no); a word is a result kept by "
+                        "do a -> K (--input 'fruit,not here')")
     p.add_argument("--max-steps", type=int, default=10_000, metavar="N",
                    help="stop after N steps (a goto loop never ends on its own; default 10000)")
     p.set_defaults(run=_trace)
@@ -219,24 +220,26 @@ def _graph(args: argparse.Namespace) -> int:
     return 0
 
 
-def _inputs(text: str) -> list[bool]:
+def _inputs(text: str) -> list[bool | str]:
+    """`1,0,yes` as booleans; any other word ("fruit", "not here") is a result a keep vertex takes as it is
+    (a keep takes a yes/no reading as "yes"/"no" too)."""
     truthy = {"1", "t", "true", "y", "yes"}
     falsy = {"0", "f", "false", "n", "no"}
-    values = []
-    for i, word in enumerate(w.strip().lower() for w in text.replace(" ", ",").split(",")):
+    values: list[bool | str] = []
+    for word in (w.strip() for w in text.split(",")):
         if not word:
             continue
-        if word in truthy:
+        if word.lower() in truthy:
             values.append(True)
-        elif word in falsy:
+        elif word.lower() in falsy:
             values.append(False)
         else:
-            raise _Usage(f"--input: item {i + 1} is {word!r}; use 1/0, true/false or yes/no")
+            values.append(word)
     return values
 
 
 def _trace(args: argparse.Namespace) -> int:
-    from interpreter.dynamics import Config, Machine
+    from interpreter.dynamics import Config, Machine, as_dict
     from interpreter.printer import format_call, format_content
 
     parsed = _load(args.file)
@@ -245,10 +248,12 @@ def _trace(args: argparse.Namespace) -> int:
     config = machine.initial(_inputs(args.input))
 
     def show(c: Config) -> str:
-        rest = "".join("1" if b else "0" for b in c.remaining)
+        rest = "".join(("1" if b else "0") if isinstance(b, bool) else f"[{b}]" for b in c.remaining)
         actions = c.done(limit=5)
         done = ", ".join(format_call(a) for a in actions[:4]) + (", …" if len(actions) > 4 else "")
-        return f"({c.vertex}, I=[{rest}], O=[{done}])  {c.vertex}: {format_content(machine.contents[c.vertex])}"
+        memory = as_dict(c.memory)
+        kept = ", M=[" + ", ".join(f"{k}={v}" for k, v in memory.items()) + "]" if memory else ""
+        return f"({c.vertex}, I=[{rest}], O=[{done}]{kept})  {c.vertex}: {format_content(machine.contents[c.vertex])}"
 
     print(show(config))
     count = 0

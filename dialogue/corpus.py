@@ -44,7 +44,7 @@ class ExpectedCheck(_Strict):
 class ExpectedTrace(_Strict):
     """A run of the abstract machine (`igl trace`) on the given inputs."""
 
-    input: list[bool]
+    input: list[bool | str] = Field(description="condition readings, and the results kept by `do a -> K`, in order")
     ends: Literal["terminated", "waiting"]
     vertex: int
     actions: list[str] | None = Field(default=None, description="the actions done, in order, as printed")
@@ -74,7 +74,11 @@ class ExpectedRun(_Strict):
     photos: int | None = None
     near: Near | None = None
     tells: list[tuple[float, str]] = Field(default_factory=list, description="(simulated seconds, words) for Told")
-    answers: list[bool] = Field(default_factory=list, description="answers to Asked questions, in order")
+    answers: list[bool | str] = Field(default_factory=list,
+                                      description="the teacher's answers, in order: Asked questions (yes/no), "
+                                                  "and what a person had no answer for (one of its choices)")
+    kept: dict[str, str] | None = Field(default=None, description="what the run remembered, key by key")
+    asked: list[str] | None = Field(default=None, description="each question and its answer, as the report says it")
     max_time: float = 300.0
 
 

@@ -61,6 +61,10 @@ def compare_run(expected: ExpectedRun, report: dict[str, Any], world: Any) -> li
         out.append(f"run vertex: expected {expected.vertex}, got {report.get('vertex')}")
     if expected.said is not None and report.get("said") != expected.said:
         out.append(f"run said: expected {expected.said}, got {report.get('said')}")
+    if expected.kept is not None and report.get("kept") != expected.kept:
+        out.append(f"run kept: expected {expected.kept}, got {report.get('kept')}")
+    if expected.asked is not None and report.get("asked") != expected.asked:
+        out.append(f"run asked: expected {expected.asked}, got {report.get('asked')}")
     if expected.photos is not None and len(report.get("photos", [])) != expected.photos:
         out.append(f"run photos: expected {expected.photos}, got {len(report.get('photos', []))}")
     if expected.near is not None:
@@ -147,7 +151,7 @@ def run_program_case(path: Path) -> CaseResult:
                              budget=Budget(max_steps=10_000, max_sim_time=case.run.max_time))
         report = run_program(parse((path.parent / case.program).read_text(encoding="utf-8")), world, options,
                              oracle=lambda c, v: answers.pop(0) if answers else None).to_dict()
-        actual["run"] = {k: report[k] for k in ("status", "vertex", "said", "photos", "pose")}
+        actual["run"] = {k: report[k] for k in ("status", "vertex", "said", "photos", "pose", "kept", "asked")}
         out += compare_run(case.run, report, world)
     return CaseResult(path.stem, "program", str(path), case.tags, not out, out, time.monotonic() - started, actual)
 

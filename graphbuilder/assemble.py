@@ -12,6 +12,7 @@ does, so that equal tasks give equal programs.
 from __future__ import annotations
 
 import copy
+import re
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -21,8 +22,17 @@ from interpreter.ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
 from interpreter.printer import relabel, renumbering
 
 from .frames import Action, Condition, Reading, Step
+from .lexicon import lexicon
 
 ABILITIES = "I can move, turn, face a direction, go to a place, say something, take a picture and wait."
+CARRY_INSTEAD = ("I can go there and ask someone for it, look whether it is there and tell you, or take a "
+                 "picture of it.")
+
+
+def _to_listener(words: str) -> str:
+    """The teacher's words said back by the robot: "bring me my coat" → "bring you your coat"."""
+    swaps = {"me": "you", "my": "your", "mine": "yours", "myself": "yourself", "us": "you", "our": "your"}
+    return re.sub(r"\b(me|my|mine|myself|us|our)\b", lambda m: swaps[m.group(1).lower()], words, flags=re.IGNORECASE)
 
 HoleKind = Literal["missing_parameter", "missing_else", "next_step", "unknown_landmark", "unknown_verb",
                    "ambiguous_step", "bad_step", "unread"]
@@ -222,8 +232,13 @@ class _Builder:
                 "example: move forward 2 meters, turn left 45 degrees, wait 5 seconds)."
             self.hole(label, "unknown_verb", f"I can't {a.text}.{advice}", "instruction", parameter=a.text)
         elif a.kind == "unable":
-            verb = a.text or (a.words.split()[0] if a.words else "do that")
-            self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
+            verb = _to_listener(a.text or (a.words.split()[0] if a.words else "do that"))
+            first = verb.split()[0].lower() if verb.split() else ""
+            if first in lexicon().carry:  # "bring me a coffee": it has no arm; say so, and what it can do
+                self.hole(label, "unknown_verb", f"I can't {verb}: I can't carry things (I have no arm). "
+                          f"{CARRY_INSTEAD}", "instruction", parameter=verb)
+            else:
+                self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
         elif a.kind in ("navigate", "look_at") and a.landmark is None and self.world is not None:
             self._unknown(label, a.mention)
         elif a.missing == "distance":

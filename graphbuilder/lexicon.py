@@ -31,6 +31,7 @@ class Lexicon(BaseModel):
     photo_nouns: frozenset[str]
     photo_verbs: frozenset[str]
     unable: frozenset[str]
+    carry: frozenset[str] = frozenset()  # of the verbs it cannot do, those that carry things (it has no arm)
     directions: dict[Literal["forward", "back", "left", "right", "around"], frozenset[str]]
     compass: dict[str, float]
     units: dict[str, tuple[Literal["length", "angle", "time"], float]]

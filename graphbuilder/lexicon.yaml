@@ -78,7 +78,9 @@ photo_nouns: [picture, pictures, photo, photos, image, images, pic, pics, snapsh
 photo_verbs: [take, get, send, snap, grab, capture, shoot, make]
 
 # Verbs a person might use that the robot cannot do (answered with what it can do).
-unable: [dance, jump, fly, swim, sing, climb, eat, drink, cook, open, close, pick, grab, lift, carry, bring, fetch, throw, push, kick, clean, sweep, vacuum, wash, sleep, call, text, email, draw, write, read, play, knock, follow, chase, hand, give, deliver, unlock, lock, press, switch, plug, charge, measure, feel, smell, touch, hug]
+# Of those, the ones that carry something: the TurtleBot has no arm, and says so, with what it can do instead.
+carry: [pick, grab, lift, carry, bring, fetch, hand, give, deliver, put, place, drop, take, collect]
+unable: [put, place, drop, collect, dance, jump, fly, swim, sing, climb, eat, drink, cook, open, close, pick, grab, lift, carry, bring, fetch, throw, push, kick, clean, sweep, vacuum, wash, sleep, call, text, email, draw, write, read, play, knock, follow, chase, hand, give, deliver, unlock, lock, press, switch, plug, charge, measure, feel, smell, touch, hug]
 
 directions:
   forward: [forward, forwards, ahead, straight, up, onward, onwards, further, farther, front]

@@ -160,7 +160,7 @@ cases:
     status: needs_clarification
     program: null
     questions:
-      - (?i)I can move, turn, face a direction, go to a place, say something, take a picture and wait
+      - (?i)I can't carry things \(I have no arm\)\. I can go there and ask someone for it
   - text: open the door
     category: holes
     status: needs_clarification
@@ -179,4 +179,4 @@ cases:
     status: needs_clarification
     program: null
     questions:
-      - (?i)I can move, turn, face a direction, go to a place, say something, take a picture and wait
+      - (?i)I can't carry things \(I have no arm\)\. I can go there and ask someone for it
