@@ -9,6 +9,7 @@
                                               vertices (ms per step, MB), the chat's recording at 10..10,000 turns
     python -m benchmarks --only navigation    every ordered pair of landmarks driven in every world (rooms in the
                                               building), tours in random orders, random starts (~20 min)
+    python -m benchmarks --only errands       the corpus's errands run end to end in the building world
     python -m benchmarks --only corpora       every line of the real corpora in ../shared/corpora
     python -m benchmarks --only corpus        the regression corpus (igl corpus) with 1 and 2 jobs
     python -m benchmarks --only conversation  chat turn latency at 10/100/500 steps, the act classifier,
@@ -29,12 +30,24 @@ from pathlib import Path
 
 from rich.console import Console
 
-from . import anchor, conversation, corpora, corpus_run, environment, machine, navigation, recording, report, sim
+from . import (
+    anchor,
+    conversation,
+    corpora,
+    corpus_run,
+    environment,
+    errands,
+    machine,
+    navigation,
+    recording,
+    report,
+    sim,
+)
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine", "sim", "recording", "navigation", "corpora", "latency", "corpus",
-         "conversation")
+PARTS = ("parse", "lark", "earlier", "machine", "sim", "recording", "navigation", "errands", "corpora", "latency",
+         "corpus", "conversation")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -156,6 +169,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, navigation.table(drives), args.markdown)
         raw["navigation"] = [{"world": d.world, "what": d.what, "legs": len(d.legs), "arrived": d.ok,
                               "failed": [asdict(leg) for leg in d.legs if not leg.ok]} for d in drives]
+    if "errands" in args.only:
+        done, wall = errands.run_all(log)
+        report.show(out, errands.table(done, wall), args.markdown)
+        raw["errands"] = [{"case": e.result.name, "passed": e.result.passed, "seconds": e.result.seconds,
+                           "differences": e.result.differences} for e in done]
     if "corpora" in args.only:
         covered = corpora.run_all(args.corpus_lines, log, args.samples)
         report.show(out, corpora.corpora_table(covered), args.markdown)

@@ -367,7 +367,8 @@ def runs_table(results: list[RunResult]) -> Table:
               "the pybullet scene, the recorder's set-up and close), loop s the executor's run alone; x real "
               "time is sim s / wall s, and the target is judged on it. A tick is one 20 Hz control period of "
               "6 physics steps at 120 Hz; ticks / s is per loop second. Renders are the robot's own (at most 10 "
-              "a simulated second, when a Visible needs one) + the recorder's (4 a second); render s covers both, "
+              "a simulated second, when a Visible needs one) + the recorder's (2 a second; a frame the robot "
+              "needs at that tick is the recorder's, shared); render s covers both, "
               "recorder s is the time in the recorder's listeners (its renders and rerun logging).")
     return t
 

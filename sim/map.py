@@ -219,10 +219,10 @@ def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
                 va="top", color=_darker(room.rgb, 0.5), zorder=5)
         labels.taken.append(labels.box(room.min[0] + 0.15, room.max[1] - 0.15, name, size, "left", "top"))
     for person in world.people:  # who works where: present ones are bodies below; the away ones said here
-        room = world.find(person.room)
-        if person.present or not isinstance(room, Place):
+        office = world.find(person.room)
+        if person.present or not isinstance(office, Place):
             continue
-        cx, cy = room.centre
+        cx, cy = office.centre
         ax.add_patch(Circle((cx, cy), 0.25, facecolor="none", edgecolor="#888888", linewidth=1.0,
                             linestyle=":", zorder=4))
         labels.taken.append((cx - 0.25, cy - 0.25, cx + 0.25, cy + 0.25))

@@ -19,7 +19,7 @@ blueprint that lays the views out for a person:
 Entity layout (names in angle brackets are escaped entity-path parts):
 
     map/plan                      Image: the floor plan, static
-    map/robot                     Points2D + Arrows2D per pose: where the robot is and faces
+    map/robot                     Points2D + Arrows2D per pose: where the robot is and faces (sizes static)
     map/trail                     LineStrips2D: one segment per pose
     map/path                      LineStrips2D: the current Navigate's planned path
     map/photos, map/photos/labels Points2D: where each photo was taken, labelled clear of the plan's labels
@@ -29,27 +29,40 @@ Entity layout (names in angle brackets are escaped entity-path parts):
     world/walls                   Boxes3D, one box per built wall piece, static
     world/doorways                Points3D with names, static
     world/landmarks/<name>        Boxes3D / Cylinders3D / Ellipsoids3D with the name, static
-    world/robot                   Transform3D per tick: the robot's pose
+    world/robot                   Transform3D per pose: the robot's pose
     world/robot/body              Cylinders3D (shell and deck), static
     world/robot/heading           Arrows3D, static
     world/robot/camera            Transform3D + Pinhole, static
     world/robot/camera/image      Image, `camera_hz` per simulated second
     world/robot/camera/segmentation  SegmentationImage (+ AnnotationContext), likewise
-    world/trajectory              LineStrips3D: one two-point segment per tick
+    world/trajectory              LineStrips3D: one two-point segment per pose
     graph                         GraphNodes (static ids and positions; labels, colours and radii
                                   per change of the run's state) + GraphEdges
+    graph/visited/<k>             only for a graph of more than `FULL_GRAPH_NODES` nodes (then `graph`'s labels,
+    graph/visiting                colours and radii are static): the run's marks as small GraphNodes drawn over
+                                  the graph at the same positions; block k holds the visited vertices and taken
+                                  branches among nodes k*MARK_BLOCK .. (k+1)*MARK_BLOCK-1, `visiting` the active
+                                  vertex (and the failed one), so a step logs a bounded number of nodes
     log                           TextLog
-    plots/speed/linear, plots/speed/angular      Scalars per tick
-    plots/distance/<landmark>                    Scalars per tick while a vertex names it
+    plots/speed/linear, plots/speed/angular      Scalars per pose
+    plots/distance/<landmark>                    Scalars per pose while a vertex names it
+
+What changes as the run goes (poses, plots, camera images, the log, the graph's marks) is held back and
+sent as columns (`send_columns`) every `_SEND_ROWS` rows, at the close, and, with a viewer attached, at
+least every `_SEND_SECONDS` of wall time: rerun's cost per `log` call is most of what recording a run
+costs, and each row keeps its own time, so what a viewer shows is the same.
 """
 
 from __future__ import annotations
 
 import math
 import threading
+import time
 import warnings
-from collections.abc import Sequence
+from collections import deque
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import rerun as rr
@@ -73,7 +86,7 @@ from .geometry import distance_to
 from .map import map_picture
 from .robot import Photo, SimRobot
 from .sensing import render
-from .world import Body, Marker, Place, World
+from .world import Body, Doorway, Marker, Place, World
 
 TIMELINE = "sim_time"
 
@@ -95,6 +108,15 @@ _DX, _DY = 230.0, 62.0  # graph layout: spacing of vertices within a layer, and 
 # the view, which zooms to fit the whole graph, shows its labels near their own size
 _LABEL_CHARS = 30  # a vertex label longer than this is cut, so the layout stays narrow
 _ROWS, _COLUMN_GAP = 10, 330.0  # layers in a column before the graph wraps into the next, and the gap between
+
+FULL_GRAPH_NODES = 250
+"""Up to this many graph nodes the recorder re-logs every node's label, colour and radius at each change of the
+run's state (one entity: the simplest recording, and the clearest view); a larger graph is logged once and the
+run's marks go to small overlay entities, so a step costs the same at 300 vertices and at 100,000."""
+MARK_BLOCK = 32
+"""Nodes per overlay block of visited marks: a step re-logs at most two blocks and the active vertex."""
+_SEND_ROWS = 256  # rows held back before they are sent as columns (about 20 simulated seconds of a drive)
+_SEND_SECONDS = 0.2  # with a viewer attached, held rows are sent at least this often (wall time)
 
 _TRAIL: RGB = (255, 120, 0)
 # Segmentation overlay: bright, distinct, unlike the objects' own colours (which would vanish on them).
@@ -181,6 +203,10 @@ class GraphLayout:
             self.edges += [(str(src), label_id), (label_id, str(dst))]
         self.positions = pos
 
+    def edge_pairs(self) -> np.ndarray:
+        """The edges as a two-column array of node ids: rerun converts it whole, not an edge at a time."""
+        return np.asarray(self.edges, dtype=str).reshape(-1, 2)
+
     def highlight(self, vertex: int | None, colour: RGB = _ACTIVE, visited: set[int] | None = None,
                   taken: set[tuple[int, int, str]] | None = None) -> tuple[list[RGB], list[float]]:
         """Colours and radii that tell the run so far: the vertices it went through and the branches it took
@@ -211,9 +237,9 @@ def _layers(program: Program, ids: Sequence[int]) -> dict[int, tuple[float, floa
         if root in depth:
             continue
         depth[root] = (max(depth.values()) + 1) if depth else 0
-        queue = [root]
+        queue = deque([root])
         while queue:
-            n = queue.pop(0)
+            n = queue.popleft()
             order.append(n)
             for m in succ[n]:
                 if m not in depth:
@@ -247,6 +273,86 @@ def target_landmark(world: World, content: Do | DoUntil | If | GoTo | End) -> st
     return None
 
 
+class _Rows:
+    """Rows of one entity held back, then sent together as columns (`send_columns`).
+
+    A `log` call costs rerun's Python side a few hundred microseconds, more than a tick of physics; a
+    hundred rows sent as columns cost about what two or three calls do.  Every row keeps its own time, so
+    the recording holds the same data as if each had been logged when it happened.
+    """
+
+    def __init__(self, entity: str | list[str], columns: Callable[[list[Any]], list[Any]]) -> None:
+        self.entity = entity if isinstance(entity, str) else "/".join(rr.escape_entity_path_part(p) for p in entity)
+        self.columns = columns  # the held values -> the rows' component columns
+        self.times: list[float] = []
+        self.values: list[Any] = []
+
+    def add(self, at: float, value: Any) -> None:
+        self.times.append(at)
+        self.values.append(value)
+
+    def send(self, rec: rr.RecordingStream) -> None:
+        if not self.times:
+            return
+        rec.send_columns(self.entity, indexes=[rr.TimeColumn(TIMELINE, duration=self.times)],
+                         columns=self.columns(self.values))
+        self.times, self.values = [], []
+
+
+def _poses(values: list[tuple[float, float, float]]) -> list[Any]:
+    return list(rr.Transform3D.columns(
+        translation=[(x, y, 0.0) for x, y, _ in values],
+        rotation_axis_angle=[rr.RotationAxisAngle(axis=(0.0, 0.0, 1.0), radians=yaw) for _, _, yaw in values]))
+
+
+def _strips(values: list[Any]) -> list[Any]:
+    points = np.asarray(values, dtype=np.float32)
+    return list((rr.LineStrips3D if points.shape[-1] == 3 else rr.LineStrips2D).columns(strips=points))
+
+
+def _map_robot(values: list[tuple[float, float, float, float]]) -> list[Any]:
+    data = np.asarray(values, dtype=np.float32)
+    return [*rr.Points2D.columns(positions=data[:, :2]), *rr.Arrows2D.columns(origins=data[:, :2],
+                                                                            vectors=data[:, 2:])]
+
+
+def _scalars(values: list[float]) -> list[Any]:
+    return list(rr.Scalars.columns(scalars=np.asarray(values, dtype=np.float64)))
+
+
+def _images(values: list[np.ndarray]) -> list[Any]:
+    h, w = values[0].shape[:2]
+    fmt = rr.components.ImageFormat(width=w, height=h, color_model="RGB", channel_datatype="U8")
+    return list(rr.Image.columns(buffer=np.stack(values).reshape(len(values), -1), format=[fmt] * len(values)))
+
+
+def _segmentations(values: list[np.ndarray]) -> list[Any]:
+    h, w = values[0].shape[:2]
+    fmt = rr.components.ImageFormat(width=w, height=h, channel_datatype="U16")
+    masks = np.ascontiguousarray(np.stack(values).astype(np.uint16)).reshape(len(values), -1).view(np.uint8)
+    return list(rr.SegmentationImage.columns(buffer=masks, format=[fmt] * len(values)))
+
+
+GraphRow = tuple[list[str] | None, list[tuple[float, float]] | None, list[str], list[RGB], list[float]]
+"""One GraphNodes row: node ids and positions (None: the entity's static ones), labels, colours, radii."""
+
+
+def _graph_nodes(values: list[GraphRow]) -> list[Any]:
+    lengths = [len(labels) for _, _, labels, _, _ in values]
+    ids = None if values[0][0] is None else [i for v in values for i in v[0] or ()]
+    positions = None if values[0][1] is None else np.asarray([p for v in values for p in v[1] or ()],
+                                                             dtype=np.float32).reshape(-1, 2)
+    columns = rr.GraphNodes.columns(
+        node_ids=ids, positions=positions, labels=[label for v in values for label in v[2]],
+        colors=np.asarray([c for v in values for c in v[3]], dtype=np.uint8).reshape(-1, 3),
+        radii=np.asarray([r for v in values for r in v[4]], dtype=np.float32))
+    return list(columns.partition(lengths))
+
+
+def _text_lines(values: list[tuple[str, str]]) -> list[Any]:
+    return list(rr.TextLog.columns(text=[t for t, _ in values], level=[level for _, level in values]))
+
+
 class Recorder:
     """Writes one run to a .rrd file (and, when asked, to a spawned viewer).
 
@@ -257,8 +363,10 @@ class Recorder:
     def _logged_motion_at(self) -> float:
         return self._next_pose - 1.0 / self.pose_hz
 
-    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 4.0, pose_hz: float = 10.0,
-                 spawn: bool = False, name: str = "igl run") -> None:
+    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 2.0, pose_hz: float = 10.0,
+                 spawn: bool = False, name: str = "igl run", full_graph_nodes: int = FULL_GRAPH_NODES) -> None:
+        # camera_hz: the camera view at 2 frames a simulated second follows the robot well enough to read
+        # (a frame every 10 ticks); each frame the robot does not render anyway costs a software render.
         if camera_hz < 0:
             raise ValueError("camera_hz must be at least 0 (0 records no camera images)")
         self.path = Path(path).absolute()  # a report that names it stays true from any directory
@@ -272,6 +380,7 @@ class Recorder:
         self._now = 0.0
         self._vertex: int | None = None
         self._target: str | None = None
+        self._target_item: Body | Marker | Place | Doorway | None = None  # what `_target` names
         self._last_point: tuple[float, float] | None = None
         self._next_frame = 0.0
         self._next_pose = 0.0
@@ -287,6 +396,27 @@ class Recorder:
         self._failure: tuple[int, str] | None = None  # where the run failed, and why
         self._photo_points: list[tuple[float, float]] = []
         self._photo_groups: dict[tuple[float, float], list[int]] = {}  # where photos were taken → their numbers
+        # A small graph is re-logged whole at each change of the run's state; a large one gets overlays of marks:
+        # the blocks whose marks changed since they were last logged, and the taken branches' label nodes.
+        self._whole_graph = len(self.graph.node_ids) <= full_graph_nodes
+        self._dirty: set[int] = set()
+        self._taken_nodes: set[int] = set()
+        # rows held back and sent as columns (see the module's docstring)
+        self._live = spawn
+        self._rows = {
+            "pose": _Rows("world/robot", _poses), "trajectory": _Rows("world/trajectory", _strips),
+            "map": _Rows("map/robot", _map_robot), "trail": _Rows("map/trail", _strips),
+            "linear": _Rows("plots/speed/linear", _scalars), "angular": _Rows("plots/speed/angular", _scalars),
+            "image": _Rows("world/robot/camera/image", _images),
+            "segmentation": _Rows("world/robot/camera/segmentation", _segmentations),
+            "log": _Rows("log", _text_lines), "graph": _Rows("graph", _graph_nodes),
+            "visiting": _Rows("graph/visiting", _graph_nodes),
+        }
+        self._stamp = 0.0  # the time of what is being logged now (an event's, a tick's)
+        self._distance_rows: dict[str, _Rows] = {}
+        self._block_rows: dict[int, _Rows] = {}
+        self._held = 0
+        self._sent_at = time.monotonic()
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.rec = rr.RecordingStream("igl")
@@ -355,8 +485,8 @@ class Recorder:
             self._robot = robot
             self._log_world(robot)
             self._log_robot(robot)
-            self._now = robot.time
-            self.rec.set_time(TIMELINE, duration=robot.time)  # before the graph: its labels change on the timeline
+            self._now = self._stamp = robot.time
+            self.rec.set_time(TIMELINE, duration=robot.time)
             self._log_graph()
             self._log_highlight(self._vertex)
             x, y, _ = robot.pose()
@@ -365,6 +495,7 @@ class Recorder:
             self._next_frame = robot.time
             self._next_pose = robot.time + 1.0 / self.pose_hz  # attach logged the pose at this time
             self._log_camera(robot)
+            self._send_rows()  # the start at once: a viewer shows the robot where it stands
             self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
         robot.tick_listeners.append(self.on_tick)
 
@@ -434,6 +565,10 @@ class Recorder:
         classes.append(rr.AnnotationInfo(id=scene.robot.id + 1, label="the robot", color=(0, 0, 0, 0)))
         rec.log("world/robot/camera/segmentation", rr.AnnotationContext(classes), static=True)
         rec.log("world/trajectory", rr.LineStrips3D.from_fields(colors=[_TRAIL], radii=[0.02]), static=True)
+        # the robot on the map: its size and colours once; where it is and faces per pose
+        rec.log("map/robot", rr.Points2D.from_fields(radii=[b.radius * self.map.pixels_per_metre],
+                                                     colors=[(30, 30, 30)], draw_order=10.0),
+                rr.Arrows2D.from_fields(colors=[_ACTIVE], radii=[2.5], draw_order=11.0), static=True)
         rec.log("plots/speed/linear", rr.SeriesLines(names="forward speed (m/s)", colors=[(31, 119, 180)]),
                 static=True)
         rec.log("plots/speed/angular", rr.SeriesLines(names="turn rate (rad/s)", colors=[(255, 127, 14)]),
@@ -447,11 +582,18 @@ class Recorder:
 
     def _log_graph(self) -> None:
         g = self.graph
+        if not self._whole_graph:
+            # Logged once, as it is before the run: the run's marks are overlays (`_log_marks`).
+            self.rec.log("graph", rr.GraphNodes(g.node_ids, positions=g.positions, labels=g.labels,
+                                                colors=g.base_colours, radii=g.base_radii, show_labels=True),
+                         rr.GraphEdges(g.edge_pairs(), graph_type="directed"), static=True)
+            # the overlays' labels shown, once (their nodes come and go on the timeline)
+            self.rec.log("graph/visiting", rr.GraphNodes.from_fields(show_labels=True), static=True)
+            return
         # Ids and positions never change: static.  Labels (a failed vertex says why), colours and radii
         # are logged on the timeline only (static values would hide every later change).
         self.rec.log("graph", rr.GraphNodes(g.node_ids, positions=g.positions, show_labels=True),
-                     rr.GraphEdges(g.edges, graph_type="directed"), static=True)
-        self.rec.log("graph", rr.GraphNodes.from_fields(labels=g.labels))
+                     rr.GraphEdges(g.edge_pairs(), graph_type="directed"), static=True)
 
     # -- following the run -------------------------------------------------------
     def on_event(self, event: Event) -> None:
@@ -460,28 +602,30 @@ class Recorder:
             if self._closed:
                 return
             self._now = max(self._now, event.time)
+            self._stamp = event.time
             self.rec.set_time(TIMELINE, duration=event.time)
             if isinstance(event, VertexEntered):
                 previous = self._vertex
                 branch = self._contents.get(previous) if previous is not None else None
                 if isinstance(branch, If):  # the branch the run took, marked on its edge
                     kind = "then" if branch.then == event.vertex else "else"
-                    self._taken.add((previous, event.vertex, kind))  # type: ignore[arg-type]
+                    self._take((previous, event.vertex, kind))  # type: ignore[arg-type]
                 elif isinstance(branch, DoUntil) and previous == event.vertex:
-                    self._taken.add((previous, event.vertex, "until"))
+                    self._take((previous, event.vertex, "until"))
                 if previous is not None:
-                    self._visited.add(previous)
+                    self._visit(previous)
                 self._vertex = event.vertex
                 if self._robot is not None and self._target is not None:
-                    self._log_distance(self._robot)  # the old target's last distance, before the plot moves on
+                    self._log_distance(self._robot, event.time)  # the old target's last distance, before it moves on
                 self._target = target_landmark(self.world, event.content)
+                self._target_item = self.world.find(self._target) if self._target is not None else None
                 if isinstance(event.content, End):
                     self._log_highlight(event.vertex, _DONE)
                 else:
                     self._log_highlight(event.vertex)
                 self._text("log", f"→ {event.vertex}: {content_label(event.content)}", "INFO")
                 if self._robot is not None:
-                    self._log_distance(self._robot)
+                    self._log_distance(self._robot, event.time)
             elif isinstance(event, ActionStarted):
                 pass  # the vertex line just said it: one line a step, not two
             elif isinstance(event, ActionFinished):
@@ -498,9 +642,10 @@ class Recorder:
                 self._text("log", f"run {result.summary()} after {result.sim_time:.2f} s "
                                   f"({result.steps} steps)", level)
                 if self._vertex is not None:
-                    self._visited.add(self._vertex)
+                    self._visit(self._vertex)
                 if result.status != "terminated":
                     self._fail(result.vertex, result.reason or result.status)
+            self._send_rows_if_due()
 
     def _log_finished(self, event: ActionFinished) -> None:
         what = action_label(event.action)
@@ -519,28 +664,42 @@ class Recorder:
         self._failure = (vertex, reason if len(reason) <= 60 else reason[:59] + "…")
         self._log_highlight(vertex, _FAILED)
 
+    def _visit(self, vertex: int) -> None:
+        if vertex not in self._visited:
+            self._visited.add(vertex)
+            if vertex in self.graph.index:
+                self._dirty.add(self.graph.index[vertex] // MARK_BLOCK)
+
+    def _take(self, edge: tuple[int, int, str]) -> None:
+        if edge not in self._taken:
+            self._taken.add(edge)
+            if edge in self.graph.edge_label:
+                self._taken_nodes.add(self.graph.edge_label[edge])
+                self._dirty.add(self.graph.edge_label[edge] // MARK_BLOCK)
+
     def on_tick(self, robot: SimRobot) -> None:
         """A robot tick listener: pose, trail, speeds, distance, speech; a camera frame now and then."""
         with self._lock:
             if self._closed:
                 return
-            self._now = robot.time
+            self._now = self._stamp = robot.time
             self.counts["ticks"] += 1
-            self.rec.set_time(TIMELINE, duration=robot.time)
             if robot.time + 1e-9 >= self._next_pose:
-                # Pose, trail and plots at `pose_hz`, not every control tick: rerun's per-call cost
-                # would otherwise cost more than the physics.
+                # Pose, trail and plots at `pose_hz`, not every control tick, and held back to be sent as
+                # columns: rerun's per-call cost would otherwise cost more than the physics.
                 self._log_motion(robot)
                 self._next_pose = (math.floor(robot.time * self.pose_hz + 1e-6) + 1) / self.pose_hz
-            for t, text in robot.said[self._said:]:
-                self._text("log", f"robot says: “{text}”", "INFO", t)
-            for t, text in robot.heard[self._heard:]:
-                self._text("log", f"person says: “{text}”", "INFO", t)
-            for number, photo in enumerate(robot.photos[self._photos:], self._photos + 1):
-                self._log_photo(number, photo, robot.photos[:number])
-            self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
+            if len(robot.said) > self._said or len(robot.heard) > self._heard or len(robot.photos) > self._photos:
+                for t, text in robot.said[self._said:]:
+                    self._text("log", f"robot says: “{text}”", "INFO", t)
+                for t, text in robot.heard[self._heard:]:
+                    self._text("log", f"person says: “{text}”", "INFO", t)
+                for number, photo in enumerate(robot.photos[self._photos:], self._photos + 1):
+                    self._log_photo(number, photo, robot.photos[:number])
+                self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
             self._log_camera(robot)
             self._log_plan(robot)
+            self._send_rows_if_due()
 
     def log_text(self, text: str, level: str = "INFO") -> None:
         """A line from outside the run (the chat: what the person said, what the robot answered)."""
@@ -555,8 +714,8 @@ class Recorder:
             if not self._closed:
                 self._closed = True
                 if self._robot is not None and self._robot.time > self._logged_motion_at():
-                    self.rec.set_time(TIMELINE, duration=self._robot.time)
                     self._log_motion(self._robot)  # where the run ended, whatever the pose rate
+                self._send_rows()
                 if self._robot is not None and self.on_tick in self._robot.tick_listeners:
                     self._robot.tick_listeners.remove(self.on_tick)
                 try:
@@ -574,15 +733,30 @@ class Recorder:
 
     # -- pieces ------------------------------------------------------------------
     def _text(self, entity: str, text: str, level: str, at: float | None = None) -> None:
-        """A log line, at `at` if given (a Say's own time), leaving the stream's time as it was."""
-        if at is None:
-            self.rec.log(entity, rr.TextLog(text, level=level))
-            return
-        self.rec.set_time(TIMELINE, duration=at)
-        self.rec.log(entity, rr.TextLog(text, level=level))
-        self.rec.set_time(TIMELINE, duration=self._now)
+        """A line of the text log (`entity` is "log"), at `at` if given (a Say's own time), else now."""
+        self._hold(self._rows[entity], (text, level), at)
+
+    def _hold(self, rows: _Rows, value: Any, at: float | None = None) -> None:
+        """A row held back, to be sent with others (`_send_rows`), at `at` or at the time being logged."""
+        rows.add(self._stamp if at is None else at, value)
+        self._held += 1
+
+    def _send_rows(self) -> None:
+        """Send every held row (see `_Rows`)."""
+        for rows in (*self._rows.values(), *self._distance_rows.values(), *self._block_rows.values()):
+            rows.send(self.rec)
+        self._held = 0
+        self._sent_at = time.monotonic()
+
+    def _send_rows_if_due(self) -> None:
+        if self._held >= _SEND_ROWS or (self._live and self._held and
+                                        time.monotonic() - self._sent_at >= _SEND_SECONDS):
+            self._send_rows()
 
     def _log_highlight(self, vertex: int | None, colour: RGB = _ACTIVE) -> None:
+        if not self._whole_graph:
+            self._log_marks(vertex, colour)
+            return
         g = self.graph
         colours, radii = g.highlight(vertex, colour, self._visited, self._taken)
         # the marks say it without colour too: ▶ where the run is, ✓ where it has been, ✗ and why it failed
@@ -595,7 +769,46 @@ class Recorder:
         if self._failure is not None and self._failure[0] in g.index:
             at = g.index[self._failure[0]]
             labels[at] = f"✗ {g.labels[at]}: {self._failure[1]}"
-        self.rec.log("graph", rr.GraphNodes.from_fields(colors=colours, radii=radii, labels=labels))
+        self._hold(self._rows["graph"], (None, None, labels, colours, radii))
+
+    def _log_marks(self, vertex: int | None, colour: RGB) -> None:
+        """A large graph's marks, as overlays drawn over its nodes: the blocks whose visited vertices or taken
+        branches changed, and where the run is (and where it failed).  At most two blocks change a step, so a
+        step logs at most 2 * MARK_BLOCK + 2 nodes, whatever the graph's size."""
+        g = self.graph
+        for block in sorted(self._dirty):
+            ids, positions, labels, colours, radii = [], [], [], [], []
+            for i in range(block * MARK_BLOCK, min((block + 1) * MARK_BLOCK, len(g.node_ids))):
+                if i < len(g.vertex_ids):
+                    if g.vertex_ids[i] not in self._visited:
+                        continue
+                    labels.append(f"✓ {g.labels[i]}")
+                    radii.append(g.base_radii[i])
+                elif i in self._taken_nodes:
+                    labels.append(g.labels[i])
+                    radii.append(_TAKEN_RADIUS)
+                else:
+                    continue
+                ids.append(g.node_ids[i])
+                positions.append(g.positions[i])
+                colours.append(g.visited_colours[i])
+            rows = self._block_rows.get(block)
+            if rows is None:
+                rows = self._block_rows[block] = _Rows(f"graph/visited/{block}", _graph_nodes)
+                self.rec.log(rows.entity, rr.GraphNodes.from_fields(show_labels=True), static=True)
+            self._hold(rows, (ids, positions, labels, colours, radii))
+        self._dirty.clear()
+        # drawn after the visited blocks (the view draws entities in path order): on top of them
+        now: dict[int, tuple[str, RGB]] = {}
+        if vertex is not None and vertex in g.index:
+            now[g.index[vertex]] = (f"▶ {g.labels[g.index[vertex]]}", colour)
+        if self._failure is not None and self._failure[0] in g.index:
+            at = g.index[self._failure[0]]
+            now[at] = (f"✗ {g.labels[at]}: {self._failure[1]}", now.get(at, ("", _FAILED))[1])
+        if now:  # (nothing before the first vertex; a vertex ever after)
+            self._hold(self._rows["visiting"], ([g.node_ids[i] for i in now], [g.positions[i] for i in now],
+                                                [label for label, _ in now.values()], [c for _, c in now.values()],
+                                                [_ACTIVE_RADIUS] * len(now)))
 
     def _log_photo(self, number: int, photo: Photo, so_far: list[Photo]) -> None:
         """A photo as an image at the moment it was taken, with what is in it, and on the map where."""
@@ -633,57 +846,58 @@ class Recorder:
         if active is self._plan or not path:
             return
         self._plan = active
+        self.rec.set_time(TIMELINE, duration=self._now)
         self.rec.log("map/path", rr.LineStrips2D([[self.map.to_px(x, y) for x, y in path]], colors=[(42, 157, 143)],
                                                  radii=1.5, draw_order=4.0))
 
     def _log_motion(self, robot: SimRobot) -> None:
         self._log_pose(robot)
         v, w = robot.applied
-        self.rec.log("plots/speed/linear", rr.Scalars(v))
-        self.rec.log("plots/speed/angular", rr.Scalars(w))
-        self._log_distance(robot)
+        self._rows["linear"].add(robot.time, v)
+        self._rows["angular"].add(robot.time, w)
+        self._log_distance(robot, robot.time)
 
     def _log_pose(self, robot: SimRobot) -> None:
+        at = robot.time
         x, y, yaw = robot.pose()
-        self.rec.log("world/robot", rr.Transform3D(
-            translation=(x, y, 0.0), rotation_axis_angle=rr.RotationAxisAngle(axis=(0.0, 0.0, 1.0), radians=yaw)))
+        self._rows["pose"].add(at, (x, y, yaw))
+        self._held += 1
         if self._last_point is not None and self._last_point != (x, y):
-            # One new segment per tick, shown together by the view's time range: the file grows
+            # One new segment per pose, shown together by the view's time range: the file grows
             # with the run's length, not with its square.
             (px, py) = self._last_point
-            self.rec.log("world/trajectory", rr.LineStrips3D.from_fields(strips=[[(px, py, 0.01), (x, y, 0.01)]]))
+            self._rows["trajectory"].add(at, [(px, py, 0.01), (x, y, 0.01)])
             self.counts["segments"] += 1
         self._last_point = (x, y)
         px, py = self.map.to_px(x, y)
-        scale = self.map.pixels_per_metre
-        radius = robot.dims.base.radius * scale
-        self.rec.log("map/robot", rr.Points2D([(px, py)], radii=radius, colors=[(30, 30, 30)], draw_order=10.0),
-                     rr.Arrows2D(origins=[(px, py)],
-                                 vectors=[(2.2 * radius * math.cos(yaw), -2.2 * radius * math.sin(yaw))],
-                                 colors=[_ACTIVE], radii=2.5, draw_order=11.0))
+        radius = robot.dims.base.radius * self.map.pixels_per_metre
+        self._rows["map"].add(at, (px, py, 2.2 * radius * math.cos(yaw), -2.2 * radius * math.sin(yaw)))
         if self._map_point is not None and self._map_point != (px, py):
-            self.rec.log("map/trail", rr.LineStrips2D.from_fields(strips=[[self._map_point, (px, py)]]))
+            self._rows["trail"].add(at, [self._map_point, (px, py)])
         self._map_point = (px, py)
 
-    def _log_distance(self, robot: SimRobot) -> None:
-        if self._target is None:
-            return
-        item = self.world.find(self._target)
+    def _log_distance(self, robot: SimRobot, at: float) -> None:
+        item = self._target_item
         if item is None:
             return
         x, y, _ = robot.pose()
-        self.rec.log(["plots", "distance", item.name], rr.Scalars(distance_to(self.world, item, x, y)))
+        rows = self._distance_rows.get(item.name)
+        if rows is None:
+            rows = self._distance_rows[item.name] = _Rows(["plots", "distance", item.name], _scalars)
+        rows.add(at, distance_to(self.world, item, x, y))
 
     def _log_camera(self, robot: SimRobot) -> None:
         if self.camera_hz <= 0 or robot.time + 1e-9 < self._next_frame:
             return
         # Reuse the frame the robot rendered for its own sensing in this very tick; otherwise render
         # here, not through robot.frame(), which would cache a frame and change what the robot senses.
-        frame = robot.last_frame if robot.last_frame is not None and robot.last_frame.time == robot.time \
-            else render(robot.scene, time=robot.time)
-        self.rec.log("world/robot/camera/image", rr.Image(frame.rgb))
-        self.rec.log("world/robot/camera/segmentation",
-                     rr.SegmentationImage((frame.segmentation + 1).astype(np.uint16)))
+        frame = robot.last_frame
+        if frame is None or frame.time != robot.time:
+            frame = render(robot.scene, time=robot.time)
+            robot.offer_frame(frame)  # if the robot senses this very tick, it takes this picture, not a new one
+        self._rows["image"].add(robot.time, frame.rgb)
+        self._rows["segmentation"].add(robot.time, frame.segmentation + 1)
+        self._held += 1
         self.counts["frames"] += 1
         self._next_frame = (math.floor(robot.time * self.camera_hz + 1e-6) + 1) / self.camera_hz
 
@@ -728,7 +942,14 @@ def _landmark(lm: Body | Marker | Place) -> rr.Boxes3D | rr.Cylinders3D | rr.Ell
                            colors=colour, fill_mode=solid, labels=[lm.name], show_labels=True)
 
 
-__all__ = ["TIMELINE", "GraphLayout", "Recorder", "target_landmark"]
+__all__ = ["FULL_GRAPH_NODES", "MARK_BLOCK", "TEACHING_FULL_VERTICES", "TIMELINE", "GraphLayout", "Recorder",
+           "TeachingView", "target_landmark"]
+
+
+TEACHING_FULL_VERTICES = 200
+"""A taught task of up to this many vertices is drawn anew at every chat turn; a larger one every
+ceil(vertices / TEACHING_FULL_VERTICES) turns (and whenever it runs), so drawing it costs a turn about the same,
+amortised, at 10 steps and at 10,000."""
 
 
 class TeachingView:
@@ -736,6 +957,8 @@ class TeachingView:
 
     The chat calls `show` after every change; the viewer (spawned, or later on
     the file) steps through the turns and sees the task grow vertex by vertex.
+    A long task is drawn every few turns only (`TEACHING_FULL_VERTICES`); the
+    turns in between say which turn the graph shown is from.
     """
 
     def __init__(self, path: Path, *, spawn: bool = False, name: str = "igl chat") -> None:
@@ -763,23 +986,43 @@ class TeachingView:
             rrb.TimePanel(state="collapsed", timeline="turn")), make_active=True, make_default=True)
         self.rec.send_recording_name(name)
         self.program: Program | None = None
+        self.drawn_turn = 0  # the turn whose task the graph shows
+        self._drawn: Program | None = None
+        self._turn_text = ""
 
     def show(self, program: Program | None, said: str, reply: str) -> None:
         self.turns += 1
         self.rec.set_time("turn", sequence=self.turns)
         self.rec.log("chat", rr.TextLog(f"teacher: {said}"))
         self.rec.log("chat", rr.TextLog(f"robot: {reply}"))
-        # the turn in full, wrapped (a log row cuts a long reply at the width of its column)
-        self.rec.log("turn", rr.TextDocument(f"**You:** {said}\n\n**Robot:** {reply}", media_type="text/markdown"))
         self.program = program
-        self._log_task(program)
+        size = len(program.vertices) if program is not None else 0
+        every = max(1, math.ceil(size / TEACHING_FULL_VERTICES))
+        if self.drawn_turn == 0 or (program is not self._drawn and self.turns - self.drawn_turn >= every):
+            self._draw(program)
+        elif program is self._drawn:
+            self.drawn_turn = self.turns  # nothing changed: what the graph shows is this turn's task
+        # the turn in full, wrapped (a log row cuts a long reply at the width of its column)
+        self._turn_text = f"**You:** {said}\n\n**Robot:** {reply}"
+        note = "" if self.drawn_turn == self.turns else (
+            f"\n\n*The graph shows the task as it was at turn {self.drawn_turn:,}: a task of {size:,} steps is "
+            f"drawn every {every:,} turns.*")
+        self.rec.log("turn", rr.TextDocument(self._turn_text + note, media_type="text/markdown"))
 
     def show_run(self, status: str, vertex: int | None, reason: str = "") -> None:
         """A run's outcome on the graph: where it ended, green when it got to an end, red (and why) when not."""
         if self.program is None:
             return
-        self._log_task(self.program, vertex, _DONE if status == "terminated" else _FAILED,
-                       "" if status == "terminated" else reason or status)
+        stale = self.drawn_turn != self.turns
+        self._draw(self.program, vertex, _DONE if status == "terminated" else _FAILED,
+                   "" if status == "terminated" else reason or status)
+        if stale:  # the turn's text said the graph was older; now it is this turn's
+            self.rec.log("turn", rr.TextDocument(self._turn_text, media_type="text/markdown"))
+
+    def _draw(self, program: Program | None, vertex: int | None = None, colour: RGB = _ACTIVE,
+              why: str = "") -> None:
+        self._log_task(program, vertex, colour, why)
+        self.drawn_turn, self._drawn = self.turns, program
 
     def _log_task(self, program: Program | None, vertex: int | None = None, colour: RGB = _ACTIVE,
                   why: str = "") -> None:
@@ -794,7 +1037,7 @@ class TeachingView:
             labels[g.index[vertex]] = f"{mark} {labels[g.index[vertex]]}" + (f": {why[:60]}" if why else "")
         self.rec.log("task", rr.GraphNodes(g.node_ids, labels=labels, positions=g.positions, colors=colours,
                                            radii=radii, show_labels=True),
-                     rr.GraphEdges(g.edges, graph_type="directed"))
+                     rr.GraphEdges(g.edge_pairs(), graph_type="directed"))
 
     def close(self) -> Path:
         try:

@@ -59,7 +59,9 @@ class Entity:
         return [t for t, cols in self.rows if cols.get(name) is not None]
 
 
-def read(path: Path, store: str = "recording") -> dict[str, Entity]:
+def read(path: Path, store: str = "recording", timeline: str = "sim_time") -> dict[str, Entity]:
+    """Every entity's data; temporal rows on `timeline` (sim_time in seconds; a sequence as it is)."""
+    scale = 1e9 if timeline == "sim_time" else 1.0
     reader = RrdReader(path)
     entry = reader.recordings()[0] if store == "recording" else reader.blueprints()[0]
     out: dict[str, Entity] = {}
@@ -69,18 +71,18 @@ def read(path: Path, store: str = "recording") -> dict[str, Entity]:
         index = {"rerun.controls.RowId", *chunk.timeline_names}
         names = [n for n in batch.schema.names if n not in index]
         entity = out.setdefault(chunk.entity_path, Entity())
-        if chunk.is_static or "sim_time" not in chunk.timeline_names:  # (the blueprint has wall-clock time)
+        if chunk.is_static or timeline not in chunk.timeline_names:  # (the blueprint has wall-clock time)
             for n in names:
                 entity.static[n] = batch.column(n).to_pylist()[-1]
             continue
-        times = batch.column("sim_time").cast("int64").to_pylist()
+        times = batch.column(timeline).cast("int64").to_pylist()
         row_ids = batch.column("rerun.controls.RowId").to_pylist()
         columns = {n: batch.column(n).to_pylist() for n in names}
         for i, t in enumerate(times):
             pending.setdefault(chunk.entity_path, []).append((t, row_ids[i], {n: columns[n][i] for n in names}))
     for path_, rows in pending.items():
         rows.sort(key=lambda r: (r[0], r[1]))  # row ids grow with logging order
-        out[path_].rows = [(t / 1e9, cols) for t, _, cols in rows]
+        out[path_].rows = [(t / scale, cols) for t, _, cols in rows]
     return out
 
 
@@ -475,3 +477,154 @@ def test_a_long_task_wraps_into_columns_to_keep_its_labels_readable() -> None:
     xs = [x for x, _ in layout.positions[:25]]
     ys = [y for _, y in layout.positions[:25]]
     assert max(ys) - min(ys) < 10 * 62.0 and max(xs) - min(xs) > 2 * 300  # three columns, not one tall one
+
+
+# -- large programs: the recorder's work per step and the chat's per turn stay bounded ------------------------
+def wait_chain(n: int, last: str = "end") -> str:
+    """V(1, do Wait(0) then 2) ... V(n-1, ...), V(n, <last>): n vertices; a Wait(0) ends at once."""
+    vertices = [f"V({i}, do Wait(0) then {i + 1})" for i in range(1, n)] + [f"V({n}, {last})"]
+    return "P(" + vertices[0] + ", " + "::".join(vertices[1:]) + "::nil)"
+
+
+def graph_rows(run: Run) -> list[tuple[str, dict[str, Any]]]:
+    """Every timed GraphNodes row logged under /graph, in logging order (a Wait(0) chain runs at one time)."""
+    rows = [(path, t, cols) for path, entity in run.data.items() if path == "/graph" or path.startswith("/graph/")
+            for t, cols in entity.rows]
+    return [(path, cols) for path, _, cols in rows]
+
+
+def marks(run: Run) -> tuple[dict[str, str], dict[str, tuple[str, tuple[int, ...], float]]]:
+    """A large graph's marks at the end: visited node id -> its label (from the overlay blocks), and the
+    `visiting` overlay's node id -> (label, colour, radius)."""
+    visited: dict[str, str] = {}
+    for path, entity in run.data.items():
+        if path.startswith("/graph/visited/") and entity.rows:
+            last = entity.rows[-1][1]
+            visited.update(zip(last["GraphNodes:node_ids"], last["GraphNodes:labels"], strict=True))
+    now = run.data["/graph/visiting"].rows[-1][1]
+    return visited, {i: (label, rgba(c)[:3], r) for i, label, c, r in zip(
+        now["GraphNodes:node_ids"], now["GraphNodes:labels"], now["GraphNodes:colors"], now["GraphNodes:radii"],
+        strict=True)}
+
+
+def test_a_large_graph_logs_a_bounded_number_of_nodes_per_step(tmp_path: Path) -> None:
+    from sim.recording import FULL_GRAPH_NODES, MARK_BLOCK
+
+    per_step = {}
+    for n in (300, 3000):
+        assert n > FULL_GRAPH_NODES  # both past the whole-graph re-log
+        run = record(tmp_path / f"chain-{n}.rrd", wait_chain(n), camera_hz=0.0)
+        assert run.result.status == "terminated" and run.result.vertex == n and run.result.steps == n - 1
+        graph = run.data["/graph"]
+        assert len(graph.static["GraphNodes:node_ids"]) == n  # the graph itself, once, static
+        assert graph.static["GraphNodes:labels"][:2] == ["1: Wait 0 s", "2: Wait 0 s"]  # no marks in it
+        assert graph.rows == []  # and nothing of it on the timeline: the marks are overlays
+        rows = graph_rows(run)
+        sizes = [len(cols["GraphNodes:node_ids"]) for _, cols in rows if cols.get("GraphNodes:node_ids")]
+        assert max(sizes) <= MARK_BLOCK  # no row holds more than a block, whatever the graph's size
+        per_step[n] = sum(sizes) / run.result.steps
+        assert per_step[n] <= MARK_BLOCK + 2
+    # the same per step at 300 and at 3,000 vertices (a whole re-log would be 10 times as many)
+    assert per_step[3000] <= per_step[300] * 1.1
+
+
+def test_a_large_graphs_marks_say_where_the_run_is_has_been_and_failed(tmp_path: Path) -> None:
+    n = 400
+    text = wait_chain(n, 'do Navigate("nowhere at all") then 401').replace(
+        "V(1, do Wait(0) then 2)", 'V(1, if Stop(100, "crate") then 2 else 401)').replace(
+        "::nil)", "::V(401, end)::nil)")
+    run = record(tmp_path / "large-fail.rrd", text, camera_hz=0.0)
+    assert run.result.status == "action_failed" and run.result.vertex == n
+    ids = run.data["/graph"].static["GraphNodes:node_ids"]
+    assert "then:1->2" in ids and "else:1->401" in ids
+    # where the run was, step by step: the active vertex, one at a time, in order
+    now = [cols["GraphNodes:labels"] for _, cols in run.data["/graph/visiting"].rows]
+    assert [labels[0].split(":")[0] for labels in now[:n]] == [f"▶ {i}" for i in range(1, n + 1)]
+    visited, where = marks(run)
+    # every vertex it went through is ticked, the branch it took is marked, the one it did not is not
+    assert {i for i, label in visited.items() if label.startswith("✓ ")} == {str(i) for i in range(1, n + 1)}
+    assert visited["then:1->2"] == "then" and "else:1->401" not in visited and "401" not in visited
+    then_radius = run.data[next(p for p, e in run.data.items() if p.startswith("/graph/visited/") and e.rows and
+                                "then:1->2" in e.rows[-1][1]["GraphNodes:node_ids"])].rows[-1][1]
+    assert dict(zip(then_radius["GraphNodes:node_ids"], then_radius["GraphNodes:radii"], strict=True))[
+        "then:1->2"] > 3.0  # a taken branch is drawn larger than its resting size
+    # and where it failed, in red, with the reason, drawn over the tick
+    [(vertex, (label, colour, radius))] = where.items()
+    assert vertex == str(n) and label.startswith(f"✗ {n}: Go to nowhere at all:") and "failed" in label
+    assert colour == (230, 40, 40) and radius > 9.0
+    # overlays sit exactly on the nodes they mark
+    positions = dict(zip(ids, run.data["/graph"].static["GraphNodes:positions"], strict=True))
+    last = run.data["/graph/visiting"].rows[-1][1]
+    assert last["GraphNodes:positions"] == [positions[str(n)]]
+
+
+def test_a_small_graph_is_still_logged_whole_at_each_step(short: Run) -> None:
+    assert not any(p.startswith("/graph/") for p in short.data)  # no overlays: the tests above describe it
+
+
+def test_recording_shares_camera_frames_without_changing_what_the_robot_senses(monkeypatch: pytest.MonkeyPatch,
+                                                                              tmp_path: Path) -> None:
+    from interpreter.executor import Listener
+    from sim.sensing import render
+
+    office = load_world("office")
+    program = parse('P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), V(2, end)::nil)')
+    renders: list[float] = []
+
+    def counted(*args: Any, **kwargs: Any) -> Any:
+        renders.append(kwargs.get("time", 0.0))
+        return render(*args, **kwargs)
+
+    monkeypatch.setattr("sim.robot.render", counted)  # the robot's own renders
+    runs = []
+    for recorded in (False, True):
+        renders.clear()
+        robot = SimRobot(office)
+        listeners: list[Listener] = []
+        if recorded:
+            recorder = Recorder(tmp_path / "turn.rrd", office, program)
+            recorder.attach(robot)
+            listeners.append(recorder.on_event)
+        Executor(program, robot, listeners=listeners, budget=Budget(max_sim_time=20.0)).run()
+        if recorded:
+            recorder.close()
+        robot.close()
+        runs.append((robot.trajectory, list(renders)))
+    (bare, bare_renders), (rec, rec_renders) = runs
+    assert rec == bare  # the same run, tick for tick
+    assert len(rec_renders) < len(bare_renders)  # some of the robot's frames were the recorder's
+
+
+# -- the chat's teaching recording -----------------------------------------------------------------------------
+def say_task(n: int) -> str:
+    return wait_chain(n).replace("do Wait(0)", 'do Say("hi")')
+
+
+def test_the_teaching_view_draws_a_short_task_every_turn_and_a_long_one_every_few(tmp_path: Path) -> None:
+    from sim.recording import TEACHING_FULL_VERTICES, TeachingView
+
+    view = TeachingView(tmp_path / "teach.rrd")
+    small = [parse(say_task(n)) for n in range(2, 6)]
+    for i, program in enumerate(small, 1):
+        view.show(program, f"turn {i}", "ok")
+    big_n = 3 * TEACHING_FULL_VERTICES - 10  # up to 3 * TEACHING_FULL_VERTICES vertices: drawn every 3 turns
+    big = [parse(say_task(big_n + k)) for k in range(7)]
+    for i, program in enumerate(big, len(small) + 1):
+        view.show(program, f"turn {i}", "ok")
+    view.show_run("terminated", big_n + 6)  # a run: its outcome on the graph drawn now
+    view.close()
+    data = read(tmp_path / "teach.rrd", timeline="turn")
+    drawn = {int(t): len(cols["GraphNodes:node_ids"]) for t, cols in data["/task"].rows
+             if cols.get("GraphNodes:node_ids")}
+    assert {t: drawn[t] for t in range(1, 5)} == {1: 2, 2: 3, 3: 4, 4: 5}  # a short task: every turn
+    assert sorted(t for t in drawn if t > 4) == [7, 10, 11]  # a long one: every third turn, and at the run
+    assert drawn[7] == big_n + 2 and drawn[10] == big_n + 5 and drawn[11] == big_n + 6
+    texts = {int(t): cols["TextDocument:text"][0] for t, cols in data["/turn"].rows}
+    assert "as it was at turn" not in texts[7] and "as it was at turn" not in texts[10]
+    assert f"The graph shows the task as it was at turn 7: a task of {big_n + 3:,} steps is drawn every 3 turns" \
+        in texts[8]
+    assert "as it was at turn 4:" in texts[5] and "as it was at turn 7:" in texts[9]
+    assert texts[11].startswith("**You:** turn 11")  # the last turn's text, once the run redrew the graph
+    assert "as it was at turn" not in texts[11]
+    chat = data["/chat"].values("TextLog:text")
+    assert len(chat) == 2 * view.turns and chat[-2:] == ["teacher: turn 11", "robot: ok"]  # every turn's words
