@@ -76,11 +76,13 @@ from interpreter.executor import (
     ActionStarted,
     ConditionChanged,
     Event,
+    Kept,
     RunFinished,
     VertexEntered,
     Waiting,
 )
 from interpreter.exports import edges
+from interpreter.syntax import visible
 
 from .geometry import distance_to
 from .map import map_picture
@@ -634,8 +636,11 @@ class Recorder:
                 value = {True: "yes", False: "no", None: "cannot tell yet"}[event.value]
                 self._text("log", f"{event.vertex}: {condition_label(event.condition)}? {value}", "INFO")
             elif isinstance(event, Waiting):
-                self._text("log", f"{event.vertex}: waiting for an answer: "
-                                          f"{condition_label(event.condition)}?", "WARN")
+                what = action_label(event.condition) if event.condition.name == "Ask" else \
+                    condition_label(event.condition)
+                self._text("log", f"{event.vertex}: waiting for an answer: {what}?", "WARN")
+            elif isinstance(event, Kept):  # what the run found out, and under which name it keeps it
+                self._text("log", f"{event.vertex}: kept {visible(event.key)} = {visible(event.value)}", "INFO")
             elif isinstance(event, RunFinished):
                 result = event.result
                 level = {"terminated": "INFO", "budget": "WARN", "interrupted": "WARN"}.get(result.status, "ERROR")

@@ -193,3 +193,27 @@ def test_the_checker_knows_the_worlds_people_and_kinds() -> None:
     found = {d.code: d.message for d in world_check(program, BUILDING)}
     assert "did you mean 'Priya'" in found["world.unknown_person"]
     assert "did you mean 'first-aid kit'" in found["world.unknown_kind"]
+
+
+def test_the_recording_logs_each_question_its_answer_and_what_was_kept(tmp_path: Path) -> None:
+    from rerun.chunk import RrdReader
+
+    text = ('P(V(1, do Navigate("Priya\'s office") then 2), '
+            'V(2, do Ask("Priya", "Can you make the 3 o\'clock?", ["yes", "no"]) -> "meeting/Priya" then 3)'
+            '::V(3, do Say("Priya said {meeting/Priya}") then 4)::V(4, end)::nil)')
+    rrd = tmp_path / "errand.rrd"
+    report = run_program(parse(text), BUILDING, RunOptions(rrd=rrd))
+    assert report.status == "terminated", report.reason
+    answer = report.kept["meeting/Priya"]
+    lines: list[str] = []
+    reader = RrdReader(rrd)
+    for chunk in reader.stream(store=reader.recordings()[0]):
+        if chunk.entity_path == "/log":
+            batch = chunk.to_record_batch()
+            column = next(n for n in batch.schema.names if n.endswith(":text"))
+            lines += [v[0] if isinstance(v, list) else v for v in batch.column(column).to_pylist() if v]
+    joined = "\n".join(lines)
+    assert "robot says: “Priya, can you make the 3 o'clock?”" in joined
+    assert f"person says: “Priya: {answer}”" in joined
+    assert f"2: kept meeting/Priya = {answer}" in joined
+    assert f"robot says: “Priya said {answer}”" in joined
