@@ -220,21 +220,24 @@ def _graph(args: argparse.Namespace) -> int:
     return 0
 
 
-def _inputs(text: str) -> list[bool | str]:
-    """`1,0,yes` as booleans; any other word ("fruit", "not here") is a result a keep vertex takes as it is
-    (a keep takes a yes/no reading as "yes"/"no" too)."""
+def _inputs(text: str, words: bool = False) -> list[bool | str]:
+    """`1,0,yes` as booleans; with `words` (the program keeps results), any other word ("fruit", "not here")
+    is a result a keep vertex takes as it is (a keep takes a yes/no reading as "yes"/"no" too)."""
     truthy = {"1", "t", "true", "y", "yes"}
     falsy = {"0", "f", "false", "n", "no"}
     values: list[bool | str] = []
-    for word in (w.strip() for w in text.split(",")):
+    for i, word in enumerate(w.strip() for w in text.split(",")):
         if not word:
             continue
         if word.lower() in truthy:
             values.append(True)
         elif word.lower() in falsy:
             values.append(False)
-        else:
+        elif words:
             values.append(word)
+        else:
+            raise _Usage(f"--input: item {i + 1} is {word!r}; use 1/0, true/false or yes/no (a word is a result "
+                         "to keep, and this program keeps none)")
     return values
 
 
@@ -245,7 +248,8 @@ def _trace(args: argparse.Namespace) -> int:
     parsed = _load(args.file)
     _valid_or_exit(parsed)
     machine = Machine(parsed.program)
-    config = machine.initial(_inputs(args.input))
+    keeps = any(getattr(v.content, "keep", None) is not None for v in parsed.program.vertices)
+    config = machine.initial(_inputs(args.input, words=keeps))
 
     def show(c: Config) -> str:
         rest = "".join(("1" if b else "0") if isinstance(b, bool) else f"[{b}]" for b in c.remaining)
@@ -266,6 +270,9 @@ def _trace(args: argparse.Namespace) -> int:
         print(f"terminated at vertex {config.vertex} after {count} steps")
     elif machine.waiting(config):
         print(f"waiting at vertex {config.vertex} after {count} steps: no input left for its condition")
+    elif count < args.max_steps:
+        print(f"stuck at vertex {config.vertex} after {count} steps: it tests a key nothing has kept "
+              "(igl check says where)")
     else:
         print(f"stopped after {count} steps (--max-steps) at vertex {config.vertex}")
     return 0

@@ -23,15 +23,28 @@ import json
 from collections.abc import Iterator
 from typing import Annotated, Literal, TypeAlias
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 VertexId: TypeAlias = Annotated[
     int, Field(ge=0, lt=10**18, description="A vertex id n: a natural number of at most 18 digits.")]
 Argument: TypeAlias = float | str | tuple[str, ...]
 """A number, a string, or a list of strings (an `Ask`'s choices: `["yes", "no"]`)."""
-KEY_PATTERN = r"^[^\s{}=*][^{}=*]*$"
-"""A memory key ("meeting/Priya", "kit/meeting room 2"): no braces, `=` or `*`, which templates use;
-`/` groups keys ("kit/…") for counting."""
+def key_problem(key: str) -> str | None:
+    """Why `key` cannot be a memory key ("meeting/Priya", "kit/meeting room 2" can), or None.
+
+    No braces, `=` or `*` (templates use them), no space at either end and not starting with a word of a
+    template's (`{count x}` is a count, not the key "count x"), so that every key can be read back as
+    `{key}`; `/` groups keys ("kit/…") for counting.
+    """
+    if not key or len(key) > 200:
+        return "a key has 1 to 200 characters"
+    if any(ch in key for ch in "{}=*"):
+        return "a key has no braces, '=' or '*'"
+    if key[0].isspace() or key[-1].isspace():
+        return "a key does not start or end with a space"
+    if key.split()[0] in ("count", "which", "each") and len(key.split()) > 1:
+        return f"a key does not start with {key.split()[0]!r} and a space (that reads as a count)"
+    return None
 
 
 class _Node(BaseModel):
@@ -49,8 +62,16 @@ class Do(_Node):
     kind: Literal["do"] = "do"
     action: Call
     then: VertexId
-    keep: str | None = Field(default=None, pattern=KEY_PATTERN, max_length=200,
-                             description="remember the action's result under this key (its answer, what it saw)")
+    keep: str | None = Field(default=None, description="remember the action's result under this key (its answer, "
+                                                        "what it saw)")
+
+    @field_validator("keep")
+    @classmethod
+    def _a_key(cls, key: str | None) -> str | None:
+        problem = key_problem(key) if key is not None else None
+        if problem:
+            raise ValueError(problem)
+        return key
 
     def targets(self) -> tuple[int, ...]:
         return (self.then,)

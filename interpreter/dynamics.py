@@ -125,7 +125,7 @@ class Machine:
         self._tests: dict[int, tuple[str, str]] = {}  # vertex -> (K, v) of its Is condition
         for n, c in self.contents.items():
             test = c.condition if isinstance(c, If) else c.until if isinstance(c, DoUntil) else None
-            if test is not None and test.name == IS and len(test.args) == 2:
+            if test is not None and _is_test(test):
                 self._tests[n] = (str(test.args[0]), str(test.args[1]))
 
     def initial(self, inputs: Sequence[Input] = ()) -> Config:
@@ -140,7 +140,7 @@ class Machine:
 
     def waiting(self, config: Config) -> bool:
         kind = self._table[config.vertex][0]
-        return kind in ("do_until", "if", "keep") and config.cursor >= len(config.inputs)
+        return kind in ("do_until", "do_until_filled", "if", "keep") and config.cursor >= len(config.inputs)
 
     def steps(self, config: Config) -> Step | None:
         """The one step the rules allow from `config`, or None if terminated, waiting or stuck."""
@@ -162,7 +162,7 @@ class Machine:
             return _new_config(Step, ("keep", _new_config(Config, (then, inputs, cursor + 1,
                                                                    (filled(action, as_dict(memory)), outputs),
                                                                    kept))))
-        if kind == "do_until":
+        if kind in ("do_until", "do_until_filled"):
             assert action is not None
             done = (filled(action, as_dict(memory)), outputs) if has_holes(action) else (action, outputs)
             if inputs[cursor]:
@@ -225,7 +225,7 @@ class Machine:
                 n = then
             elif kind == "end":
                 break
-            elif kind in ("keep", "if_is", "until_is", "do_filled"):  # memory: rare, so by the general rule
+            elif kind in ("keep", "if_is", "until_is", "do_filled", "do_until_filled"):  # memory: by the rule
                 step = self.steps(Config(n, inputs, cursor, outputs, memory))
                 if step is None:
                     break
@@ -244,14 +244,22 @@ class Machine:
         return Config(n, inputs, cursor, outputs, memory), count
 
 
+def _is_test(call: Call) -> bool:
+    """`Is(K, v)`: read from memory.  An `Is` of the wrong shape is the checker's to report; the machine
+    treats it as any condition, read from the inputs."""
+    return call.name == IS and len(call.args) == 2 and all(isinstance(a, str) for a in call.args)
+
+
 def _compile(c: Do | DoUntil | If | GoTo | End) -> tuple[str, Call | None, int, int]:
     if isinstance(c, Do):
         kind = "keep" if c.keep is not None else "do_filled" if has_holes(c.action) else "do"
         return (kind, c.action, c.then, -1)
     if isinstance(c, DoUntil):
-        return ("until_is" if c.until.name == IS else "do_until", c.action, c.then, -1)
+        if _is_test(c.until):
+            return ("until_is", c.action, c.then, -1)
+        return ("do_until_filled" if has_holes(c.action) else "do_until", c.action, c.then, -1)
     if isinstance(c, If):
-        return ("if_is" if c.condition.name == IS else "if", None, c.then, c.orelse)
+        return ("if_is" if _is_test(c.condition) else "if", None, c.then, c.orelse)
     if isinstance(c, GoTo):
         return ("goto", None, c.target, -1)
     return ("end", None, -1, -1)

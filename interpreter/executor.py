@@ -201,6 +201,7 @@ class Executor:
             raise ValueError(f"vertex {n} is not in the program")
         self._wall0 = time.monotonic()
         self._steps = 0
+        self.memory = {}  # each run starts with nothing kept, as the machine's initial configuration does
         self._actions: list[Call] = []
         self._vertex = n
         status: RunStatus
@@ -270,8 +271,7 @@ class Executor:
                     result = ("yes" if answer else "no") if isinstance(answer, bool) else str(answer)
                     break
                 self._tick()
-        self.memory.pop(key, None)  # a key kept again moves to the end: the order is the order of the news
-        self.memory[key] = result
+        self.memory[key] = result  # a key kept again keeps its place: the order is the order first kept (as M)
         self._emit(Kept(self.robot.now(), n, key, result, action))
 
     def _sense(self, n: int, condition: Call, answered: dict[Call, bool]) -> bool | None:
@@ -312,7 +312,8 @@ class Executor:
             if value is not None:
                 return self._sense(n, condition, answered) is True
 
-    def _evaluate(self, n: int, condition: Call) -> bool:
+    def _evaluate(self, n: int, written: Call) -> bool:
+        condition = filled(written, self.memory)  # "is {kit} the right one?" asked with what was kept
         answered: dict[Call, bool] = {}
         value = self._sense(n, condition, answered)
         if value is None:
@@ -331,9 +332,10 @@ class Executor:
             try:
                 while True:
                     if until is not None:
-                        value = self._sense(n, until, answered)
+                        now = filled(until, self.memory)
+                        value = self._sense(n, now, answered)
                         if value is None:
-                            value = self._wait_for(n, until, answered)
+                            value = self._wait_for(n, now, answered)
                         if value:
                             behaviour.stop(Status.INVALID)
                             self._emit(ActionFinished(self.robot.now(), n, action, Status.INVALID,

@@ -110,32 +110,40 @@ def _hole(inner: str, offset: int) -> Hole:
     return Hole(form, key, value.strip() if value is not None else None)
 
 
-def template(text: str) -> list[Piece] | None:
-    """The pieces of a string that is a template (it has at least one well-formed hole), else None.
+_ATTEMPT = re.compile(r"\{\s*[^{}\s=][^{}]*\}")
 
-    A brace that makes no hole ("a {"; "}") is only a character: a string means what it always meant
-    unless it holds a hole.
+
+def template(text: str) -> list[Piece] | None:
+    """The pieces of a string that is a template, else None; TemplateError when it is a malformed one.
+
+    A string is a template when it has a `{…}` in it.  A brace that opens nothing ("a {", "x}") is
+    only a character, so a string means what it always meant unless it holds something hole-shaped;
+    one that does must be well formed (`remembered` reports it where it is written).
     """
-    if "{" not in text:
+    if "{" not in text or _ATTEMPT.search(text) is None:
         return None
+    pieces = parse_template(text)
+    return pieces if any(isinstance(p, Hole) for p in pieces) else None
+
+
+def _template_or_none(text: str) -> list[Piece] | None:
     try:
-        pieces = parse_template(text)
+        return template(text)
     except TemplateError:
         return None
-    return pieces if any(isinstance(p, Hole) for p in pieces) else None
 
 
 def holes(call: Call) -> list[tuple[int, Hole]]:
     """The holes in a call's string arguments, with the argument's index."""
     out: list[tuple[int, Hole]] = []
     for i, arg in enumerate(call.args):
-        pieces = template(arg) if isinstance(arg, str) else None
+        pieces = _template_or_none(arg) if isinstance(arg, str) else None
         out += [(i, p) for p in pieces or () if isinstance(p, Hole)]
     return out
 
 
 def has_holes(call: Call) -> bool:
-    return any(isinstance(a, str) and template(a) is not None for a in call.args)
+    return any(isinstance(a, str) and _template_or_none(a) is not None for a in call.args)
 
 
 def in_group(key: str, group: str) -> bool:
@@ -158,7 +166,7 @@ def spoken_list(items: Sequence[str], conjunction: str = "and") -> str:
 def fill(text: str, memory: Mapping[str, str]) -> str:
     """A template with its holes filled from `memory` (kept in the order they were kept); any other
     string as it is."""
-    pieces = template(text)
+    pieces = _template_or_none(text)  # a malformed one the checker has reported: said as written
     if pieces is None:
         return text
     out: list[str] = []
@@ -240,7 +248,7 @@ def uses_memory(program: Program) -> bool:
             if call.name == IS:
                 return True
             for a in call.args:
-                if isinstance(a, str) and "{" in a and template(a) is not None:
+                if isinstance(a, str) and "{" in a and _ATTEMPT.search(a) is not None:
                     return True
     return False
 
@@ -323,12 +331,13 @@ def remembered(program: Program, signature: Signature | None = None,
         op = signature.action(c.action.name) if signature else None
         values = result_values(c.action, op)
         if values is None:
-            if op is not None or signature is None:
+            if op is not None:
                 out.append(Diagnostic("error", "memory.no_result",
                                       f"{c.action.name} has no result to keep as {c.keep!r}", where.call(index, 0),
                                       v.id))
-            continue
-        if c.keep in types and set(types[c.keep]) != set(values):
+                continue
+            values = ()  # no signature to say (or an action it does not know): kept, its values unknown
+        if c.keep in types and values and types[c.keep] and set(types[c.keep]) != set(values):
             earlier = program.vertices[first_writer[c.keep]].id
             out.append(Diagnostic("error", "memory.type",
                                   f"{c.keep!r} is kept here as one of {spoken_list(list(values), 'or')}, but vertex "
@@ -347,7 +356,12 @@ def remembered(program: Program, signature: Signature | None = None,
                 out += _is(call, index, which, v, available, types, known, where)
                 continue
             for arg, value in enumerate(call.args):
-                pieces = template(value) if isinstance(value, str) else None
+                try:
+                    pieces = template(value) if isinstance(value, str) else None
+                except TemplateError as err:
+                    out.append(Diagnostic("error", "memory.template", str(err), where.argument(index, which, arg),
+                                          v.id))
+                    continue
                 if pieces is None:
                     continue
                 for hole in (p for p in pieces if isinstance(p, Hole)):
@@ -364,8 +378,7 @@ def _unknown(key: str, known: list[str]) -> str:
 def _is(call: Call, index: int, which: int, v: Vertex, available: frozenset[str] | None,
         types: dict[str, tuple[str, ...]], known: list[str], where: _Where) -> list[Diagnostic]:
     if len(call.args) != 2 or not all(isinstance(a, str) for a in call.args):
-        return [Diagnostic("error", "typing.arity", "Is takes a key and a value: Is(\"key\", \"value\")",
-                           where.call(index, which), v.id)]
+        return []  # well_typed says what is wrong with its arguments
     key, value = str(call.args[0]), str(call.args[1])
     if key not in types:
         return [Diagnostic("error", "memory.unknown", _unknown(key, known), where.argument(index, which, 0), v.id)]
@@ -374,7 +387,7 @@ def _is(call: Call, index: int, which: int, v: Vertex, available: frozenset[str]
         out.append(Diagnostic("error", "memory.undefined",
                               f"{key!r} is tested here but not kept on every path to vertex {v.id}",
                               where.argument(index, which, 0), v.id))
-    if value not in types[key]:
+    if types[key] and value not in types[key]:
         out.append(Diagnostic("error", "memory.value",
                               f"{key!r} is one of {spoken_list(list(types[key]), 'or')}, never {value!r}",
                               where.argument(index, which, 1), v.id))
@@ -400,7 +413,7 @@ def _hole_problems(hole: Hole, index: int, which: int, arg: int, v: Vertex, avai
                            f"no step keeps anything in the group {hole.key!r}"
                            + (f"; did you mean {suggestion!r}?" if suggestion else ""), position, v.id)]
     values = {value for k in members for value in types[k]}
-    if hole.value is not None and hole.value not in values:
+    if hole.value is not None and values and all(types[k] for k in members) and hole.value not in values:
         return [Diagnostic("error", "memory.value",
                            f"the group {hole.key!r} holds {spoken_list(sorted(values), 'or')}, never {hole.value!r}",
                            position, v.id)]

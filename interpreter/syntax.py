@@ -28,12 +28,11 @@ from typing import Any, NamedTuple
 from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from lark.exceptions import UnexpectedToken, VisitError
 
-from .ast import KEY_PATTERN, Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from .ast import Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex, key_problem
 from .datafile import TooLarge, read_bounded
 from .diagnostics import Diagnostic, IGLError, Position
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
-_KEY = re.compile(KEY_PATTERN)
 KEYWORDS = frozenset({"P", "V", "nil", "do", "then", "until", "if", "else", "goto", "end"})
 
 # Per vertex, six offsets into the text (-1 where a vertex has no such part):
@@ -268,10 +267,9 @@ class _Build(Transformer[Token, object]):
     def do_keep(self, c: list[Any]) -> Do:
         action, key, then = c
         text = string(key.value, key.start_pos or 0)
-        if not _KEY.match(text) or len(text) > 200:
-            raise _Reject("syntax.key", f"{_short(text)!r} cannot be a memory key: write it without braces, "
-                                        "'=' or '*', not starting with a space, at most 200 characters",
-                          key.start_pos or 0)
+        problem = key_problem(text)
+        if problem:
+            raise _Reject("syntax.key", f"{_short(text)!r} cannot be a memory key: {problem}", key.start_pos or 0)
         return Do.model_construct(action=action, then=then, keep=text)
 
     def do_until(self, c: list[Any]) -> DoUntil:

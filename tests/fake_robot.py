@@ -14,6 +14,7 @@ from interpreter.behaviour import Behaviour, Status
 from interpreter.signature import Signature, turtlebot
 
 ConditionScript = Callable[[float], bool | None]
+ResultScript = Callable[[Call], str | None]
 
 
 class TimedBehaviour(Behaviour):
@@ -51,6 +52,7 @@ class FakeRobot:
     durations: dict[str, float] = field(default_factory=dict)  # action name -> seconds (default 1)
     conditions: dict[str, ConditionScript] = field(default_factory=dict)  # condition name -> f(time)
     fail: dict[str, float] = field(default_factory=dict)  # action name -> fail after seconds
+    results: dict[str, ResultScript] = field(default_factory=dict)  # action name -> f(action): what it finds out
     dt: float = 0.1
     signature: Signature = field(default_factory=turtlebot)
     time: float = 0.0
@@ -63,7 +65,11 @@ class FakeRobot:
         return self.time
 
     def behaviour(self, action: Call) -> Behaviour:
-        return TimedBehaviour(self, action, self.durations.get(action.name, 1.0), self.fail.get(action.name))
+        behaviour = TimedBehaviour(self, action, self.durations.get(action.name, 1.0), self.fail.get(action.name))
+        script = self.results.get(action.name)
+        if script is not None:  # what `do a -> K` keeps; without a script the executor asks its oracle
+            behaviour.result = script(action)
+        return behaviour
 
     def sense(self, condition: Call) -> bool | None:
         script = self.conditions.get(condition.name)

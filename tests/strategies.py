@@ -16,6 +16,7 @@ import re
 from collections.abc import Sequence
 
 from hypothesis import strategies as st
+from pydantic import ValidationError
 
 from interpreter.ast import Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex
 from interpreter.syntax import KEYWORDS
@@ -148,15 +149,18 @@ def tokens_of(text: str) -> list[str]:
 
 
 @st.composite
-def mutated(draw: st.DrawFn, text: str, max_edits: int = 4) -> str:
-    """`text` after a few character or token edits: delete, insert, replace, swap, duplicate."""
+def mutated(draw: st.DrawFn, text: str, max_edits: int = 4, alphabet: str = GRAMMAR_CHARS,
+            tokens: Sequence[str] = GRAMMAR_TOKENS) -> str:
+    """`text` after a few character or token edits: delete, insert, replace, swap, duplicate.
+
+    `alphabet` and `tokens` are what insertions and replacements draw from (the plain grammar's by default)."""
     edits = draw(st.integers(1, max_edits))
     for _ in range(edits):
         if draw(st.booleans()):
             chars = list(text)
             op = draw(st.sampled_from(["delete", "insert", "replace", "swap"]))
             i = draw(st.integers(0, len(chars)))
-            char = draw(st.one_of(st.sampled_from(GRAMMAR_CHARS), st.characters()))
+            char = draw(st.one_of(st.sampled_from(alphabet), st.characters()))
             if op == "insert" or not chars:
                 chars.insert(i, char)
             else:
@@ -173,7 +177,7 @@ def mutated(draw: st.DrawFn, text: str, max_edits: int = 4) -> str:
             toks = tokens_of(text)
             op = draw(st.sampled_from(["delete", "insert", "replace", "swap", "duplicate"]))
             i = draw(st.integers(0, len(toks)))
-            token = draw(st.sampled_from(GRAMMAR_TOKENS))
+            token = draw(st.sampled_from(tokens))
             if op == "insert" or not toks:
                 toks.insert(i, token)
             else:
@@ -189,3 +193,246 @@ def mutated(draw: st.DrawFn, text: str, max_edits: int = 4) -> str:
                     toks[i], toks[j] = toks[j], toks[i]
             text = "".join(toks)
     return text
+
+
+# ---------------------------------------------------------------------------
+# Memory (beyond the paper): `do a -> K then n`, list arguments, `Is(K, v)` and `{…}` templates.
+
+# Keys a teacher writes: grouped with slashes, with spaces, quotes, backslashes, escapes, non-ASCII.
+INTERESTING_KEYS = ("meeting/Priya", "kit/meeting room 2", "snack/Jun", "a/b/c", 'she said "hi"', "back\\slash",
+                    "trailing space ", "new\nline", "tab\there", "café/ключ", "x", "not/")
+# Characters that start no key (KEY_PATTERN) or that a template uses.
+_NOT_IN_KEYS = "{}=*"
+
+
+def is_key(text: str) -> bool:
+    """Whether the AST takes `text` as a memory key (`Do.keep`): the definition the parser must agree with."""
+    try:
+        Do(action=Call(name="A"), then=0, keep=text)
+    except ValidationError:
+        return False
+    return True
+
+
+def keys(exclude_first: str = "") -> st.SearchStrategy[str]:
+    """Memory keys the AST admits; `exclude_first` names characters no generated key starts with."""
+    first = st.characters(blacklist_characters=_NOT_IN_KEYS + exclude_first)
+    rest = st.text(st.characters(blacklist_characters=_NOT_IN_KEYS), max_size=12)
+    general = st.tuples(first, rest).map("".join)
+    slashed = st.lists(st.text(alphabet='ab /"\\\n\tü', min_size=1, max_size=5), min_size=1, max_size=3) \
+        .map("/".join)
+    return st.one_of(st.sampled_from(INTERESTING_KEYS), general, slashed) \
+        .filter(lambda k: is_key(k) and k[0] not in exclude_first)
+
+
+def choice_lists() -> st.SearchStrategy[tuple[str, ...]]:
+    """A list argument `["yes", "no"]`: any strings, any length (the typing checks the choices, not the syntax)."""
+    return st.lists(st.one_of(st.sampled_from(["yes", "no", "tea", "coffee", "", "a, b", "]", '"']), st.text()),
+                    max_size=4).map(tuple)
+
+
+def template_texts() -> st.SearchStrategy[str]:
+    """Strings with holes, escaped braces and lone braces."""
+    piece = st.one_of(st.text(alphabet="ab =/", max_size=4), st.sampled_from(
+        ["{meeting/Priya}", "{count meeting}", "{count meeting = yes}", "{which snack = fruit}", "{each kit}",
+         "{{", "}}", "{", "}", "{ k }", "{count}", "{which x}"]))
+    return st.lists(piece, max_size=5).map("".join)
+
+
+def memory_arguments() -> st.SearchStrategy[Argument]:
+    return st.one_of(arguments(), choice_lists(), template_texts())
+
+
+def memory_calls() -> st.SearchStrategy[Call]:
+    name = st.one_of(names(), st.sampled_from(["Is", "Ask", "LookFor", "Say"]))
+    return st.builds(Call, name=name, args=st.lists(memory_arguments(), max_size=4).map(tuple))
+
+
+def memory_contents(targets: st.SearchStrategy[int], key: st.SearchStrategy[str]) -> st.SearchStrategy[Content]:
+    """Contents of every kind, with keeps, list arguments and templates among their calls."""
+    c = memory_calls()
+    return st.one_of(
+        st.builds(Do, action=c, then=targets, keep=key),
+        st.builds(Do, action=c, then=targets),
+        st.builds(DoUntil, action=c, until=c, then=targets),
+        st.builds(If, condition=c, then=targets, orelse=targets),
+        st.builds(GoTo, target=targets),
+        st.just(End()),
+    )
+
+
+def memory_programs(max_vertices: int = 6, exclude_first: str = "") -> st.SearchStrategy[Program]:
+    """Any program (often invalid) whose vertices keep results under arbitrary keys and pass lists."""
+    vertex = st.builds(Vertex, id=vertex_ids(), content=memory_contents(vertex_ids(), keys(exclude_first)))
+    return st.lists(vertex, min_size=1, max_size=max_vertices).map(lambda vs: Program(vertices=tuple(vs)))
+
+
+# -- well-typed memory programs, for the dynamics -----------------------------------------------------------
+#
+# Every key has one action that keeps it, so two writers never disagree on its type (LookFor: yes or no;
+# an Ask: its choices and "not here").  The graph is drawn first, with reads written down as wishes;
+# then the keys kept on every path to each vertex (`memory.kept`, which depends only on the keeps and the
+# edges) decide which wishes come true: an `Is(K, v)` or a `{K}` whose K is not kept on every path before
+# it becomes a sensed condition or plain words.  So keeps may sit in branches and loops, and reads after
+# them, and still every program is well typed (tests/test_memory.py holds the generator to that).
+
+KEEPERS: dict[str, Call] = {
+    "kit": Call(name="LookFor", args=("first-aid kit",)),
+    "kit/meeting room 2": Call(name="LookFor", args=("first-aid kit",)),
+    "kit/kitchen": Call(name="LookFor", args=("first-aid kit",)),
+    "meeting/Priya": Call(name="Ask", args=("Priya", "Can you make it?", ("yes", "no"))),
+    "meeting/Leo": Call(name="Ask", args=("Leo", "{count meeting = yes} can come so far; can you?", ("yes", "no"))),
+    "snack/Jun": Call(name="Ask", args=("Jun", "Fruit or crisps?", ("fruit", "crisps"))),
+    "snack/Maya": Call(name="Ask", args=("Maya", "Crisps or fruit?", ("crisps", "fruit"))),  # the same set
+}
+KEY_TYPES: dict[str, tuple[str, ...]] = {
+    "kit": ("yes", "no"), "kit/meeting room 2": ("yes", "no"), "kit/kitchen": ("yes", "no"),
+    "meeting/Priya": ("yes", "no", "not here"), "meeting/Leo": ("yes", "no", "not here"),
+    "snack/Jun": ("fruit", "crisps", "not here"), "snack/Maya": ("crisps", "fruit", "not here"),
+}
+GROUPS = ("kit", "meeting", "snack")
+_KEEPER_KEYS = sorted(KEEPERS)
+
+# A wish: ("is", key, value) for a condition, ("say", pieces) for words, where a piece is
+# ("text", s) | ("value", key) | ("count", group, value | None) | ("which", group, value) | ("each", group).
+Wish = tuple[object, ...]
+_SENSED = (Call(name="Visible", args=("door",)), Call(name="Obstacle", args=(0.5,)))
+
+
+def _piece(pool: list[str]) -> st.SearchStrategy[tuple[object, ...]]:
+    value = st.sampled_from(["yes", "no", "fruit", "crisps", "not here"])
+    return st.one_of(
+        st.tuples(st.just("text"), st.sampled_from(["Hello ", " and ", ": ", "{", "}", "{}", " / "])),
+        st.tuples(st.just("value"), st.sampled_from(pool)),
+        st.tuples(st.just("value"), st.sampled_from(pool)),
+        st.tuples(st.just("count"), st.sampled_from(GROUPS), st.one_of(st.none(), value)),
+        st.tuples(st.just("which"), st.sampled_from(GROUPS), value),
+        st.tuples(st.just("each"), st.sampled_from(GROUPS)),
+    )
+
+
+def _condition_wish(pool: list[str]) -> st.SearchStrategy[Wish]:
+    is_ = st.sampled_from(pool).flatmap(lambda k: st.tuples(st.just("is"), st.just(k), st.sampled_from(KEY_TYPES[k])))
+    sensed = st.tuples(st.just("sensed"), st.sampled_from(_SENSED))
+    return st.one_of(is_, sensed)
+
+
+def _action_wish(pool: list[str]) -> st.SearchStrategy[Wish]:
+    say = st.tuples(st.just("say"), st.lists(_piece(pool), min_size=1, max_size=4))
+    return st.one_of(
+        say, say,
+        st.tuples(st.just("plain"), st.sampled_from([Call(name="Photo"), Call(name="Wait", args=(0.5,)),
+                                                     *KEEPERS.values()])),
+    )
+
+
+def _words(pieces: list[tuple[object, ...]], here: frozenset[str], kept_anywhere: frozenset[str]) -> str:
+    """The text of a Say: each hole that would read what is not there becomes plain words."""
+    out = []
+    for piece in pieces:
+        kind = piece[0]
+        if kind == "text":
+            out.append(str(piece[1]).replace("{", "{{").replace("}", "}}"))
+        elif kind == "value":
+            out.append(f"{{{piece[1]}}}" if piece[1] in here else f"(no {piece[1]})")
+        else:
+            group, value = str(piece[1]), (piece[2] if len(piece) > 2 else None)
+            members = [k for k in kept_anywhere if k.startswith(group + "/")]
+            values = {v for k in members for v in KEY_TYPES[k]}
+            if not members or (value is not None and value not in values):
+                out.append(f"({kind} {group})")
+            elif kind == "count":
+                out.append(f"{{count {group}}}" if value is None else f"{{count {group} = {value}}}")
+            elif kind == "which":
+                out.append(f"{{which {group} = {value}}}")
+            else:
+                out.append(f"{{each {group}}}")
+    return "".join(out)
+
+
+def _granted(wish: Wish, here: frozenset[str], kept_anywhere: frozenset[str]) -> Call:
+    kind = wish[0]
+    if kind == "is":
+        key, value = str(wish[1]), str(wish[2])
+        return Call(name="Is", args=(key, value)) if key in here else _SENSED[len(key) % 2]
+    if kind in ("sensed", "plain"):
+        call = wish[1]
+        assert isinstance(call, Call)
+        if call == KEEPERS["meeting/Leo"] and not any(k.startswith("meeting/") for k in kept_anywhere):
+            return Call(name="Photo")  # its question counts a group nobody keeps
+        return call
+    pieces = wish[1]
+    assert isinstance(pieces, list)
+    return Call(name="Say", args=(_words(pieces, here, kept_anywhere),))
+
+
+@st.composite
+def well_typed_memory_programs(draw: st.DrawFn, max_vertices: int = 10, repaired: bool = True) -> Program:
+    """A valid program over the TurtleBot signature that keeps and reads memory, and that `check` accepts.
+
+    A few keys per program, so that reads often find them; sometimes a chain of keeps before the rest
+    (everything kept before anything is read), and keeps anywhere in the rest (in branches, in loops).
+    With `repaired=False` every read wished for is written, kept before it or not: the same shapes, often
+    ill typed, for testing what `check` accepts rather than what the generator makes sure of.
+    """
+    from interpreter.memory import kept
+
+    pool = draw(st.lists(st.sampled_from(_KEEPER_KEYS), min_size=1, max_size=3, unique=True))
+    prefix = draw(st.lists(st.sampled_from(pool), max_size=3))
+    n = draw(st.integers(1, max_vertices))
+    ids = draw(st.lists(st.integers(0, 99), min_size=n + len(prefix), max_size=n + len(prefix), unique=True))
+    prefix_ids, ids = ids[:len(prefix)], ids[len(prefix):]
+    children: list[list[int]] = [[] for _ in range(n)]
+    for i in range(1, n):
+        open_slots = [j for j in range(i) if len(children[j]) < 2]
+        children[open_slots[draw(st.integers(0, len(open_slots) - 1))]].append(ids[i])
+    any_id = st.sampled_from(ids)
+    # Each vertex as (kind, targets, key or None, wishes).
+    shapes: list[tuple[str, list[int], str | None, list[Wish]]] = []
+    for i in range(n):
+        required = children[i]
+        kinds = ["if"] if len(required) == 2 else ["keep", "keep", "do", "until", "until", "if", "if", "goto"] \
+            if required else ["keep", "do", "until", "if", "if", "goto", "end", "end"]
+        kind = draw(st.sampled_from(kinds))
+        arity = {"if": 2, "end": 0}.get(kind, 1)
+        targets = list(required) + [draw(any_id) for _ in range(arity - len(required))]
+        if kind == "if" and draw(st.booleans()):
+            targets.reverse()
+        key = draw(st.sampled_from(pool)) if kind == "keep" else None
+        wishes: list[Wish] = []
+        if kind in ("do", "until"):
+            wishes.append(draw(_action_wish(pool)))
+        if kind in ("until", "if"):
+            wishes.append(draw(_condition_wish(pool)))
+        shapes.append((kind, targets, key, wishes))
+
+    def content(i: int, here: frozenset[str] | None, anywhere: frozenset[str]) -> Content:
+        kind, targets, key, wishes = shapes[i]
+        granted = [_granted(w, here or frozenset(), anywhere) for w in wishes]
+        if kind == "keep":
+            assert key is not None
+            return Do(action=KEEPERS[key], then=targets[0], keep=key)
+        if kind == "do":
+            return Do(action=granted[0], then=targets[0])
+        if kind == "until":
+            return DoUntil(action=granted[0], until=granted[1], then=targets[0])
+        if kind == "if":
+            return If(condition=granted[0], then=targets[0], orelse=targets[1])
+        if kind == "goto":
+            return GoTo(target=targets[0])
+        return End()
+
+    chain = [Vertex(id=vid, content=Do(action=KEEPERS[key], then=nxt, keep=key))
+             for vid, key, nxt in zip(prefix_ids, prefix, [*prefix_ids[1:], ids[0]], strict=False)]
+    anywhere = frozenset(prefix) | frozenset(key for _, _, key, _ in shapes if key is not None)
+
+    def program(before: dict[int, frozenset[str]] | None) -> list[Vertex]:
+        return chain + [Vertex(id=ids[i], content=content(i, None if before is None else before.get(ids[i]), anywhere))
+                        for i in range(n)]
+
+    before = kept(Program(vertices=tuple(program(None))))  # the same keeps and edges as the program to come
+    if not repaired:
+        before = dict.fromkeys(before, frozenset(KEEPERS))
+    vertices = program(before)
+    rest = draw(st.permutations(vertices[1:]))
+    return Program(vertices=(vertices[0], *rest))

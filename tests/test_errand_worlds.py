@@ -112,7 +112,8 @@ def test_every_room_of_a_kind_comes_nearest_first_and_locked_ones_are_left_out_w
 def _run(robot: SimRobot, behaviour: Navigate | Ask | LookFor) -> Status:
     behaviour.initialise()
     status = Status.RUNNING
-    while status is Status.RUNNING and robot.time < 600:
+    start = robot.time
+    while status is Status.RUNNING and robot.time - start < 300:
         status = behaviour.update()
         if status is Status.RUNNING:
             robot.tick()

@@ -1,0 +1,10 @@
+P(V(1, do Navigate("the design lab") then 2),
+V(2, do Ask("Jun", "Can you make the meeting at three o'clock?", ["yes", "no"]) -> "meeting/Jun" then 3)
+::V(3, do Ask("Maya", "Can you make the meeting at three o'clock?", ["yes", "no"]) -> "meeting/Maya" then 4)
+::V(4, do Ask("Leo", "Can you make the meeting at three o'clock?", ["yes", "no"]) -> "meeting/Leo" then 5)
+::V(5, do Navigate("home") then 6)
+::V(6, do Say("{which meeting = yes} can come, {count meeting = yes} of {count meeting}") then 7)
+::V(7, if Is("meeting/Leo", "not here") then 8 else 9)
+::V(8, do Say("Leo is away today") then 9)
+::V(9, end)
+::nil)

@@ -1,0 +1,13 @@
+P(V(1, do Navigate("office 5") then 2),
+V(2, do Ask("Wei", "Would you like tea or coffee?", ["tea", "coffee"]) -> "drink/Wei" then 3)
+::V(3, do Navigate("office 6") then 4)
+::V(4, do Ask("Sofia", "Would you like tea or coffee?", ["tea", "coffee"]) -> "drink/Sofia" then 5)
+::V(5, do Navigate("office 7") then 6)
+::V(6, do Ask("Daniel", "Would you like tea or coffee?", ["tea", "coffee"]) -> "drink/Daniel" then 7)
+::V(7, do Navigate("office 8") then 8)
+::V(8, do Ask("Grace", "Would you like tea or coffee?", ["tea", "coffee"]) -> "drink/Grace" then 9)
+::V(9, do Navigate("home") then 10)
+::V(10, do Say("{count drink = tea} tea and {count drink = coffee} coffee") then 11)
+::V(11, do Say("{each drink}") then 12)
+::V(12, end)
+::nil)

@@ -1,0 +1,12 @@
+P(V(1, do Navigate("Marco's office") then 2),
+V(2, do Ask("Marco", "Did you hear the fire drill?", ["yes", "no"]) -> "drill/Marco" then 3)
+::V(3, do Navigate("Lena's office") then 4)
+::V(4, do Ask("Lena", "Did you hear the fire drill?", ["yes", "no"]) -> "drill/Lena" then 5)
+::V(5, do Navigate("Sofia's office") then 6)
+::V(6, do Ask("Sofia", "Did you hear the fire drill?", ["yes", "no"]) -> "drill/Sofia" then 7)
+::V(7, do Navigate("Daniel's office") then 8)
+::V(8, do Ask("Daniel", "Did you hear the fire drill?", ["yes", "no"]) -> "drill/Daniel" then 9)
+::V(9, do Navigate("home") then 10)
+::V(10, do Say("Only {which drill = yes} heard it; {count drill = no} did not") then 11)
+::V(11, end)
+::nil)

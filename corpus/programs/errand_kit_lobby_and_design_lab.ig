@@ -1,0 +1,10 @@
+P(V(1, do Navigate("lobby") then 2),
+V(2, do LookFor("first-aid kit") -> "kit/lobby" then 3)
+::V(3, do Navigate("design lab") then 4)
+::V(4, do LookFor("first-aid kit") -> "kit/design lab" then 5)
+::V(5, do Navigate("robotics lab") then 6)
+::V(6, do LookFor("first-aid kit") -> "kit/robotics lab" then 7)
+::V(7, do Navigate("home") then 8)
+::V(8, do Say("{each kit}") then 9)
+::V(9, end)
+::nil)

@@ -1,0 +1,12 @@
+P(V(1, do Navigate("Marco's office") then 2),
+V(2, do Ask("Marco", "Are you coming to lunch?", ["yes", "no"]) -> "lunch/Marco" then 3)
+::V(3, do Navigate("Aisha's office") then 4)
+::V(4, do Ask("Aisha", "Are you coming to lunch?", ["yes", "no"]) -> "lunch/Aisha" then 5)
+::V(5, do Navigate("kitchen") then 6)
+::V(6, do LookFor("first-aid kit") -> "kit/kitchen" then 7)
+::V(7, do Ask("", "Is anyone having lunch in here?", ["yes", "no"]) -> "kitchen/anyone" then 8)
+::V(8, do Navigate("home") then 9)
+::V(9, do Say("{count lunch = yes} for lunch: {which lunch = yes}") then 10)
+::V(10, do Say("Kitchen first-aid kit: {kit/kitchen}; anyone in the kitchen: {kitchen/anyone}") then 11)
+::V(11, end)
+::nil)

@@ -1,0 +1,11 @@
+P(V(1, do Navigate("office 4") then 2),
+V(2, do Ask("Marco", "Which snack would you like?", ["fruit", "crisps", "chocolate"]) -> "snack/Marco" then 3)
+::V(3, do Navigate("home") then 4)
+::V(4, if Is("snack/Marco", "fruit") then 5 else 6)
+::V(5, do Say("Marco wants fruit") then 9)
+::V(6, if Is("snack/Marco", "crisps") then 7 else 8)
+::V(7, do Say("Marco wants crisps") then 9)
+::V(8, do Say("Marco wants chocolate") then 9)
+::V(9, do Say("Marco chose {snack/Marco}") then 10)
+::V(10, end)
+::nil)

@@ -1,0 +1,16 @@
+# The north row of offices, east to west: Hannah, Ben, Lena, Omar (away today).
+P(V(1, do Navigate("office 12") then 2),
+V(2, do Ask("Hannah", "Can you make the 3 o'clock meeting?", ["yes", "no"]) -> "meeting/Hannah" then 3)
+::V(3, do Navigate("office 11") then 4)
+::V(4, do Ask("Ben", "Can you make the 3 o'clock meeting?", ["yes", "no"]) -> "meeting/Ben" then 5)
+::V(5, do Navigate("office 10") then 6)
+::V(6, do Ask("Lena", "Can you make the 3 o'clock meeting?", ["yes", "no"]) -> "meeting/Lena" then 7)
+::V(7, do Navigate("office 9") then 8)
+::V(8, do Ask("Omar", "Can you make the 3 o'clock meeting?", ["yes", "no"]) -> "meeting/Omar" then 9)
+::V(9, do Navigate("home") then 10)
+::V(10, do Say("{which meeting = yes} can come") then 11)
+::V(11, do Say("{which meeting = no} cannot") then 12)
+::V(12, do Say("{which meeting = not here} is away today") then 13)
+::V(13, do Say("{count meeting = yes} of {count meeting} can make it") then 14)
+::V(14, end)
+::nil)

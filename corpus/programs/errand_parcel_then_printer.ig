@@ -1,0 +1,11 @@
+P(V(1, do Navigate("Wei's office") then 2),
+V(2, do Ask("Wei", "Is the parcel at reception yours?", ["yes", "no"]) -> "parcel/Wei" then 3)
+::V(3, do Navigate("print room") then 4)
+::V(4, do LookFor("printer") -> "printer" then 5)
+::V(5, do Navigate("home") then 6)
+::V(6, if Is("parcel/Wei", "yes") then 7 else 8)
+::V(7, do Say("The parcel is Wei's") then 9)
+::V(8, do Say("The parcel is not Wei's") then 9)
+::V(9, do Say("A printer in the print room: {printer}") then 10)
+::V(10, end)
+::nil)

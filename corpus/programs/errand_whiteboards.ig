@@ -1,0 +1,13 @@
+P(V(1, do Navigate("meeting room 4") then 2),
+V(2, do LookFor("whiteboard") -> "board/meeting room 4" then 3)
+::V(3, do Navigate("meeting room 3") then 4)
+::V(4, do LookFor("whiteboard") -> "board/meeting room 3" then 5)
+::V(5, do Navigate("meeting room 1") then 6)
+::V(6, do LookFor("whiteboard") -> "board/meeting room 1" then 7)
+::V(7, do Navigate("meeting room 2") then 8)
+::V(8, do LookFor("whiteboard") -> "board/meeting room 2" then 9)
+::V(9, do Navigate("home") then 10)
+::V(10, do Say("{count board = yes} of {count board} meeting rooms have a whiteboard") then 11)
+::V(11, do Say("Rooms without one: {which board = no}") then 12)
+::V(12, end)
+::nil)
