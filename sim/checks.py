@@ -8,7 +8,7 @@ did-you-mean from the world's names and aliases.
 from __future__ import annotations
 
 from interpreter.ast import If, Program, calls
-from interpreter.diagnostics import Diagnostic
+from interpreter.diagnostics import Diagnostic, Position
 from interpreter.signature import Signature, did_you_mean
 from interpreter.syntax import SourceMap
 
@@ -30,22 +30,13 @@ def landmark_diagnostics(program: Program, signature: Signature, world: World,
             if op is None or len(op.params) != len(call.args):
                 continue  # the language's checker reports these
             for arg, (value, param) in enumerate(zip(call.args, op.params, strict=True)):
+                position = source_map.argument(index, which, arg) if source_map and isinstance(value, str) else None
                 if param.person and isinstance(value, str) and value.strip() and world.person(value) is None:
-                    people = [p.name for p in world.people]
-                    message = f"there is no one called {value!r} in the {world.name} world"
-                    suggestion = did_you_mean(value, people)
-                    message += f"; did you mean {suggestion!r}?" if suggestion else ""
-                    position = source_map.argument(index, which, arg) if source_map else None
-                    out.append(Diagnostic("error", "world.unknown_person", message, position, vertex.id,
-                                          (f"people in {world.name}: {', '.join(people) or 'nobody'}",)))
+                    out.append(_unknown("person", f"no one called {value!r}", value, [p.name for p in world.people],
+                                        world, position, vertex.id))
                 if param.kind and isinstance(value, str) and not world.of_kind(value):
-                    kinds = world.categories()
-                    message = f"there is nothing of the kind {value!r} in the {world.name} world"
-                    suggestion = did_you_mean(value, kinds)
-                    message += f"; did you mean {suggestion!r}?" if suggestion else ""
-                    position = source_map.argument(index, which, arg) if source_map else None
-                    out.append(Diagnostic("error", "world.unknown_kind", message, position, vertex.id,
-                                          (f"kinds in {world.name}: {', '.join(kinds)}",)))
+                    out.append(_unknown("kind", f"nothing of the kind {value!r}", value, world.categories(), world,
+                                        position, vertex.id))
                 if not param.landmark or not isinstance(value, str):
                     continue
                 if world.find(value) is not None:
@@ -68,3 +59,15 @@ def landmark_diagnostics(program: Program, signature: Signature, world: World,
                 out.append(Diagnostic("error", "world.unknown_landmark", message, position, vertex.id,
                                       (f"landmarks in {world.name}: {', '.join(known)}",)))
     return out
+
+
+def _unknown(what: str, missing: str, value: str, known: list[str], world: World, position: Position | None,
+             vertex: int) -> Diagnostic:
+    """ "there is no one called 'Pryia' in the building world; did you mean 'Priya'?", with who (what) there is."""
+    message = f"there is {missing} in the {world.name} world"
+    suggestion = did_you_mean(value, known)
+    message += f"; did you mean {suggestion!r}?" if suggestion else ""
+    plural = {"person": "people", "kind": "kinds"}[what]
+    return Diagnostic("error", f"world.unknown_{what}", message, position, vertex,
+                      (f"{plural} in {world.name}: {', '.join(known) or 'none'}",))
+

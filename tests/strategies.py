@@ -13,12 +13,13 @@ after the start are then shuffled, since source order carries no meaning.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
 from interpreter.ast import Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex
+from interpreter.dynamics import Config, Machine, Step
 from interpreter.syntax import KEYWORDS
 
 Content = Do | DoUntil | If | GoTo | End
@@ -436,3 +437,14 @@ def well_typed_memory_programs(draw: st.DrawFn, max_vertices: int = 10, repaired
     vertices = program(before)
     rest = draw(st.permutations(vertices[1:]))
     return Program(vertices=(vertices[0], *rest))
+
+
+def trace(machine: Machine, config: Config, limit: int = 200) -> Iterator[tuple[Config, Step | None]]:
+    """Each configuration of a run with the step taken from it (None at the last one)."""
+    for _ in range(limit):
+        step = machine.steps(config)
+        yield config, step
+        if step is None:
+            return
+        config = step.config
+

@@ -13,28 +13,16 @@ up to MAX_STEPS steps over `valid_programs()` and `inputs()`.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from strategies import inputs, valid_programs
+from strategies import inputs, trace, valid_programs
 
 from interpreter.ast import Do, DoUntil, GoTo, If, Program
-from interpreter.dynamics import Config, Machine, Step
+from interpreter.dynamics import Machine
 
 MAX_STEPS = 200
 SETTINGS = settings(deadline=None, max_examples=200, suppress_health_check=[HealthCheck.too_slow],
                     phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.target, Phase.shrink])
-
-
-def trace(machine: Machine, config: Config, limit: int = MAX_STEPS) -> Iterator[tuple[Config, Step | None]]:
-    """Each configuration of a run with the step taken from it (None at the last one)."""
-    for _ in range(limit):
-        step = machine.steps(config)
-        yield config, step
-        if step is None:
-            return
-        config = step.config
 
 
 @SETTINGS

@@ -14,7 +14,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import pytest
@@ -29,6 +28,7 @@ from strategies import (
     is_key,
     memory_programs,
     mutated,
+    trace,
     valid_programs,
     well_typed_memory_programs,
 )
@@ -36,7 +36,7 @@ from strategies import (
 from interpreter.ast import Call, Do, DoUntil, End, GoTo, If, Program, Vertex
 from interpreter.behaviour import Behaviour
 from interpreter.diagnostics import Diagnostic, IGLError, Position
-from interpreter.dynamics import Config, Input, Machine, Step, as_dict, recall
+from interpreter.dynamics import Input, Machine, as_dict, recall
 from interpreter.executor import (
     ActionStarted,
     Budget,
@@ -495,15 +495,6 @@ def typed_inputs(draw: st.DrawFn, p: Program, max_inputs: int = 30, run_out: boo
 def memory_runs(draw: st.DrawFn, max_inputs: int = 30, run_out: bool = True) -> tuple[Program, list[Input]]:
     p = draw(well_typed_memory_programs())
     return p, typed_inputs(draw, p, max_inputs, run_out)
-
-
-def trace(m: Machine, config: Config, limit: int = MAX_STEPS) -> Iterator[tuple[Config, Step | None]]:
-    for _ in range(limit):
-        step = m.steps(config)
-        yield config, step
-        if step is None:
-            return
-        config = step.config
 
 
 @SETTINGS
