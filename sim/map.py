@@ -9,6 +9,7 @@ module stays cheap and drawing works without a display.
 from __future__ import annotations
 
 import math
+from collections import Counter
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
@@ -205,6 +206,7 @@ def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
 
     places = [lm for lm in world.landmarks if isinstance(lm, Place)]
     away: list[tuple[Vec2, str]] = []
+    crowd = Counter(lm.category for lm in world.landmarks if lm.category is not None)
     for room in places:
         w, h = room.max[0] - room.min[0], room.max[1] - room.min[1]
         ax.add_patch(Rectangle(room.min, w, h, facecolor=(*room.rgb, 0.12), edgecolor=(*room.rgb, 0.5),
@@ -277,7 +279,8 @@ def _figure(world: World, path_xy: list[Vec2] | None, *, bare: bool,
         # "landmark[3]" says little on a map: add what a person would call it.
         text = f"{lm.name}: {lm.aliases[0]}" if "[" in lm.name and lm.aliases else lm.name
         text += " (marker)" if marker else ""
-        text += " (in today)" if lm.category == "person" else ""
+        if bare and lm.category not in (None, "person") and crowd.get(lm.category, 0) > 6:
+            continue  # the recording's small map: fourteen "desk N" labels hide the rooms; the shapes stay
         pending.append((centre, text, reach, "#222222" if isinstance(lm, Body) else "#444444"))
     for centre, text, reach, colour in pending:
         labels.add(centre[0], centre[1], text, reach, size=7.0 * grow, color=colour)
