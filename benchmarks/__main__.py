@@ -10,6 +10,7 @@
     python -m benchmarks --only navigation    every ordered pair of landmarks driven in every world (rooms in the
                                               building), tours in random orders, random starts (~20 min)
     python -m benchmarks --only errands       the corpus's errands run end to end in the building world
+    python -m benchmarks --only reading       errands read by the builder against their gold (held out, tuned)
     python -m benchmarks --only corpora       every line of the real corpora in ../shared/corpora
     python -m benchmarks --only corpus        the regression corpus (igl corpus) with 1 and 2 jobs
     python -m benchmarks --only conversation  chat turn latency at 10/100/500 steps, the act classifier,
@@ -36,6 +37,7 @@ from . import (
     corpora,
     corpus_run,
     environment,
+    errand_reading,
     errands,
     machine,
     navigation,
@@ -46,8 +48,8 @@ from . import (
 from .parse_check import Runner
 from .programs import MIN_SIZE, SHAPES
 
-PARTS = ("parse", "lark", "earlier", "machine", "sim", "recording", "navigation", "errands", "corpora", "latency",
-         "corpus", "conversation")
+PARTS = ("parse", "lark", "earlier", "machine", "sim", "recording", "navigation", "errands", "reading", "corpora",
+         "latency", "corpus", "conversation")
 DEFAULT_SIZES = "1000,10000,100000,1000000"
 DEFAULT_LARK_SIZES = "1000,10000,100000"
 
@@ -174,6 +176,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, errands.table(done, wall), args.markdown)
         raw["errands"] = [{"case": e.result.name, "passed": e.result.passed, "seconds": e.result.seconds,
                            "differences": e.result.differences} for e in done]
+    if "reading" in args.only:
+        for title, folder in (("Errands read, held out (never tuned on)", errand_reading.HELD_OUT),
+                              ("Errands read, tuned", errand_reading.TUNED)):
+            if not folder.exists():
+                continue
+            outcomes = errand_reading.run(folder, log)
+            report.show(out, errand_reading.table(title, outcomes), args.markdown)
+            raw[f"reading/{folder.name}"] = [{"text": o.errand.text, "verdict": o.verdict, "why": o.why}
+                                              for o in outcomes]
     if "corpora" in args.only:
         covered = corpora.run_all(args.corpus_lines, log, args.samples)
         report.show(out, corpora.corpora_table(covered), args.markdown)

@@ -1,0 +1,195 @@
+"""Reading errands (issue 18): the builder's program for each errand against the errand's gold.
+
+Each errand (`corpus/errands/*.yaml` tuned, `benchmarks/heldout_errands/*.yaml` held out and never tuned
+on) has a gold `program`, or says a careful robot `asks` the teacher first, or `refuses` a part it cannot
+do (with a `program` for the rest when the rest stands on its own).  `igl translate` (the builder,
+`graphbuilder.translate.translate`) reads the errand in the building world, and the outcome is one of:
+
+* **right**: a complete program that does what the gold does (`same_errand`), or a question / an "I
+  can't" where the gold asks or refuses;
+* **asked**: not complete where the gold is a program: a question instead of a program (not right,
+  but honest);
+* **confidently wrong**: a complete program where the gold is different, or where the gold asks or
+  refuses: the worst outcome, wanted at 0.
+
+"Does what the gold does" compares the graphs after canonical renumbering, vertex by vertex: the same
+kinds and edges, the same calls with the same landmarks, people, kinds and choices (landmarks by their
+canonical names), memory keys equal up to a consistent renaming, and the words said or asked close
+enough (most content words shared, holes matched through the key renaming): two phrasings of one
+question are the same question.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from interpreter.ast import Call, Do, DoUntil, End, GoTo, If, Program
+from interpreter.printer import relabel, renumbering
+from interpreter.syntax import parse
+
+from .report import Table
+
+ROOT = Path(__file__).resolve().parent.parent
+TUNED = ROOT / "corpus" / "errands"
+HELD_OUT = ROOT / "benchmarks" / "heldout_errands"
+_STOP = frozenset(("a", "an", "the", "to", "of", "and", "or", "is", "are", "be", "you", "your", "for", "in", "on",
+                   "at", "it", "if", "me", "my", "i", "please", "can", "could", "would", "will", "do", "does",
+                   "did"))
+
+
+@dataclass
+class Errand:
+    text: str
+    gold: Program | None
+    asks: bool
+    refuses: bool
+    tags: list[str] = field(default_factory=list)
+    source: str = ""
+
+
+@dataclass
+class Outcome:
+    errand: Errand
+    verdict: str  # right, asked, wrong
+    why: str
+    ms: float
+
+
+def load(folder: Path) -> list[Errand]:
+    out: list[Errand] = []
+    for path in sorted(folder.glob("*.yaml")):
+        if path.name.startswith("dialogues"):
+            continue
+        for item in yaml.safe_load(path.read_text(encoding="utf-8")) or []:
+            if not isinstance(item, dict) or "text" not in item:
+                continue
+            gold = item.get("program")
+            refuses = item.get("refuses")
+            if isinstance(refuses, dict) and refuses.get("program"):
+                gold = refuses["program"]
+            out.append(Errand(str(item["text"]), parse(gold) if gold else None, "asks" in item,
+                              refuses is not None, list(item.get("tags", [])), path.name))
+    return out
+
+
+def _canonical(program: Program) -> Program:
+    return relabel(program, renumbering(program))
+
+
+def _words(text: str) -> set[str]:
+    return {w for w in re.findall(r"[a-z0-9']+", text.lower()) if w not in _STOP}
+
+
+def _texts_close(a: str, b: str, keys: dict[str, str]) -> bool:
+    for gold_key, key in keys.items():
+        a = a.replace("{" + gold_key + "}", "{" + key + "}")
+    holes_a, holes_b = set(re.findall(r"\{[^}]*\}", a)), set(re.findall(r"\{[^}]*\}", b))
+    if holes_a != holes_b:
+        return False
+    wa, wb = _words(re.sub(r"\{[^}]*\}", " ", a)), _words(re.sub(r"\{[^}]*\}", " ", b))
+    if not wa and not wb:
+        return True
+    return len(wa & wb) / max(1, len(wa | wb)) >= 0.5
+
+
+def _same_call(a: Call, b: Call, world: Any, keys: dict[str, str]) -> str | None:
+    if a.name != b.name or len(a.args) != len(b.args):
+        return f"{a.name}{a.args} against {b.name}{b.args}"
+    for x, y in zip(a.args, b.args, strict=True):
+        if isinstance(x, tuple) or isinstance(y, tuple):
+            if not (isinstance(x, tuple) and isinstance(y, tuple)) or set(x) != set(y):
+                return f"choices {x} against {y}"
+        elif isinstance(x, str) and isinstance(y, str):
+            found_x, found_y = world.find(x), world.find(y)
+            if found_x is not None or found_y is not None:
+                if found_x is None or found_y is None or found_x.name != found_y.name:
+                    return f"{x!r} against {y!r}"
+            elif a.name == "Is" and x in keys and keys[x] == y:
+                continue
+            elif world.person(x) is not None or world.person(y) is not None:
+                if world.person(x) is not world.person(y):
+                    return f"{x!r} against {y!r}"
+            elif not _texts_close(x, y, keys):
+                return f"words {x!r} against {y!r}"
+        elif x != y:
+            return f"{x!r} against {y!r}"
+    return None
+
+
+def same_errand(gold: Program, produced: Program, world: Any) -> str | None:
+    """None when `produced` does what `gold` does; else the first difference, for the report."""
+    g, p = _canonical(gold), _canonical(produced)
+    if len(g) != len(p):
+        return f"{len(p)} vertices, the gold has {len(g)}"
+    keys: dict[str, str] = {}
+    for vg, vp in zip(g.vertices, p.vertices, strict=True):
+        cg, cp = vg.content, vp.content
+        if type(cg) is not type(cp) or cg.targets() != cp.targets():
+            return f"vertex {vg.id}: {cg.kind} against {cp.kind}"
+        if isinstance(cg, Do) and isinstance(cp, Do) and (cg.keep is None) != (cp.keep is None):
+            return f"vertex {vg.id}: a result kept in one and not the other"
+        if isinstance(cg, Do) and isinstance(cp, Do) and cg.keep is not None and cp.keep is not None and \
+                keys.setdefault(cg.keep, cp.keep) != cp.keep:
+            return f"vertex {vg.id}: key {cp.keep!r} where {keys[cg.keep]!r} was"
+        calls_g = [cg.action] if isinstance(cg, Do) else [cg.action, cg.until] if isinstance(cg, DoUntil) else \
+            [cg.condition] if isinstance(cg, If) else []
+        calls_p = [cp.action] if isinstance(cp, Do) else [cp.action, cp.until] if isinstance(cp, DoUntil) else \
+            [cp.condition] if isinstance(cp, If) else []
+        for a, b in zip(calls_g, calls_p, strict=True):
+            problem = _same_call(a, b, world, keys)
+            if problem:
+                return f"vertex {vg.id}: {problem}"
+        assert isinstance(cg, Do | DoUntil | If | GoTo | End)
+    return None
+
+
+def judge(errand: Errand, world: Any) -> Outcome:
+    from graphbuilder.translate import translate
+
+    t0 = time.perf_counter()
+    result = translate(errand.text, world)
+    ms = (time.perf_counter() - t0) * 1000
+    said = " ".join(result.questions + list(result.assumptions))
+    if errand.refuses and "can't" in said.lower():
+        return Outcome(errand, "right", "said what it can't do", ms)
+    if errand.asks and result.program is None:
+        return Outcome(errand, "right", "asked", ms)
+    if result.program is None:
+        return Outcome(errand, "asked", said[:160] or result.status, ms)
+    if errand.gold is None or errand.asks or errand.refuses:
+        why = "a complete program where it should have " + ("asked" if errand.asks else "said what it can't do")
+        return Outcome(errand, "wrong", why, ms)
+    problem = same_errand(errand.gold, result.program, world)
+    return Outcome(errand, "wrong" if problem else "right", problem or "", ms)
+
+
+def run(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
+    from sim.world import load_world
+
+    world = load_world("building")
+    errands = load(folder)
+    log(f"errand reading: {len(errands)} errands in {folder.relative_to(ROOT)}")
+    return [judge(e, world) for e in errands]
+
+
+def table(title: str, outcomes: list[Outcome]) -> Table:
+    t = Table(title, ["errands", "right", "asked (honest, not right)", "confidently wrong", "right %", "p99 ms"],
+              right={0, 1, 2, 3, 4, 5})
+    n = len(outcomes)
+    right = sum(o.verdict == "right" for o in outcomes)
+    asked = sum(o.verdict == "asked" for o in outcomes)
+    wrong = sum(o.verdict == "wrong" for o in outcomes)
+    times = sorted(o.ms for o in outcomes)
+    p99 = times[min(len(times) - 1, int(0.99 * len(times)))] if times else 0.0
+    t.add(str(n), str(right), str(asked), str(wrong), f"{right / max(1, n):.0%}", f"{p99:.1f}")
+    worst = [o for o in outcomes if o.verdict == "wrong"][:5]
+    t.note = "Confidently wrong, first few: " + "; ".join(f"“{o.errand.text[:60]}” ({o.why[:80]})" for o in worst) \
+        if worst else "No complete program that does something other than asked."
+    return t

@@ -1,0 +1,38 @@
+"""The held-out errands' judge (benchmarks/errand_reading.py): what counts as the same errand."""
+
+from __future__ import annotations
+
+from benchmarks.errand_reading import same_errand
+from interpreter.syntax import parse
+from sim.world import load_world
+
+BUILDING = load_world("building")
+GOLD = '''P(V(1, do Navigate("Priya's office") then 2),
+V(2, do Ask("Priya", "Can you make the 3 o'clock?", ["yes", "no"]) -> "meeting/Priya" then 3)
+::V(3, do Navigate("home") then 4)
+::V(4, if Is("meeting/Priya", "yes") then 5 else 6)
+::V(5, do Say("Priya said {meeting/Priya}") then 7)
+::V(6, do Say("Priya can't make it") then 7)
+::V(7, end)
+::nil)'''
+
+
+def test_the_same_program_is_the_same_errand() -> None:
+    assert same_errand(parse(GOLD), parse(GOLD), BUILDING) is None
+
+
+def test_other_names_for_the_same_places_keys_and_words_are_the_same_errand() -> None:
+    other = (GOLD.replace('"Priya\'s office"', '"office 1"').replace('"home"', '"where you started"')
+             .replace("meeting/Priya", "answer").replace("Can you make the 3 o'clock?",
+                                                         "Are you able to make the 3 o'clock meeting?"))
+    assert same_errand(parse(GOLD), parse(other), BUILDING) is None
+
+
+def test_another_person_place_choice_or_shape_is_not() -> None:
+    for change in (GOLD.replace('"Priya", "Can', '"Aisha", "Can'),
+                   GOLD.replace('Navigate("home")', 'Navigate("kitchen")'),
+                   GOLD.replace('["yes", "no"]', '["yes", "no", "maybe"]'),
+                   GOLD.replace('Is("meeting/Priya", "yes")', 'Is("meeting/Priya", "no")'),
+                   GOLD.replace('do Say("Priya said {meeting/Priya}")', 'do Say("the weather is fine")'),
+                   GOLD.replace("V(4, if", "V(4, if").replace("then 5 else 6", "then 6 else 5")):
+        assert same_errand(parse(GOLD), parse(change), BUILDING) is not None, change
