@@ -318,6 +318,9 @@ def remembered(program: Program, signature: Signature | None = None,
 
     All problems at once, each where it is written.
     """
+    if source_map is not None and "->" not in source_map.text and "Is" not in source_map.text and \
+            "{" not in source_map.text:
+        return []  # nothing in the text could keep or read: a scan of the text at C speed, not of the graph
     if not uses_memory(program):
         return []
     where = _Where(source_map)

@@ -181,10 +181,9 @@ def _arguments(call: Call, op: Operation) -> list[Problem]:
                  None, ())]
     out: list[Problem] = []
     for i, (value, param) in enumerate(zip(call.args, op.params, strict=True)):
-        given = "a list" if isinstance(value, tuple) else "a string" if isinstance(value, str) else "a number"
         if param.type == "number":
-            if not isinstance(value, float | int):
-                out.append(("typing.type", f"{op.name}'s {param.name} is a number, not {given}", i, ()))
+            if isinstance(value, str | tuple):
+                out.append(("typing.type", f"{op.name}'s {param.name} is a number, not {_given(value)}", i, ()))
             elif not math.isfinite(value) or (param.min is not None and value < param.min) \
                     or (param.max is not None and value > param.max):
                 out.append(("typing.range",
@@ -192,13 +191,17 @@ def _arguments(call: Call, op: Operation) -> list[Problem]:
         elif param.type == "choices":
             if not isinstance(value, tuple):
                 out.append(("typing.type", f"{op.name}'s {param.name} is a list of strings "
-                                           f'(["yes", "no"]), not {given}', i, ()))
+                                           f'(["yes", "no"]), not {_given(value)}', i, ()))
             elif len(value) < 2 or len(set(value)) != len(value) or not all(v.strip() for v in value):
                 out.append(("typing.choices", f"{op.name}'s {param.name} needs two or more different, "
                                               "non-empty choices", i, ()))
         elif not isinstance(value, str):
-            out.append(("typing.type", f"{op.name}'s {param.name} is a string, not {given}", i, ()))
+            out.append(("typing.type", f"{op.name}'s {param.name} is a string, not {_given(value)}", i, ()))
     return out
+
+
+def _given(value: object) -> str:
+    return "a list" if isinstance(value, tuple) else "a string" if isinstance(value, str) else "a number"
 
 
 def _successors(program: Program) -> tuple[dict[int, int], list[tuple[int, ...]]]:
