@@ -148,7 +148,15 @@ def _interrupt(args: list[str], after: float, presses: int = 1, gap: float = 0.0
 
 def test_ctrl_c_during_start_up_prints_no_traceback(tmp_path: Path) -> None:
     for after in (0.05, 0.1, 0.15, 0.3, 0.6):  # while the imports run, then while the model loads
-        _, err = _interrupt(["translate", "turn left"], after=after, cwd=tmp_path)
+        for _ in range(20):
+            _, err = _interrupt(["translate", "turn left"], after=after, cwd=tmp_path)
+            # On a busy machine Python's own start-up (before any code of ours runs) can take longer than
+            # `after`; a Ctrl-C there is CPython's to report ("Fatal Python error: init_import_site"), so
+            # the same moment of *our* start-up is tried again a little later, not skipped.
+            if "Fatal Python error" not in err:
+                break
+            after += 0.05
+        assert "Fatal Python error" not in err, f"Python had not started igl after {after:.2f} s"
         assert "Traceback" not in err, after
 
 
