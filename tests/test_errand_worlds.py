@@ -130,7 +130,7 @@ def test_looking_round_each_room_finds_exactly_the_things_the_file_puts_there() 
         for room in [lm for lm in BUILDING.landmarks if isinstance(lm, Place) and lm.category != "home"
                      and not lm.unreachable]:
             assert _run(robot, Navigate(robot, room.name)) is Status.SUCCESS, room.name
-            for kind in ("first-aid kit", "printer", "whiteboard", "person"):
+            for kind in ("first-aid kit", "printer", "whiteboard", "plant", "person"):
                 has = [lm.name for lm in BUILDING.of_kind(kind)
                        if isinstance(lm, Body) and BUILDING.room_of(lm.pose.x, lm.pose.y) is room]
                 look = LookFor(robot, kind)

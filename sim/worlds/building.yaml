@@ -281,11 +281,11 @@ landmarks:
   - {kind: body, name: plant 1, category: plant, shape: cylinder, size: [0.5, 0.5, 1.2], colour: [0.15, 0.45, 0.15],
      aliases: [the plant in the lobby, the lobby plant], pose: {x: 16.9, y: 1.0}}
   - {kind: body, name: plant 2, category: plant, shape: cylinder, size: [0.5, 0.5, 1.2], colour: [0.15, 0.45, 0.15],
-     aliases: [the plant in meeting room 2, the meeting room 2 plant], pose: {x: 39.2, y: 5.2}}
+     aliases: [the plant in meeting room 2, the meeting room 2 plant], pose: {x: 39.2, y: 2.2}}
   - {kind: body, name: plant 3, category: plant, shape: cylinder, size: [0.5, 0.5, 1.2], colour: [0.15, 0.45, 0.15],
      aliases: [the plant in office 6, the office 6 plant], pose: {x: 31.2, y: 9.3}}
   - {kind: body, name: plant 4, category: plant, shape: cylinder, size: [0.5, 0.5, 1.2], colour: [0.15, 0.45, 0.15],
-     aliases: [the plant in the boardroom, the boardroom plant], pose: {x: 25.2, y: 24.2}}
+     aliases: [the plant in the boardroom, the boardroom plant], pose: {x: 18.0, y: 20.0}}
 
   # -- whiteboards, on stands: one in each meeting room
   - {kind: body, name: whiteboard 1, category: whiteboard, shape: box, size: [1.5, 0.1, 1.8], colour: white,
