@@ -303,12 +303,16 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
     def _drop_unable(self, vertices: set[int]) -> str:
         """A verb the robot cannot do is said so ("I can't open doors"), not kept as a placeholder step."""
         verbs = []
+        said = []
         for h in [h for h in self.task.holes if h.vertex in vertices and h.kind == "unknown_verb"]:
             if h.vertex in self.task.graph.vertices and isinstance(self.task.graph.vertices[h.vertex], Do | DoUntil):
                 verbs.append(h.parameter or "do that")
+                said.append(h.question)
                 self.task.forget(self.task.graph.delete(h.vertex, self.task.end))
         if not verbs:
             return ""
+        if len(said) == 1:  # the builder's own words, so the chat and `igl translate` say the same
+            return f" {said[0]}"
         return f" I can't {' or '.join(dict.fromkeys(verbs))}. {ABILITIES}"
 
     def _resolve_gotos(self, translation: Translation, ids: dict[int, int], before: Task) -> None:
