@@ -133,15 +133,6 @@ def _template_or_none(text: str) -> list[Piece] | None:
         return None
 
 
-def holes(call: Call) -> list[tuple[int, Hole]]:
-    """The holes in a call's string arguments, with the argument's index."""
-    out: list[tuple[int, Hole]] = []
-    for i, arg in enumerate(call.args):
-        pieces = _template_or_none(arg) if isinstance(arg, str) else None
-        out += [(i, p) for p in pieces or () if isinstance(p, Hole)]
-    return out
-
-
 def has_holes(call: Call) -> bool:
     return any(isinstance(a, str) and _template_or_none(a) is not None for a in call.args)
 

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .planner import goal_for, grid_for, why_unreachable
-from .world import Body, Marker, Person, Place, Vec2, World
+from .world import Person, Place, Vec2, World
 
 
 @dataclass(frozen=True)
@@ -94,16 +94,3 @@ def people_in(world: World, room: str) -> list[Person]:
     if not isinstance(place, Place):
         return []
     return [p for p in world.people if p.room == place.name]
-
-
-def where_to_find(world: World, person: Person) -> str:
-    """Where "go to Priya" should go: her room (she may be out; the room is always there)."""
-    return person.room
-
-
-def things_in(world: World, room: str, kind: str) -> list[Body | Marker]:
-    place = world.find(room)
-    if not isinstance(place, Place):
-        return []
-    return [lm for lm in world.of_kind(kind) if isinstance(lm, Body | Marker)
-            and world.room_of(lm.pose.x, lm.pose.y) is place]
