@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 
 from graphbuilder.acts import score_text
+from graphbuilder.lexicon import lexicon
 from graphbuilder.translate import Translation
 from interpreter.ast import Do
 
@@ -216,8 +217,10 @@ class Policy(Teaching):
             return Reading("restart", max(score, 0.8), scores)
         if FINISH.search(lower) and (not clean or _only_stop(translation)) and top not in ("run",):
             return Reading("finish", max(score, 0.8), scores)
+        carrying = _leads_with_unable(translation, bare) and bare.split()[0] in lexicon().carry
         if _leads_with_unable(translation, bare) and not (top in ("readback", "show", "help", "query_task", "save")
-                                                          and score >= 0.5) and not (top in META and score >= 0.95):
+                                                          and score >= 0.5 and not carrying) \
+                and not (top in META and score >= 0.95):
             return Reading("instruction", score, scores)  # "jump": said as an instruction; the reply says I can't
         if top not in ("instruction", "answer", "correct", "no", "yes", "not_instruction") and \
                 score >= (0.85 if clean else 0.5) and not (top == "repeat" and steps and not REPEAT.search(bare)):
