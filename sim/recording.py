@@ -115,6 +115,9 @@ FULL_GRAPH_NODES = 250
 """Up to this many graph nodes the recorder re-logs every node's label, colour and radius at each change of the
 run's state (one entity: the simplest recording, and the clearest view); a larger graph is logged once and the
 run's marks go to small overlay entities, so a step costs the same at 300 vertices and at 100,000."""
+FRAME_WAIT = 0.4
+"""How long past its due time, as a share of the camera period, the recorder waits for a frame the robot renders
+for its own sensing (at 10 Hz while it looks for something) before it renders one of its own (2.6 ms in software)."""
 MARK_BLOCK = 32
 """Nodes per overlay block of visited marks: a step re-logs at most two blocks and the active vertex."""
 _SEND_ROWS = 256  # rows held back before they are sent as columns (about 20 simulated seconds of a drive)
@@ -385,6 +388,7 @@ class Recorder:
         self._target_item: Body | Marker | Place | Doorway | None = None  # what `_target` names
         self._last_point: tuple[float, float] | None = None
         self._next_frame = 0.0
+        self._last_frame_at = -math.inf  # the time of the last camera frame logged
         self._next_pose = 0.0
         self.pose_hz = pose_hz
         self._said = self._heard = self._photos = 0
@@ -495,8 +499,9 @@ class Recorder:
             self._last_point = (x, y)
             self._log_pose(robot)
             self._next_frame = robot.time
+            self._last_frame_at = -math.inf
             self._next_pose = robot.time + 1.0 / self.pose_hz  # attach logged the pose at this time
-            self._log_camera(robot)
+            self._log_camera(robot, now=True)
             self._send_rows()  # the start at once: a viewer shows the robot where it stands
             self._said, self._heard, self._photos = len(robot.said), len(robot.heard), len(robot.photos)
         robot.tick_listeners.append(self.on_tick)
@@ -720,6 +725,8 @@ class Recorder:
                 self._closed = True
                 if self._robot is not None and self._robot.time > self._logged_motion_at():
                     self._log_motion(self._robot)  # where the run ended, whatever the pose rate
+                if self._robot is not None and self._robot.scene.client.isConnected():
+                    self._log_camera(self._robot, now=True)  # a frame due and waited for is not lost
                 self._send_rows()
                 if self._robot is not None and self.on_tick in self._robot.tick_listeners:
                     self._robot.tick_listeners.remove(self.on_tick)
@@ -891,17 +898,29 @@ class Recorder:
             rows = self._distance_rows[item.name] = _Rows(["plots", "distance", item.name], _scalars)
         rows.add(at, distance_to(self.world, item, x, y))
 
-    def _log_camera(self, robot: SimRobot) -> None:
+    def _log_camera(self, robot: SimRobot, *, now: bool = False) -> None:
+        """A camera frame at `camera_hz`, reusing the robot's own when it senses anyway.
+
+        A frame is due every period.  A frame the robot rendered for its own sensing since half a period
+        before it was due is taken as it is, logged at the time it was taken (the view never claims a
+        picture newer than it is).  Otherwise the recorder waits up to `FRAME_WAIT` of a period for the
+        robot to render one, then renders its own, not through robot.frame(), which would cache a frame
+        and change what the robot senses.  `now` (attaching) renders at once so the view is never blank.
+        """
         if self.camera_hz <= 0 or robot.time + 1e-9 < self._next_frame:
             return
-        # Reuse the frame the robot rendered for its own sensing in this very tick; otherwise render
-        # here, not through robot.frame(), which would cache a frame and change what the robot senses.
+        period = 1.0 / self.camera_hz
         frame = robot.last_frame
-        if frame is None or frame.time != robot.time:
+        fresh = frame is not None and frame.time > self._last_frame_at \
+            and frame.time >= self._next_frame - period / 2 - 1e-9
+        if frame is None or not fresh:
+            if not now and robot.time + 1e-9 < self._next_frame + FRAME_WAIT * period:
+                return  # the robot may render one in the next ticks
             frame = render(robot.scene, time=robot.time)
             robot.offer_frame(frame)  # if the robot senses this very tick, it takes this picture, not a new one
-        self._rows["image"].add(robot.time, frame.rgb)
-        self._rows["segmentation"].add(robot.time, frame.segmentation + 1)
+        self._last_frame_at = frame.time
+        self._rows["image"].add(frame.time, frame.rgb)
+        self._rows["segmentation"].add(frame.time, frame.segmentation + 1)
         self._held += 1
         self.counts["frames"] += 1
         self._next_frame = (math.floor(robot.time * self.camera_hz + 1e-6) + 1) / self.camera_hz

@@ -18,7 +18,7 @@ from rerun.chunk import RrdReader
 from interpreter.describe import vertex_label
 from interpreter.executor import Budget, Executor, RunResult
 from interpreter.syntax import parse
-from sim.recording import Recorder
+from sim.recording import FRAME_WAIT, Recorder
 from sim.robot import SimRobot
 from sim.turtlebot import turtlebot2
 from sim.world import WORLDS, World, load_world
@@ -248,8 +248,11 @@ def test_speed_and_distance_to_the_named_landmark_are_plotted(short: Run) -> Non
 def test_camera_frames_come_at_the_asked_rate_with_their_segmentation(short: Run, tmp_path: Path) -> None:
     images = short.data["/world/robot/camera/image"]
     times = images.times("Image:buffer")
-    assert times == pytest.approx([i * 0.25 for i in range(len(times))])
-    assert len(times) == math.floor(short.result.sim_time * 4) + 1
+    assert len(times) == math.floor(short.result.sim_time * 4) + 1  # one frame a period, the last one too
+    assert times[0] == 0.0  # the start at once: the view is never blank
+    for i, t in enumerate(times):  # the robot's own frame from half a period early, or the recorder's a little late
+        assert i * 0.25 - 0.125 - 1e-6 <= t <= i * 0.25 + FRAME_WAIT * 0.25 + 0.05 + 1e-6
+    assert times == sorted(set(times))
     fmt = images.column("Image:format")[0][0]
     cam = turtlebot2().camera
     assert (fmt["width"], fmt["height"]) == (cam.width, cam.height)
@@ -628,3 +631,29 @@ def test_the_teaching_view_draws_a_short_task_every_turn_and_a_long_one_every_fe
     assert "as it was at turn" not in texts[11]
     chat = data["/chat"].values("TextLog:text")
     assert len(chat) == 2 * view.turns and chat[-2:] == ["teacher: turn 11", "robot: ok"]  # every turn's words
+
+
+def test_the_recorder_logs_the_robots_own_frames_while_it_looks_and_renders_only_the_rest(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import sim.recording
+    import sim.robot
+    from sim.sensing import Frame
+
+    rendered: dict[str, list[float]] = {"robot": [], "recorder": []}
+    for module, who in ((sim.robot, "robot"), (sim.recording, "recorder")):
+        def counted(*args: object, _real: object = module.render, _who: str = who, **kw: object) -> Frame:
+            frame: Frame = _real(*args, **kw)  # type: ignore[operator]
+            rendered[_who].append(frame.time)
+            return frame
+        monkeypatch.setattr(module, "render", counted)
+    # turning on the spot while looking for a crate behind a wall: the robot senses only while the crate's
+    # bearing is in its field of view, so the recorder's view comes from both
+    run = record(tmp_path / "look.rrd", 'P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), '
+                 'V(2, end)::nil)', load_world("office"), seconds=20.0)
+    times = run.data["/world/robot/camera/image"].times("Image:buffer")
+    robot, recorder = set(rendered["robot"]), set(rendered["recorder"])
+    assert len(times) == math.floor(run.result.sim_time * 4) + 1
+    assert set(times) <= robot | recorder  # every frame shown was taken when it says
+    assert not robot & recorder  # never the same picture twice
+    reused = set(times) & robot
+    assert reused and len(recorder) == len(times) - len(reused) < len(times)
