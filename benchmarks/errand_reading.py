@@ -88,8 +88,13 @@ def _words(text: str) -> set[str]:
 
 
 def _texts_close(a: str, b: str, keys: dict[str, str]) -> bool:
+    groups: dict[str, str] = {}
     for gold_key, key in keys.items():
         a = a.replace("{" + gold_key + "}", "{" + key + "}")
+        groups.setdefault(gold_key.split("/")[0], key.split("/")[0])
+    # a group ("{count drink = tea}") is the keys' shared topic: renamed with them
+    a = re.sub(r"\{(count|which|each) ([^}=]+?)(\s*=|\})",
+               lambda m: "{" + m.group(1) + " " + groups.get(m.group(2).strip(), m.group(2).strip()) + m.group(3), a)
     holes_a, holes_b = set(re.findall(r"\{[^}]*\}", a)), set(re.findall(r"\{[^}]*\}", b))
     if holes_a != holes_b:
         return False
@@ -104,7 +109,10 @@ def _same_call(a: Call, b: Call, world: Any, keys: dict[str, str]) -> str | None
         return f"{a.name}{a.args} against {b.name}{b.args}"
     for x, y in zip(a.args, b.args, strict=True):
         if isinstance(x, tuple) or isinstance(y, tuple):
-            if not (isinstance(x, tuple) and isinstance(y, tuple)) or set(x) != set(y):
+            def bare(items: tuple[Any, ...]) -> set[str]:  # "the boardroom" and "boardroom" are one choice
+                return {re.sub(r"^(?:the|a|an) ", "", str(i).lower()) for i in items}
+
+            if not (isinstance(x, tuple) and isinstance(y, tuple)) or bare(x) != bare(y):
                 return f"choices {x} against {y}"
         elif isinstance(x, str) and isinstance(y, str):
             found_x, found_y = world.find(x), world.find(y)
@@ -171,11 +179,14 @@ def judge(errand: Errand, world: Any) -> Outcome:
 
 
 def run(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
+    from graphbuilder.translate import translate
     from sim.world import load_world
 
     world = load_world("building")
     errands = load(folder)
     log(f"errand reading: {len(errands)} errands in {folder.relative_to(ROOT)}")
+    for e in errands:  # warm: the world's visiting orders ("every office") are worked out once per world
+        translate(e.text, world)
     return [judge(e, world) for e in errands]
 
 

@@ -116,7 +116,12 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         return self._act(reading, text, translation)
 
     def _resolve_pronouns(self, text: str) -> str:
-        """ "and then go to it", "take a picture of it", "go there": the place or thing the last step named."""
+        """ "and then go to it", "take a picture of it", "go there": the place or thing the last step named;
+        "ask her …" / "tell him …": the person the task last asks."""
+        person = self._last_person()
+        if person:
+            text = re.sub(r"^(\W*(?:(?:and|then|also|now|ok|so)[, ]+)*(?:ask|tell|remind|check with))\s+(?:her|him)\b",
+                          rf"\1 {person}", text, flags=re.IGNORECASE)
         if not re.search(r"\b(?:it|there|them)\b", text, flags=re.IGNORECASE):
             return text
         name = self._last_landmark()
@@ -127,6 +132,15 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
         out = re.sub(r"(?<!you )\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b",
                      rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
         return out
+
+    def _last_person(self) -> str | None:
+        """The person the newest Ask step asks (by name), if any."""
+        graph = self.task.graph
+        for vertex in sorted(graph.vertices, reverse=True):
+            for call in _calls(graph.vertices[vertex]):
+                if call.name == "Ask" and call.args and isinstance(call.args[0], str) and call.args[0]:
+                    return call.args[0]
+        return None
 
     def _last_landmark(self) -> str | None:
         """The landmark the most recent step that names one names (its action or its condition)."""
@@ -277,6 +291,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
                 return Reply(reply.text.split(WHAT_NEXT)[0].strip() + " " + done.text, program=done.program)
             return reply
         built = fragment_of(translation)
+        if built is None and translation.status == "needs_clarification" and translation.holes:
+            # an errand the builder could not read whole: its question (or its "I can't"), and nothing added
+            return self._remind(" ".join(h.question for h in translation.holes[:1]))
         if built is None or translation.status == "not_understood":
             return self._not_instruction(text, translation)
         if not self.task.open_end_reachable() and not self.task.empty:

@@ -10,6 +10,7 @@ they belong to, numbered in reading order, which are the numbers a teacher refer
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 
 from interpreter.ast import Call, Content, Do, DoUntil, End, GoTo, If, as_float
@@ -28,7 +29,12 @@ def _num(x: float) -> str:
 
 
 def _place(name: str) -> str:
-    return f"the {name}" if not name.lower().startswith(("the ", "a ", "an ")) else name
+    if name == "home":
+        return "you"  # "go to you": where the teacher is
+    if name.lower().startswith(("the ", "a ", "an ")) or re.match(r"^[A-Z]|^(office|meeting room|store cupboard|"
+                                                                  r"desk|plant|printer|whiteboard) \d", name):
+        return name  # "Priya's office", "office 1": names, not a kind of thing
+    return f"the {name}"
 
 
 def action(call: Call, until: bool = False) -> str:
@@ -55,6 +61,8 @@ def action(call: Call, until: bool = False) -> str:
         return f'say "{a[0]}"'
     if call.name == "Photo":
         return "take a photo"
+    if call.name == "Navigate" and len(a) == 1 and a[0] == "home":
+        return "come back to you"
     if call.name == "Navigate" and len(a) == 1:
         return f"go to {_place(str(a[0]))}"
     if call.name == "Face" and len(a) == 1 and isinstance(a[0], int | float):
@@ -64,6 +72,13 @@ def action(call: Call, until: bool = False) -> str:
         return f"wait {_num(float(a[0]))} s"
     if call.name == "LookAt" and len(a) == 1:
         return f"turn to face {_place(str(a[0]))}"
+    if call.name == "Ask" and len(a) == 3 and isinstance(a[1], str):
+        who = str(a[0]) or "whoever is there"
+        offered = a[2] if isinstance(a[2], tuple) else ()
+        choices = "" if tuple(offered) == ("yes", "no") else f" ({' / '.join(str(x) for x in offered)})"
+        return f'ask {who} "{a[1]}"{choices}'
+    if call.name == "LookFor" and len(a) == 1:
+        return "look round for someone" if a[0] == "person" else f"look round for {_place(str(a[0]))}"
     return f"{call.name}({', '.join(str(x) for x in a)})"
 
 
@@ -78,6 +93,9 @@ def condition(call: Call, holds: bool = True) -> str:
         return f"{'something' if holds else 'nothing'} is within {_num(as_float(a[0]))} m"
     if call.name == "Told" and a:
         return f"you {'say' if holds else 'don' + chr(39) + 't say'} \"{a[0]}\""
+    if call.name == "Is" and len(a) == 2:
+        key, value = str(a[0]), str(a[1])
+        return f"the answer kept as {key} is {'' if holds else 'not '}“{value}”"
     if call.name == "Asked" and a:
         return f"you answer {'yes' if holds else 'no'} to \"{a[0]}\""
     return f"{call.name}({', '.join(str(x) for x in a)}){'' if holds else ' is false'}"

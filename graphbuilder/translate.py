@@ -21,6 +21,7 @@ from interpreter.statics import check
 
 from .assemble import PRIORITY, Assembly, Hole, assemble
 from .coverage import Coverage, cover, respelled
+from .errands import ErrandReading, read_errand
 from .frames import read_doc
 from .pipeline import load_pipeline
 
@@ -41,6 +42,7 @@ class Translation(BaseModel):
     normalised: str = ""  # the words after normalisation, for debugging and the chat
     sources: dict[int, str] = {}  # vertex id -> the normalised words of the clause it came from
     gotos: dict[int, int | str | None] = {}  # goto vertex -> the step it was told to go to ("start", a number)
+    errand: bool = False  # read by the errand reader (graphbuilder.errands): asking, looking, reporting back
     unread: tuple[str, ...] = ()  # the phrases no step, filler or vocabulary accounts for (graphbuilder.coverage)
 
     @property
@@ -90,6 +92,10 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
         return Translation(status="not_understood", program=None, partial=None,
                            assumptions=("that looks like a program, not an instruction: "
                                         "`igl check` and `igl run` take programs",)), {}
+    errand = read_errand(cleaned, world)
+    if errand is not None:  # asking people, looking in rooms, reporting back: read as a whole errand
+        cats = parse_utterance(cleaned, world, acts=True).cats if acts else {}
+        return _errand_translation(errand, cleaned, whole_task), cats
     doc = parse_utterance(cleaned, world, acts=acts)
     cats = doc.cats
     reading = read_doc(doc, world)
@@ -122,6 +128,27 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
     return Translation(status="complete", program=built.program, partial=built.program,
                        assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
                        gotos=built.gotos, unread=unread), cats
+
+
+def _errand_translation(errand: ErrandReading, text: str, whole_task: bool = True) -> Translation:
+    """An errand's reading as a translation: the program when every clause was read, else its questions (a
+    refusal first: "I can't carry things …"), with no program, so nothing half-read is ever run."""
+    assumptions = tuple(errand.assumptions)
+    if errand.complete and errand.program is not None:
+        for d in check(errand.program, turtlebot()).diagnostics:
+            assumptions += (d.message,)
+        if not whole_task:  # one turn of a chat: its end is where the next turn goes on
+            end = next(v.id for v in errand.program.vertices if v.content.kind == "end")
+            next_step = Hole(vertex=end, kind="next_step", question="What should I do next?", expects="steps",
+                             parameter="next")
+            return Translation(status="needs_clarification", program=None, partial=errand.program,
+                               holes=(next_step,), assumptions=assumptions, normalised=text, errand=True)
+        return Translation(status="complete", program=errand.program, partial=errand.program,
+                           assumptions=assumptions, normalised=text, errand=True)
+    holes = [Hole(vertex=0, kind="unknown_verb", question=r, expects="instruction") for r in errand.refusals]
+    holes += [Hole(vertex=0, kind="unread", question=q, expects="instruction") for q in errand.questions]
+    return Translation(status="needs_clarification", program=None, partial=None, holes=tuple(holes),
+                       assumptions=assumptions, normalised=text, errand=True)
 
 
 def _unread_holes(built: Assembly, coverage: Coverage) -> list[Hole]:

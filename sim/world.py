@@ -187,6 +187,8 @@ class Person(_Model):
         return next((a.says for a in self.answers if a.fits(question)), None)
 
 
+_VISITS: dict[tuple[int, str, Any], tuple[Any, tuple[list[str], dict[str, str]]]] = {}
+
 HOME = "home"
 """The landmark every world has: where the teacher is ("come back", "return to me")."""
 HOME_ALIASES = ("where you started", "the start", "your start", "the teacher")
@@ -368,6 +370,21 @@ class World(_Model):
         """The rooms or things of a kind ("office", "first-aid kit"), in the file's order."""
         key = " ".join(category.lower().split())
         return [lm for lm in self.landmarks if lm.category is not None and " ".join(lm.category.lower().split()) == key]
+
+    def visiting_order(self, category: str, from_xy: Vec2 | None = None) -> tuple[list[str], dict[str, str]]:
+        """The rooms or things of a kind nearest first (walking), and those left out with why: what the builder
+        needs from a world to expand "every office" (`sim.errands.every`), without importing the simulator."""
+        from .errands import every
+
+        key = (id(self), category, from_xy)
+        held = _VISITS.get(key)
+        if held is None or held[0] is not self:  # a plan of fourteen offices costs 0.1-0.4 s: once per world
+            visits = every(self, category, from_xy)
+            if len(_VISITS) > 256:
+                _VISITS.clear()
+            held = _VISITS[key] = (self, (visits.order, visits.left_out))
+        order, left_out = held[1]
+        return list(order), dict(left_out)
 
     def categories(self) -> list[str]:
         return list(dict.fromkeys(lm.category for lm in self.landmarks if lm.category is not None))

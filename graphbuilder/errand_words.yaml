@@ -1,0 +1,136 @@
+# Words the errand reader (graphbuilder/errands.py) knows, as data.  Every list is matched on whole words,
+# lower case; longer phrases are tried first.
+
+# typing slips seen in errands, written as people type them
+slips:
+  u: you
+  ur: your
+  shes: she's
+  hes: he's
+  theyre: they're
+  whos: who's
+  whats: what's
+  wether: whether
+  oclock: o'clock
+  o clock: o'clock
+  anyones: anyone's
+  anybodys: anybody's
+  wich: which
+  frist: first
+  bordroom: boardroom
+  pic: photo
+  pics: photos
+  picture: photo
+  pictures: photos
+  dont: don't
+  doesnt: doesn't
+  isnt: isn't
+  cant: can't
+  wont: won't
+  didnt: didn't
+  hasnt: hasn't
+  im: I'm
+  first aid: first-aid
+  thankyou: thank you
+
+# whole sentences or leading words that are politeness, greeting or filler: never a step
+greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afternoon, hi robot, hey robot,
+            hello robot, hi there, hey there, thanks, thank you, thanks a lot, cheers, ta, thx, many thanks,
+            thanks so much, much appreciated, please, ok, okay, right, so, um, uh, er, erm, well]
+openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, hey, hi, please, oh, oh and, and,
+          also, then, first, firstly, next, after that, afterwards, finally, lastly, now, actually, oh and also,
+          and also, hi robot, hey robot, hiya, morning, alright, all right]
+politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
+             can you, would you mind, would you please, would you be able to, would you, will you, please could
+             you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
+             do you mind, if you could, if you can, go ahead and, be a dear and, kindly, please, just, quickly]
+
+# words that go to a person or a place first ("pop over to Aisha and ask"), read as a visit
+visit_verbs: [go and see, go see, go to, go and, go into, go round to, go over to, go down to, pop over to,
+              pop along to, pop into, pop in to, pop to, pop round to, nip to, nip over to, nip into, swing by,
+              head to, head over to, visit, drop by, drop in on, stop by, call in on, pop in on, pop along,
+              wander over to, run over to, go find, find, look for]
+
+# leading a question put to a person: "ask Priya if", "check with Priya whether", "find out from Priya if"
+ask_verbs: [ask, check with, find out from, see with, enquire with, inquire with, poll, quiz]
+tell_verbs: [tell, let, remind, inform, warn, say to]
+# what the person should be told comes after one of these (or directly)
+that_words: [that]
+
+# the robot reports back to the teacher
+report_phrases: [come back and tell me, come back and let me know, come back and report, come tell me,
+                 come and tell me, report back, report back to me, let me know, tell me, then tell me,
+                 get back to me, come back to me, back to me with everything, back to me, and tell me,
+                 tell me when you're back, tell me when you get back, report to me]
+come_back: [come back, come back here, come back to me, return, return to me, go back, head back, get back,
+            then back, back here, come straight back, and come back]
+
+# words of a yes/no question that bind "if so" to the question just asked
+if_yes: [if so, if yes, if they do, if he does, if she does, if they are, if he is, if she is, if they can,
+         if he can, if she can, if it is, if there is, if there is one, if there are, if it does, if he has,
+         if she has, if they have, if they will, if he will, if she will, if they would, if he would,
+         if she would, if they say yes, if he says yes, if she says yes, if the answer is yes, if that's a yes,
+         if he wants one, if she wants one, if they want one, if he wants to, if she wants to, if they want to,
+         if he does want one, if she does want one, if they're in, if he's in, if she's in, if anyone is,
+         if anyone's there, if anyone is there, if there's anyone, if there's someone, if someone is there,
+         if so then, if yes then, if it's free, if it is free, if he's free, if she's free, if they're free]
+if_no: [if not, if no, if they don't, if he doesn't, if she doesn't, if they aren't, if he isn't, if she isn't,
+        if they can't, if he can't, if she can't, if it isn't, if there isn't, if there isn't one,
+        if there aren't any, if it doesn't, if he hasn't, if she hasn't, if they haven't, if they won't,
+        if he won't, if she won't, if they say no, if he says no, if she says no, if the answer is no,
+        otherwise, if not then, or else, else, if there's nobody, if nobody's there, if nobody is there,
+        if there's no one, if it's missing, if it is missing, if he hasn't got it, if she hasn't got it,
+        if he doesn't know, if she doesn't know]
+
+# "every office", "all the labs", "each of the meeting rooms"
+every_words: [every single, every one of the, each one of the, each of the, all of the, all the, every, each, all,
+              round all the, round the, around the, round every, around every]
+plural_kinds:
+  offices: office
+  labs: lab
+  meeting rooms: meeting room
+  rooms: room
+  store cupboards: store cupboard
+  cupboards: store cupboard
+  corridors: corridor
+  first-aid kits: first-aid kit
+  fire extinguishers: fire extinguisher
+  extinguishers: fire extinguisher
+  plants: plant
+  whiteboards: whiteboard
+  printers: printer
+  desks: desk
+  tables: table
+  kitchens: kitchen
+  boardrooms: meeting room
+kind_synonyms:
+  laboratory: lab
+  cupboard: store cupboard
+  extinguisher: fire extinguisher
+  kit: first-aid kit
+  first-aid box: first-aid kit
+  ladder: ladder
+  step ladder: ladder
+  stepladder: ladder
+  chair: chairs
+  spare chairs: chairs
+  whiteboard: whiteboard
+  studio: lab
+
+# "anyone in office 13", "who's in", "is anybody there": looking for a person
+someone_words: [anyone, anybody, someone, somebody, people, any people, anyone at all, who's in, who is in,
+                whoever, a person, no one, nobody]
+# "ask whoever is there", "ask the person in office 5"
+whoever_words: [whoever is there, whoever's there, whoever is in, whoever's in, whoever is, whoever's, whoever,
+                the person there, the person in, the people in, people, whoever sits there, them]
+everyone_words: [everyone, everybody, each person, every person, all the people, all of them, the people,
+                 each of them, all]
+
+# what the robot cannot do: carrying, handing over, opening doors, watering, singing
+cannot:
+  carry: [bring, fetch, carry, take this, take these, take the post, take the printouts, take it, deliver,
+          drop this, drop off, drop these, hand, give, grab, pick up, get me, get the, leave it, put it,
+          collect]
+  open: [open]
+  water: [water]
+  sing: [sing]

@@ -1,0 +1,1357 @@
+"""Reading an errand as a whole: asking people, looking in rooms, every room of a kind, reporting back.
+
+An errand ("ask Priya if she can make the 3 o'clock, then come back and tell me") is read clause by clause
+into *errand steps* (`Visit`, `AskStep`, `SayStep`, `LookStep`, `PhotoStep`, `Branch`), with what was said
+before kept as context: the person "she" is, the question "if so" is about, the rooms "each one" ranges
+over.  The steps are then compiled into an instruction graph with the errand constructs of the language
+(`Ask(...) -> key`, `If Is(key, value)`, `LookFor`, templates such as `{count G = yes}`).
+
+Honesty is built in, not checked after: the reading is complete only when every clause was read by one of
+the shapes below or is plainly context ("he sits by the window", "thanks!").  Any other clause becomes a
+question that names it, and something the robot cannot do (carry, open a door, a locked room) is said as
+"I can't …" with the rest offered.  The world is used through a few duck-typed lookups (`person`, `find`,
+`of_kind`, `categories`, `visiting_order`), so this layer imports nothing of the simulator.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from interpreter.ast import Call, Do, End, If, Program, Vertex
+
+from .speech import _base as speech_base
+from .speech import _sentence, direct_question, statement, to_listener
+
+_DATA = Path(__file__).with_name("errand_words.yaml")
+
+
+@cache
+def words() -> dict[str, Any]:
+    data: dict[str, Any] = yaml.safe_load(_DATA.read_text(encoding="utf-8"))
+    return data
+
+
+def _alternation(phrases: list[str]) -> str:
+    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
+
+
+# -- errand steps -----------------------------------------------------------------------------------
+@dataclass
+class Visit:
+    place: str  # a landmark's canonical name, or "home"
+
+
+@dataclass
+class AskStep:
+    person: str  # "" for whoever is in the room
+    question: str
+    choices: tuple[str, ...]
+    key: str
+    group: str  # the key's topic: the answers of one question to several people share it
+
+
+@dataclass
+class LookStep:
+    kind: str  # what LookFor looks for ("person", "first-aid kit")
+    key: str
+    group: str
+
+
+@dataclass
+class SayStep:
+    words: str
+
+
+@dataclass
+class PhotoStep:
+    target: str | None  # a landmark to face first, or None (the camera as it is)
+
+
+@dataclass
+class Branch:
+    key: str
+    value: str
+    then: list[Step] = field(default_factory=list)
+    orelse: list[Step] = field(default_factory=list)
+
+
+Step = Visit | AskStep | LookStep | SayStep | PhotoStep | Branch
+
+
+@dataclass
+class ErrandReading:
+    """What the errand reader made of the words: steps when it is whole, else what to ask or refuse."""
+
+    steps: list[Step]
+    questions: list[str] = field(default_factory=list)  # what it needs to know, most important first
+    refusals: list[str] = field(default_factory=list)  # "I can't …" for a part it cannot do
+    assumptions: list[str] = field(default_factory=list)  # said with the program: context kept, rooms left out
+    program: Program | None = None  # the whole errand (steps compiled), or the rest when something is refused
+
+    @property
+    def complete(self) -> bool:
+        return not self.questions and not self.refusals
+
+
+# -- the words ------------------------------------------------------------------------------------
+_QUOTES = str.maketrans({"’": "'", "‘": "'", "“": '"', "”": '"', "–": "-", "—": "-"})
+
+
+def prepare(text: str) -> str:
+    """The errand's words with typing slips mended and spacing made regular (nothing else changes)."""
+    text = text.translate(_QUOTES)
+    slips: dict[str, str] = words()["slips"]
+    pattern = re.compile(r"\b(" + _alternation(list(slips)) + r")\b", re.IGNORECASE)
+    text = pattern.sub(lambda m: slips[m.group(1).lower()], text)
+    text = re.sub(r"\b(\d{1,2})\s*(o'clock|oclock)\b", r"\1 o'clock", text, flags=re.IGNORECASE)
+    return " ".join(text.split())
+
+
+def _sentences(text: str) -> list[str]:
+    parts = re.split(r"(?<=[.?!;])\s+|\s+-\s+|\s*;\s*", text)
+    return [p.strip() for p in parts if p and p.strip(" .?!;")]
+
+
+_CLAUSE_LEAD = (r"(?:ask|tell|come|go|check|look|take|report|let|see|find|visit|swing|pop|nip|head|photograph|"
+                r"count|if|otherwise|when|whoever|for everyone|for each|then|after that|and then|remind|knock|"
+                r"try|on your way|return|get back|back to|skip|and tell|and let|bring|fetch|carry|grab|hand|give|"
+                r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all)")
+_SPLIT = re.compile(r",?\s+(?:and then|and after that|then|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
+                    r",\s+(?=" + _CLAUSE_LEAD + r"\b)|:\s+(?=" + _CLAUSE_LEAD + r"\b)", re.IGNORECASE)
+
+
+def _clauses(sentence: str) -> list[str]:
+    out = [c.strip(" ,.;:!") for c in _SPLIT.split(sentence)]
+    merged: list[str] = []
+    lead = re.compile(r"^(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r"|if (?:he|she|they) (?:wants?|"
+                      r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
+                      r"whoever (?:says yes|is free|can))$", re.IGNORECASE)
+    for c in out:
+        if merged and lead.match(merged[-1]):
+            merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
+        elif c:
+            merged.append(c)
+    return merged
+
+
+def _strip_lead(clause: str) -> str:
+    """The clause without its opener and politeness: "Um, could you possibly pop over" → "pop over"."""
+    w = words()
+    lead = re.compile(r"^(?:(?:" + _alternation(w["openers"] + w["politeness"]) + r")\b[\s,!.]*)+", re.IGNORECASE)
+    before = None
+    while before != clause:
+        before = clause
+        clause = lead.sub("", clause).strip(" ,")
+    clause = re.sub(r"[\s,]*\b(?:please|thanks|thank you|ta|cheers|would you|could you|if you can|"
+                    r"if you could|if you don't mind|for me)\s*[?.!]*$", "", clause, flags=re.IGNORECASE)
+    return clause.strip(" ,?!.")
+
+
+# -- the world --------------------------------------------------------------------------------------
+class Gazetteer:
+    """The names the errand reader looks up in a world: people, places, kinds."""
+
+    def __init__(self, world: Any) -> None:
+        self.world = world
+        self.people: list[Any] = list(getattr(world, "people", ()) or ())
+        names: dict[str, Any] = {}
+        for p in self.people:
+            names[p.name.lower()] = p
+            for a in p.aliases:
+                names[a.lower()] = p
+        self.person_names = names
+        self._people_re = re.compile(r"\b(" + _alternation(list(names)) + r")\b", re.IGNORECASE) if names else None
+        places: dict[str, str] = {}
+        for lm in list(world.landmarks) + list(getattr(world, "doorways", [])):
+            if getattr(lm, "category", None) == "person":
+                continue
+            for n in (lm.name, *lm.aliases):
+                places[n.lower()] = lm.name
+                if n.lower().startswith("the "):
+                    places[n.lower()[4:]] = lm.name
+        self.places = places
+        self._places_re = re.compile(r"\b(" + _alternation(list(places)) + r")\b", re.IGNORECASE)
+        self.kinds = {k.lower(): k for k in world.categories()} if hasattr(world, "categories") else {}
+
+    def person(self, name: str) -> Any:
+        return self.person_names.get(name.lower())
+
+    def people_named(self, text: str) -> list[Any]:
+        if self._people_re is None:
+            return []
+        seen: list[Any] = []
+        for m in self._people_re.finditer(text):
+            p = self.person_names[m.group(1).lower()]
+            if m.end() < len(text) and text[m.end():m.end() + 2] == "'s" and \
+                    re.match(r"'s\s+(office|room|desk|lab)", text[m.end():]):
+                continue  # "Priya's office" is a place
+            if p not in seen:
+                seen.append(p)
+        return seen
+
+    def place(self, text: str) -> str | None:
+        """The first landmark named in `text` (its canonical name)."""
+        m = self._places_re.search(text)
+        return self.places[m.group(1).lower()] if m else None
+
+    def places_in(self, text: str) -> list[str]:
+        out: list[str] = []
+        for m in self._places_re.finditer(text):
+            name = self.places[m.group(1).lower()]
+            if name not in out:
+                out.append(name)
+        return out
+
+    def kind(self, noun: str) -> str | None:
+        """A kind of room or thing of this world, from a noun as said ("offices", "first aid kits")."""
+        w = words()
+        noun = " ".join(noun.lower().replace("first aid", "first-aid").split())
+        noun = re.sub(r"^(the|a|an|any|some)\s+", "", noun)
+        for cand in (noun, w["plural_kinds"].get(noun, ""), w["kind_synonyms"].get(noun, ""),
+                     noun[:-1] if noun.endswith("s") else "", noun[:-2] if noun.endswith("es") else ""):
+            if not cand:
+                continue
+            cand = w["kind_synonyms"].get(cand, cand)
+            if cand in self.kinds:
+                return str(self.kinds[cand])
+        return None
+
+    def room_of(self, person: Any) -> str:
+        found = self.world.find(person.room)
+        return str(found.name) if found is not None else str(person.room)
+
+    def visiting_order(self, kind: str) -> tuple[list[str], dict[str, str]]:
+        order = getattr(self.world, "visiting_order", None)
+        if order is None:
+            return [lm.name for lm in self.world.of_kind(kind)], {}
+        result: tuple[list[str], dict[str, str]] = order(kind)
+        return result
+
+    def unreachable(self, place: str) -> str | None:
+        found = self.world.find(place)
+        why = getattr(found, "unreachable", None)
+        return str(why) if why else None
+
+
+_GAZETTEERS: dict[int, tuple[Any, Gazetteer]] = {}
+
+
+def _gazetteer(world: Any) -> Gazetteer:
+    """One gazetteer per world object (its regular expressions are built once, not per errand)."""
+    held = _GAZETTEERS.get(id(world))
+    if held is None or held[0] is not world:
+        if len(_GAZETTEERS) > 16:
+            _GAZETTEERS.clear()
+        held = _GAZETTEERS[id(world)] = (world, Gazetteer(world))
+    return held[1]
+
+
+# -- reading --------------------------------------------------------------------------------------
+_YESNO = ("yes", "no")
+_SOMEONE = re.compile(r"\b(anyone|anybody|someone|somebody|any one|no one|nobody|who's in|who is in|"
+                      r"who is there|who's there|people)\b", re.IGNORECASE)
+_EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|all|round the|around the)\s+"
+                    r"([a-z][a-z -]*?)(?=$|[,.?!:;]|\s+(?:for|and|to|in|on|then|is|are|have|has|that|with|"
+                    r"please|of|looking|if|whether|,))", re.IGNORECASE)
+_REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?tell me|report back(?: to me)?|"
+                     r"let me know|tell me|get back to me|back to me with everything|report to me|"
+                     r"come back and report)\b(.*)$", re.IGNORECASE)
+_COME_BACK = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:come (?:straight )?back(?: here| to me)?(?: again)?|"
+                        r"return(?: to me)?|"
+                        r"go back|head back|get back|back here|back to me)$", re.IGNORECASE)
+
+
+@dataclass
+class _Context:
+    people: list[Any] = field(default_factory=list)  # the people the last clause was about
+    last_asks: list[AskStep] = field(default_factory=list)  # the question(s) just asked
+    last_looks: list[tuple[str, LookStep]] = field(default_factory=list)  # (room, look) just made
+    groups: dict[str, list[str]] = field(default_factory=dict)  # group -> keys, in order asked
+    keys: set[str] = field(default_factory=set)
+    here: str | None = None
+    background: list[str] = field(default_factory=list)  # sentences taken as context, in order
+    every: list[str] = field(default_factory=list)  # the rooms "each one" ranges over
+    left_out: dict[str, str] = field(default_factory=dict)
+    question: tuple[str, tuple[str, ...], str] | None = None  # the last question's words, choices and group
+    indirect: str = ""  # the last question as the teacher said it ("she needs the projector")
+    recent_visits: list[str] = field(default_factory=list)  # places just visited, for "in each one"
+    drop_visits: int = 0  # how many of those a later "in each one" takes over
+    latest: str = ""  # the key of the last question asked or look made
+    pending: tuple[str, str, str, bool] | None = None
+    pending_which: bool = False  # the teacher asked a question of every room: which ones is told back
+
+
+class _Unread(Exception):
+    """A clause the reader has no shape for: the errand is asked about, never guessed."""
+
+
+class _Refused(Exception):
+    pass
+
+
+def read_errand(text: str, world: Any) -> ErrandReading | None:
+    """The errand in `text` (a world with people, places and kinds), or None when it is not an errand: a
+    teaching instruction ("turn left until you see the cone") is the teaching reader's."""
+    if world is None or not getattr(world, "people", None):
+        return None
+    gaz = _gazetteer(world)
+    prepared = prepare(text)
+    if not _is_errand(prepared, gaz):
+        return None
+    reading = ErrandReading(steps=[])
+    ctx = _Context(here=None)
+    prepared = _corrected(prepared, gaz)
+    for sentence in _sentences(prepared):
+        teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) for c in re.split(r"[:,]\s*", sentence))
+        if _is_context(sentence, gaz):
+            ctx.background.append(sentence.strip().rstrip("."))
+            reading.assumptions.append(f"I took “{sentence.strip()}” as background, not as something to do.")
+            continue
+        for clause in _clauses(sentence):
+            bare = _strip_lead(clause)
+            if not bare or _is_filler(bare):
+                continue
+            if re.search(r"\[[^\]]+\]", bare):  # a correction the reader could not apply
+                shown = re.sub(r" ?\[[^\]]+\] ?", " … ", bare)
+                reading.questions.append(f"I'm not sure what you corrected in “{shown}”. "
+                                         "Could you say that part again the way you mean it?")
+                continue
+            try:
+                before = len(ctx.recent_visits)
+                got = _read_clause(bare, gaz, ctx, reading)
+                if ctx.drop_visits:
+                    kept = [st for st in reading.steps]
+                    for place in reversed(ctx.recent_visits[-ctx.drop_visits:]):
+                        at = max(i for i, st in enumerate(kept) if isinstance(st, Visit) and st.place == place)
+                        del kept[at]
+                    reading.steps[:] = kept
+                    ctx.drop_visits = 0
+                    ctx.recent_visits.clear()
+                elif len(ctx.recent_visits) == before:
+                    ctx.recent_visits.clear()
+                reading.steps.extend(got)
+            except _Refused as refusal:
+                reading.refusals.append(str(refusal))
+            except _Unread as unread:
+                reading.questions.append(str(unread) or
+                                         f"I'm not sure what “{bare}” asks me to do in this errand. "
+                                         "Could you say that part another way?")
+        if teacher_asks and len(ctx.last_looks) > 1 and sentence.rstrip().endswith("?"):
+            ctx.pending_which = True
+        if teacher_asks and ctx.last_looks and len(ctx.last_looks) == 1 and sentence.rstrip().endswith("?"):
+            room, look = ctx.last_looks[-1]
+            ctx.pending = (look.key, room, look.kind, bool(re.search(r"\bfree\b", sentence, re.IGNORECASE)))
+    if ctx.pending is not None and reading.steps:  # "is anyone in office 13?": the answer is told back
+        reading.steps += [*_go("home", ctx), _answer_teacher(ctx)]
+    elif ctx.pending_which and ctx.here != "home":  # "every meeting room: is there a whiteboard in it?"
+        reading.steps += _report("which", gaz, ctx)
+    if not reading.steps and not reading.questions and not reading.refusals:
+        return None
+    if ctx.left_out and reading.steps:
+        for room, why in ctx.left_out.items():
+            reading.assumptions.append(f"I left out {room}: {_reason(why, room)}.")
+    if reading.steps:
+        reading.program = compile_steps(reading.steps)
+    return reading
+
+
+_TEACHER_ASKS = re.compile(r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|the [a-z0-9' ]+ free|"
+                           r"[a-z0-9' ]+ free|[A-Z][a-z]+ (?:in|at (?:his|her) desk|around))\b", re.IGNORECASE)
+
+
+def _answer_teacher(ctx: _Context) -> Branch:
+    """The answer to the teacher's own question, said both ways."""
+    assert ctx.pending is not None
+    key, room, kind, free = ctx.pending
+    ctx.pending = None
+    the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+    if kind == "person" and free:
+        return Branch(key, "no", [SayStep(f"{_sentence(the)} is free")], [SayStep(f"Someone is in {the}")])
+    if kind == "person":
+        return Branch(key, "yes", [SayStep(f"Someone is in {the}")], [SayStep(f"Nobody is in {the}")])
+    return Branch(key, "yes", [SayStep(f"There is a {kind} in {the}")], [SayStep(f"There is no {kind} in {the}")])
+
+
+def _reason(why: str, room: str) -> str:
+    return why[len(room) + 1:] if why.lower().startswith(room.lower() + " ") else why
+
+
+_CORRECTION = re.compile(r"(?:,\s*|\.\s+|\s+)(?:(?:er+|um+|uh+)[,\s]+)?(?:no,?\s+sorry|sorry|actually,?\s+no|actually|"
+                         r"no wait|wait|i mean|no,? i mean|or rather|make that|scratch that)[,\s]+", re.IGNORECASE)
+
+
+def _corrected(text: str, gaz: Gazetteer) -> str:
+    """A self-correction of a person taken as said: "Ask Tom, no sorry, ask Ben if …" → "Ask Ben if …",
+    "Ask Jun if he wants tea. Actually no, ask Maya." → "Ask Maya if she wants tea."  Any other correction
+    is left in, and the clause holding it is asked about."""
+    while True:
+        m = _CORRECTION.search(text)
+        if not m:
+            return text
+        before, after = text[:m.start()], text[m.end():]
+        new = re.match(r"^(?:ask\s+|tell\s+|go to\s+)?(" + (_alternation(list(gaz.person_names)) or "(?!)") +
+                       r")\b\s*(.*)$", after, re.IGNORECASE)
+        olds = [mm for mm in re.finditer(r"\b(" + (_alternation(list(gaz.person_names)) or "(?!)") + r")\b", before,
+                                         re.IGNORECASE)]
+        if not new or not olds:
+            raise_at = m.group(0).strip(" ,.")
+            return text[:m.start()] + f" [{raise_at}] " + after  # marked: its clause is asked about
+        old = olds[-1]
+        person = gaz.person(new.group(1))
+        rest = new.group(2).strip()
+        if not rest or re.fullmatch(r"(?:instead|then)?[.!?]*", rest):  # "Actually no, ask Maya.": the same words
+            text = before[:old.start()] + person.name + before[old.end():] + after[new.end():]
+        else:  # "Ask Tom, no sorry, ask Ben if …": the corrected words replace the first ones from the name on
+            text = before[:old.start()] + person.name + " " + rest
+        text = " ".join(text.split())
+
+
+def _is_errand(text: str, gaz: Gazetteer) -> bool:
+    low = text.lower()
+    if gaz.people_named(text):
+        return True
+    if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|"
+                 r"come tell me|anyone|anybody|someone|somebody|nobody|no one|who's in|whoever|everyone|"
+                 r"everybody|how many)\b", low):
+        return True
+    if _EVERY.search(text) and any(gaz.kind(m.group(2)) for m in _EVERY.finditer(text)):
+        return True
+    return bool(re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b",
+                          low))
+
+
+def _is_filler(clause: str) -> bool:
+    low = clause.lower().strip(" !.,?")
+    return low in words()["greetings"] or bool(re.fullmatch(r"(thanks|thank you|cheers|ta)( so much| a lot)?"
+                                                              r"( robot)?|hope you're [a-z ]+|by the way", low))
+
+
+_CONTEXT_START = re.compile(r"^(?:i've|i have|i'm|i am|i want|i need to book|it's|it is|the|he's|she's|they're|"
+                            r"he is|she is|they are|he sits|she sits|he works|she works|they sit|hope|so the|"
+                            r"nobody works|tom's|[a-z]+'s (?:supposed|usually|off|away|on leave|birthday))",
+                            re.IGNORECASE)
+_ORDERS = re.compile(r"\b(ask|tell|go|check|look|take|come|report|let me know|see if|find out|visit|photo|count|"
+                     r"could you|can you|would you|please|bring|fetch|carry)\b", re.IGNORECASE)
+
+
+def _is_context(sentence: str, gaz: Gazetteer) -> bool:
+    """A sentence that tells the robot something rather than asking it to do anything."""
+    s = sentence.strip()
+    if s.endswith("?"):
+        return False
+    return bool(_CONTEXT_START.match(_strip_lead(s))) and not _ORDERS.search(s)
+
+
+# -- one clause --------------------------------------------------------------------------------------
+def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
+    w = words()
+    low = clause.lower()
+    _refuse_if_cannot(clause, gaz)
+    # "if so, tell her …" / "otherwise …": a branch on the question just asked
+    m = re.match(r"^(" + _alternation(w["if_yes"]) + r")\b[\s,]*(?:then\s+)?(.*)$", low)
+    n = re.match(r"^(" + _alternation(w["if_no"]) + r")\b[\s,]*(?:then\s+)?(.*)$", low)
+    if m or n:
+        value = "yes" if m else "no"
+        rest = clause[len((m or n).group(1)):].strip(" ,")  # type: ignore[union-attr]
+        rest = re.sub(r"^then\s+", "", rest, flags=re.IGNORECASE)
+        return _branch(value, rest, gaz, ctx, reading, otherwise=bool(n and n.group(1) in ("otherwise", "or else",
+                                                                                         "else")))
+    m = re.match(r"^if (?:he|she|they) (?:wants?|picks?|chooses?|says?|prefers?|would like) (.+)$", low)
+    if m and ctx.last_asks and ctx.last_asks[-1].choices != _YESNO:
+        chosen = _choice_named(m.group(1), ctx.last_asks[-1].choices)
+        if chosen is None:
+            raise _Unread()
+        value = chosen
+        rest = re.sub(r"^.*?(?:,\s*|\s+then\s+)", "", clause[m.start(1):], count=1) if "," in clause[m.start(1):] \
+            else ""
+        if not rest:
+            raise _Unread()
+        return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
+    if _COME_BACK.match(low):
+        return _go("home", ctx)
+    report = _REPORT.search(clause)
+    if (report and report.start() == 0) or (report and re.match(r"^(?:come back|come|go back|and)\b", low)):
+        return _report(report.group(2) if report else "", gaz, ctx)
+    for verb in ("ask", "check with", "find out from", "see with"):
+        if low.startswith(verb + " ") or low == verb:
+            return _ask(clause[len(verb):].strip(), gaz, ctx)
+    m = re.match(r"^(?:find out|see|check|know)\s+(?:if|whether)\s+(.+)$", low)
+    if m and gaz.people_named(clause) and not re.search(r"\b(in|there)\b\s*$", low):
+        # "check whether Daniel would like a biscuit": a question to Daniel
+        person = gaz.people_named(clause)[0]
+        rest = clause[m.start(1):]
+        if re.match(rf"^{re.escape(person.name)}\b", rest, re.IGNORECASE) and not re.search(
+                r"\b(is in|is at his desk|is at her desk|is there|is around)\b", rest, re.IGNORECASE):
+            return _ask(rest[:0] + person.name + " whether " + rest[len(person.name):].strip(), gaz, ctx,
+                        subject_named=True)
+    if re.match(r"^(?:tell|remind|inform|let)\b", low) and not low.startswith("let me"):
+        return _tell(clause, gaz, ctx)
+    looked = _look(clause, gaz, ctx)
+    if looked is not None:
+        return looked
+    photo = _photo(clause, gaz, ctx)
+    if photo is not None:
+        return photo
+    again = re.fullmatch(r"(?:and |then |also |now )*(?:in |the )*(.+?)(?: too| as well| also)?", low)
+    if again and ctx.last_looks and ctx.latest == ctx.last_looks[-1][1].key and gaz.place(again.group(1)) and \
+            gaz.place(again.group(1)) == gaz.places.get(re.sub(r"^the ", "", again.group(1))):
+        room = gaz.place(again.group(1))
+        assert room is not None
+        return _look_in([room], ctx.last_looks[-1][1].kind, gaz, ctx, keep_every=True)
+    visit = _visit(clause, gaz, ctx)
+    if visit is not None:
+        ctx.recent_visits.extend(v.place for v in visit if isinstance(v, Visit))
+        return visit
+    # "Then Aisha." / "and Daniel too" / "then ask Sofia the same": the last question again
+    people = gaz.people_named(clause)
+    if people and ctx.question and re.fullmatch(r"(?:and |then |also |now )*(?:ask )?(?:"
+                                                + _alternation([p.name.lower() for p in people])
+                                                + r")(?: too| as well| the same| also)?", low):
+        return _ask_people(people, *ctx.question, gaz, ctx)
+    if report:
+        return _report(report.group(2), gaz, ctx)
+    raise _Unread()
+
+
+def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
+    low = clause.lower()
+    cannot = words()["cannot"]
+    for what, phrases in cannot.items():
+        m = re.search(r"\b(" + _alternation(phrases) + r")\b", low)
+        if not m:
+            continue
+        if what == "carry":
+            if re.match(r"take (a )?(photo|picture|pic|look|snap)", low[m.start():]):
+                continue
+            if low[m.start():].startswith(("take the visitor", "take them to", "take him to", "take her to")):
+                continue
+            if re.search(r"\b(ask|tell)\b", low[:m.start()]) and re.search(r"\bif\b|\bwhether\b", low[:m.start()]):
+                continue  # "ask him if he can bring …": words of a question, not an order
+            raise _Refused(f"I can't {to_listener(clause[m.start():]).rstrip('.')}: I can't carry things (I have "
+                           "no arm). I can go there and ask someone for it, look whether it is there and tell you, "
+                           "or take a picture of it.")
+        if what == "open":
+            raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't open doors.")
+        if what == "water":
+            raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't water plants (I have no arm).")
+        if what == "sing":
+            raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can say words, not sing.")
+    for place in gaz.places_in(clause):
+        why = gaz.unreachable(place)
+        if why and not re.search(r"\bdoor\b", low):
+            raise _Refused(f"I can't get into {place}: {_reason(why, place)}.")
+
+
+def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading, *,
+            otherwise: bool) -> list[Step]:
+    if ctx.last_looks and (not ctx.last_asks or _latest_is_look(ctx)):
+        key = ctx.last_looks[-1][1].key
+    elif ctx.last_asks and len(ctx.last_asks) == 1:
+        key = ctx.last_asks[-1].key
+        offered = ctx.last_asks[-1].choices
+        if offered != _YESNO:
+            raise _Unread(f"“If so” after “{ctx.last_asks[-1].question}”: which answer do you mean, "
+                          f"{_or_list(offered)}?")
+    else:
+        raise _Unread(f"Which answer should “if …, {rest}” depend on? I asked more than one question before it.")
+    if otherwise:  # the else of the branch just made
+        last = reading.steps[-1] if reading.steps else None
+        if isinstance(last, Branch) and last.key == key and not last.orelse:
+            last.orelse = _read_branch_body(rest, gaz, ctx, reading)
+            return []
+    return _branch_on(key, value, rest, gaz, ctx, reading)
+
+
+def _latest_is_look(ctx: _Context) -> bool:
+    return bool(ctx.last_looks) and ctx.last_looks[-1][1].key == ctx.latest
+
+
+def _branch_on(key: str, value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
+    body = _read_branch_body(rest, gaz, ctx, reading)
+    return [Branch(key, value, body)]
+
+
+def _read_branch_body(rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
+    if not rest:
+        raise _Unread("What should I do then? The errand stops after “if …”.")
+    here = ctx.here
+    body: list[Step] = []
+    for clause in _clauses(rest):
+        bare = _strip_lead(clause)
+        if bare:
+            body.extend(_read_clause(bare, gaz, ctx, reading))
+    if not body:
+        raise _Unread(f"What should I do then? The errand stops at “{rest}”.")
+    ctx.here = here if ctx.here == here else None
+    return body
+
+
+def _choice_named(text: str, choices: tuple[str, ...]) -> str | None:
+    low = text.lower()
+    return next((c for c in choices if re.search(rf"\b{re.escape(c.lower())}\b", low)), None)
+
+
+# -- asking --------------------------------------------------------------------------------------------
+_EMBED = re.compile(r"^(?P<who>.*?)\s*(?:,\s*)?(?::\s*|\b(?P<conj>if|whether|wether)\b\s*)(?P<q>.*)$",
+                    re.IGNORECASE)
+
+
+def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = False) -> list[Step]:
+    """ "ask Priya if she can make it" (the words after the verb)."""
+    rest = rest.strip(" ,")
+    rest.lower()
+    # who: named people, pronouns, everyone in a room, whoever is there
+    m = _EMBED.match(rest)
+    who_text, q = (m.group("who"), m.group("q")) if m else (rest, "")
+    direct = False
+    if not m:
+        # "ask her tea or coffee", "ask Jun which snack he'd like", "ask her would she like a biscuit"
+        mm = re.match(r"^(?P<who>(?:[A-Z][a-z]+(?:,\s*|\s+and\s+|\s+)?)+|her|him|them|everyone(?: in [a-z0-9 ]+?)?|"
+                      r"everybody(?: in [a-z0-9 ]+?)?|each of them|whoever(?:'s| is)? (?:there|in [a-z0-9 ]+))\s+"
+                      r"(?P<q>(?:which|what|when|where|how|who|would|will|could|can|do|does|did|is|are|has|have)\b.*|"
+                      r".+\bor\b.+)$", rest)
+        if mm:
+            who_text, q, direct = mm.group("who"), mm.group("q"), True
+        elif re.match(r"^(?:him|her|them|[A-Z][a-z]+)\s+the same(?: question)?$", rest) and ctx.question:
+            people = gaz.people_named(rest) or ctx.people
+            return _ask_people(people, *ctx.question, gaz, ctx)
+        elif re.match(r"^(?:him|her|them|[A-Z][a-z]+)\s+(?:about|for)\b", rest):
+            raise _Unread(f"What should I ask {rest.split()[0]}? “{rest}” doesn't say the question.")
+        else:
+            raise _Unread()
+    if re.search(r"\bor\b", who_text) and not gaz.people_named(who_text) and not q:
+        raise _Unread()
+    people, room = _who(who_text, gaz, ctx)
+    if not q.strip():
+        raise _Unread(f"What should I ask {who_text or 'them'}?")
+    if re.search(r"\b(um+|uh+|er+m?)\s*$", q.strip(), re.IGNORECASE):
+        raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
+    question, choices, group = _question(q, direct, people)
+    ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
+    if room is not None and not people:  # whoever is in a room
+        steps: list[Step] = []
+        for r in (room if isinstance(room, list) else [room]):
+            steps += _ask_whoever(r, question, choices, group, ctx)
+        return steps
+    if room is not None and people:  # everyone in a room: one visit, a question each
+        steps = _go(room if isinstance(room, str) else room[0], ctx)
+        asks = [_new_ask(p.name, question, choices, group, ctx) for p in people]
+        ctx.last_asks, ctx.people = asks, people
+        ctx.question = (question, choices, group)
+        ctx.latest = asks[-1].key
+        return steps + list(asks)
+    return _ask_people(people, question, choices, group, gaz, ctx)
+
+
+def _ask_people(people: list[Any], question: str, choices: tuple[str, ...], group: str, gaz: Gazetteer,
+                ctx: _Context) -> list[Step]:
+    steps: list[Step] = []
+    asks: list[AskStep] = []
+    for p in people:
+        steps += _go(gaz.room_of(p), ctx, gaz)
+        ask = _new_ask(p.name, question, choices, group, ctx)
+        steps.append(ask)
+        asks.append(ask)
+    ctx.last_asks, ctx.people = asks, people
+    ctx.question = (question, choices, group)
+    ctx.latest = asks[-1].key if asks else ""
+    return steps
+
+
+def _ask_whoever(room: str, question: str, choices: tuple[str, ...], group: str, ctx: _Context) -> list[Step]:
+    steps = _go(room, ctx)
+    key = _key(group, room, ctx)
+    ask = AskStep("", question, choices, key, group)
+    ctx.groups.setdefault(group, []).append(key)
+    ctx.last_asks = [ask]
+    ctx.question = (question, choices, group)
+    ctx.latest = key
+    return [*steps, ask]
+
+
+def _new_ask(person: str, question: str, choices: tuple[str, ...], group: str, ctx: _Context) -> AskStep:
+    key = _key(group, person, ctx)
+    ctx.groups.setdefault(group, []).append(key)
+    return AskStep(person, question, choices, key, group)
+
+
+def _key(group: str, who: str, ctx: _Context) -> str:
+    key = f"{group}/{who}"
+    n = 2
+    while key in ctx.keys:
+        key = f"{group}{n}/{who}"
+        n += 1
+    ctx.keys.add(key)
+    return key
+
+
+def _go(place: str, ctx: _Context, gaz: Gazetteer | None = None) -> list[Step]:
+    if ctx.here == place or (gaz is not None and _inside(ctx.here or "", place, gaz)):
+        return []
+    ctx.here = place
+    return [Visit(place)]
+
+
+def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | list[str] | None]:
+    """The people a question goes to, and the room when it is everyone (or whoever is) in one."""
+    low = text.lower().strip(" ,")
+    low = re.sub(r"^(?:go and|go|pop over to|pop along to|nip to|swing by)\s+", "", low)
+    if re.search(r"\b(everyone|everybody|each person|every person|all the people|the people|each of them|all of them)"
+                 r"\b", low):
+        place = gaz.place(low)
+        if re.search(r"\bthere\b", low) and place is None:
+            place = ctx.here
+        if re.search(r"\bin the building\b|\beveryone$|\beverybody$", low) and place is None:
+            if re.search(r"\bin the building\b", low):
+                order, _ = gaz.visiting_order("person")  # the people who are in, nearest first
+                present = [gaz.person(name) for name in order if gaz.person(name) is not None]
+                return present or [p for p in gaz.people if p.present], None
+            if ctx.people and re.search(r"\beach of them\b|\ball of them\b", low):
+                return list(ctx.people), None
+            raise _Unread("Who should I ask: everyone in one room (which?), or everyone in the building?")
+        if place is None:
+            if ctx.people and re.search(r"\beach of them\b|\ball of them\b", low):
+                return list(ctx.people), None
+            raise _Unread("Who is everyone here: which room should I ask in?")
+        people = [p for p in gaz.people if gaz.room_of(p) == place]
+        if not people:
+            return [], place
+        return people, place
+    if re.search(r"\bwhoever\b|\bthe person\b|\bwhoever's\b|\bpeople in\b|\beach person\b", low) and \
+            len(ctx.recent_visits) > 1 and not gaz.place(low):
+        rooms = list(ctx.recent_visits)
+        ctx.drop_visits = len(rooms)
+        ctx.here = None
+        return [], rooms
+    if re.search(r"\bwhoever\b|\bthe person in\b|\bwhoever's\b|\bpeople in\b", low) or \
+            (low in ("them", "people") and ctx.every):
+        if ctx.every and not gaz.place(low):
+            return [], list(ctx.every)
+        place = gaz.place(low) or ctx.here
+        if place is None:
+            raise _Unread("Whoever is where? Which room should I go to?")
+        return [], place
+    named = gaz.people_named(text)
+    if named:
+        return named, None
+    if low in ("her", "him", "them", "she", "he", "they", "each of them") or low.startswith(("her ", "him ")):
+        if ctx.people:
+            return list(ctx.people), None
+        raise _Unread(f"Who should I ask? I don't know who “{low}” is.")
+    if low in ("", "everyone", "each") and ctx.every:
+        return [], list(ctx.every)
+    unknown = re.match(r"^([A-Z][a-z]+)\b", text.strip())
+    if unknown:
+        raise _Unread(f"I don't know anyone called {unknown.group(1)} here. Who do you mean?")
+    if ctx.every and low in ("", "them", "people", "each one"):
+        return [], list(ctx.every)
+    raise _Unread(f"Who should I ask? I don't know who “{text.strip()}” is.")
+
+
+_CHOICES = re.compile(r"(?P<list>(?:[\w'-]+(?: [\w'-]+){0,2},\s+)*[\w'-]+(?: [\w'-]+){0,2}),?\s+or\s+"
+                      r"(?P<last>[\w'-]+(?: [\w'-]+){0,3})$", re.IGNORECASE)
+_TRAILING_TIME = re.compile(r"\s+(?:on friday|today|tomorrow|this afternoon|this morning|next week|for lunch|instead)"
+                            r"$", re.IGNORECASE)
+
+
+def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, ...], str]:
+    """The question as the robot asks it, its choices and its topic, from the words after "if" / ":"."""
+    q = q.strip(" ,")
+    q = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q, flags=re.IGNORECASE).strip(" ,?")
+    name = people[0].name if len(people) == 1 else None
+    choices = _choices(q)
+    low = q.lower()
+    if direct and re.match(r"^(would|will|could|can|do|does|did|is|are|has|have)\s+(he|she|they)\b", low):
+        # "ask her would she like a biscuit": already a question, about her
+        aux, _pron, rest = q.split(None, 2) if len(q.split()) > 2 else ([*q.split(), "", ""])[:3]
+        question = _sentence(f"{aux.lower()} you {to_listener(rest, name)}").rstrip("?") + "?"
+    elif direct and re.match(r"^(which|what|when|where|how|who)\b", low):
+        question = _wh_question(q, name)
+        if not choices and re.match(r"^(which|what)\b", low):
+            raise _Unread(f"What answers should I offer for “{question}”? Say the choices, for example "
+                          "“tea, coffee or water”.")
+    elif direct or not re.search(r"\b(he|she|they|it|there|[A-Z][a-z]+|the|this|that|his|her|their)\b", q):
+        # "ask her tea or coffee": just the choices
+        question = f"Would you like {_or_list(choices)}?" if choices else _sentence(to_listener(q, name)) + "?"
+    else:
+        question = direct_question(q, name)
+    topic = _topic(q, choices)
+    return question, choices or _YESNO, topic
+
+
+def _wh_question(q: str, name: str | None) -> str:
+    """ "which snack he'd like: fruit, crisps or chocolate" → "Which snack would you like: fruit, crisps or
+    chocolate?"."""
+    head, _, tail = q.partition(":")
+    words_ = head.split()
+    m = re.match(r"^(which\s+\w+|what\s+\w+|what|which|when|where|how|who)\s+(.*)$", head.strip(), re.IGNORECASE)
+    if not m:
+        return _sentence(to_listener(q, name)) + "?"
+    wh, clause = m.group(1), m.group(2)
+    inner = direct_question(clause, name).rstrip("?") if clause else ""
+    if not inner or not words_:
+        return _sentence(q) + "?"
+    inner = inner[0].lower() + inner[1:]
+    out = f"{_sentence(wh.lower())} {inner}"
+    if tail.strip():
+        out += ": " + tail.strip()
+    return out.rstrip("?") + "?"
+
+
+_ITEM = r"(?:the |a |an |just |some |on |in )?[\w'-]+(?: [\w'-]+){0,2}"
+_OR_LIST = re.compile(rf"(?P<list>(?:{_ITEM},\s+)*{_ITEM}),?\s+or\s+(?P<last>{_ITEM})", re.IGNORECASE)
+_NOT_CHOICE = {"wants", "want", "like", "instead", "too", "also", "either", "please", "then", "now", "today",
+               "tomorrow", "friday"}
+
+
+def _choices(q: str) -> tuple[str, ...]:
+    """The choices a question offers ("tea, coffee or just water" → tea, coffee, water), or () for yes/no."""
+    text = re.sub(r"\?$", "", q.split(":")[-1].strip())
+    text = _TRAILING_TIME.sub("", text)
+    found = list(_OR_LIST.finditer(text))
+    m = found[-1] if found else None
+    if m is None:
+        return ()
+    last = _item(m.group("last"), last=True)
+    items = [x for x in re.split(r",\s+", m.group("list"))]
+    out = [_item(x) for x in items] + [last]
+    # the words before the list are not choices: "she wants the veggie or the chicken option" → veggie
+    n = len(last.split())
+    lead = re.split(r"\b(?:she|he|they|you|wants?|like|prefers?|fancy|fancies|takes?|have|has|her|his|their|"
+                    r"would|'d|rather|choose|pick)\b", out[0])
+    out[0] = lead[-1].strip() or out[0]
+    out[0] = _item(out[0])
+    first = out[0].split()
+    if len(first) > n and not _KNOWN_MULTIWORD.search(out[0]):
+        out[0] = " ".join(first[-n:])
+    out = [x for x in out if x and x.lower() not in _NOT_CHOICE]
+    if any(x.lower() in ("yes", "no", "not") for x in out):
+        return ()
+    return tuple(dict.fromkeys(x if re.match(r"^[A-Z][a-z]+day$", x) else x.lower() for x in out)) \
+        if len(out) >= 2 else ()
+
+
+_KNOWN_MULTIWORD = re.compile(r"\b(meeting room \d+|office \d+|store cupboard \d+|design lab|robotics lab|"
+                              r"print room|carrot cake|chocolate cake|with milk|just water)$", re.IGNORECASE)
+
+
+def _item(text: str, last: bool = False) -> str:
+    text = text.strip()
+    text = re.sub(r"^(?:the|a|an|just|some|on|in)\s+", "", text, flags=re.IGNORECASE)
+    if last:
+        text = re.split(r"\s+(?:at|on|in|for|with|this|next|today|tomorrow|instead|please)\b", text)[0] \
+            if not _KNOWN_MULTIWORD.search(text) else text
+    text = re.sub(r"\s+(?:option|one|please|instead)$", "", text, flags=re.IGNORECASE)
+    return text.strip()
+
+
+def _or_list(items: tuple[str, ...]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " or " + items[-1]
+
+
+_TOPIC_SKIP = {"you", "minute", "time", "today", "tomorrow", "morning", "afternoon", "one", "bit", "something",
+               "anything", "thing", "way", "o'clock", "option", "lot", "week", "day"}
+
+
+def _topic(q: str, choices: tuple[str, ...]) -> str:
+    """A short word for what the question is about, used to name the kept answers ("meeting/Priya")."""
+    if choices and choices != _YESNO:
+        return re.sub(r"[^a-z0-9-]", "", choices[0].split()[0].lower()) or "choice"
+    for word in reversed(re.findall(r"[A-Za-z][A-Za-z'-]+", q)):
+        low = word.lower()
+        if low in _TOPIC_SKIP or low in _STOPWORDS or len(low) < 3:
+            continue
+        return re.sub(r"[^a-z0-9-]", "", low) or "answer"
+    return "answer"
+
+
+_STOPWORDS = {"the", "and", "she", "he", "they", "her", "his", "him", "them", "their", "would", "could", "can",
+              "will", "like", "want", "wants", "does", "did", "has", "have", "had", "got", "get", "are", "was",
+              "were", "is", "be", "been", "for", "with", "from", "that", "this", "there", "here", "what", "which",
+              "whether", "still", "just", "any", "some", "about", "yours", "your", "she's", "he's", "they're",
+              "she'd", "he'd", "they'd", "need", "needs", "make", "coming", "come", "free", "going", "rather", "it's",
+              "its", "our", "ours", "into", "onto", "over", "more", "less", "back", "then", "after", "before",
+              "again", "too", "very", "quick", "good", "new", "soon", "now", "later", "all", "off", "out"}
+
+
+# -- telling ---------------------------------------------------------------------------------------------
+def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
+    """ "tell Hannah her 2 o'clock has moved", "tell him he can collect it", "let Ben know the room changed"."""
+    names = _alternation(list(gaz.person_names)) or "(?!)"
+    run = rf"(?:{names}|him|her|them|each of them|all of them|everyone|everybody)"
+    m = re.match(rf"^(?:tell|inform|remind|let)\s+(?P<who>{run}(?:\s*(?:,|and|,\s*and)\s*{run})*)"
+                 r"(?:\s+know)?(?:\s+that|\s+about|\s*,|\s*:)?\s*(?P<what>.*)$", clause, re.IGNORECASE)
+    if not m:
+        raise _Unread()
+    if not m.group("what").strip():
+        if ctx.background:  # "So the 3 o'clock has moved. Could you tell Priya?": the news is the sentence before
+            m = re.match(r"^(?P<who>.*)$(?P<what>)", m.group("who"))
+            assert m is not None
+            what_text = ctx.background[-1]
+        else:
+            raise _Unread(f"What should I tell {m.group('who')}?")
+    else:
+        what_text = m.group("what")
+    who, what = m.group("who"), what_text
+    low_who = who.lower()
+    if low_who.endswith(" know"):
+        who = who[:-5]
+        low_who = who.lower()
+    named = gaz.people_named(who)
+    group_words = re.match(r"^(them|him|her|each of them|all of them|everyone|everybody)$", low_who)
+    if len(named) > 1:
+        ctx.people = named
+    if not named and not group_words:
+        # "tell her it's waiting" parses the pronoun as who; anything else is not a person we know
+        first = re.match(r"^([A-Z][a-z]+)", who)
+        if first:
+            raise _Unread(f"I don't know anyone called {first.group(1)} here. Who do you mean?")
+        raise _Unread()
+    if re.match(r"^(?:to\s+)?(?:come|meet|go|call|sign|bring|join|be)\b", what, re.IGNORECASE) and \
+            what.lower().startswith("to "):
+        message = "Please " + to_listener(what[3:], named[0].name if len(named) == 1 else None)
+    else:
+        message = statement(what, named[0].name if len(named) == 1 else None,
+                            group=len(named) > 1 or bool(group_words and low_who != "him" and low_who != "her"))
+    message = message.rstrip(".") if message else message
+    message = re.sub(r"^So\s+", "", message)
+    message = _sentence(message)
+    if not message:
+        raise _Unread()
+    people = named or list(ctx.people)
+    if not people:
+        if ctx.every:
+            return [SayStep(message)]
+        raise _Unread(f"Who should I tell? I don't know who “{who}” is.")
+    steps: list[Step] = []
+    for p in people:
+        steps += _go(gaz.room_of(p), ctx)
+        steps.append(SayStep(message))
+    ctx.people = people
+    return steps
+
+
+# -- looking --------------------------------------------------------------------------------------------
+_LOOK_VERB = r"(?:check|look|have a look|see|search|go and check|go and look|go and see|find out|look round|" \
+             r"look around|go round|go around|go down|visit|go to|pop into|pop in to|look in|check in|peek in|nip into)"
+
+
+def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
+    """ "check the kitchen for a first-aid kit", "is anyone in office 13", "check every meeting room for a plant"."""
+    low = clause.lower()
+    thing: str | None = None
+    rooms: list[str] = []
+    every_kind = None
+    for m in _EVERY.finditer(clause):
+        k = gaz.kind(m.group(2))
+        if k is not None:
+            every_kind = (k, m)
+            break
+    someone = bool(_SOMEONE.search(low))
+    m_for = re.search(r"\bfor (?:an?|the|any|some)?\s*([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:and|then|in|on|please)\b)",
+                      low)
+    m_there = re.search(r"\b(?:is there|there's|there is|if there's|whether there's|whether there is|if there is|"
+                        r"check there's|check there is|check that there's|are there)\s+(?:an?|any|some|the)?\s*"
+                        r"([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:in|on|at|and|then|there|still|left)\b)", low)
+    m_is = re.search(r"\b(?:if|whether|that)?\s*the ([a-z][a-z -]*?) (?:is|are) (?:still )?(?:there|in|at)\b", low)
+    if every_kind is not None and every_kind[0] not in ("office", "meeting room", "lab", "store cupboard",
+                                                       "corridor", "kitchen") and not m_for and not someone:
+        return None  # "every plant": things, not rooms (a photo of each, below)
+    if m_for and not re.search(r"\b(ask|tell)\b", low[:m_for.start()]):
+        thing = m_for.group(1)
+    elif m_there:
+        thing = m_there.group(1)
+    elif m_is:
+        thing = m_is.group(1)
+    if someone and (thing is None or _SOMEONE.search(thing or "")):
+        thing = "person"
+    if thing is None:
+        return None
+    if thing != "person":
+        kind = gaz.kind(thing)
+        if kind is None:
+            if not re.search(r"\b(check|look|see|search|is there|there's|find)\b", low):
+                return None
+            raise _Unread(f"I don't know what “{thing}” looks like: it isn't anything I know in this building.")
+        thing = kind
+    if not re.search(r"\b(check|look|see|search|is|are|find|anyone|anybody|someone|who|any|visit|go|there)\b", low):
+        return None
+    if every_kind is not None and every_kind[0] != thing:
+        order, left = gaz.visiting_order(every_kind[0])
+        rooms = _subset(order, clause, gaz)
+        ctx.left_out.update(left)
+        rooms += [r for r in gaz.places_in(clause[every_kind[1].end():]) if r not in rooms
+                  and getattr(gaz.world.find(r), "category", None) != thing]
+    elif len(ctx.recent_visits) > 1 and re.search(r"\b(?:in )?each(?: one| of them)?\b", low):
+        rooms = list(ctx.recent_visits)
+        ctx.drop_visits = len(rooms)
+        ctx.here = None
+    else:
+        rooms = [r for r in _rooms_listed(clause, gaz) if gaz.world.find(r) is not None and
+                 getattr(gaz.world.find(r), "category", None) not in (thing,)]
+        if not rooms:
+            if ctx.every and re.search(r"\b(each|every|them|there|in it|each one)\b", low):
+                rooms = list(ctx.every)
+            elif (ctx.here and re.search(r"\bthere\b|\bin\b", low)) or (ctx.here and thing == "person"):
+                rooms = [ctx.here]
+            elif thing == "person" and ctx.people and re.search(r"\b(in|at (?:his|her) desk|around)\b", low):
+                rooms = [gaz.room_of(ctx.people[0])]
+            elif thing == "person" and gaz.people_named(clause):
+                rooms = [gaz.room_of(gaz.people_named(clause)[0])]
+            else:
+                if thing == "person":
+                    raise _Unread("Where should I look for someone? Which room?")
+                raise _Unread(f"Where should I look for the {thing}? Which room?")
+    for room in rooms:
+        why = gaz.unreachable(room)
+        if why:
+            raise _Refused(f"I can't get into {room}: {_reason(why, room)}. I can do the rest if you take it out.")
+    return _look_in(rooms, thing, gaz, ctx)
+
+
+def _look_in(rooms: list[str], thing: str, gaz: Gazetteer, ctx: _Context, keep_every: bool = False) -> list[Step]:
+    steps: list[Step] = []
+    looks: list[tuple[str, LookStep]] = list(ctx.last_looks) if keep_every else []
+    group = "person" if thing == "person" else thing.split()[-1].split("-")[-1]
+    for room in rooms:
+        steps += _go(room, ctx)
+        key = _key(group, room, ctx)
+        look = LookStep(thing, key, group)
+        ctx.groups.setdefault(group, []).append(key)
+        steps.append(look)
+        looks.append((room, look))
+    ctx.last_looks = looks
+    ctx.latest = looks[-1][1].key if looks else ""
+    if len(looks) > 1:
+        ctx.every = [room for room, _ in looks]
+    return steps
+
+
+def _rooms_listed(clause: str, gaz: Gazetteer) -> list[str]:
+    """ "meeting room 1, then 2, then 3", "offices 10, 11 and 12", "office 14, and office 13 too"."""
+    out = gaz.places_in(clause)
+    m = re.search(r"\b(meeting rooms?|offices?|store cupboards?)\s+(\d+)"
+                  r"((?:\s*(?:,|and|then|,\s*then)\s*(?:\2\s*)?\d+)+)", clause, re.IGNORECASE)
+    if m:
+        kind = m.group(1).lower().rstrip("s")
+        nums = [m.group(2), *re.findall(r"\d+", m.group(3))]
+        listed = [f"{kind} {n}" for n in nums]
+        if all(gaz.world.find(x) is not None for x in listed):
+            rest = [x for x in out if x not in listed]
+            return listed + rest
+    return out
+
+
+def _subset(order: list[str], clause: str, gaz: Gazetteer) -> list[str]:
+    low = clause.lower()
+    if re.search(r"\b(east|west|north|south)(?: side| row| wing| end)?\b", low) and not re.search(
+            r"\b(east|west|north) corridor\b", low):
+        raise _Unread("Which rooms are those? I don't know which side of the building each one is on; "
+                      "name them, or say every one.")
+    skip = re.search(r"\b(?:but |except |apart from |not )?skip(?:ping)?\s+(.+)$|\bexcept\s+(.+)$", low)
+    if skip:
+        nums = re.findall(r"\d+", skip.group(1) or skip.group(2) or "")
+        return [o for o in order if o.split()[-1] not in nums]
+    return order
+
+
+# -- photos and visits -------------------------------------------------------------------------------------
+def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
+    low = clause.lower()
+    if not re.search(r"\b(photo|photograph|snap|picture)\b", low):
+        return None
+    m = re.search(r"\b(?:of|photograph)\s+(?:the|a|an|each|every|all the|each of the)?\s*(.+)$", low)
+    target_words = m.group(1) if m else ""
+    target_words = re.sub(r"\s+(?:so|for me|please|to|and|then)\b.*$", "", target_words)
+    every_kind = None
+    for mm in _EVERY.finditer(clause):
+        k = gaz.kind(mm.group(2))
+        if k is not None:
+            every_kind = k
+    steps: list[Step] = []
+    if every_kind is not None and every_kind not in ("office", "meeting room", "lab", "store cupboard", "corridor"):
+        order, left = gaz.visiting_order(every_kind)
+        ctx.left_out.update(left)
+        for thing in order:
+            steps += _go(thing, ctx)
+            steps += [PhotoStep(thing)]
+            ctx.here = thing
+        return steps
+    kind = gaz.kind(target_words) if target_words else None
+    rooms = ctx.every if (every_kind is not None or re.search(r"\beach\b|\bevery\b", low)) and ctx.every else []
+    if every_kind is not None:
+        order, left = gaz.visiting_order(every_kind)
+        rooms = _subset(order, clause, gaz)
+        ctx.left_out.update(left)
+    if rooms and kind is not None:
+        for room in rooms:
+            inside = _thing_in(kind, room, gaz)
+            if inside is None:
+                raise _Unread(f"There is no {kind} in {room} that I know of.")
+            steps += [*_go(room, ctx), PhotoStep(inside)]
+        return steps
+    place = gaz.place(target_words) if target_words else None
+    if place is None and kind is not None:
+        here = ctx.here
+        seen: str | None = _thing_in(kind, here, gaz) if here else None
+        if seen is None:
+            candidates = [str(lm.name) for lm in gaz.world.of_kind(kind)]
+            if len(candidates) != 1:
+                raise _Unread(f"Which {kind}? There are {len(candidates)} in the building.")
+            seen = candidates[0]
+        place = seen
+    if place is None:
+        if (ctx.last_looks and not target_words) or re.fullmatch(r"(?:take )?(?:a )?(?:photo|picture|snap)(?: of it)?",
+                                                               low):
+            return [PhotoStep(None)]
+        raise _Unread(f"What should I take a photo of? I don't know “{target_words}”.")
+    if ctx.here == place or _inside(place, ctx.here, gaz):
+        return [PhotoStep(place)]
+    return [*_go(place, ctx), PhotoStep(place)]
+
+
+def _thing_in(kind: str, room: str | None, gaz: Gazetteer) -> str | None:
+    if room is None:
+        return None
+    area = gaz.world.find(room)
+    if area is None or not hasattr(area, "min"):
+        return None
+    for lm in gaz.world.of_kind(kind):
+        x, y = (lm.pose.x, lm.pose.y) if hasattr(lm, "pose") else lm.centre
+        if area.min[0] <= x <= area.max[0] and area.min[1] <= y <= area.max[1]:
+            return str(lm.name)
+    return None
+
+
+def _inside(thing: str, room: str | None, gaz: Gazetteer) -> bool:
+    if room is None:
+        return False
+    found = gaz.world.find(thing)
+    if found is None or not hasattr(found, "pose"):
+        return False
+    area = gaz.world.find(room)
+    if area is None or not hasattr(area, "min") or found is area:
+        return False
+    return bool(area.min[0] <= found.pose.x <= area.max[0] and area.min[1] <= found.pose.y <= area.max[1])
+
+
+def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
+    low = clause.lower()
+    m = re.match(r"^(?:go and see|go see|go to|go into|go over to|go round to|go down to|pop over to|pop along to|"
+                 r"pop into|pop in to|pop to|pop round to|nip to|nip over to|nip into|swing by|head to|head over to|"
+                 r"visit|drop by|stop by|call in on|pop in on|go|first|then|first the|start with|start at|"
+                 r"wander over to|run over to|on your way back,? (?:go to|stop at)?|then the|after that the)\s*(.*)$",
+                 low)
+    target = m.group(1) if m else low
+    people = gaz.people_named(clause)
+    if people and len(people) == 1 and re.fullmatch(r"(?:to\s+)?(?:see\s+)?" + re.escape(people[0].name.lower())
+                                                   + r"(?:'s (?:office|room|desk))?", target.strip()):
+        ctx.people = people
+        return _go(gaz.room_of(people[0]), ctx)
+    if people and re.fullmatch(re.escape(people[0].name.lower()), low):  # "Ben." opening an errand
+        ctx.people = people
+        return []
+    places = _rooms_listed(target, gaz) if m or target else []
+    if not places:
+        return None
+    rest = target.lower()
+    for alias in sorted((a for a, n in gaz.places.items() if n in places), key=len, reverse=True):
+        rest = re.sub(rf"\b{re.escape(alias)}\b", " ", rest)
+    if re.sub(r"\b(the|to|and|please|first|then|now|after that|next|finally|\d+)\b", "", rest).strip(" ,.:!"):
+        return None  # more words than a visit: not read here
+    if not m and not re.fullmatch(r"(?:the\s+)?[a-z0-9 ,'-]+", target):
+        return None
+    steps: list[Step] = []
+    for place in places:
+        steps += _go(place, ctx)
+    return steps
+
+
+# -- reporting ------------------------------------------------------------------------------------------
+def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
+    """ "come back and tell me what she says", "… how many said no", "… which ones are empty"."""
+    what = what.strip(" ,.!?").lower()
+    what = re.sub(r"^(?:know|back)\s*", "", what)
+    what = re.sub(r"\s*(?:when you're back|when you get back|please|thanks|at the end|either way|afterwards)$", "",
+                  what).strip()
+    steps: list[Step] = _go("home", ctx)
+    if ctx.pending is not None:
+        steps.append(_answer_teacher(ctx))
+        return steps
+    keys_latest = ctx.latest
+    looks = [lk for _, lk in ctx.last_looks]
+    asks = ctx.last_asks
+    latest_is_look = bool(looks) and looks[-1].key == keys_latest
+    if latest_is_look:
+        group = looks[-1].group
+        many = len(ctx.groups.get(group, [])) > 1
+        if not many:
+            room = ctx.last_looks[-1][0]
+            thing = "Anyone" if looks[-1].kind == "person" else f"A {looks[-1].kind}"
+            steps.append(SayStep(f"{thing} in {room}: {{{looks[-1].key}}}"))
+            return steps
+        value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no)\b", what) else "yes"
+        if re.search(r"\bhow many\b", what):
+            rooms_kind = getattr(gaz.world.find(ctx.last_looks[-1][0]), "category", None) or "place"
+            steps.append(SayStep(f"{{count {group} = {value}}} of the {{count {group}}} {_plural(rooms_kind)} "
+                                 f"have a {looks[-1].kind}"))
+        elif re.search(r"\bwho'?s in\b|\bwho is in\b|\bwho is there\b", what) or (not what and looks[-1].kind ==
+                                                                                 "person"):
+            steps.append(SayStep(f"Someone is in {{which {group} = yes}}; nobody in {{which {group} = no}}"))
+        else:
+            thing = "someone" if looks[-1].kind == "person" else f"a {looks[-1].kind}"
+            said = f"No {looks[-1].kind} in {{which {group} = no}}" if value == "no" and thing != "someone" else \
+                f"Empty: {{which {group} = no}}" if value == "no" else f"{_sentence(thing)} in {{which {group} = yes}}"
+            steps.append(SayStep(said))
+        for room, why in ctx.left_out.items():
+            steps.append(SayStep(f"I left out {room}: {_reason(why, room)}"))
+        ctx.left_out.clear()
+        return steps
+    if not asks:
+        raise _Unread("What should I tell you when I'm back? I haven't asked or looked for anything before it.")
+    group = asks[-1].group
+    keys = ctx.groups.get(group, [])
+    if len(keys) == 1:
+        a = asks[-1]
+        steps.append(SayStep(_report_one(a, ctx.indirect)))
+        return steps
+    m = re.search(r"\bhow many(?: of them| people| of you)?\s*(.*)$", what)
+    if m:
+        value = _count_value(what, asks[-1].choices)
+        tail = m.group(1).strip()
+        tail = tail if tail and not re.fullmatch(r"(?:said|say|did|do|are|were)?\s*(?:yes|no)?", tail) else \
+            f"said {value}"
+        steps.append(SayStep(f"{{count {group} = {value}}} of {{count {group}}} {tail}"))
+        return steps
+    if re.search(r"\b(votes|totals|how many of each|the numbers|tally)\b", what):
+        steps.append(SayStep(" and ".join(f"{{count {group} = {c}}} {c}" for c in asks[-1].choices)))
+        return steps
+    m = re.search(r"\b(?:who|whose|which)(?:'s| is| are)?\s*(not|n't|didn't|can't|isn't|doesn't|won't)?", what)
+    if m:
+        value = "no" if m.group(1) or re.search(r"\b(not|didn't|can't|won't|isn't|doesn't|hasn't)\b", what) else \
+            "yes"
+        steps.append(SayStep(f"{_predicate(ctx.indirect, value)}: {{which {group} = {value}}}"))
+        return steps
+    steps.append(SayStep(f"{{each {group}}}"))
+    return steps
+
+
+def _report_one(a: AskStep, indirect: str) -> str:
+    """One answer told back in the teacher's own words about the person: "Priya needs the projector: yes",
+    "Wei would like tea"."""
+    who = a.person or "They"
+    said = indirect.strip(" ?")
+    said = re.sub(r"^(?:she's|he's)(?=\s+(?:got|been)\b)", f"{who} has", said, flags=re.IGNORECASE)
+    said = re.sub(r"^(?:she's|he's|they're)(?=\s)", f"{who} is", said, flags=re.IGNORECASE)
+    said = re.sub(r"^(?:she'd|he'd|they'd)(?=\s)", f"{who} would", said, flags=re.IGNORECASE)
+    said = re.sub(r"^(?:she'll|he'll|they'll)(?=\s)", f"{who} will", said, flags=re.IGNORECASE)
+    said = re.sub(r"^(?:she|he|they)(?=\s)", who, said, flags=re.IGNORECASE)
+    if not said.lower().startswith(who.lower()):
+        if a.choices != _YESNO:
+            return f"{who} would like {{{a.key}}}"
+        return f"{who} said {{{a.key}}} to “{a.question}”"
+    if a.choices != _YESNO:
+        at = min((m.start() for c in a.choices for m in [re.search(rf"\b{re.escape(c)}\b", said, re.IGNORECASE)]
+                  if m), default=None)
+        if at is not None:
+            return said[:at].rstrip(" ,") + f" {{{a.key}}}"
+        return f"{said}: {{{a.key}}}"
+    return f"{said}: {{{a.key}}}"
+
+
+def _predicate(indirect: str, value: str) -> str:
+    """What the question said of each person, for a list of those who said `value`: "they heard the fire
+    drill" → "Heard the fire drill" / "Did not hear the fire drill"."""
+    words_ = indirect.strip(" ?").split()
+    if words_ and re.fullmatch(r"(?:they|he|she|you)(?:'re|'d|'ll|'ve)?", words_[0], re.IGNORECASE):
+        lead = words_[0].lower()
+        words_ = words_[1:]
+        if "'" in lead:
+            words_ = [{"'re": "are", "'d": "would", "'ll": "will", "'ve": "have"}[lead[lead.index("'"):]], *words_]
+    if not words_:
+        return _sentence(value)
+    if value == "no":
+        first = words_[0].lower()
+        if first in ("are", "is", "can", "will", "would", "have", "has", "could", "should", "were", "was"):
+            words_ = [first, "not", *words_[1:]]
+        else:
+            words_ = ["did", "not", speech_base(words_[0]), *words_[1:]]
+    return _sentence(" ".join(to_listener(" ".join(words_)).split()))
+
+
+def _plural(kind: str) -> str:
+    return kind if kind.endswith("s") else kind + "es" if kind.endswith(("ch", "sh", "x")) else kind + "s"
+
+
+def _count_value(what: str, choices: tuple[str, ...]) -> str:
+    for c in choices:
+        if re.search(rf"\b{re.escape(c.lower())}\b", what):
+            return c
+    if re.search(r"\b(no|not|didn't|can't|won't)\b", what):
+        return "no"
+    return "yes"
+
+
+# -- compiling -------------------------------------------------------------------------------------------
+def compile_steps(steps: list[Step]) -> Program:
+    """Errand steps into an instruction graph, built back to front so each vertex knows its next."""
+    vertices: list[Vertex] = []
+    counter = [0]
+
+    def new_id() -> int:
+        counter[0] += 1
+        return counter[0]
+
+    def chain(items: list[Step], then: int) -> int:
+        target = then
+        for item in reversed(items):
+            vid = new_id()
+            if isinstance(item, Branch):
+                yes = chain(item.then, target)
+                no = chain(item.orelse, target)
+                vertices.append(Vertex(id=vid, content=If(condition=Call(name="Is", args=(item.key, item.value)),
+                                                          then=yes, orelse=no)))
+                target = vid
+                continue
+            if isinstance(item, PhotoStep):
+                photo = Vertex(id=vid, content=Do(action=Call(name="Photo"), then=target))
+                vertices.append(photo)
+                target = vid
+                if item.target is not None:
+                    look = new_id()
+                    vertices.append(Vertex(id=look, content=Do(action=Call(name="LookAt", args=(item.target,)),
+                                                               then=target)))
+                    target = look
+                continue
+            vertices.append(Vertex(id=vid, content=_do(item, target)))
+            target = vid
+        return target
+
+    end = new_id()
+    vertices.append(Vertex(id=end, content=End()))
+    start = chain(steps, end)
+    by_id = {v.id: v for v in vertices}
+    ordered = [by_id[start]] + [v for v in vertices if v.id != start]
+    from interpreter.printer import relabel, renumbering
+
+    program = Program(vertices=tuple(ordered))
+    return relabel(program, renumbering(program))
+
+
+def _do(item: Step, then: int) -> Do:
+    if isinstance(item, Visit):
+        return Do(action=Call(name="Navigate", args=(item.place,)), then=then)
+    if isinstance(item, AskStep):
+        return Do(action=Call(name="Ask", args=(item.person, item.question, tuple(item.choices))), then=then,
+                  keep=item.key)
+    if isinstance(item, LookStep):
+        return Do(action=Call(name="LookFor", args=(item.kind,)), then=then, keep=item.key)
+    if isinstance(item, SayStep):
+        return Do(action=Call(name="Say", args=(item.words,)), then=then)
+    raise TypeError(item)

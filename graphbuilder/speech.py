@@ -1,0 +1,208 @@
+"""What the robot says to a person, made from the teacher's words about them.
+
+"ask her if she'd like a coffee" → "Would you like a coffee?"; "tell him his parcel is here" → "Your parcel
+is here".  The request's words are all kept: only the person spoken about becomes the person spoken to, and
+an indirect question becomes a direct one (the auxiliary in front, or do-support).  Rules on words, not a
+parse: a clause is a handful of words, and the rules are the grammar's own (English subject-auxiliary
+inversion), so they are exact where a tagger guesses.
+"""
+
+from __future__ import annotations
+
+import re
+
+AUX = {"can", "could", "will", "would", "should", "shall", "may", "might", "must", "is", "are", "was", "were",
+       "has", "have", "had", "does", "do", "did", "'s", "'re", "'d", "'ll", "'ve", "can't", "won't", "isn't",
+       "aren't", "wasn't", "weren't", "hasn't", "haven't", "doesn't", "don't", "didn't", "couldn't", "wouldn't",
+       "shouldn't"}
+_CONTRACTED = {"'s": "is", "'re": "are", "'d": "would", "'ll": "will", "'ve": "have"}
+_SUBJECT = {"he": "you", "she": "you", "they": "you", "it": "it", "you": "you", "i": "I", "we": "we"}
+_IRREGULAR_PAST = {"heard": "hear", "got": "get", "saw": "see", "made": "make", "took": "take", "went": "go",
+                   "came": "come", "left": "leave", "sent": "send", "found": "find", "had": "have", "did": "do",
+                   "said": "say", "told": "tell", "read": "read", "put": "put", "set": "set", "knew": "know",
+                   "thought": "think", "brought": "bring", "bought": "buy", "ate": "eat", "drank": "drink",
+                   "forgot": "forget", "gave": "give", "kept": "keep", "lost": "lose", "met": "meet",
+                   "paid": "pay", "ran": "run", "sat": "sit", "spoke": "speak", "wrote": "write", "booked": "book",
+                   "ordered": "order", "finished": "finish", "received": "receive", "printed": "print",
+                   "signed": "sign", "checked": "check", "emailed": "email", "called": "call", "moved": "move",
+                   "picked": "pick", "fixed": "fix", "tried": "try", "used": "use", "watered": "water"}
+_NOT_VERBS_ENDING_S = {"is", "was", "has", "his", "this", "yes", "us", "its", "always", "perhaps", "sometimes",
+                       "afterwards", "towards", "less", "unless", "plus", "thus", "news", "bus", "class", "glass",
+                       "nervous", "famous", "various", "serious", "as", "crisps", "chips", "biscuits", "sweets"}
+
+
+def _listener_word(word: str, following: str | None, group: bool = True) -> str:
+    """One word of the teacher's sentence about a person, as said to that person ("they" is the listener only
+    when `group`: "tell him they're in the kitchen" is about the biscuits)."""
+    low = word.lower()
+    if not group and low in ("they", "them", "their", "theirs", "themselves", "they're", "they'd", "they'll",
+                             "they've"):
+        return word
+    if low in ("he", "she", "they"):
+        return "you"
+    if low in ("him", "them"):
+        return "you"
+    if low == "her":  # possessive before a noun or adjective, else the object
+        return "your" if following is not None and following.lower() not in _FUNCTION_WORDS else "you"
+    if low in ("his", "their"):
+        return "your" if following is not None and following.lower() not in _FUNCTION_WORDS else "yours"
+    if low in ("hers", "theirs"):
+        return "yours"
+    if low in ("himself", "herself", "themselves", "themself"):
+        return "yourself"
+    if low in ("he's", "she's", "they're"):
+        return "you're"
+    if low in ("he'd", "she'd", "they'd"):
+        return "you'd"
+    if low in ("he'll", "she'll", "they'll"):
+        return "you'll"
+    if low in ("they've",):
+        return "you've"
+    return word
+
+
+_FUNCTION_WORDS = {"a", "an", "the", "to", "if", "whether", "and", "or", "but", "that", "this", "at", "in", "on",
+                   "for", "with", "about", "from", "of", "by", "is", "are", "was", "were", "can", "could", "will",
+                   "would", "know", "up", "back", "out", "off", "over", "there", "here", "now", "then", "too",
+                   "again", "later", "soon", "first", "tomorrow", "today", "yet", "still", "please", "why",
+                   "when", "what", "which", "who", "how", "some", "any"}
+
+
+def _words(text: str) -> list[str]:
+    return re.findall(r"[\w'’-]+|[^\w\s]", text.replace("’", "'"))
+
+
+def _join(words: list[str]) -> str:
+    out = ""
+    for w in words:
+        if out and not re.fullmatch(r"[,.;:?!)]|'\w*", w):
+            out += " "
+        out += w
+    return out
+
+
+def to_listener(text: str, name: str | None = None, group: bool = True) -> str:
+    """The teacher's words about a person (by pronoun or `name`) said to that person, with the verb agreeing:
+    "her 2 o'clock has been moved" → "your 2 o'clock has been moved", "she is late" → "you are late"."""
+    words = _words(text)
+    out: list[str] = []
+    for i, w in enumerate(words):
+        following = words[i + 1] if i + 1 < len(words) else None
+        if name and w.lower() == name.lower():
+            out.append("you")
+            continue
+        out.append(_listener_word(w, following, group))
+    for i in range(1, len(out)):  # agreement after a subject that became "you"
+        if out[i - 1].lower() == "you" and words[i - 1].lower() in ("he", "she", "they", (name or "").lower()) \
+                and out[i - 1] != words[i - 1]:
+            out[i] = _agree(out[i])
+    return _join(out)
+
+
+def _agree(verb: str) -> str:
+    low = verb.lower()
+    table = {"is": "are", "was": "were", "has": "have", "does": "do", "doesn't": "don't", "isn't": "aren't",
+             "wasn't": "weren't", "hasn't": "haven't", "'s": "'re"}
+    if low in table:
+        return table[low]
+    if low.endswith("ies") and len(low) > 4:
+        return low[:-3] + "y"
+    if low.endswith(("ches", "shes", "sses", "xes", "zes")):
+        return low[:-2]
+    if low.endswith("s") and not low.endswith("ss") and low not in _NOT_VERBS_ENDING_S and len(low) > 3:
+        return low[:-1]
+    return verb
+
+
+def _base(verb: str) -> str:
+    """A finite verb's base form: "wants" → "want", "heard" → "hear"."""
+    low = verb.lower()
+    if low in _IRREGULAR_PAST:
+        return _IRREGULAR_PAST[low]
+    if low.endswith("ied"):
+        return low[:-3] + "y"
+    if low.endswith("ed"):
+        stem = low[:-2]
+        if len(stem) > 2 and stem[-1] == stem[-2] and stem[-1] not in "ls":
+            return stem[:-1]  # "planned" → "plan"
+        if stem.endswith(("at", "iv", "ar", "ur", "ag", "ok", "ov", "uc", "ir", "ak")):
+            return stem + "e"  # "used", "moved", "received"
+        return stem
+    return _agree(verb)
+
+
+def _is_past(verb: str) -> bool:
+    low = verb.lower()
+    return low in _IRREGULAR_PAST or (low.endswith("ed") and len(low) > 3)
+
+
+def _is_present_s(verb: str) -> bool:
+    low = verb.lower()
+    return low.endswith("s") and not low.endswith("ss") and low not in _NOT_VERBS_ENDING_S and len(low) > 2
+
+
+def direct_question(clause: str, name: str | None = None) -> str:
+    """An indirect yes/no question put as the robot asks it: "she can make it" → "Can you make it?",
+    "he wants a coffee" → "Do you want a coffee?", "the parcel is his" → "Is the parcel yours?"."""
+    words = _words(clause.strip().rstrip("?.!"))
+    if not words:
+        return ""
+    low = [w.lower() for w in words]
+    # the subject: a pronoun or the person's name, else the words up to the first auxiliary
+    if low[0] in ("he", "she", "they", "you", "it", "i", "we") or (name and low[0] == name.lower()):
+        subject, rest = [words[0]], words[1:]
+        addressed = low[0] in ("he", "she", "they", "you") or (name is not None and low[0] == name.lower())
+    elif low[0] in ("he's", "she's", "they're", "it's", "there's", "he'd", "she'd", "they'd", "he'll", "she'll",
+                    "they'll", "they've", "you're", "you'd"):
+        pron, aux = low[0].split("'")
+        subject, rest = [pron], ["'" + aux, *words[1:]]
+        addressed = pron in ("he", "she", "they", "you")
+    elif low[0] == "there" and len(low) > 1 and low[1] in AUX:
+        subject, rest = ["there"], words[1:]
+        addressed = False
+    else:
+        cut = next((i for i, w in enumerate(low) if w in AUX and i > 0), None)
+        if cut is None:
+            cut = next((i for i, w in enumerate(low) if i > 0 and (_is_present_s(w) or _is_past(w))
+                        and low[i - 1] not in ("the", "a", "an", "my", "your", "his", "her")), None)
+        if cut is None:
+            return _sentence(to_listener(clause, name)) + "?" if clause else ""
+        subject, rest = words[:cut], words[cut:]
+        addressed = False
+    if not rest:
+        return _sentence(to_listener(clause, name)).rstrip(".") + "?"
+    first = rest[0]
+    you = addressed
+    subj_words = ["you"] if you else [_listener_word(w, None) if w.lower() in ("his", "her", "their") else w
+                                      for w in subject]
+    tail = [_listener_word(w, rest[j + 2] if j + 2 < len(rest) else None) for j, w in enumerate(rest[1:])]
+    if name:
+        tail = ["you" if w.lower() == name.lower() else w for w in tail]
+    if first.lower() in AUX:
+        aux = _CONTRACTED.get(first.lower(), first.lower())
+        if (aux == "would" and tail and tail[0].lower() in ("been", "got", "had")) or \
+                (first.lower() == "'s" and tail and tail[0].lower() in ("got", "been")):
+            aux = "had" if first.lower() == "'d" else "has"
+        if you:
+            aux = _agree(aux) if aux in ("is", "was", "has", "does", "isn't", "wasn't", "hasn't", "doesn't") else aux
+        out = [aux.capitalize(), *subj_words, *tail]
+    else:
+        verb = first
+        if _is_past(verb):
+            out = ["Did", *subj_words, _base(verb), *tail]
+        else:
+            does = "Do" if you or not _is_present_s(verb) else "Does"
+            out = [does, *subj_words, _base(verb), *tail]
+    return _join(out) + "?"
+
+
+def _sentence(text: str) -> str:
+    text = text.strip()
+    return text[:1].upper() + text[1:] if text else text
+
+
+def statement(text: str, name: str | None = None, group: bool = False) -> str:
+    """A message passed on: "her 2 o'clock has moved" → "Your 2 o'clock has moved"; "they" is the listeners
+    only when the message goes to several people."""
+    said = _sentence(to_listener(text.strip().rstrip(".!"), name, group))
+    return said

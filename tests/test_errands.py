@@ -1,0 +1,195 @@
+"""Reading errands (issue 18): the errand reader's shapes, its honesty, and the laws it keeps.
+
+The corpus floors hold the tuned errands (corpus/errands/) at what they reach today; the held-out errands
+(benchmarks/heldout_errands/) are never read here: they are scored by `python -m benchmarks --only reading`.
+"""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from benchmarks.errand_reading import TUNED, judge, load
+from graphbuilder.errands import read_errand
+from graphbuilder.speech import direct_question, statement
+from graphbuilder.translate import read_turn, translate
+from interpreter.ast import Call, Do
+from interpreter.signature import turtlebot
+from interpreter.statics import check
+from sim.world import load_world
+
+BUILDING = load_world("building")
+pytestmark = pytest.mark.xdist_group("errands")
+
+
+def calls(program: object) -> list[tuple[Call, str | None]]:
+    out = []
+    for v in program.vertices:  # type: ignore[attr-defined]
+        if isinstance(v.content, Do):
+            out.append((v.content.action, v.content.keep))
+    return out
+
+
+# -- what the robot says to a person ------------------------------------------------------------
+@pytest.mark.parametrize(("indirect", "direct"), [
+    ("she can make the 3 o'clock meeting", "Can you make the 3 o'clock meeting?"),
+    ("he wants a coffee", "Do you want a coffee?"),
+    ("she heard the fire drill this morning", "Did you hear the fire drill this morning?"),
+    ("the parcel at reception is his", "Is the parcel at reception yours?"),
+    ("she'd like to join us", "Would you like to join us?"),
+    ("he's got a minute", "Have you got a minute?"),
+    ("they're coming to lunch", "Are you coming to lunch?"),
+    ("the new printer works", "Does the new printer work?"),
+    ("she needs the projector for her meeting", "Do you need the projector for your meeting?"),
+])
+def test_an_indirect_question_is_asked_directly_with_every_word_kept(indirect: str, direct: str) -> None:
+    assert direct_question(indirect) == direct
+
+
+def test_a_message_is_turned_to_its_listener() -> None:
+    assert statement("her 2 o'clock has been moved to half past three") == \
+        "Your 2 o'clock has been moved to half past three"
+    assert statement("he can collect it from the front desk") == "You can collect it from the front desk"
+
+
+# -- the shapes ---------------------------------------------------------------------------------------
+def test_asking_a_named_person_goes_to_their_room_first_and_keeps_the_answer() -> None:
+    r = translate("Could you ask Priya whether she'd like a coffee?", BUILDING)
+    assert r.status == "complete" and r.program is not None
+    (nav, _), (ask, key) = calls(r.program)
+    assert nav == Call(name="Navigate", args=("office 1",))
+    assert ask.name == "Ask" and ask.args == ("Priya", "Would you like a coffee?", ("yes", "no")) and key
+
+
+def test_if_so_is_bound_to_the_question_just_asked() -> None:
+    r = translate("Ask Sofia if she heard the fire drill. If not, tell her it's happening again at 2.", BUILDING)
+    assert r.program is not None
+    ask_key = next(k for c, k in calls(r.program) if c.name == "Ask")
+    branch = next(v.content for v in r.program.vertices if v.content.kind == "if")
+    assert branch.condition == Call(name="Is", args=(ask_key, "no"))
+    said = [c.args[0] for c, _ in calls(r.program) if c.name == "Say"]
+    assert said == ["It's happening again at 2"]
+
+
+def test_come_back_and_tell_me_goes_home_and_says_the_kept_answer() -> None:
+    r = translate("ask marco if he wants a coffee, then come back and tell me", BUILDING)
+    assert r.program is not None
+    names = [c.name for c, _ in calls(r.program)]
+    assert names == ["Navigate", "Ask", "Navigate", "Say"]
+    key = next(k for c, k in calls(r.program) if c.name == "Ask")
+    assert calls(r.program)[2][0].args == ("home",)
+    assert "{" + str(key) + "}" in str(calls(r.program)[3][0].args[0])
+
+
+def test_every_room_of_a_kind_is_visited_nearest_first_and_a_locked_one_is_said() -> None:
+    r = translate("Check all the store cupboards for the spare chairs and tell me where they are.", BUILDING)
+    assert r.program is not None
+    visited = [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"]
+    order, left_out = BUILDING.visiting_order("store cupboard")
+    assert visited == [*order, "home"] and "store cupboard 3" in left_out
+    said = " ".join(str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say")
+    assert "store cupboard 3" in said and "locked" in said
+
+
+def test_everyone_in_a_room_is_asked_in_one_visit() -> None:
+    r = translate("Ask everyone in the design lab if they want to order pizza.", BUILDING)
+    assert r.program is not None
+    asked = [c.args[0] for c, _ in calls(r.program) if c.name == "Ask"]
+    assert asked == [p.name for p in BUILDING.people if p.room == "design lab"]
+    assert [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"] == ["design lab"]
+
+
+def test_a_question_to_the_robot_is_answered_back_both_ways() -> None:
+    r = translate("Is anyone in office 13?", BUILDING)
+    assert r.program is not None
+    said = [c.args[0] for c, _ in calls(r.program) if c.name == "Say"]
+    assert said == ["Someone is in office 13", "Nobody is in office 13"]
+
+
+def test_a_background_sentence_is_context_not_speech() -> None:
+    r = translate("The heating is on 19 degrees at the moment. Could you ask Aisha if she's warm enough?", BUILDING)
+    assert r.program is not None
+    assert not any(c.name == "Say" for c, _ in calls(r.program))
+    assert any("background" in a for a in r.assumptions)
+
+
+# -- honesty ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize(("text", "asked"), [
+    ("Ask her if she's free at 3.", "who"),
+    ("Could you ask Sam whether he wants lunch?", "sam"),
+    ("Ask Ben if he's free this afternoon and if he is, um", "stops"),
+    ("Check the store cupboard for the ladder, then ask Marco if he needs it.", ""),
+    ("Ask everyone if they want lunch.", "who"),
+    ("every office on the east side, is anyone in? let me know", "which"),
+])
+def test_what_it_cannot_read_whole_it_asks_about_and_builds_nothing(text: str, asked: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.status == "needs_clarification" and r.program is None
+    assert r.questions and asked in " ".join(r.questions).lower()
+
+
+@pytest.mark.parametrize("text", [
+    "Bring me a coffee from the kitchen, please.",
+    "Ask Priya if she wants a tea, and if she does, bring her one.",
+    "Check the server room for a first-aid kit.",
+    "Open the server room door for the IT guy.",
+])
+def test_what_it_cannot_do_it_says_so(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and any("can't" in q for q in r.questions)
+
+
+# -- laws ----------------------------------------------------------------------------------------------
+PEOPLE = [p.name for p in BUILDING.people]
+QUESTIONS = ["if she can make the 3 o'clock", "whether he wants a coffee", "if they heard the fire drill",
+             "whether she'd like tea or coffee", "if he's free at 4", "whether she needs the projector"]
+REPORTS = ["", ", then come back and tell me", ". Let me know what they say", " and report back"]
+BRANCHES = ["", ". If so, tell them the meeting is in the boardroom", ". If not, tell them it's moved to Friday"]
+OPENERS = ["", "Could you ", "um, ", "Please ", "Hi! Can you "]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(OPENERS), st.sampled_from(PEOPLE), st.sampled_from(QUESTIONS), st.sampled_from(BRANCHES),
+       st.sampled_from(REPORTS))
+def test_no_generated_speech_is_a_lone_pronoun_or_an_unasked_question(
+        opener: str, person: str, question: str, branch: str, report: str) -> None:
+    text = f"{opener}ask {person} {question}{branch}{report}"
+    r = translate(text, BUILDING)
+    if r.program is None:
+        assert r.questions  # never silent
+        return
+    assert not [d for d in check(r.program, turtlebot()).diagnostics if d.severity == "error"]
+    for call, _ in calls(r.program):
+        if call.name in ("Say", "Ask"):
+            words = str(call.args[0] if call.name == "Say" else call.args[1])
+            assert words.strip().lower() not in ("him", "her", "them", "it", "they", "she", "he"), text
+            assert not re.match(r"^(if|whether)\b", words.strip(), re.IGNORECASE), text
+        if call.name == "Ask":
+            assert str(call.args[1]).endswith("?") and call.args[0] == person
+
+
+def test_the_chat_and_translate_give_one_reading_of_an_errand() -> None:
+    for errand in load(TUNED)[::3]:
+        whole = translate(errand.text, BUILDING)
+        turn, _ = read_turn(errand.text, BUILDING, whole_task=False)
+        if whole.errand:
+            assert turn.errand and turn.partial == whole.program, errand.text
+            assert [h.question for h in turn.holes if h.kind != "next_step"] == whole.questions, errand.text
+
+
+def test_a_world_without_people_leaves_teaching_to_the_teaching_reader() -> None:
+    office = load_world("office")
+    assert read_errand("go to the kitchen and take a picture", office) is None
+    assert read_errand("turn left until you see the red cone", BUILDING) is None  # teaching, even with people
+
+
+# -- the tuned corpus: floors ------------------------------------------------------------------------------
+def test_the_tuned_errands_hold_their_floor() -> None:
+    outcomes = [judge(e, BUILDING) for e in load(TUNED)]
+    right = sum(o.verdict == "right" for o in outcomes)
+    wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
+    assert right >= 76, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 13, wrong  # issue 18 wants 0: these are the ones still to fix
