@@ -25,6 +25,7 @@ import yaml
 
 from interpreter.ast import Call, Do, End, If, Program, Vertex
 
+from .assemble import CARRY_INSTEAD
 from .speech import _base as speech_base
 from .speech import _sentence, direct_question, statement, to_listener
 
@@ -534,8 +535,7 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
             if re.search(r"\b(ask|tell)\b", low[:m.start()]) and re.search(r"\bif\b|\bwhether\b", low[:m.start()]):
                 continue  # "ask him if he can bring …": words of a question, not an order
             raise _Refused(f"I can't {to_listener(clause[m.start():]).rstrip('.')}: I can't carry things (I have "
-                           "no arm). I can go there and ask someone for it, look whether it is there and tell you, "
-                           "or take a picture of it.")
+                           f"no arm). {CARRY_INSTEAD}")
         if what == "open":
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't open doors.")
         if what == "water":
