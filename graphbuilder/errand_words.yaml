@@ -39,7 +39,8 @@ greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afterno
             thanks so much, much appreciated, please, ok, okay, right, so, um, uh, er, erm, well]
 openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, hey, hi, please, oh, oh and, and,
           also, then, first, firstly, next, after that, afterwards, finally, lastly, now, actually, oh and also,
-          and also, hi robot, hey robot, hiya, morning, alright, all right]
+          and also, hi robot, hey robot, hiya, morning, alright, all right, on your way back, on the way back,
+          while you're there, when you're there, while you're at it, and while you're there]
 politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
@@ -134,3 +135,24 @@ cannot:
   open: [open]
   water: [water]
   sing: [sing]
+
+# words an errand's shapes consume (a verb of asking, a report, a visit, a look): never left unaccounted
+shape_words: [ask, asking, asks, tell, telling, told, let, know, check, checking, look, looking, see, seeing, find,
+              found, out, visit, go, going, come, coming, back, return, report, pop, nip, swing, head, round, around,
+              over, along, into, in, to, by, for, from, with, whether, wether, if, so, not, "yes", "no", otherwise, then,
+              after, that, first, next, each, every, all, everyone, everybody, anyone, anybody, someone, somebody,
+              nobody, one, ones, whoever, who, whose, which, what, how, many, much, there, here, it, them, they, he,
+              she, him, her, his, hers, their, me, my, i, you, your, we, us, our, please, thanks, thank, could, can,
+              would, will, should, might, may, must, do, does, did, done, is, are, was, were, be, been, being, am,
+              has, have, had, got, get, the, a, an, and, or, but, also, too, as, well, just, quickly, quick, again,
+              way, when, while, once, still, want, wants, like, like, said, say, says, answer, answers, either,
+              both, mind, possibly, maybe, okay, ok, right, hi, hey, hello, hiya, morning, um, uh, er, erm, oh, ah,
+              this, these, those, at, "on", of, about, up, down, "off", let's, i'd, i'm, you're, he's, she's, they're,
+              it's, there's, that's, what's, who's, don't, doesn't, didn't, isn't, aren't, can't, won't, wouldn't,
+              haven't, hasn't, shouldn't, couldn't, ta, cheers, thx, go, robot, any, some, is, free, empty, missing,
+              have, has, there, anyone's, anybody's, someone's, sure, find, give, shout, drop, stop, swing, wander,
+              knock, try, same, question, between, number, numbers, total, totals, votes, tally, count, end, results,
+              result, everything, which, where, people, person, room, rooms, building, floor, here, now, later,
+              soon, straight, away, quick, bit, thing, things, things, kindly, also, plus, instead, actually, sorry,
+              mean, wait, skip, except, leave, apart, those, them, myself, yourself, everyone's, hang, take, photo,
+              photos, picture, pictures, pic, snap, photograph, both]

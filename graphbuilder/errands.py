@@ -39,6 +39,12 @@ def words() -> dict[str, Any]:
 
 
 def _alternation(phrases: list[str]) -> str:
+    return _alternation_of(tuple(phrases))
+
+
+@cache
+def _alternation_of(phrases: tuple[str, ...]) -> str:
+    """A regular expression's alternatives, longest first (so "if so then" wins over "if so"); built once."""
     return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
 
 
@@ -109,12 +115,15 @@ def prepare(text: str) -> str:
     text = text.translate(_QUOTES)
     slips: dict[str, str] = words()["slips"]
     pattern = re.compile(r"\b(" + _alternation(list(slips)) + r")\b", re.IGNORECASE)
-    text = pattern.sub(lambda m: slips[m.group(1).lower()], text)
+    for _ in range(2):  # "frist aid" → "first aid" → "first-aid"
+        text = pattern.sub(lambda m: slips[m.group(1).lower()], text)
     text = re.sub(r"\b(\d{1,2})\s*(o'clock|oclock)\b", r"\1 o'clock", text, flags=re.IGNORECASE)
     return " ".join(text.split())
 
 
 def _sentences(text: str) -> list[str]:
+    text = re.sub(r",\s+so\s+(?=(?:could|can|would|will|please|go|ask|check|tell|pop)\b)", ". ", text,
+                  flags=re.IGNORECASE)  # "It's Priya's birthday, so could you ask her …": the reason, then the errand
     parts = re.split(r"(?<=[.?!;])\s+|\s+-\s+|\s*;\s*", text)
     return [p.strip() for p in parts if p and p.strip(" .?!;")]
 
@@ -141,6 +150,9 @@ def _clauses(sentence: str) -> list[str]:
     return merged
 
 
+_PURPOSE = re.compile(r",?\s+so (?:that )?(?:i|we) (?:can|could|know|don't)\b.*$", re.IGNORECASE)
+
+
 def _strip_lead(clause: str) -> str:
     """The clause without its opener and politeness: "Um, could you possibly pop over" → "pop over"."""
     w = words()
@@ -149,6 +161,7 @@ def _strip_lead(clause: str) -> str:
     while before != clause:
         before = clause
         clause = lead.sub("", clause).strip(" ,")
+    clause = _PURPOSE.sub("", clause)
     clause = re.sub(r"[\s,]*\b(?:please|thanks|thank you|ta|cheers|would you|could you|if you can|"
                     r"if you could|if you don't mind|for me)\s*[?.!]*$", "", clause, flags=re.IGNORECASE)
     return clause.strip(" ,?!.")
@@ -179,9 +192,19 @@ class Gazetteer:
         self.places = places
         self._places_re = re.compile(r"\b(" + _alternation(list(places)) + r")\b", re.IGNORECASE)
         self.kinds = {k.lower(): k for k in world.categories()} if hasattr(world, "categories") else {}
+        self._found: dict[str, Any] = {}
 
     def person(self, name: str) -> Any:
         return self.person_names.get(name.lower())
+
+    def find(self, name: str) -> Any:
+        """`world.find`, remembered: the errand reader asks about the same few names many times."""
+        if name not in self._found:
+            self._found[name] = self.world.find(name)
+        return self._found[name]
+
+    def without_people(self, text: str) -> str:
+        return self._people_re.sub(" ", text) if self._people_re is not None else text
 
     def people_named(self, text: str) -> list[Any]:
         if self._people_re is None:
@@ -277,7 +300,15 @@ class _Context:
     keys: set[str] = field(default_factory=set)
     here: str | None = None
     background: list[str] = field(default_factory=list)  # sentences taken as context, in order
+    mentioned: str | None = None  # the last place a sentence named ("a delivery for someone in the design lab")
     every: list[str] = field(default_factory=list)  # the rooms "each one" ranges over
+    every_kind: str | None = None  # their kind
+    consumed: set[str] = field(default_factory=set)  # words read by a shape that makes no step of its own
+    asks_all: list[AskStep] = field(default_factory=list)  # every question asked, in order
+    last_looks_all: list[tuple[str, LookStep]] = field(default_factory=list)  # every look made, in order
+    indirects: dict[str, str] = field(default_factory=dict)  # key -> the question as the teacher said it
+    someone_word: str = "anyone"  # how the teacher said "a person" ("anybody", "someone")
+    free_keys: set[str] = field(default_factory=set)  # looks for someone that ask whether a room is free
     left_out: dict[str, str] = field(default_factory=dict)
     question: tuple[str, tuple[str, ...], str] | None = None  # the last question's words, choices and group
     indirect: str = ""  # the last question as the teacher said it ("she needs the projector")
@@ -308,15 +339,27 @@ def read_errand(text: str, world: Any) -> ErrandReading | None:
     reading = ErrandReading(steps=[])
     ctx = _Context(here=None)
     prepared = _corrected(prepared, gaz)
+    read_sentences: list[str] = []
     for sentence in _sentences(prepared):
         teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) for c in re.split(r"[:,]\s*", sentence))
         if _is_context(sentence, gaz):
             ctx.background.append(sentence.strip().rstrip("."))
+            ctx.mentioned = gaz.place(sentence) or ctx.mentioned
+            named = gaz.people_named(sentence)
+            if named:
+                ctx.people = named
             reading.assumptions.append(f"I took “{sentence.strip()}” as background, not as something to do.")
             continue
+        read_sentences.append(_PURPOSE.sub("", sentence))  # the teacher's reason is theirs, not a step
         for clause in _clauses(sentence):
             bare = _strip_lead(clause)
             if not bare or _is_filler(bare):
+                continue
+            if _is_context(bare, gaz) and not re.search(r"\?$", clause) and \
+                    re.search(r"\b(?:is|are|was|were|has|have|works?|sits?|lives?)\b|'s\b|'re\b", bare):
+                # "nobody works there", "she's on leave": the reason, not a step
+                ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", bare)))
+                reading.assumptions.append(f"I took “{bare}” as background, not as something to do.")
                 continue
             if re.search(r"\[[^\]]+\]", bare):  # a correction the reader could not apply
                 shown = re.sub(r" ?\[[^\]]+\] ?", " … ", bare)
@@ -359,7 +402,94 @@ def read_errand(text: str, world: Any) -> ErrandReading | None:
             reading.assumptions.append(f"I left out {room}: {_reason(why, room)}.")
     if reading.steps:
         reading.program = compile_steps(reading.steps)
+        if reading.complete:
+            left = _unaccounted(read_sentences, reading.program, gaz, ctx.consumed)
+            if left:
+                phrase, sentence = left
+                reading.questions.append(f"I didn't follow “{phrase}” in “{sentence}”: what should I do with "
+                                         "it? Say that part another way, or say the errand without it.")
     return reading
+
+
+def _stem(word: str) -> str:
+    word = word.lower().strip("'")
+    return re.sub(r"'(?:s|re|ve|d|ll)$", "", word)
+
+
+@cache
+def _forms(word: str) -> frozenset[str]:
+    """A word and the forms a step may hold it in: "heard" → hear, "offices" → office, "takes" → take."""
+    w = _stem(word)
+    out = {w, speech_base(w)}
+    for suffix in ("ing", "ed", "es", "s", "d"):
+        if w.endswith(suffix) and len(w) - len(suffix) >= 2:
+            out.add(w[: -len(suffix)])
+            out.add(w[: -len(suffix)] + "e")
+    return frozenset(out)
+
+
+def _unaccounted(sentences: list[str], program: Program, gaz: Gazetteer,
+                 consumed: set[str]) -> tuple[str, str] | None:
+    """The first run of content words of the errand that no step holds: honesty by construction, a reading
+    is complete only when every word is used, a filler, or a word of the shapes that read it."""
+    used: set[str] = set(consumed)
+
+    def add(text: str) -> None:
+        for w in re.findall(r"[A-Za-z][A-Za-z'-]*", text):
+            used.update(_forms(w))
+
+    for v in program.vertices:
+        c = v.content
+        call = getattr(c, "action", None) or getattr(c, "condition", None)
+        if call is None:
+            continue
+        for n, arg in enumerate(call.args):
+            for a in (arg if isinstance(arg, tuple) else (arg,)):
+                if isinstance(a, str):
+                    if call.name == "Ask" and n == 1:  # a person named inside a question is not asked:
+                        a = gaz.without_people(a)      # "… or coffee, and Daniel too?" leaves Daniel out
+                    add(a.replace("-", " "))
+                    add(a)
+                    found = gaz.find(a)
+                    if found is not None:
+                        for alias in (found.name, *found.aliases, getattr(found, "category", None) or ""):
+                            add(alias.replace("-", " "))
+                            add(alias)
+                    if call.name == "LookFor":
+                        for lm in gaz.world.of_kind(a):
+                            for alias in (lm.name, *lm.aliases):
+                                add(alias.replace("-", " "))
+                    person = gaz.person(a)
+                    if person is not None:
+                        for alias in (person.name, *person.aliases, person.room):
+                            add(alias)
+    known = _known_words()
+    for sentence in sentences:
+        tokens = re.findall(r"[A-Za-z][A-Za-z'-]*|\d+", sentence)
+        run: list[str] = []
+        for t in [*tokens, ""]:
+            stem = _stem(t) if t else ""
+            if t and not t.isdigit() and not (_forms(t) & used) and not (_forms(t) & known) and len(stem) > 2:
+                run.append(t)
+            elif run:
+                return " ".join(run), sentence.strip()
+    return None
+
+
+@cache
+def _known_words() -> frozenset[str]:
+    """Words that need no step of their own: the shapes' words, politeness, openers, function words."""
+    w = words()
+    known = {_stem(x) for x in w["shape_words"]} | {_stem(x) for phrase in w["politeness"] + w["openers"] +
+                                                     w["greetings"] + w["report_phrases"] + w["come_back"] +
+                                                     w["if_yes"] + w["if_no"] for x in phrase.split()}
+    return frozenset(known | {_stem(x) for x in _STOPWORDS | _FUNCTION})
+
+
+_FUNCTION = {"the", "a", "an", "to", "of", "and", "or", "is", "are", "be", "you", "your", "for", "in", "on", "at",
+             "it", "if", "me", "my", "i", "please", "can", "could", "would", "will", "do", "does", "did", "o'clock",
+             "today", "tomorrow", "tonight", "morning", "afternoon", "evening", "week", "monday", "tuesday",
+             "wednesday", "thursday", "friday", "minute", "minutes", "hour", "half", "past", "quarter"}
 
 
 _TEACHER_ASKS = re.compile(r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|the [a-z0-9' ]+ free|"
@@ -423,8 +553,17 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
         return True
     if _EVERY.search(text) and any(gaz.kind(m.group(2)) for m in _EVERY.finditer(text)):
         return True
-    return bool(re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b",
-                          low))
+    if re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b", low):
+        return True
+    for place in gaz.places_in(text):  # the locked server room: said when taught, never driven to
+        if gaz.unreachable(place):
+            return True
+    m = re.search(r"\b(?:photo|picture|photograph|snap)\s+(?:of\s+)?(?:the|a|an)\s+([a-z][a-z -]*?)(?=$|[,.?!]|\s+"
+                  r"(?:for|please|in|on|at|and|then|would|so)\b)", low)
+    if m and gaz.place(m.group(1)) is None:
+        kind = gaz.kind(m.group(1))
+        return kind is not None and len(gaz.world.of_kind(kind)) > 1  # "a photo of the printer": which one?
+    return False
 
 
 def _is_filler(clause: str) -> bool:
@@ -476,6 +615,23 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
     if _COME_BACK.match(low):
         return _go("home", ctx)
+    if re.fullmatch(r"(?:go|go and|and go|then go|now go|go on|knock|knock first|knock on the door)", low):
+        return []  # "then go and ask Marco": the going is the asking's
+    ranged = _ranging(clause, gaz, ctx)
+    if ranged:
+        return []
+    if re.match(r"^(?:don't|do not|never)\b", low):  # "don't tell her it's for her birthday": nothing to do
+        reading.assumptions.append(f"I won't {clause[clause.lower().index(' ') + 1:].strip()}.")
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
+        return []
+    m = re.match(r"^(?:but |oh,? )?(?:skip|leave out|not|miss out|forget)\s+(.+?)(?:,.*)?$", low)
+    if m and _skip(m.group(1), gaz, ctx, reading):
+        return []
+    m = re.match(r"^for (?:everyone|everybody|each person|anyone|those|each one|every one|all those|the ones|"
+                 r"whoever|each of them) (?:who|that)\s+(?P<cond>.+?)[,\s]+(?P<rest>(?:tell|say|ask|remind|let)\b.*)$",
+                 clause, re.IGNORECASE)
+    if m:
+        return _for_each_who(m.group("cond"), m.group("rest"), gaz, ctx, reading)
     report = _REPORT.search(clause)
     if (report and report.start() == 0) or (report and re.match(r"^(?:come back|come|go back|and)\b", low)):
         return _report(report.group(2) if report else "", gaz, ctx)
@@ -505,19 +661,95 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         room = gaz.place(again.group(1))
         assert room is not None
         return _look_in([room], ctx.last_looks[-1][1].kind, gaz, ctx, keep_every=True)
-    visit = _visit(clause, gaz, ctx)
-    if visit is not None:
-        ctx.recent_visits.extend(v.place for v in visit if isinstance(v, Visit))
-        return visit
     # "Then Aisha." / "and Daniel too" / "then ask Sofia the same": the last question again
     people = gaz.people_named(clause)
     if people and ctx.question and re.fullmatch(r"(?:and |then |also |now )*(?:ask )?(?:"
                                                 + _alternation([p.name.lower() for p in people])
-                                                + r")(?: too| as well| the same| also)?", low):
+                                                + r")(?:,? (?:and |then )*(?:"
+                                                + _alternation([p.name.lower() for p in people]) + r"))*"
+                                                r"(?: too| as well| the same| also)?", low):
         return _ask_people(people, *ctx.question, gaz, ctx)
+    visit = _visit(clause, gaz, ctx)
+    if visit is not None:
+        ctx.recent_visits.extend(v.place for v in visit if isinstance(v, Visit))
+        return visit
     if report:
         return _report(report.group(2), gaz, ctx)
     raise _Unread()
+
+
+def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
+    """ "go round all the offices", "visit every lab", "each lab", "every plant in the building": the rooms or
+    things the next clauses do their part in (nothing to do yet)."""
+    low = clause.lower()
+    m = re.fullmatch(r"(?:go round|go around|go to|go into|visit|go down|go along|go through|check|look in|"
+                     r"look round|look around|pop into|try|do|for|in|at|knock on|knock at|go and visit|go and check|"
+                     r"head round|head to|walk round)?\s*(?P<every>(?:every single|every|each of the|each|all of the|"
+                     r"all the|all|the|round the|around the)\s+[a-z -]+?)(?: in the building| on this floor| here)?",
+                     low)
+    if not m:
+        return False
+    found = _EVERY.search(m.group("every") + " ") or re.match(r"the\s+(.+)", m.group("every"))
+    if found is None:
+        return False
+    noun = found.group(2) if found.re is _EVERY else found.group(1)
+    if not m.group("every").strip().endswith(noun.strip()):
+        return False  # "check all the cupboards for the chairs": more than the rooms, read as a look
+    kind = gaz.kind(noun.strip())
+    if kind is None or (found.re is not _EVERY and not noun.strip().endswith("s")):
+        return False
+    order, left = gaz.visiting_order(kind)
+    ctx.every = _subset(order, clause, gaz)
+    ctx.every_kind = kind
+    ctx.left_out.update(left)
+    return True
+
+
+def _skip(who: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> bool:
+    """ "skip Aisha, she's on leave": her visit and her question come out."""
+    people = gaz.people_named(who)
+    if not people:
+        return False
+    for person in people:
+        asks = [i for i, st in enumerate(reading.steps) if isinstance(st, AskStep) and st.person == person.name]
+        for i in reversed(asks):
+            ask = reading.steps[i]
+            assert isinstance(ask, AskStep)
+            del reading.steps[i]
+            before = reading.steps[i - 1] if i > 0 else None
+            if isinstance(before, Visit) and before.place == gaz.room_of(person):
+                del reading.steps[i - 1]
+            ctx.groups[ask.group] = [k for k in ctx.groups.get(ask.group, []) if k != ask.key]
+            ctx.last_asks = [a for a in ctx.last_asks if a.key != ask.key]
+        ctx.here = None
+        ctx.consumed.update(_forms(person.name) | set().union(*(_forms(w) for w in who.split())))
+        reading.assumptions.append(f"I left out {person.name}, as you said.")
+    return True
+
+
+def _for_each_who(cond: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
+    """ "for everyone who says yes, tell them it's in the boardroom": a branch after each of their questions."""
+    asks = list(ctx.last_asks)
+    if not asks:
+        raise _Unread(f"“Everyone who {cond}”: who did I ask what? There is no question before it.")
+    choices = asks[-1].choices
+    value = _choice_named(cond, choices) if choices != _YESNO else None
+    if value is None:
+        value = "no" if re.search(r"\b(no|not|can't|won't|doesn't|don't|didn't|isn't)\b", cond) else "yes"
+        if choices != _YESNO:
+            raise _Unread(f"“Everyone who {cond}”: which answer, {_or_list(choices)}?")
+    for ask in asks:
+        at = next(i for i, st in enumerate(reading.steps) if st is ask)
+        people = [gaz.person(ask.person)] if ask.person else []
+        saved = ctx.people
+        ctx.people = [p for p in people if p is not None]
+        here = ctx.here
+        previous = reading.steps[at - 1] if at > 0 else None
+        ctx.here = previous.place if isinstance(previous, Visit) else here
+        body = _read_branch_body(rest, gaz, ctx, reading)
+        ctx.people, ctx.here = saved, here
+        reading.steps.insert(at + 1, Branch(ask.key, value, body))
+    return []
 
 
 def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
@@ -560,6 +792,10 @@ def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: Erran
                           f"{_or_list(offered)}?")
     else:
         raise _Unread(f"Which answer should “if …, {rest}” depend on? I asked more than one question before it.")
+    if ctx.pending is not None and ctx.pending[0] == key:
+        ctx.pending = None  # "is anyone there? if yes, ask them …": the errand uses the answer itself
+    if key in ctx.free_keys:  # "if it's free": nobody there
+        value = "no" if value == "yes" else "yes"
     if otherwise:  # the else of the branch just made
         last = reading.steps[-1] if reading.steps else None
         if isinstance(last, Branch) and last.key == key and not last.orelse:
@@ -618,6 +854,10 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
                       r".+\bor\b.+)$", rest)
         if mm:
             who_text, q, direct = mm.group("who"), mm.group("q"), True
+        elif ctx.question and gaz.people_named(rest) and re.fullmatch(
+                r"(?:(?:" + _alternation(list(gaz.person_names)) + r")(?:,\s*|\s+and\s+|\s+)?)+"
+                r"(?:too|as well|instead|first|next|then|also)?", rest.strip(" ,.!?"), re.IGNORECASE):
+            return _ask_people(gaz.people_named(rest), *ctx.question, gaz, ctx)  # "if not, ask Wei": the same
         elif re.match(r"^(?:him|her|them|[A-Z][a-z]+)\s+the same(?: question)?$", rest) and ctx.question:
             people = gaz.people_named(rest) or ctx.people
             return _ask_people(people, *ctx.question, gaz, ctx)
@@ -668,6 +908,8 @@ def _ask_whoever(room: str, question: str, choices: tuple[str, ...], group: str,
     steps = _go(room, ctx)
     key = _key(group, room, ctx)
     ask = AskStep("", question, choices, key, group)
+    ctx.asks_all.append(ask)
+    ctx.indirects[key] = ctx.indirect
     ctx.groups.setdefault(group, []).append(key)
     ctx.last_asks = [ask]
     ctx.question = (question, choices, group)
@@ -678,7 +920,10 @@ def _ask_whoever(room: str, question: str, choices: tuple[str, ...], group: str,
 def _new_ask(person: str, question: str, choices: tuple[str, ...], group: str, ctx: _Context) -> AskStep:
     key = _key(group, person, ctx)
     ctx.groups.setdefault(group, []).append(key)
-    return AskStep(person, question, choices, key, group)
+    ask = AskStep(person, question, choices, key, group)
+    ctx.asks_all.append(ask)
+    ctx.indirects[key] = ctx.indirect
+    return ask
 
 
 def _key(group: str, who: str, ctx: _Context) -> str:
@@ -702,11 +947,22 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
     """The people a question goes to, and the room when it is everyone (or whoever is) in one."""
     low = text.lower().strip(" ,")
     low = re.sub(r"^(?:go and|go|pop over to|pop along to|nip to|swing by)\s+", "", low)
+    if not low and ctx.people:
+        return list(ctx.people), None
+    if re.search(r"\b(whoever|the person|each person|everyone|everybody|people|them)\b", low) and \
+            len(ctx.recent_visits) > 1 and not gaz.place(low):
+        rooms = list(ctx.recent_visits)
+        ctx.drop_visits = len(rooms)
+        ctx.here = None
+        return [], rooms
+    if low in ("them", "they", "him", "her", "") and not ctx.people and ctx.last_looks and \
+            ctx.last_looks[-1][1].kind == "person":
+        return [], ctx.last_looks[-1][0]  # "is anyone there? if yes, ask them …": whoever is in that room
     if re.search(r"\b(everyone|everybody|each person|every person|all the people|the people|each of them|all of them)"
                  r"\b", low):
         place = gaz.place(low)
         if re.search(r"\bthere\b", low) and place is None:
-            place = ctx.here
+            place = ctx.here or ctx.mentioned
         if re.search(r"\bin the building\b|\beveryone$|\beverybody$", low) and place is None:
             if re.search(r"\bin the building\b", low):
                 order, _ = gaz.visiting_order("person")  # the people who are in, nearest first
@@ -822,7 +1078,7 @@ def _choices(q: str) -> tuple[str, ...]:
     items = [x for x in re.split(r",\s+", m.group("list"))]
     out = [_item(x) for x in items] + [last]
     # the words before the list are not choices: "she wants the veggie or the chicken option" → veggie
-    n = len(last.split())
+    n = len(re.sub(r"^(?:with|without|on|in|at|by|for)\s+", "", last).split())
     lead = re.split(r"\b(?:she|he|they|you|wants?|like|prefers?|fancy|fancies|takes?|have|has|her|his|their|"
                     r"would|'d|rather|choose|pick)\b", out[0])
     out[0] = lead[-1].strip() or out[0]
@@ -954,10 +1210,16 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
             every_kind = (k, m)
             break
     someone = bool(_SOMEONE.search(low))
-    m_for = re.search(r"\bfor (?:an?|the|any|some)?\s*([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:and|then|in|on|please)\b)",
+    said = re.search(r"\b(anyone|anybody|someone|somebody)\b", low)
+    if said:
+        ctx.someone_word = said.group(1)
+    free = bool(re.search(r"\b(?:is|'s)\s+free\b|\bfree\?|\bempty\b|\bin use\b", low)) and \
+        not gaz.people_named(clause)
+    someone = someone or free
+    m_for = re.search(r"\bfor (?:(?:an?|the|any|some)\s+)?([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:and|then|in|on|please)\b)",
                       low)
     m_there = re.search(r"\b(?:is there|there's|there is|if there's|whether there's|whether there is|if there is|"
-                        r"check there's|check there is|check that there's|are there)\s+(?:an?|any|some|the)?\s*"
+                        r"check there's|check there is|check that there's|are there)\s+(?:(?:an?|any|some|the)\s+)?"
                         r"([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:in|on|at|and|then|there|still|left)\b)", low)
     m_is = re.search(r"\b(?:if|whether|that)?\s*the ([a-z][a-z -]*?) (?:is|are) (?:still )?(?:there|in|at)\b", low)
     if every_kind is not None and every_kind[0] not in ("office", "meeting room", "lab", "store cupboard",
@@ -987,18 +1249,22 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         rooms = _subset(order, clause, gaz)
         ctx.left_out.update(left)
         rooms += [r for r in gaz.places_in(clause[every_kind[1].end():]) if r not in rooms
-                  and getattr(gaz.world.find(r), "category", None) != thing]
+                  and getattr(gaz.find(r), "category", None) != thing]
     elif len(ctx.recent_visits) > 1 and re.search(r"\b(?:in )?each(?: one| of them)?\b", low):
         rooms = list(ctx.recent_visits)
         ctx.drop_visits = len(rooms)
         ctx.here = None
     else:
-        rooms = [r for r in _rooms_listed(clause, gaz) if gaz.world.find(r) is not None and
-                 getattr(gaz.world.find(r), "category", None) not in (thing,)]
+        rooms = [r for r in _rooms_listed(clause, gaz) if gaz.find(r) is not None and
+                 getattr(gaz.find(r), "category", None) not in (thing,)]
+        if not rooms and len(ctx.recent_visits) > 1 and re.search(r"\b(each|every|them|there|in it)\b", low):
+            rooms = list(ctx.recent_visits)
+            ctx.drop_visits = len(rooms)
+            ctx.here = None
         if not rooms:
-            if ctx.every and re.search(r"\b(each|every|them|there|in it|each one)\b", low):
+            if ctx.every:
                 rooms = list(ctx.every)
-            elif (ctx.here and re.search(r"\bthere\b|\bin\b", low)) or (ctx.here and thing == "person"):
+            elif ctx.here and ctx.here != "home" and hasattr(gaz.find(ctx.here), "min"):
                 rooms = [ctx.here]
             elif thing == "person" and ctx.people and re.search(r"\b(in|at (?:his|her) desk|around)\b", low):
                 rooms = [gaz.room_of(ctx.people[0])]
@@ -1012,7 +1278,10 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         why = gaz.unreachable(room)
         if why:
             raise _Refused(f"I can't get into {room}: {_reason(why, room)}. I can do the rest if you take it out.")
-    return _look_in(rooms, thing, gaz, ctx)
+    looked = _look_in(rooms, thing, gaz, ctx)
+    if free:
+        ctx.free_keys.update(look.key for _, look in ctx.last_looks)
+    return looked
 
 
 def _look_in(rooms: list[str], thing: str, gaz: Gazetteer, ctx: _Context, keep_every: bool = False) -> list[Step]:
@@ -1026,6 +1295,7 @@ def _look_in(rooms: list[str], thing: str, gaz: Gazetteer, ctx: _Context, keep_e
         ctx.groups.setdefault(group, []).append(key)
         steps.append(look)
         looks.append((room, look))
+        ctx.last_looks_all.append((room, look))
     ctx.last_looks = looks
     ctx.latest = looks[-1][1].key if looks else ""
     if len(looks) > 1:
@@ -1042,7 +1312,7 @@ def _rooms_listed(clause: str, gaz: Gazetteer) -> list[str]:
         kind = m.group(1).lower().rstrip("s")
         nums = [m.group(2), *re.findall(r"\d+", m.group(3))]
         listed = [f"{kind} {n}" for n in nums]
-        if all(gaz.world.find(x) is not None for x in listed):
+        if all(gaz.find(x) is not None for x in listed):
             rest = [x for x in out if x not in listed]
             return listed + rest
     return out
@@ -1083,8 +1353,28 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
             steps += [PhotoStep(thing)]
             ctx.here = thing
         return steps
-    kind = gaz.kind(target_words) if target_words else None
-    rooms = ctx.every if (every_kind is not None or re.search(r"\beach\b|\bevery\b", low)) and ctx.every else []
+    kind = gaz.kind(re.sub(r"^(?:each|every|the)\s+", "", target_words)) if target_words else None
+    if len(ctx.recent_visits) > 1 and re.search(r"\beach\b|\bevery\b|\bin them\b", low) and kind is not None:
+        rooms = list(ctx.recent_visits)
+        ctx.drop_visits = len(rooms)
+        ctx.here = None
+        for room in rooms:
+            inside = _thing_in(kind, room, gaz)
+            if inside is None:
+                raise _Unread(f"There is no {kind} in {room} that I know of.")
+            steps += [*_go(room, ctx), PhotoStep(inside)]
+        return steps
+    if ctx.every and ctx.every_kind is not None and every_kind is None and (
+            ctx.every_kind == kind or (kind is None and re.search(r"\b(each|every|it|them|one)\b", low))) and \
+            ctx.every_kind not in _ROOM_KINDS:
+        for thing in ctx.every:  # "every plant in the building: take a picture of each one"
+            steps += [*_go(thing, ctx), PhotoStep(thing)]
+        return steps
+    rooms = list(ctx.every) if ctx.every else []
+    if rooms and not target_words and ctx.every_kind in _ROOM_KINDS:  # "each lab, take a photo"
+        for room in rooms:
+            steps += [*_go(room, ctx), PhotoStep(None)]
+        return steps
     if every_kind is not None:
         order, left = gaz.visiting_order(every_kind)
         rooms = _subset(order, clause, gaz)
@@ -1116,10 +1406,14 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     return [*_go(place, ctx), PhotoStep(place)]
 
 
+_ROOM_KINDS = ("office", "meeting room", "lab", "store cupboard", "corridor", "kitchen", "lobby", "print room",
+               "server room")
+
+
 def _thing_in(kind: str, room: str | None, gaz: Gazetteer) -> str | None:
     if room is None:
         return None
-    area = gaz.world.find(room)
+    area = gaz.find(room)
     if area is None or not hasattr(area, "min"):
         return None
     for lm in gaz.world.of_kind(kind):
@@ -1132,10 +1426,10 @@ def _thing_in(kind: str, room: str | None, gaz: Gazetteer) -> str | None:
 def _inside(thing: str, room: str | None, gaz: Gazetteer) -> bool:
     if room is None:
         return False
-    found = gaz.world.find(thing)
+    found = gaz.find(thing)
     if found is None or not hasattr(found, "pose"):
         return False
-    area = gaz.world.find(room)
+    area = gaz.find(room)
     if area is None or not hasattr(area, "min") or found is area:
         return False
     return bool(area.min[0] <= found.pose.x <= area.max[0] and area.min[1] <= found.pose.y <= area.max[1])
@@ -1143,7 +1437,8 @@ def _inside(thing: str, room: str | None, gaz: Gazetteer) -> bool:
 
 def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     low = clause.lower()
-    m = re.match(r"^(?:go and see|go see|go to|go into|go over to|go round to|go down to|pop over to|pop along to|"
+    m = re.match(r"^(?:go round|go around|look round|look around|look in|go and see|go see|go to|go into|go over to|"
+                 r"go round to|go down to|pop over to|pop along to|"
                  r"pop into|pop in to|pop to|pop round to|nip to|nip over to|nip into|swing by|head to|head over to|"
                  r"visit|drop by|stop by|call in on|pop in on|go|first|then|first the|start with|start at|"
                  r"wander over to|run over to|on your way back,? (?:go to|stop at)?|then the|after that the)\s*(.*)$",
@@ -1177,6 +1472,7 @@ def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
 def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     """ "come back and tell me what she says", "… how many said no", "… which ones are empty"."""
     what = what.strip(" ,.!?").lower()
+    ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", what)), set())
     what = re.sub(r"^(?:know|back)\s*", "", what)
     what = re.sub(r"\s*(?:when you're back|when you get back|please|thanks|at the end|either way|afterwards)$", "",
                   what).strip()
@@ -1191,14 +1487,21 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     if latest_is_look:
         group = looks[-1].group
         many = len(ctx.groups.get(group, [])) > 1
+        if not many and looks[-1].key in ctx.free_keys:
+            room = ctx.last_looks[-1][0]
+            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            steps.append(Branch(looks[-1].key, "no", [SayStep(f"{_sentence(the)} is free")],
+                                [SayStep(f"Someone is in {the}")]))
+            return steps
         if not many:
             room = ctx.last_looks[-1][0]
-            thing = "Anyone" if looks[-1].kind == "person" else f"A {looks[-1].kind}"
-            steps.append(SayStep(f"{thing} in {room}: {{{looks[-1].key}}}"))
+            thing = _sentence(ctx.someone_word) if looks[-1].kind == "person" else f"A {looks[-1].kind}"
+            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            steps.append(SayStep(f"{thing} in {the}: {{{looks[-1].key}}}"))
             return steps
         value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no)\b", what) else "yes"
         if re.search(r"\bhow many\b", what):
-            rooms_kind = getattr(gaz.world.find(ctx.last_looks[-1][0]), "category", None) or "place"
+            rooms_kind = getattr(gaz.find(ctx.last_looks[-1][0]), "category", None) or "place"
             steps.append(SayStep(f"{{count {group} = {value}}} of the {{count {group}}} {_plural(rooms_kind)} "
                                  f"have a {looks[-1].kind}"))
         elif re.search(r"\bwho'?s in\b|\bwho is in\b|\bwho is there\b", what) or (not what and looks[-1].kind ==
@@ -1212,6 +1515,10 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         for room, why in ctx.left_out.items():
             steps.append(SayStep(f"I left out {room}: {_reason(why, room)}"))
         ctx.left_out.clear()
+        return steps
+    if re.fullmatch(r"(?:me )?(?:both|both answers|everything|all of it|all that|the answers|all the answers|"
+                    r"what you found|what they said|what you find|the lot|it all)", what) and len(ctx.groups) > 1:
+        steps.append(SayStep(". ".join(_report_group(g, ctx) for g in ctx.groups if ctx.groups[g])))
         return steps
     if not asks:
         raise _Unread("What should I tell you when I'm back? I haven't asked or looked for anything before it.")
@@ -1240,6 +1547,20 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         return steps
     steps.append(SayStep(f"{{each {group}}}"))
     return steps
+
+
+def _report_group(group: str, ctx: _Context) -> str:
+    """One part of "tell me everything": a group's answers, one kept answer said plainly."""
+    keys = ctx.groups[group]
+    for room, look in ctx.last_looks_all:
+        if look.key == keys[0] and len(keys) == 1:
+            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            thing = _sentence(ctx.someone_word) if look.kind == "person" else _sentence(look.kind)
+            return f"{thing} in {the}: {{{look.key}}}"
+    asks = [a for a in ctx.asks_all if a.key in keys]
+    if len(keys) == 1 and asks:
+        return _report_one(asks[0], ctx.indirects.get(asks[0].key, ""))
+    return f"{{each {group}}}"
 
 
 def _report_one(a: AskStep, indirect: str) -> str:
