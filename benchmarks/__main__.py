@@ -181,10 +181,16 @@ def main(argv: Sequence[str] | None = None) -> int:
                               ("Errands read, tuned", errand_reading.TUNED)):
             if not folder.exists():
                 continue
+            held_out = folder == errand_reading.HELD_OUT
             outcomes = errand_reading.run(folder, log)
-            report.show(out, errand_reading.table(title, outcomes), args.markdown)
+            report.show(out, errand_reading.table(title, outcomes, examples=not held_out), args.markdown)
             raw[f"reading/{folder.name}"] = [{"text": o.errand.text, "verdict": o.verdict, "why": o.why}
                                               for o in outcomes]
+            talks = errand_reading.run_dialogues(folder, log)
+            report.show(out, errand_reading.table(title.replace("Errands read", "Errand dialogues"), talks,
+                                                  examples=not held_out), args.markdown)
+            raw[f"reading/{folder.name}/dialogues"] = [{"turns": o.errand.text, "verdict": o.verdict, "why": o.why}
+                                                       for o in talks]
     if "corpora" in args.only:
         covered = corpora.run_all(args.corpus_lines, log, args.samples)
         report.show(out, corpora.corpora_table(covered), args.markdown)

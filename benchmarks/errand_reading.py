@@ -191,7 +191,50 @@ def run(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
     return [judge(e, world) for e in errands]
 
 
-def table(title: str, outcomes: list[Outcome]) -> Table:
+def run_dialogues(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
+    """Each errand dialogue (`dialogues.yaml`) played through the chat in the building world: right when the
+    final program does what the gold does and the robot asked where the dialogue says it must; asked when
+    the task is left unfinished; wrong when it ends with another program."""
+    import io
+    import tempfile
+
+    from rich.console import Console
+
+    from dialogue.chat_command import converse
+    from sim.world import load_world
+
+    world = load_world("building")
+    path = folder / "dialogues.yaml"
+    items = yaml.safe_load(path.read_text(encoding="utf-8")) or [] if path.exists() else []
+    log(f"errand dialogues: {len(items)} in {path.relative_to(ROOT)}")
+    out: list[Outcome] = []
+    for item in items:
+        turns = [str(t) for t in item["turns"]]
+        gold = parse(item["program"]) if item.get("program") else None
+        errand = Errand(" / ".join(turns), gold, bool(item.get("asks")), bool(item.get("refuses")),
+                        list(item.get("tags", [])), path.name)
+        t0 = time.perf_counter()
+        with tempfile.TemporaryDirectory(prefix="igl-errand-") as home:
+            talk = converse(world, Path(home) / "tasks", iter(turns), Console(file=io.StringIO(), width=200),
+                            show=False)
+            final = talk.session.final_program_text()
+        ms = (time.perf_counter() - t0) * 1000
+        replies = [str(t["reply"]) for t in talk.transcript]
+        missed = [a["turn"] for a in item.get("asks") or [] if a["turn"] > len(replies) or "?" not in
+                  replies[a["turn"] - 1]]
+        if final is None:
+            out.append(Outcome(errand, "asked", "no whole program at the end", ms))
+        elif gold is None:
+            out.append(Outcome(errand, "wrong", "a program where there should be none", ms))
+        else:
+            problem = same_errand(gold, parse(final), world)
+            if problem is None and missed:
+                problem = f"did not ask after turn {missed[0]}"
+            out.append(Outcome(errand, "wrong" if problem else "right", problem or "", ms))
+    return out
+
+
+def table(title: str, outcomes: list[Outcome], *, examples: bool = True) -> Table:
     t = Table(title, ["errands", "right", "asked (honest, not right)", "confidently wrong", "right %", "p99 ms"],
               right={0, 1, 2, 3, 4, 5})
     n = len(outcomes)
@@ -202,6 +245,10 @@ def table(title: str, outcomes: list[Outcome]) -> Table:
     p99 = times[min(len(times) - 1, int(0.99 * len(times)))] if times else 0.0
     t.add(str(n), str(right), str(asked), str(wrong), f"{right / max(1, n):.0%}", f"{p99:.1f}")
     worst = [o for o in outcomes if o.verdict == "wrong"][:5]
+    if not examples:  # a held-out set's failures are not shown: reading them would be tuning on them
+        t.note = f"{wrong} confidently wrong (not listed: held out)." if wrong else \
+            "No complete program that does something other than asked."
+        return t
     t.note = "Confidently wrong, first few: " + "; ".join(f"“{o.errand.text[:60]}” ({o.why[:80]})" for o in worst) \
         if worst else "No complete program that does something other than asked."
     return t

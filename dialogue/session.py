@@ -73,6 +73,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
     pending: Pending | None = None
     turns: int = 0
     written: dict[Path, str] = field(default_factory=dict)  # task files as this session last wrote them
+    background: list[str] = field(default_factory=list)  # what the teacher told that is not a step (errands)
 
     # -- the task, for the chat, the corpus and runs ------------------------------------------
     def final_program_text(self) -> str | None:
@@ -108,7 +109,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             if chosen is not None:
                 return chosen
         text = self._resolve_pronouns(text)
-        translation, scores = read_turn(text, self.world, whole_task=False, acts=True)
+        translation, scores = read_turn(text, self.world, whole_task=False, acts=True, context=self._so_far(),
+                                        background=self.background)
         if not re.search(r"[^\W_]", translation.normalised) and translation.partial is None and \
                 self.task.first_hole() is None:
             return self._not_instruction(text, translation)  # emoji, "[noise]", "<no speech>": no words at all
@@ -133,13 +135,37 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
                      rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
         return out
 
+    def _so_far(self) -> Program | None:
+        """The task taught so far, for the errand reader's context; None while empty or not yet whole."""
+        if self.task.empty:
+            return None
+        try:
+            return self.task.program()
+        except ValueError:
+            return None
+
+    def _errand_answer(self, errand: str, answer: str) -> Reply | None:
+        """The answer to an errand's question, read with the errand: "Hannah. ask her …", then "… , Hannah";
+        None when neither reads whole (the answer is then a turn of its own)."""
+        for words in (f"{answer.strip().rstrip('.')}. {errand}", f"{errand.rstrip('.?! ')}, {answer.strip()}"):
+            translation, _ = read_turn(words, self.world, whole_task=False, context=self._so_far(),
+                                       background=self.background)
+            if translation.errand and translation.partial is not None:
+                return self._instruction(words, translation)
+        return None
+
     def _last_person(self) -> str | None:
         """The person the newest Ask step asks (by name), if any."""
         graph = self.task.graph
+        person = getattr(self.world, "person", None)
         for vertex in sorted(graph.vertices, reverse=True):
             for call in _calls(graph.vertices[vertex]):
                 if call.name == "Ask" and call.args and isinstance(call.args[0], str) and call.args[0]:
                     return call.args[0]
+                if call.name == "Navigate" and person is not None:  # "go to Jun", then "ask him …"
+                    named = [w for w in re.findall(r"[A-Z][a-z]+", self.task.origin.get(vertex, ""))
+                             if person(w) is not None]
+                    return str(person(named[-1]).name) if named else None
         return None
 
     def _last_landmark(self) -> str | None:
@@ -292,8 +318,12 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             return reply
         built = fragment_of(translation)
         if built is None and translation.status == "needs_clarification" and translation.holes:
-            # an errand the builder could not read whole: its question (or its "I can't"), and nothing added
-            return self._remind(" ".join(h.question for h in translation.holes[:1]))
+            # an errand the builder could not read whole: its question (or its "I can't"), and nothing added;
+            # the answer is read with the errand's words ("Hannah" for "who is 'her'?")
+            question = translation.holes[0].question
+            if translation.holes[0].kind != "unknown_verb":
+                self.pending = Pending(question, [], on_text=lambda answer: self._errand_answer(text, answer))
+            return self._remind(question)
         if built is None or translation.status == "not_understood":
             return self._not_instruction(text, translation)
         if not self.task.open_end_reachable() and not self.task.empty:
@@ -543,6 +573,10 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             return self._remind(f"I can't {strip(text)}. {ABILITIES}")
         if text.rstrip().endswith("?"):
             return self._remind("I can't answer questions about the world yet, only learn tasks.")
+        if getattr(self.world, "people", None) and re.search(r"\b(?:is|are|was|has|have|been|'s|'re)\b", text):
+            # "The 3 o'clock's been moved to the boardroom.": news an errand may pass on ("tell Priya")
+            self.background = [*self.background[-4:], text.strip()]
+            return self._remind("Noted: I'll keep that in mind for the errand (it isn't a step by itself).")
         return self._remind("That is not an instruction I can follow, so I changed nothing. " + ABILITIES)
 
     # -- the recording's view of the task ---------------------------------------------------------

@@ -54,7 +54,7 @@ class Pending:
     question: str
     options: list[Option]
     on_yes: Callable[[], Reply] | None = None  # a yes/no question
-    on_text: Callable[[str], Reply] | None = None  # a question whose answer is the words themselves (a name)
+    on_text: Callable[[str], Reply | None] | None = None  # a question whose answer is the words themselves (a name)
 
 
 @dataclass

@@ -36,7 +36,9 @@ slips:
 # whole sentences or leading words that are politeness, greeting or filler: never a step
 greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afternoon, hi robot, hey robot,
             hello robot, hi there, hey there, thanks, thank you, thanks a lot, cheers, ta, thx, many thanks,
-            thanks so much, much appreciated, please, ok, okay, right, so, um, uh, er, erm, well]
+            thanks so much, much appreciated, please, ok, okay, right, so, um, uh, er, erm, well, fair enough,
+            ok fair enough, okay fair enough, no problem, no worries, never mind, oh well, fine, ok then,
+            okay then, right then, sure, great, perfect, lovely, cool]
 openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, hey, hi, please, oh, oh and, and,
           also, then, first, firstly, next, after that, afterwards, finally, lastly, now, actually, oh and also,
           and also, hi robot, hey robot, hiya, morning, alright, all right, on your way back, on the way back,

@@ -97,6 +97,7 @@ class ErrandReading:
 
     steps: list[Step]
     questions: list[str] = field(default_factory=list)  # what it needs to know, most important first
+    changes_earlier: bool = False  # the words change steps of an earlier turn (a correction, not an addition)
     refusals: list[str] = field(default_factory=list)  # "I can't …" for a part it cannot do
     assumptions: list[str] = field(default_factory=list)  # said with the program: context kept, rooms left out
     program: Program | None = None  # the whole errand (steps compiled), or the rest when something is refused
@@ -143,7 +144,7 @@ def _clauses(sentence: str) -> list[str]:
                       r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
                       r"whoever (?:says yes|is free|can))$", re.IGNORECASE)
     for c in out:
-        if merged and lead.match(merged[-1]):
+        if merged and lead.match(_strip_lead(merged[-1])):
             merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
         elif c:
             merged.append(c)
@@ -307,6 +308,7 @@ class _Context:
     asks_all: list[AskStep] = field(default_factory=list)  # every question asked, in order
     last_looks_all: list[tuple[str, LookStep]] = field(default_factory=list)  # every look made, in order
     indirects: dict[str, str] = field(default_factory=dict)  # key -> the question as the teacher said it
+    told: str | None = None  # the last message passed on ("… and Daniel too")
     someone_word: str = "anyone"  # how the teacher said "a person" ("anybody", "someone")
     free_keys: set[str] = field(default_factory=set)  # looks for someone that ask whether a room is free
     left_out: dict[str, str] = field(default_factory=dict)
@@ -327,17 +329,34 @@ class _Refused(Exception):
     pass
 
 
-def read_errand(text: str, world: Any) -> ErrandReading | None:
+def read_errand(text: str, world: Any, so_far: Program | None = None,
+                background: list[str] | None = None) -> ErrandReading | None:
     """The errand in `text` (a world with people, places and kinds), or None when it is not an errand: a
-    teaching instruction ("turn left until you see the cone") is the teaching reader's."""
+    teaching instruction ("turn left until you see the cone") is the teaching reader's.  The task
+    taught so far (`so_far`, a chat's earlier turns): "then come back and tell me what she said" reports its
+    question."""
     if world is None or not getattr(world, "people", None):
         return None
     gaz = _gazetteer(world)
     prepared = prepare(text)
-    if not _is_errand(prepared, gaz):
-        return None
+    asked_before = so_far is not None and any(
+        isinstance(v.content, Do) and v.content.action.name in ("Ask", "LookFor") for v in so_far.vertices)
+    if not _is_errand(prepared, gaz) and not (asked_before and _ANSWER_WORDS.search(prepared)):
+        return None  # after a question, "if he does, tell him …" is the errand's, not a new yes/no question
     reading = ErrandReading(steps=[])
     ctx = _Context(here=None)
+    if so_far is not None:
+        _seed(ctx, so_far, gaz)
+        if _CHANGES_EARLIER.search(prepared) and (ctx.asks_all or ctx.last_looks_all):
+            # "sorry, not Ben", "skip 13 and 14", "for everyone who says yes": a change to steps already
+            # taught, which an added step would get wrong
+            reading.questions.append("That sounds like a change to what you told me before, and I can't make "
+                                     "changes from an errand's words yet. Say it as an edit of a step (for "
+                                     "example “change step 2 to ask Wei …”, “delete step 3”), or “start again” "
+                                     "and say the whole errand with the change.")
+            reading.changes_earlier = True
+            return reading
+    ctx.background = [b.strip().rstrip(".") for b in background or []]  # said in earlier turns of a chat
     prepared = _corrected(prepared, gaz)
     read_sentences: list[str] = []
     for sentence in _sentences(prepared):
@@ -509,6 +528,55 @@ def _answer_teacher(ctx: _Context) -> Branch:
     return Branch(key, "yes", [SayStep(f"There is a {kind} in {the}")], [SayStep(f"There is no {kind} in {the}")])
 
 
+_ANSWER_WORDS = re.compile(r"\b(?:if (?:so|yes|not|no|he|she|they|it|there)|otherwise|tell (?:him|her|them)|"
+                           r"ask (?:him|her|them))\b", re.IGNORECASE)
+_CHANGES_EARLIER = re.compile(r"(?<!\bif )\bnot\b|"
+                              r"\b(?:skip|skipping|leave out|leaving out|instead|sorry|no wait|actually|"
+                              r"i meant|i mean|rather than|except|apart from|while you're at it|for everyone who|"
+                              r"for everybody who|for each one who|whoever says|either way|miss out|forget)\b",
+                              re.IGNORECASE)
+
+
+def _seed(ctx: _Context, before: Program, gaz: Gazetteer) -> None:
+    """What the task so far says for this turn: the questions asked and looks made (their keys, for reports
+    and "if so"), where the robot is at the task's open end, and who is there."""
+    for v in sorted(before.vertices, key=lambda v: v.id):
+        c = v.content
+        if not isinstance(c, Do):
+            continue
+        call = c.action
+        if call.name == "Navigate" and call.args and isinstance(call.args[0], str):
+            place = gaz.find(call.args[0])
+            ctx.here = str(place.name) if place is not None else call.args[0]
+            there = [p for p in gaz.people if gaz.room_of(p) == ctx.here]
+            if len(there) == 1:
+                ctx.people = there
+        elif call.name == "Ask" and c.keep and len(call.args) == 3:
+            person, question, offered = call.args
+            group = c.keep.split("/")[0]
+            ask = AskStep(str(person), str(question), tuple(str(x) for x in offered) if isinstance(offered, tuple)
+                          else _YESNO, c.keep, group)
+            ctx.keys.add(c.keep)
+            ctx.groups.setdefault(group, []).append(c.keep)
+            ctx.asks_all.append(ask)
+            ctx.last_asks = [ask]
+            ctx.question = (ask.question, ask.choices, group)
+            ctx.latest = c.keep
+            found = gaz.person(str(person)) if person else None
+            ctx.people = [found] if found is not None else ctx.people
+        elif call.name == "Say" and call.args and ctx.people and "{" not in str(call.args[0]):
+            ctx.told = str(call.args[0])
+        elif call.name == "LookFor" and c.keep and call.args:
+            group = c.keep.split("/")[0]
+            room = c.keep.split("/", 1)[1] if "/" in c.keep else (ctx.here or "")
+            look = LookStep(str(call.args[0]), c.keep, group)
+            ctx.keys.add(c.keep)
+            ctx.groups.setdefault(group, []).append(c.keep)
+            ctx.last_looks = [(room, look)]
+            ctx.last_looks_all.append((room, look))
+            ctx.latest = c.keep
+
+
 def _reason(why: str, room: str) -> str:
     return why[len(room) + 1:] if why.lower().startswith(room.lower() + " ") else why
 
@@ -526,10 +594,15 @@ def _corrected(text: str, gaz: Gazetteer) -> str:
         if not m:
             return text
         before, after = text[:m.start()], text[m.end():]
-        new = re.match(r"^(?:ask\s+|tell\s+|go to\s+)?(" + (_alternation(list(gaz.person_names)) or "(?!)") +
-                       r")\b\s*(.*)$", after, re.IGNORECASE)
+        new = re.match(r"^(?:not\s+[A-Z][a-z]+[,\s]+)?(?:i meant\s+|i mean\s+|it's\s+|it is\s+)?"
+                       r"(?:ask\s+|tell\s+|go to\s+)?(" +
+                       (_alternation(list(gaz.person_names)) or "(?!)") + r")\b\s*(.*)$", after, re.IGNORECASE)
         olds = [mm for mm in re.finditer(r"\b(" + (_alternation(list(gaz.person_names)) or "(?!)") + r")\b", before,
                                          re.IGNORECASE)]
+        if new and not olds:  # "ask Sam …, sorry, I meant Ben": a name we don't know, corrected
+            unknown = [mm for mm in re.finditer(r"(?<!^)\b([A-Z][a-z]+)\b", before) if gaz.place(mm.group(1)) is None]
+            if unknown:
+                olds = unknown[-1:]
         if not new or not olds:
             raise_at = m.group(0).strip(" ,.")
             return text[:m.start()] + f" [{raise_at}] " + after  # marked: its clause is asked about
@@ -669,6 +742,13 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
                                                 + _alternation([p.name.lower() for p in people]) + r"))*"
                                                 r"(?: too| as well| the same| also)?", low):
         return _ask_people(people, *ctx.question, gaz, ctx)
+    if people and ctx.told and re.fullmatch(r"(?:oh,? )?(?:and |then |also |now )*(?:tell )?(?:"
+                                            + _alternation([p.name.lower() for p in people])
+                                            + r")(?: too| as well| the same| also)?", low):
+        steps: list[Step] = []
+        for p in people:  # "Oh, and Daniel too": the same message
+            steps += [*_go(gaz.room_of(p), ctx, gaz), SayStep(ctx.told)]
+        return steps
     visit = _visit(clause, gaz, ctx)
     if visit is not None:
         ctx.recent_visits.extend(v.place for v in visit if isinstance(v, Visit))
@@ -738,6 +818,9 @@ def _for_each_who(cond: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: 
         value = "no" if re.search(r"\b(no|not|can't|won't|doesn't|don't|didn't|isn't)\b", cond) else "yes"
         if choices != _YESNO:
             raise _Unread(f"“Everyone who {cond}”: which answer, {_or_list(choices)}?")
+    if any(all(st is not ask for st in reading.steps) for ask in asks):
+        raise _Unread(f"“Everyone who {cond}” is about questions of an earlier turn: say it together with the "
+                      "question, or as an edit of those steps.")
     for ask in asks:
         at = next(i for i, st in enumerate(reading.steps) if st is ask)
         people = [gaz.person(ask.person)] if ask.person else []
@@ -858,7 +941,8 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
                 r"(?:(?:" + _alternation(list(gaz.person_names)) + r")(?:,\s*|\s+and\s+|\s+)?)+"
                 r"(?:too|as well|instead|first|next|then|also)?", rest.strip(" ,.!?"), re.IGNORECASE):
             return _ask_people(gaz.people_named(rest), *ctx.question, gaz, ctx)  # "if not, ask Wei": the same
-        elif re.match(r"^(?:him|her|them|[A-Z][a-z]+)\s+the same(?: question)?$", rest) and ctx.question:
+        elif re.match(r"^(?:him|her|them|[A-Z][a-z]+)\s+the same(?: question| thing)?(?: too| as well)?$", rest) \
+                and ctx.question:
             people = gaz.people_named(rest) or ctx.people
             return _ask_people(people, *ctx.question, gaz, ctx)
         elif re.match(r"^(?:him|her|them|[A-Z][a-z]+)\s+(?:about|for)\b", rest):
@@ -1020,6 +1104,7 @@ def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, 
     """The question as the robot asks it, its choices and its topic, from the words after "if" / ":"."""
     q = q.strip(" ,")
     q = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q, flags=re.IGNORECASE).strip(" ,?")
+    q = re.sub(r"\s+(?:then|as well|please|for me)$", "", q, flags=re.IGNORECASE)  # "… wants one then"
     name = people[0].name if len(people) == 1 else None
     choices = _choices(q)
     low = q.lower()
@@ -1181,6 +1266,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     if not message:
         raise _Unread()
     people = named or list(ctx.people)
+    ctx.told = message
     if not people:
         if ctx.every:
             return [SayStep(message)]

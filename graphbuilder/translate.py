@@ -79,8 +79,9 @@ def translate(text: str, world: Any = None, *, whole_task: bool = True) -> Trans
     return read_turn(text, world, whole_task=whole_task)[0]
 
 
-def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
-              acts: bool = False) -> tuple[Translation, dict[str, float]]:
+def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bool = False,
+              context: Program | None = None, background: list[str] | None = None,
+              ) -> tuple[Translation, dict[str, float]]:
     """`translate`, and with `acts` the dialogue-act scores of the same words, from one pass of the pipeline."""
     text = TERMINAL_ESCAPE.sub(" ", text)  # "\x1b[31m" is a colour, not "31 m": the whole sequence goes
     cleaned = "".join(ch if ch.isprintable() or ch in "\n\t" else " " for ch in text)
@@ -92,7 +93,7 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True,
         return Translation(status="not_understood", program=None, partial=None,
                            assumptions=("that looks like a program, not an instruction: "
                                         "`igl check` and `igl run` take programs",)), {}
-    errand = read_errand(cleaned, world)
+    errand = read_errand(cleaned, world, context, background or [])
     if errand is not None:  # asking people, looking in rooms, reporting back: read as a whole errand
         cats = parse_utterance(cleaned, world, acts=True).cats if acts else {}
         return _errand_translation(errand, cleaned, whole_task), cats
@@ -146,7 +147,8 @@ def _errand_translation(errand: ErrandReading, text: str, whole_task: bool = Tru
         return Translation(status="complete", program=errand.program, partial=errand.program,
                            assumptions=assumptions, normalised=text, errand=True)
     holes = [Hole(vertex=0, kind="unknown_verb", question=r, expects="instruction") for r in errand.refusals]
-    holes += [Hole(vertex=0, kind="unread", question=q, expects="instruction") for q in errand.questions]
+    holes += [Hole(vertex=0, kind="unread", question=q, expects="instruction",
+                   parameter="change" if errand.changes_earlier else None) for q in errand.questions]
     return Translation(status="needs_clarification", program=None, partial=None, holes=tuple(holes),
                        assumptions=assumptions, normalised=text, errand=True)
 
