@@ -32,6 +32,16 @@ slips:
   im: I'm
   first aid: first-aid
   thankyou: thank you
+  chek: check
+  comming: coming
+  tommorow: tomorrow
+  tomorow: tomorrow
+  recieve: receive
+  teh: the
+  adn: and
+  meetng: meeting
+  plz: please
+  pls: please
 
 # whole sentences or leading words that are politeness, greeting or filler: never a step
 greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afternoon, hi robot, hey robot,

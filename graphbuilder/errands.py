@@ -119,21 +119,29 @@ def prepare(text: str) -> str:
     for _ in range(2):  # "frist aid" → "first aid" → "first-aid"
         text = pattern.sub(lambda m: slips[m.group(1).lower()], text)
     text = re.sub(r"\b(\d{1,2})\s*(o'clock|oclock)\b", r"\1 o'clock", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\s+o'clock\b",
+                  lambda m: f"{_HOURS.index(m.group(1).lower()) + 1} o'clock", text, flags=re.IGNORECASE)
     return " ".join(text.split())
+
+
+_HOURS = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
 
 
 def _sentences(text: str) -> list[str]:
     text = re.sub(r",\s+so\s+(?=(?:could|can|would|will|please|go|ask|check|tell|pop)\b)", ". ", text,
                   flags=re.IGNORECASE)  # "It's Priya's birthday, so could you ask her …": the reason, then the errand
-    parts = re.split(r"(?<=[.?!;])\s+|\s+-\s+|\s*;\s*", text)
+    text = re.sub(r"\s+-\s+", ": ", text)  # "Aisha - lunch today, yes or no?": a dash introduces, like a colon
+    text = re.sub(r":\s+(?=(?:could you|can you|would you|will you|please|so could you|so can you)\b)", ". ", text,
+                  flags=re.IGNORECASE)  # "There might be a contractor in office 13: can you ask …": two sentences
+    parts = re.split(r"(?<=[.?!;])\s+|\s*;\s*", text)
     return [p.strip() for p in parts if p and p.strip(" .?!;")]
 
 
 _CLAUSE_LEAD = (r"(?:ask|tell|come|go|check|look|take|report|let|see|find|visit|swing|pop|nip|head|photograph|"
-                r"count|if|otherwise|when|whoever|for everyone|for each|then|after that|and then|remind|knock|"
+                r"count|if|otherwise|when|whoever|for everyone|for each|then(?!\s+\d)|after that|and then|remind|knock|"
                 r"try|on your way|return|get back|back to|skip|and tell|and let|bring|fetch|carry|grab|hand|give|"
                 r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all)")
-_SPLIT = re.compile(r",?\s+(?:and then|and after that|then|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
+_SPLIT = re.compile(r",?\s+(?:and then|and after that|then(?!\s+\d)|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
                     r",\s+(?=" + _CLAUSE_LEAD + r"\b)|:\s+(?=" + _CLAUSE_LEAD + r"\b)", re.IGNORECASE)
 
 
@@ -151,7 +159,9 @@ def _clauses(sentence: str) -> list[str]:
     return merged
 
 
-_PURPOSE = re.compile(r",?\s+so (?:that )?(?:i|we) (?:can|could|know|don't)\b.*$", re.IGNORECASE)
+_PURPOSE = re.compile(r",?\s+(?:so (?:that )?(?:i|we) (?:can|could|know|don't)|"
+                      r"(?:as |because )?i (?:want|need|'d like) "
+                      r"to (?:check|see|know|make sure)|i forgot|i've forgotten)\b.*$", re.IGNORECASE)
 
 
 def _strip_lead(clause: str) -> str:
@@ -163,6 +173,12 @@ def _strip_lead(clause: str) -> str:
         before = clause
         clause = lead.sub("", clause).strip(" ,")
     clause = _PURPOSE.sub("", clause)
+    clause = re.sub(r"^(?:go|come|run|pop|nip)\s+(?:and\s+)?(?=(?:ask|tell|check|see|find|look|take|count)\b)", "",
+                    clause, flags=re.IGNORECASE)  # "go ask Ben": the asking is the errand
+    clause = re.sub(r"^(asking|telling|checking|looking|finding out|seeing|taking|counting)\b",
+                    lambda m: {"asking": "ask", "telling": "tell", "checking": "check", "looking": "look",
+                               "finding out": "find out", "seeing": "see", "taking": "take",
+                               "counting": "count"}[m.group(1).lower()], clause, flags=re.IGNORECASE)
     clause = re.sub(r"[\s,]*\b(?:please|thanks|thank you|ta|cheers|would you|could you|if you can|"
                     r"if you could|if you don't mind|for me)\s*[?.!]*$", "", clause, flags=re.IGNORECASE)
     return clause.strip(" ,?!.")
@@ -285,7 +301,7 @@ _EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|
                     r"([a-z][a-z -]*?)(?=$|[,.?!:;]|\s+(?:for|and|to|in|on|then|is|are|have|has|that|with|"
                     r"please|of|looking|if|whether|,))", re.IGNORECASE)
 _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?tell me|report back(?: to me)?|"
-                     r"let me know|tell me|get back to me|back to me with everything|report to me|"
+                     r"let me know|tell me|get back to me|back to me with everything|report to me|give me|"
                      r"come back and report)\b(.*)$", re.IGNORECASE)
 _COME_BACK = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:come (?:straight )?back(?: here| to me)?(?: again)?|"
                         r"return(?: to me)?|"
@@ -309,6 +325,9 @@ class _Context:
     last_looks_all: list[tuple[str, LookStep]] = field(default_factory=list)  # every look made, in order
     indirects: dict[str, str] = field(default_factory=dict)  # key -> the question as the teacher said it
     told: str | None = None  # the last message passed on ("… and Daniel too")
+    told_question: str | None = None  # a question the teacher stated before "ask him" ("I need to know if …")
+    told_direct: bool = False  # ... said as a direct question ("Which day suits Hannah …?")
+    count_wanted: bool = False  # "how many of A, B and C …?": the report is a count
     someone_word: str = "anyone"  # how the teacher said "a person" ("anybody", "someone")
     free_keys: set[str] = field(default_factory=set)  # looks for someone that ask whether a room is free
     left_out: dict[str, str] = field(default_factory=dict)
@@ -318,6 +337,7 @@ class _Context:
     drop_visits: int = 0  # how many of those a later "in each one" takes over
     latest: str = ""  # the key of the last question asked or look made
     pending: tuple[str, str, str, bool] | None = None
+    pending_hole: bool = False  # "office 14, anyone?": the answer told back as it is
     pending_which: bool = False  # the teacher asked a question of every room: which ones is told back
 
 
@@ -358,9 +378,47 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             return reading
     ctx.background = [b.strip().rstrip(".") for b in background or []]  # said in earlier turns of a chat
     prepared = _corrected(prepared, gaz)
+    when = re.match(r"^(?:before|by|after|at) (?:the )?[\w' ]{2,30}?(?: starts| begins| finishes| ends)?,\s*", prepared,
+                    re.IGNORECASE)
+    if when:  # "Before the 3 o'clock starts, find out …": the robot goes now; it can't watch the clock
+        reading.assumptions.append(f"I'll do it straight away (“{when.group(0).strip(' ,')}”: I can't wait for a "
+                                   "time).")
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", when.group(0))))
+        prepared = prepared[when.end():]
     read_sentences: list[str] = []
     for sentence in _sentences(prepared):
         teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) for c in re.split(r"[:,]\s*", sentence))
+        ctx.mentioned = gaz.place(sentence.split(":")[0]) if ":" in sentence and gaz.place(sentence.split(":")[0]) \
+            else ctx.mentioned
+        wanted = _WANT_TO_KNOW.match(_strip_lead(sentence))
+        short = re.fullmatch(r"(?P<room>[\w' -]+?)[,:]?\s+(?:anyone|anybody|someone|somebody)"
+                             r"(?: there| in| in there)?\?",
+                             _strip_lead(sentence.strip()), re.IGNORECASE)
+        if short and gaz.place(short.group("room")) and hasattr(gaz.find(gaz.place(short.group("room")) or ""), "min"):
+            room = gaz.place(short.group("room"))
+            assert room is not None
+            reading.steps += _look_in([room], "person", gaz, ctx)
+            ctx.someone_word = re.search(r"(anyone|anybody|someone|somebody)", sentence, re.IGNORECASE).group(1).lower()  # type: ignore[union-attr]
+            read_sentences.append(sentence)
+            ctx.pending_hole = True
+            continue
+        stated = _stated_question(sentence, gaz)
+        if stated is not None:
+            ctx.people, ctx.told_question, ctx.told_direct = stated[0], stated[1], True
+            read_sentences.append(sentence)
+            continue
+        if wanted and gaz.people_named(wanted.group("rest")):
+            # "I need to know if Marco can cover reception": the question, asked by "could you ask him"
+            people = gaz.people_named(wanted.group("rest"))
+            rest = wanted.group("rest").strip(" ?.")
+            if wanted.group("many"):
+                rest = re.sub(r"^(?:of\s+)?(?:(?:" + _alternation([p.name for p in people]) +
+                              r")(?:,\s*|\s+and\s+|\s+)?)+", "they ", rest, flags=re.IGNORECASE)
+                ctx.count_wanted = True
+            ctx.people = people
+            ctx.told_question, ctx.told_direct = rest, False
+            read_sentences.append(sentence)
+            continue
         if _is_context(sentence, gaz):
             ctx.background.append(sentence.strip().rstrip("."))
             ctx.mentioned = gaz.place(sentence) or ctx.mentioned
@@ -410,10 +468,14 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         if teacher_asks and ctx.last_looks and len(ctx.last_looks) == 1 and sentence.rstrip().endswith("?"):
             room, look = ctx.last_looks[-1]
             ctx.pending = (look.key, room, look.kind, bool(re.search(r"\bfree\b", sentence, re.IGNORECASE)))
+    if ctx.told_question and ctx.people:  # the teacher's question, never asked by a later clause: ask it now
+        reading.steps += _ask_told(list(ctx.people), gaz, ctx)
     if ctx.pending is not None and reading.steps:  # "is anyone in office 13?": the answer is told back
         reading.steps += [*_go("home", ctx), _answer_teacher(ctx)]
     elif ctx.pending_which and ctx.here != "home":  # "every meeting room: is there a whiteboard in it?"
         reading.steps += _report("which", gaz, ctx)
+    elif ctx.pending_hole and ctx.here != "home" and reading.steps:
+        reading.steps += _report("", gaz, ctx)
     if not reading.steps and not reading.questions and not reading.refusals:
         return None
     if ctx.left_out and reading.steps:
@@ -537,6 +599,10 @@ _CHANGES_EARLIER = re.compile(r"(?<!\bif )\bnot\b|"
                               re.IGNORECASE)
 
 
+_WANT_TO_KNOW = re.compile(r"^(?:i (?:need|want|would like|'d like) to know|i'm wondering|i wonder|"
+                           r"(?P<many>how many)(?= of\b))\s*(?:if|whether)?\s*(?P<rest>.+)$", re.IGNORECASE)
+
+
 def _seed(ctx: _Context, before: Program, gaz: Gazetteer) -> None:
     """What the task so far says for this turn: the questions asked and looks made (their keys, for reports
     and "if so"), where the robot is at the task's open end, and who is there."""
@@ -594,7 +660,8 @@ def _corrected(text: str, gaz: Gazetteer) -> str:
         if not m:
             return text
         before, after = text[:m.start()], text[m.end():]
-        new = re.match(r"^(?:not\s+[A-Z][a-z]+[,\s]+)?(?:i meant\s+|i mean\s+|it's\s+|it is\s+)?"
+        new = re.match(r"^(?:not\s+[A-Z][a-z]+[,\s]+)?(?:i meant\s+|i mean\s+|it's\s+|it is\s+|make that\s+|"
+                       r"make it\s+)?"
                        r"(?:ask\s+|tell\s+|go to\s+)?(" +
                        (_alternation(list(gaz.person_names)) or "(?!)") + r")\b\s*(.*)$", after, re.IGNORECASE)
         olds = [mm for mm in re.finditer(r"\b(" + (_alternation(list(gaz.person_names)) or "(?!)") + r")\b", before,
@@ -609,6 +676,8 @@ def _corrected(text: str, gaz: Gazetteer) -> str:
         old = olds[-1]
         person = gaz.person(new.group(1))
         rest = new.group(2).strip()
+        if rest.startswith(","):  # "make that Daniel, Sofia's already told me": the reason is the teacher's
+            rest = ""
         if not rest or re.fullmatch(r"(?:instead|then)?[.!?]*", rest):  # "Actually no, ask Maya.": the same words
             text = before[:old.start()] + person.name + before[old.end():] + after[new.end():]
         else:  # "Ask Tom, no sorry, ask Ben if …": the corrected words replace the first ones from the name on
@@ -620,7 +689,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     low = text.lower()
     if gaz.people_named(text):
         return True
-    if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|"
+    if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|tell them|"
+                 r"tell him|tell her|"
                  r"come tell me|anyone|anybody|someone|somebody|nobody|no one|who's in|whoever|everyone|"
                  r"everybody|how many)\b", low):
         return True
@@ -654,11 +724,35 @@ _ORDERS = re.compile(r"\b(ask|tell|go|check|look|take|come|report|let me know|se
 
 
 def _is_context(sentence: str, gaz: Gazetteer) -> bool:
-    """A sentence that tells the robot something rather than asking it to do anything."""
+    """A sentence that tells the robot something rather than asking it to do anything: no request ("could
+    you", "please"), no verb of the robot's leading it, not a question, not an errand's own words."""
     s = sentence.strip()
     if s.endswith("?"):
         return False
-    return bool(_CONTEXT_START.match(_strip_lead(s))) and not _ORDERS.search(s)
+    bare = _strip_lead(s)
+    if _CONTEXT_START.match(bare) and not _ORDERS.search(s):
+        return True
+    if re.match(r"^(?:i|we|i've|we've|i'm|we're|i'll|we'll)\b", bare, re.IGNORECASE) and not _REQUEST.search(s) \
+            and not _WANT_TO_KNOW.match(bare) and not re.search(r"\b(?:ask|tell|check|go|look|take)\b", bare,
+                                                                re.IGNORECASE):
+        return True  # "I forgot to write down what we agreed": the teacher's own news
+    if _REQUEST.search(s) or _COME_BACK.match(bare.lower()) or \
+            re.match(r"^(?:if|when|once|whoever|for every|for each|otherwise|then|and|but|after|before)\b", bare,
+                     re.IGNORECASE) or any(_LEADING_VERB.match(_strip_lead(c)) for c in _clauses(bare)):
+        return False
+    w = words()
+    if re.match(r"^(?:" + _alternation(w["if_yes"] + w["if_no"]) + r")\b", bare, re.IGNORECASE):
+        return False
+    return bool(re.search(r"\b(?:is|are|was|were|has|have|had|'s|'re|'ve|will|won't|might|may|said|got|been|"
+                          r"works?|sits?|needs?|wants?)\b", bare, re.IGNORECASE))
+
+
+_REQUEST = re.compile(r"\b(?:could you|can you|would you|will you|please|i need you to|i want you to|"
+                      r"i'd like you to|would you mind|mind)\b", re.IGNORECASE)
+_LEADING_VERB = re.compile(r"^(?:ask|tell|go|check|look|take|come|report|let|see|find|visit|photograph|photo|count|"
+                           r"pop|nip|swing|head|knock|try|bring|fetch|carry|give|grab|get|pick|drop|water|open|"
+                           r"sing|put|leave|walk|search|skip|remind|inform|return|snap|have a look|make sure)\b",
+                           re.IGNORECASE)
 
 
 # -- one clause --------------------------------------------------------------------------------------
@@ -688,6 +782,12 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
     if _COME_BACK.match(low):
         return _go("home", ctx)
+    m = re.match(r"^(?P<who>[A-Z][a-z]+)\s*[:,]\s+(?P<q>.+)$", clause)
+    if m and gaz.person(m.group("who")) is not None and not _LEADING_VERB.match(m.group("q")):
+        # "Hannah: would she like a snack?", "Aisha: lunch today, yes or no?"
+        return _ask(f"{m.group('who')} {m.group('q')}", gaz, ctx)
+    if re.fullmatch(r"(?:come|then come|come on)", low):
+        return _go("home", ctx)  # "then come and tell me …": the coming is back
     if re.fullmatch(r"(?:go|go and|and go|then go|now go|go on|knock|knock first|knock on the door)", low):
         return []  # "then go and ask Marco": the going is the asking's
     ranged = _ranging(clause, gaz, ctx)
@@ -712,14 +812,20 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         if low.startswith(verb + " ") or low == verb:
             return _ask(clause[len(verb):].strip(), gaz, ctx)
     m = re.match(r"^(?:find out|see|check|know)\s+(?:if|whether)\s+(.+)$", low)
+    if m and ctx.people and len(ctx.people) == 1 and re.match(r"(?:he|she|they)\b(?!'s in| is in| is there)",
+                                                             m.group(1)):
+        return _ask(f"{ctx.people[0].name} whether {clause[m.start(1):]}", gaz, ctx)  # "see if he wants to join"
+    if m and len(ctx.people) > 1 and re.match(r"they\b(?!'re in| are in| are there)", m.group(1)):
+        question, choices, group = _question(clause[m.start(1):], False, ctx.people)
+        ctx.indirect = clause[m.start(1):]
+        return _ask_people(list(ctx.people), question, choices, group, gaz, ctx)  # "find out if they're coming"
     if m and gaz.people_named(clause) and not re.search(r"\b(in|there)\b\s*$", low):
         # "check whether Daniel would like a biscuit": a question to Daniel
         person = gaz.people_named(clause)[0]
         rest = clause[m.start(1):]
         if re.match(rf"^{re.escape(person.name)}\b", rest, re.IGNORECASE) and not re.search(
                 r"\b(is in|is at his desk|is at her desk|is there|is around)\b", rest, re.IGNORECASE):
-            return _ask(rest[:0] + person.name + " whether " + rest[len(person.name):].strip(), gaz, ctx,
-                        subject_named=True)
+            return _ask(f"{person.name} whether {rest}", gaz, ctx, subject_named=True)
     if re.match(r"^(?:tell|remind|inform|let)\b", low) and not low.startswith("let me"):
         return _tell(clause, gaz, ctx)
     looked = _look(clause, gaz, ctx)
@@ -762,7 +868,13 @@ def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
     """ "go round all the offices", "visit every lab", "each lab", "every plant in the building": the rooms or
     things the next clauses do their part in (nothing to do yet)."""
     low = clause.lower()
-    m = re.fullmatch(r"(?:go round|go around|go to|go into|visit|go down|go along|go through|check|look in|"
+    if re.fullmatch(r"(?:go round|go around|visit|go and see|see) (?:everyone|everybody|all the people) "
+                    r"(?:in the building|here|in the office)", low):
+        order, _ = gaz.visiting_order("person")
+        ctx.people = [gaz.person(n) for n in order if gaz.person(n) is not None]
+        return True
+    m = re.fullmatch(r"(?:go round|go around|go to|go into|visit|go down|go along|go through|check|look in|walk|"
+                     r"walk round|walk down|walk along|"
                      r"look round|look around|pop into|try|do|for|in|at|knock on|knock at|go and visit|go and check|"
                      r"head round|head to|walk round)?\s*(?P<every>(?:every single|every|each of the|each|all of the|"
                      r"all the|all|the|round the|around the)\s+[a-z -]+?)(?: in the building| on this floor| here)?",
@@ -789,7 +901,7 @@ def _skip(who: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> bo
     """ "skip Aisha, she's on leave": her visit and her question come out."""
     people = gaz.people_named(who)
     if not people:
-        return False
+        return _skip_rooms(who, gaz, ctx, reading)
     for person in people:
         asks = [i for i, st in enumerate(reading.steps) if isinstance(st, AskStep) and st.person == person.name]
         for i in reversed(asks):
@@ -804,6 +916,33 @@ def _skip(who: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> bo
         ctx.here = None
         ctx.consumed.update(_forms(person.name) | set().union(*(_forms(w) for w in who.split())))
         reading.assumptions.append(f"I left out {person.name}, as you said.")
+    return True
+
+
+def _skip_rooms(which: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> bool:
+    """ "but skip 13 and 14": the visits to those rooms (and what was done there) come out."""
+    numbers = re.findall(r"\d+", which)
+    named = gaz.places_in(which)
+    visited = [st.place for st in reading.steps if isinstance(st, Visit)]
+    drop = {v for v in visited if v in named or (numbers and v.split()[-1] in numbers and v[:-1].strip())}
+    if not drop:
+        return False
+    kept: list[Step] = []
+    skipping = False
+    for st in reading.steps:
+        if isinstance(st, Visit):
+            skipping = st.place in drop
+        if not skipping:
+            kept.append(st)
+    for st in reading.steps:
+        if st not in kept and isinstance(st, LookStep | AskStep):
+            ctx.groups[st.group] = [k for k in ctx.groups.get(st.group, []) if k != st.key]
+    ctx.last_looks = [(r, lk) for r, lk in ctx.last_looks if r not in drop]
+    ctx.every = [r for r in ctx.every if r not in drop]
+    reading.steps[:] = kept
+    ctx.here = None
+    ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", which)), set())
+    reading.assumptions.append(f"I left out {', '.join(sorted(drop))}, as you said.")
     return True
 
 
@@ -847,8 +986,11 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
                 continue
             if low[m.start():].startswith(("take the visitor", "take them to", "take him to", "take her to")):
                 continue
-            if re.search(r"\b(ask|tell)\b", low[:m.start()]) and re.search(r"\bif\b|\bwhether\b", low[:m.start()]):
-                continue  # "ask him if he can bring …": words of a question, not an order
+            if re.search(r"\b(?:if|whether|tell|let|remind)\b", low[:m.start()]):
+                continue  # "ask him if he can bring …", "tell her I'll give it to …": words of a question or message
+            if re.match(r"(?:give|get|grab) (?:me )?(?:a |the )?(?:photo|picture|snap|number|answer|total|count|list)",
+                        low[m.start():]):
+                continue  # "get me a photo of …", "give me the number": a photo, a report
             raise _Refused(f"I can't {to_listener(clause[m.start():]).rstrip('.')}: I can't carry things (I have "
                            f"no arm). {CARRY_INSTEAD}")
         if what == "open":
@@ -937,6 +1079,9 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
                       r".+\bor\b.+)$", rest)
         if mm:
             who_text, q, direct = mm.group("who"), mm.group("q"), True
+        elif ctx.told_question and re.fullmatch(r"(?:him|her|them|all of them|each of them|"
+                                                 r"(?:[A-Z][a-z]+(?:,\s*|\s+and\s+|\s+)?)+)", rest.strip(" ,.!?")):
+            return _ask_told(gaz.people_named(rest) or ctx.people, gaz, ctx)
         elif ctx.question and gaz.people_named(rest) and re.fullmatch(
                 r"(?:(?:" + _alternation(list(gaz.person_names)) + r")(?:,\s*|\s+and\s+|\s+)?)+"
                 r"(?:too|as well|instead|first|next|then|also)?", rest.strip(" ,.!?"), re.IGNORECASE):
@@ -954,7 +1099,8 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     people, room = _who(who_text, gaz, ctx)
     if not q.strip():
         raise _Unread(f"What should I ask {who_text or 'them'}?")
-    if re.search(r"\b(um+|uh+|er+m?)\s*$", q.strip(), re.IGNORECASE):
+    if re.search(r"\b(um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your)\s*$",
+                 q.strip(" .?!"), re.IGNORECASE):
         raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
     question, choices, group = _question(q, direct, people)
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
@@ -971,6 +1117,45 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
         ctx.latest = asks[-1].key
         return steps + list(asks)
     return _ask_people(people, question, choices, group, gaz, ctx)
+
+
+def _stated_question(sentence: str, gaz: Gazetteer) -> tuple[list[Any], str] | None:
+    """ "Which day suits Hannah for her appraisal, Monday, Wednesday or Friday?", "I need a quick answer from
+    Aisha: can she do the tour?": the teacher's own question about one person, to be put to them."""
+    s = _strip_lead(sentence.strip())
+    if not sentence.strip().endswith("?") or _REQUEST.search(s) or _LEADING_VERB.match(s):
+        return None
+    head, colon, tail = s.partition(":")
+    question = tail.strip() if colon and re.match(r"^(?:i need|i want|i'd like|quick question|question)\b", head,
+                                                  re.IGNORECASE) else s
+    people = gaz.people_named(sentence)
+    if len(people) != 1 or not re.match(r"^(?:which|what|when|where|how|who|would|will|could|can|does|did|is|are|"
+                                        r"has|do)\b", question, re.IGNORECASE):
+        return None
+    if re.match(r"^(?:is|are)\s+(?:anyone|anybody|someone|there|" + re.escape(people[0].name) + r"\s+(?:in|at|there|"
+                r"around))\b", question, re.IGNORECASE):
+        return None  # "is Daniel at his desk?": a look, not a question for him
+    return people, question.rstrip("?")
+
+
+def _ask_told(people: list[Any], gaz: Gazetteer, ctx: _Context) -> list[Step]:
+    """The question the teacher stated before ("I need to know if Marco can …"), put to the people now."""
+    q = ctx.told_question or ""
+    ctx.told_question = None
+    if ctx.told_direct:
+        name = people[0].name if len(people) == 1 else None
+        question = _sentence(to_listener(q, name)).rstrip("?") + "?"
+        question = re.sub(r"\byou(?=,| for| on| at|\?)", "you", question)
+        choices = _choices(q) or _YESNO
+        topic = _topic(q, choices if choices != _YESNO else ())
+        ctx.indirect = ""
+        return _ask_people(list(people), question, choices, topic, gaz, ctx)
+    subject = re.match(r"^(" + _alternation([p.name for p in people]) + r")\b", q, re.IGNORECASE) if people else None
+    if subject:
+        q = ("they" if len(people) > 1 else "he") + q[subject.end():]
+    question, choices, group = _question(q, False, people)
+    ctx.indirect = q
+    return _ask_people(list(people), question, choices, group, gaz, ctx)
 
 
 def _ask_people(people: list[Any], question: str, choices: tuple[str, ...], group: str, gaz: Gazetteer,
@@ -1073,7 +1258,7 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
             (low in ("them", "people") and ctx.every):
         if ctx.every and not gaz.place(low):
             return [], list(ctx.every)
-        place = gaz.place(low) or ctx.here
+        place = gaz.place(low) or ctx.here or ctx.mentioned
         if place is None:
             raise _Unread("Whoever is where? Which room should I go to?")
         return [], place
@@ -1145,10 +1330,11 @@ def _wh_question(q: str, name: str | None) -> str:
     return out.rstrip("?") + "?"
 
 
-_ITEM = r"(?:the |a |an |just |some |on |in )?[\w'-]+(?: [\w'-]+){0,2}"
+_ITEM = r"(?:the |a |an |just |some |on |in )?[\w'-]+(?: [\w'-]+){0,4}"
 _OR_LIST = re.compile(rf"(?P<list>(?:{_ITEM},\s+)*{_ITEM}),?\s+or\s+(?P<last>{_ITEM})", re.IGNORECASE)
 _NOT_CHOICE = {"wants", "want", "like", "instead", "too", "also", "either", "please", "then", "now", "today",
-               "tomorrow", "friday"}
+               "tomorrow"}
+_DAYS = {"monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday"}
 
 
 def _choices(q: str) -> tuple[str, ...]:
@@ -1159,19 +1345,20 @@ def _choices(q: str) -> tuple[str, ...]:
     m = found[-1] if found else None
     if m is None:
         return ()
-    last = _item(m.group("last"), last=True)
+    last = _item(re.split(r"\s+(?:when|because|so|if|before|after|at|this|next|today|tomorrow|tonight|instead|"
+                          r"please|for (?:the|a|her|his|their|lunch|dinner))\b", m.group("last"))[0])
     items = [x for x in re.split(r",\s+", m.group("list"))]
-    out = [_item(x) for x in items] + [last]
-    # the words before the list are not choices: "she wants the veggie or the chicken option" → veggie
-    n = len(re.sub(r"^(?:with|without|on|in|at|by|for)\s+", "", last).split())
-    lead = re.split(r"\b(?:she|he|they|you|wants?|like|prefers?|fancy|fancies|takes?|have|has|her|his|their|"
-                    r"would|'d|rather|choose|pick)\b", out[0])
-    out[0] = lead[-1].strip() or out[0]
-    out[0] = _item(out[0])
-    first = out[0].split()
-    if len(first) > n and not _KNOWN_MULTIWORD.search(out[0]):
-        out[0] = " ".join(first[-n:])
+    # the words before the list are not choices: "she wants her permit for the front car park" → front car park
+    first = re.split(r"\b(?:she|he|they|you|wants?|like|prefers?|fancy|fancies|takes?|have|has|her|his|their|"
+                     r"would|'d|rather|choose|pick|for|to|whether|if|in|on|between|be|is|are)\b", items[0])[-1]
+    first = _item(first)
+    size = len(re.sub(r"^(?:with|without|on|in|at|by|for)\s+", "", last).split())
+    if size == 1 and len(first.split()) > 1 and not _KNOWN_MULTIWORD.search(first):
+        first = " ".join(first.split()[-size:])  # "to present first or second": first
+    out = [first, *(_item(x) for x in items[1:]), last]
     out = [x for x in out if x and x.lower() not in _NOT_CHOICE]
+    if sum(x.lower() in _DAYS for x in out) >= 2:  # "for her appraisal, Monday, Wednesday or Friday": the days
+        out = [x for x in out if x.lower() in _DAYS]
     if any(x.lower() in ("yes", "no", "not") for x in out):
         return ()
     return tuple(dict.fromkeys(x if re.match(r"^[A-Z][a-z]+day$", x) else x.lower() for x in out)) \
@@ -1188,7 +1375,7 @@ def _item(text: str, last: bool = False) -> str:
     if last:
         text = re.split(r"\s+(?:at|on|in|for|with|this|next|today|tomorrow|instead|please)\b", text)[0] \
             if not _KNOWN_MULTIWORD.search(text) else text
-    text = re.sub(r"\s+(?:option|one|please|instead)$", "", text, flags=re.IGNORECASE)
+    text = re.sub(r"\s+(?:option|please|instead)$", "", text, flags=re.IGNORECASE)
     return text.strip()
 
 
@@ -1222,6 +1409,35 @@ _STOPWORDS = {"the", "and", "she", "he", "they", "her", "his", "him", "them", "t
 
 
 # -- telling ---------------------------------------------------------------------------------------------
+def _topic_phrase(indirect: str) -> str | None:
+    """The thing a question was about: "if he's going to the fire drill debrief" → "the fire drill debrief"."""
+    m = re.search(r"\b(?:the|a|an|her|his|their)\s+((?:[\w'-]+\s+){0,3}?[\w'-]+?)"
+                  r"(?=\s+(?:this|today|tomorrow|tonight|at|on|for|yet|still|again|next)\b|\s*$)", indirect)
+    return m.group(0).split(" ", 1)[1] if m else None
+
+
+def _resolve_it(message: str, ctx: _Context) -> str:
+    """A message that starts "it's …" or "they're …" about the thing just asked about names it: "it's moved
+    to the kitchen" → "The fire drill debrief has moved to the kitchen" (the listener never heard the
+    teacher's words, so "it" would be nobody's)."""
+    topic = _topic_phrase(ctx.indirect) if ctx.indirect else None
+    if topic is None:
+        return message
+    m = re.match(r"^(it's|its|it is|it has|they're|they are)\s+(\w+)", message, re.IGNORECASE)
+    if not m:
+        return message
+    pronoun, following = m.group(1).lower(), m.group(2).lower()
+    plural = pronoun.startswith("they")
+    noun = topic if not plural or topic.endswith("s") else topic + "s"
+    if pronoun in ("it's", "its"):
+        verb = "has" if following.endswith("ed") or following in ("been", "gone", "got", "come") else "is"
+    elif pronoun == "it has":
+        verb = "has"
+    else:
+        verb = "are" if plural else "is"
+    return f"The {noun} {verb}{message[m.end(1):]}"
+
+
 def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     """ "tell Hannah her 2 o'clock has moved", "tell him he can collect it", "let Ben know the room changed"."""
     names = _alternation(list(gaz.person_names)) or "(?!)"
@@ -1262,6 +1478,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
                             group=len(named) > 1 or bool(group_words and low_who != "him" and low_who != "her"))
     message = message.rstrip(".") if message else message
     message = re.sub(r"^So\s+", "", message)
+    message = _resolve_it(message, ctx)
     message = _sentence(message)
     if not message:
         raise _Unread()
@@ -1425,6 +1642,9 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     m = re.search(r"\b(?:of|photograph)\s+(?:the|a|an|each|every|all the|each of the)?\s*(.+)$", low)
     target_words = m.group(1) if m else ""
     target_words = re.sub(r"\s+(?:so|for me|please|to|and|then)\b.*$", "", target_words)
+    if re.search(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", target_words):
+        target_words = re.sub(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", "", target_words)
+        low = low + " each"
     every_kind = None
     for mm in _EVERY.finditer(clause):
         k = gaz.kind(mm.group(2))
@@ -1489,6 +1709,10 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         raise _Unread(f"What should I take a photo of? I don't know “{target_words}”.")
     if ctx.here == place or _inside(place, ctx.here, gaz):
         return [PhotoStep(place)]
+    in_room = re.search(r"\bin (?:the )?(.+)$", target_words)
+    room_name = gaz.place(in_room.group(1)) if in_room else None
+    if room_name is not None and _inside(place, room_name, gaz):  # "the plant in office 6": the room, then the plant
+        return [*_go(room_name, ctx), PhotoStep(place)]
     return [*_go(place, ctx), PhotoStep(place)]
 
 
@@ -1551,6 +1775,9 @@ def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     steps: list[Step] = []
     for place in places:
         steps += _go(place, ctx)
+    there = [p for p in gaz.people if gaz.room_of(p) == places[-1]]
+    if len(there) == 1:  # "go to Sofia's office. Ask her …"
+        ctx.people = there
     return steps
 
 
@@ -1562,7 +1789,10 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     what = re.sub(r"^(?:know|back)\s*", "", what)
     what = re.sub(r"\s*(?:when you're back|when you get back|please|thanks|at the end|either way|afterwards)$", "",
                   what).strip()
-    steps: list[Step] = _go("home", ctx)
+    steps: list[Step] = []
+    if ctx.told_question and ctx.people:  # "I need a quick answer from Aisha: …? Let me know what she says."
+        steps += _ask_told(list(ctx.people), gaz, ctx)
+    steps += _go("home", ctx)
     if ctx.pending is not None:
         steps.append(_answer_teacher(ctx))
         return steps
@@ -1615,11 +1845,15 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         steps.append(SayStep(_report_one(a, ctx.indirect)))
         return steps
     m = re.search(r"\bhow many(?: of them| people| of you)?\s*(.*)$", what)
+    if m is None and ctx.count_wanted:
+        m = re.search(r"(.*)$", "")
     if m:
         value = _count_value(what, asks[-1].choices)
         tail = m.group(1).strip()
-        tail = tail if tail and not re.fullmatch(r"(?:said|say|did|do|are|were)?\s*(?:yes|no)?", tail) else \
-            f"said {value}"
+        if not tail or re.fullmatch(r"(?:did|do|are|were|is|can|will|would|could|have|has|had)", tail):
+            # "tell me how many are": what the question asked of each of them
+            said = _predicate(ctx.indirects.get(asks[-1].key, ctx.indirect), value)
+            tail = said[:1].lower() + said[1:] if value in ("yes", "no") else f"said {value}"
         steps.append(SayStep(f"{{count {group} = {value}}} of {{count {group}}} {tail}"))
         return steps
     if re.search(r"\b(votes|totals|how many of each|the numbers|tally)\b", what):
