@@ -71,7 +71,7 @@ def test_if_so_is_bound_to_the_question_just_asked() -> None:
     branch = next(v.content for v in r.program.vertices if v.content.kind == "if")
     assert branch.condition == Call(name="Is", args=(ask_key, "no"))
     said = [c.args[0] for c, _ in calls(r.program) if c.name == "Say"]
-    assert said == ["It's happening again at 2"]
+    assert said == ["The fire drill is happening again at 2"]  # "it" is what she was asked about
 
 
 def test_come_back_and_tell_me_goes_home_and_says_the_kept_answer() -> None:
