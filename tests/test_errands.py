@@ -188,8 +188,8 @@ def test_a_world_without_people_leaves_teaching_to_the_teaching_reader() -> None
 
 # -- the tuned corpus: floors ------------------------------------------------------------------------------
 def test_the_tuned_errands_hold_their_floor() -> None:
-    outcomes = [judge(e, BUILDING) for e in load(TUNED) if e.source != "fresh.yaml"]  # the 167 measured first
+    outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 109, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 147, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 27, wrong  # issue 18 wants 0: these are the ones still to fix
