@@ -142,7 +142,8 @@ class Policy(Teaching):
         shape, edit, _, name, _ = read_shape(text)
         if shape == "save":
             return Reading("save", 1.0, scores, name=name)
-        if translation.errand and not (shape and edit is not None and not self.task.empty):
+        change = any(h.parameter == "change" for h in translation.holes) and not re.search(r"\bsteps?\s+\d", bare)
+        if translation.errand and (change or not (shape and edit is not None and not self.task.empty)):
             return Reading("instruction", 1.0, scores)  # an errand, read whole (or asked about) by the builder
         unfinished = UNFINISHED_EDIT.match(bare)
         if unfinished and not self.task.empty:  # "change step 2 to": the new step is still to come

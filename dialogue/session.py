@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from graphbuilder.assemble import ABILITIES
+from graphbuilder.errands import is_background
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, GoTo, Program
 from interpreter.edit import Fragment
@@ -24,6 +25,7 @@ from interpreter.statics import check
 
 from .answers import Answers
 from .corrections import Corrections
+from .errand_edits import ErrandEdits
 from .library import Library
 from .policy import FINISHING, YES_NO, Policy
 from .references import ORDINALS, read_reference, words_of
@@ -61,7 +63,7 @@ class _Partial:
 
 
 @dataclass
-class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
+class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Teaching):
     """One teacher, one task at a time, in one world."""
 
     world: Any
@@ -115,6 +117,12 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
                 self.task.first_hole() is None:
             return self._not_instruction(text, translation)  # emoji, "[noise]", "<no speech>": no words at all
         reading = self._understand(text, translation, scores)
+        if reading.act in ("not_instruction", "help", "smalltalk", "query_task", "instruction") and \
+                translation.program is None and translation.partial is None and not translation.errand and \
+                self.task.first_hole() is None and is_background(text, self.world):
+            # "The 3 o'clock's been moved to the boardroom.": news an errand may pass on ("tell Priya")
+            self.background = [*self.background[-4:], text.strip()]
+            return self._remind("Noted: I'll keep that in mind for the errand (it isn't a step by itself).")
         return self._act(reading, text, translation)
 
     def _resolve_pronouns(self, text: str) -> str:
@@ -147,7 +155,15 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
     def _errand_answer(self, errand: str, answer: str) -> Reply | None:
         """The answer to an errand's question, read with the errand: "Hannah. ask her …", then "… , Hannah";
         None when neither reads whole (the answer is then a turn of its own)."""
-        for words in (f"{answer.strip().rstrip('.')}. {errand}", f"{errand.rstrip('.?! ')}, {answer.strip()}"):
+        tries = [f"{answer.strip().rstrip('.')}. {errand}", f"{errand.rstrip('.?! ')}, {answer.strip()}"]
+        if re.search(r"\bif\b[^,.]*$", errand, re.IGNORECASE):  # "… and if he is" / "tell him Priya wants a word"
+            tries.reverse()
+        every = re.fullmatch(r"\W*(?:all|all of them|every one|each|each one|everywhere|all \w+)"
+                             r"(?: actually| please)?\W*", answer, re.IGNORECASE)
+        if every:  # "the meeting room?" "all of them": every one of that kind
+            kinds = r"meeting room|office|lab|store cupboard|corridor|printer|whiteboard|plant"
+            tries.insert(0, re.sub(rf"\bthe ({kinds})\b", r"every \1", errand, count=1, flags=re.IGNORECASE))
+        for words in tries:
             translation, _ = read_turn(words, self.world, whole_task=False, context=self._so_far(),
                                        background=self.background)
             if translation.errand and translation.partial is not None:
@@ -321,6 +337,10 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, Teaching):
             # an errand the builder could not read whole: its question (or its "I can't"), and nothing added;
             # the answer is read with the errand's words ("Hannah" for "who is 'her'?")
             question = translation.holes[0].question
+            if translation.holes[0].parameter == "change":  # "sorry, not Ben": a correction of earlier steps
+                changed = self._errand_change(text)
+                if changed is not None:
+                    return changed
             if translation.holes[0].kind != "unknown_verb":
                 self.pending = Pending(question, [], on_text=lambda answer: self._errand_answer(text, answer))
             return self._remind(question)

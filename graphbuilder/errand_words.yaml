@@ -52,7 +52,8 @@ greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afterno
 openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, hey, hi, please, oh, oh and, and,
           also, then, first, firstly, next, after that, afterwards, finally, lastly, now, actually, oh and also,
           and also, hi robot, hey robot, hiya, morning, alright, all right, on your way back, on the way back,
-          while you're there, when you're there, while you're at it, and while you're there]
+          while you're there, when you're there, while you're at it, and while you're there, at the end,
+          in the end, when you're done, once you're done, when you've finished, once you've finished]
 politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,

@@ -723,6 +723,17 @@ _ORDERS = re.compile(r"\b(ask|tell|go|check|look|take|come|report|let me know|se
                      r"could you|can you|would you|please|bring|fetch|carry)\b", re.IGNORECASE)
 
 
+def is_background(text: str, world: Any) -> bool:
+    """Whether `text` (one chat turn) only tells the robot something, in a world with people: news an errand
+    may pass on later ("The 3 o'clock's been moved to the boardroom."), never a step by itself."""
+    if world is None or not getattr(world, "people", None):
+        return False
+    sentences = _sentences(prepare(text))
+    gaz = _gazetteer(world)
+    return bool(sentences) and all(_is_context(s, gaz) for s in sentences) and \
+        not any(_TEACHER_ASKS.match(_strip_lead(s)) for s in sentences)
+
+
 def _is_context(sentence: str, gaz: Gazetteer) -> bool:
     """A sentence that tells the robot something rather than asking it to do anything: no request ("could
     you", "please"), no verb of the robot's leading it, not a question, not an errand's own words."""
@@ -1478,6 +1489,9 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
                             group=len(named) > 1 or bool(group_words and low_who != "him" and low_who != "her"))
     message = message.rstrip(".") if message else message
     message = re.sub(r"^So\s+", "", message)
+    if re.match(r"^(?:oh|and|also|too|then|but|or|um|uh|er)\b", message, re.IGNORECASE) or \
+            any(p.name.lower() in message.lower() for p in gaz.people_named(message) if p not in named):
+        raise _Unread(f"What should I tell {who}? I'm not sure “{message}” is the message.")
     message = _resolve_it(message, ctx)
     message = _sentence(message)
     if not message:
@@ -1576,6 +1590,11 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
             else:
                 if thing == "person":
                     raise _Unread("Where should I look for someone? Which room?")
+                kind_said = next((k for k in _ROOM_KINDS if re.search(rf"\bthe {k}\b", low)), None)
+                if kind_said is not None and len(gaz.world.of_kind(kind_said)) > 1:
+                    names = ", ".join(lm.name for lm in gaz.world.of_kind(kind_said))
+                    raise _Unread(f"Which {kind_said}? There are {len(gaz.world.of_kind(kind_said))}: {names}. "
+                                  "Or all of them?")
                 raise _Unread(f"Where should I look for the {thing}? Which room?")
     for room in rooms:
         why = gaz.unreachable(room)

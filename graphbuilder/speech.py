@@ -205,4 +205,5 @@ def statement(text: str, name: str | None = None, group: bool = False) -> str:
     """A message passed on: "her 2 o'clock has moved" → "Your 2 o'clock has moved"; "they" is the listeners
     only when the message goes to several people."""
     said = _sentence(to_listener(text.strip().rstrip(".!"), name, group))
+    said = re.sub(r"(?<=\w)'s (?=been|got|gone|moved|finished|arrived|changed|started|left)", " has ", said)
     return said

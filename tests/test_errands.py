@@ -193,3 +193,62 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
     assert right >= 147, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 27, wrong  # issue 18 wants 0: these are the ones still to fix
+
+
+# -- errands taught over several chat turns --------------------------------------------------------------
+def converse_in_building(*turns: str) -> tuple[list[str], str | None]:
+    """The chat's replies to `turns` in the building world, and the task's program at the end."""
+    import io
+    import tempfile
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from dialogue.chat_command import converse
+
+    with tempfile.TemporaryDirectory(prefix="igl-errand-") as home:
+        talk = converse(BUILDING, Path(home) / "tasks", iter(turns), Console(file=io.StringIO(), width=200),
+                        show=False)
+        return [str(t["reply"]) for t in talk.transcript], talk.session.final_program_text()
+
+
+def test_a_later_turn_reports_and_branches_on_the_question_an_earlier_turn_asked() -> None:
+    said, program = converse_in_building("Go to Priya's office.", "Ask her if she can make the 3 o'clock.",
+                                         "and if she can, tell her it's in the boardroom",
+                                         "Then come back and tell me what she said.", "That's all.")
+    assert program is not None
+    assert 'Ask("Priya", "Can you make the 3 o\'clock?"' in program
+    assert 'if Is("' in program and "{" in program.split('Navigate("home")')[1]  # the report holds the answer
+
+
+def test_not_marco_ask_wei_instead_gives_the_question_to_wei_with_his_answer() -> None:
+    said, program = converse_in_building("ask Marco if he wants a coffee", "no wait, not Marco, ask Wei instead",
+                                         "and if he does, tell him the machine's fixed", "that's all")
+    assert said[1].startswith("Changed: I'll ask Wei instead of Marco")
+    assert program is not None and "Marco" not in program and 'Ask("Wei"' in program
+    assert 'Navigate("office 5")' in program and '"coffee/Wei"' in program
+
+
+def test_leaving_out_a_person_or_rooms_deletes_their_steps_and_says_which() -> None:
+    said, program = converse_in_building("ask Lena, Ben and Hannah if they want fruit, crisps or chocolate",
+                                         "sorry, not Ben, he's in a meeting, just Lena and Hannah", "that's all")
+    assert said[1].startswith("Left out Ben: deleted")
+    assert program is not None and "Ben" not in program and 'Ask("Lena"' in program and 'Ask("Hannah"' in program
+    said, program = converse_in_building("look in every office for anyone in", "skip 13 and 14, no one works there",
+                                         "that's all")
+    assert said[1].startswith("Left out office 13 and office 14")
+    assert program is not None and "office 13" not in program and "office 14" not in program
+
+
+def test_news_told_in_one_turn_is_what_a_later_turn_passes_on() -> None:
+    said, program = converse_in_building("The 3 o'clock's been moved to the boardroom.", "Could you tell Priya?",
+                                         "that's all")
+    assert said[0].startswith("Noted")
+    assert program is not None and 'Say("The 3 o\'clock has been moved to the boardroom")' in program
+
+
+def test_a_change_it_cannot_make_is_asked_about_and_nothing_is_added() -> None:
+    said, program = converse_in_building("ask everyone in the design lab if they want lunch",
+                                         "for everyone who says yes, tell them it's in the kitchen")
+    assert "change" in said[1]  # said as a change it can't make from an errand's words, with how to say it
+    assert program is None or "kitchen" not in program
