@@ -213,7 +213,7 @@ def converse_in_building(*turns: str) -> tuple[list[str], str | None]:
 
 
 def test_a_later_turn_reports_and_branches_on_the_question_an_earlier_turn_asked() -> None:
-    said, program = converse_in_building("Go to Priya's office.", "Ask her if she can make the 3 o'clock.",
+    _, program = converse_in_building("Go to Priya's office.", "Ask her if she can make the 3 o'clock.",
                                          "and if she can, tell her it's in the boardroom",
                                          "Then come back and tell me what she said.", "That's all.")
     assert program is not None
