@@ -96,6 +96,10 @@ def _texts_close(a: str, b: str, keys: dict[str, str]) -> bool:
     a = re.sub(r"\{(count|which|each) ([^}=]+?)(\s*=|\})",
                lambda m: "{" + m.group(1) + " " + groups.get(m.group(2).strip(), m.group(2).strip()) + m.group(3), a)
     holes_a, holes_b = set(re.findall(r"\{[^}]*\}", a)), set(re.findall(r"\{[^}]*\}", b))
+    def plain(hole: str) -> str:  # "{count G = an escape room}" and "{count G = escape room}" count one choice
+        return re.sub(r"=\s*(?:the|a|an)\s+", "= ", hole)
+
+    holes_a, holes_b = {plain(h) for h in holes_a}, {plain(h) for h in holes_b}
     totals = {h for h in holes_a ^ holes_b if re.fullmatch(r"\{count [^}=]+\}", h)}
     if (holes_a - totals) != (holes_b - totals):  # "3 said no" and "3 of 14 said no" report the same count
         return False

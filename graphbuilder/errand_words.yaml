@@ -148,6 +148,10 @@ cannot:
   open: [open]
   water: [water]
   sing: [sing]
+  handle: [empty, clean, wipe, tidy, tidy up, fix, repair, plug in, unplug, switch on, switch off, press, push, pull,
+           lift, move the, move these, move those, move this, put away, hang up, sign, write, staple, pour, cook,
+           wash, make me a cup, make a cup, make some tea, make some coffee, make tea, make coffee, refill, restock,
+           replace the]
 
 # words an errand's shapes consume (a verb of asking, a report, a visit, a look): never left unaccounted
 shape_words: [ask, asking, asks, tell, telling, told, let, know, check, checking, look, looking, see, seeing, find,

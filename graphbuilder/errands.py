@@ -148,7 +148,8 @@ _SPLIT = re.compile(r",?\s+(?:and then|and after that|then(?!\s+\d)|after that|a
 def _clauses(sentence: str) -> list[str]:
     out = [c.strip(" ,.;:!") for c in _SPLIT.split(sentence)]
     merged: list[str] = []
-    lead = re.compile(r"^(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r"|if (?:he|she|they) (?:wants?|"
+    lead = re.compile(r"^(?:(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r")(?![\w'])|"
+                      r"if (?:he|she|they) (?:wants?|"
                       r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
                       r"whoever (?:says yes|is free|can))$", re.IGNORECASE)
     for c in out:
@@ -325,6 +326,7 @@ class _Context:
     last_looks_all: list[tuple[str, LookStep]] = field(default_factory=list)  # every look made, in order
     indirects: dict[str, str] = field(default_factory=dict)  # key -> the question as the teacher said it
     told: str | None = None  # the last message passed on ("… and Daniel too")
+    branch_look: tuple[str, str, bool] | None = None  # inside "if there is one / if not": (room, kind, found)
     told_question: str | None = None  # a question the teacher stated before "ask him" ("I need to know if …")
     told_direct: bool = False  # ... said as a direct question ("Which day suits Hannah …?")
     count_wanted: bool = False  # "how many of A, B and C …?": the report is a count
@@ -393,7 +395,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         wanted = _WANT_TO_KNOW.match(_strip_lead(sentence))
         short = re.fullmatch(r"(?P<room>[\w' -]+?)[,:]?\s+(?:anyone|anybody|someone|somebody)"
                              r"(?: there| in| in there)?\?",
-                             _strip_lead(sentence.strip()), re.IGNORECASE)
+                             _strip_lead(sentence.strip()) + ("?" if sentence.strip().endswith("?") else ""),
+                             re.IGNORECASE)
         if short and gaz.place(short.group("room")) and hasattr(gaz.find(gaz.place(short.group("room")) or ""), "min"):
             room = gaz.place(short.group("room"))
             assert room is not None
@@ -664,8 +667,8 @@ def _corrected(text: str, gaz: Gazetteer) -> str:
                        r"make it\s+)?"
                        r"(?:ask\s+|tell\s+|go to\s+)?(" +
                        (_alternation(list(gaz.person_names)) or "(?!)") + r")\b\s*(.*)$", after, re.IGNORECASE)
-        olds = [mm for mm in re.finditer(r"\b(" + (_alternation(list(gaz.person_names)) or "(?!)") + r")\b", before,
-                                         re.IGNORECASE)]
+        olds = [mm for mm in re.finditer(r"\b(" + (_alternation(list(gaz.person_names)) or "(?!)") + r")\b(?!'s)",
+                                         before, re.IGNORECASE)]
         if new and not olds:  # "ask Sam …, sorry, I meant Ben": a name we don't know, corrected
             unknown = [mm for mm in re.finditer(r"(?<!^)\b([A-Z][a-z]+)\b", before) if gaz.place(mm.group(1)) is None]
             if unknown:
@@ -772,8 +775,10 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     low = clause.lower()
     _refuse_if_cannot(clause, gaz)
     # "if so, tell her …" / "otherwise …": a branch on the question just asked
-    m = re.match(r"^(" + _alternation(w["if_yes"]) + r")\b[\s,]*(?:then\s+)?(.*)$", low)
-    n = re.match(r"^(" + _alternation(w["if_no"]) + r")\b[\s,]*(?:then\s+)?(.*)$", low)
+    m = re.match(r"^(" + _alternation(w["if_yes"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
+    n = re.match(r"^(" + _alternation(w["if_no"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
+    if m and n:  # the longer phrase: "if she can't" over "if she can"
+        m, n = (m, None) if len(m.group(1)) > len(n.group(1)) else (None, n)
     if m or n:
         value = "yes" if m else "no"
         rest = clause[len((m or n).group(1)):].strip(" ,")  # type: ignore[union-attr]
@@ -810,6 +815,7 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return []
     m = re.match(r"^(?:but |oh,? )?(?:skip|leave out|not|miss out|forget)\s+(.+?)(?:,.*)?$", low)
     if m and _skip(m.group(1), gaz, ctx, reading):
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
         return []
     m = re.match(r"^for (?:everyone|everybody|each person|anyone|those|each one|every one|all those|the ones|"
                  r"whoever|each of them) (?:who|that)\s+(?P<cond>.+?)[,\s]+(?P<rest>(?:tell|say|ask|remind|let)\b.*)$",
@@ -992,6 +998,8 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
         m = re.search(r"\b(" + _alternation(phrases) + r")\b", low)
         if not m:
             continue
+        if what == "water" and re.search(r"(?:just|or|and|of|some|a|,)\s*$", low[:m.start()]):
+            continue  # "tea, coffee or just water": a drink, not watering
         if what == "carry":
             if re.match(r"take (a )?(photo|picture|pic|look|snap)", low[m.start():]):
                 continue
@@ -1010,6 +1018,11 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't water plants (I have no arm).")
         if what == "sing":
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can say words, not sing.")
+        if what == "handle":
+            if re.search(r"\b(?:if|whether|tell|let|remind|ask)\b", low[:m.start()]):
+                continue
+            raise _Refused(f"I can't {to_listener(clause[m.start():]).rstrip('.')}: I have no arm, so I can't "
+                           f"handle things. {CARRY_INSTEAD}")
     for place in gaz.places_in(clause):
         why = gaz.unreachable(place)
         if why and not re.search(r"\bdoor\b", low):
@@ -1035,7 +1048,12 @@ def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: Erran
     if otherwise:  # the else of the branch just made
         last = reading.steps[-1] if reading.steps else None
         if isinstance(last, Branch) and last.key == key and not last.orelse:
-            last.orelse = _read_branch_body(rest, gaz, ctx, reading)
+            look = next(((room, lk) for room, lk in ctx.last_looks_all if lk.key == key), None)
+            ctx.branch_look = (look[0], look[1].kind, last.value != "yes") if look is not None else None
+            try:
+                last.orelse = _read_branch_body(rest, gaz, ctx, reading)
+            finally:
+                ctx.branch_look = None
             return []
     return _branch_on(key, value, rest, gaz, ctx, reading)
 
@@ -1045,7 +1063,12 @@ def _latest_is_look(ctx: _Context) -> bool:
 
 
 def _branch_on(key: str, value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
-    body = _read_branch_body(rest, gaz, ctx, reading)
+    look = next(((room, lk) for room, lk in ctx.last_looks_all if lk.key == key), None)
+    ctx.branch_look = (look[0], look[1].kind, value == "yes") if look is not None else None
+    try:
+        body = _read_branch_body(rest, gaz, ctx, reading)
+    finally:
+        ctx.branch_look = None
     return [Branch(key, value, body)]
 
 
@@ -1080,6 +1103,9 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     rest.lower()
     # who: named people, pronouns, everyone in a room, whoever is there
     m = _EMBED.match(rest)
+    if m and not m.group("conj") and re.search(r"\b(?:which|what|when|where|how|who|would|will|could|can|do|does|"
+                                                r"is|are|has|have)\b", m.group("who"), re.IGNORECASE):
+        m = None  # "Jun which snack he'd like: fruit, …": the colon is inside the question
     who_text, q = (m.group("who"), m.group("q")) if m else (rest, "")
     direct = False
     if not m:
@@ -1462,6 +1488,13 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             m = re.match(r"^(?P<who>.*)$(?P<what>)", m.group("who"))
             assert m is not None
             what_text = ctx.background[-1]
+        elif ctx.branch_look is not None:  # "if not, go and tell Marco": what was (not) found
+            room, kind, found = ctx.branch_look
+            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            what_text = f"there is {'a' if found else 'no'} {kind} in {the}" if kind != "person" else \
+                f"{'someone' if found else 'nobody'} is in {the}"
+            m = re.match(r"^(?P<who>.*)$(?P<what>)", m.group("who"))
+            assert m is not None
         else:
             raise _Unread(f"What should I tell {m.group('who')}?")
     else:
@@ -1490,7 +1523,8 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     message = message.rstrip(".") if message else message
     message = re.sub(r"^So\s+", "", message)
     if re.match(r"^(?:oh|and|also|too|then|but|or|um|uh|er)\b", message, re.IGNORECASE) or \
-            any(p.name.lower() in message.lower() for p in gaz.people_named(message) if p not in named):
+            re.fullmatch(r"(?:" + (_alternation([p.name for p in gaz.people_named(message)]) or "(?!)") +
+                         r")(?:\s+(?:too|as well|also))?", message.strip(" .!"), re.IGNORECASE):
         raise _Unread(f"What should I tell {who}? I'm not sure “{message}” is the message.")
     message = _resolve_it(message, ctx)
     message = _sentence(message)
