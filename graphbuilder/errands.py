@@ -121,6 +121,7 @@ def prepare(text: str) -> str:
     text = re.sub(r"\b(\d{1,2})\s*(o'clock|oclock)\b", r"\1 o'clock", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\s+o'clock\b",
                   lambda m: f"{_HOURS.index(m.group(1).lower()) + 1} o'clock", text, flags=re.IGNORECASE)
+    text = re.sub(r"\s+[-–—]\s+", ": ", text)  # "Aisha - lunch today, yes or no?": a dash introduces, like a colon
     return " ".join(text.split())
 
 
@@ -130,7 +131,6 @@ _HOURS = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine"
 def _sentences(text: str) -> list[str]:
     text = re.sub(r",\s+so\s+(?=(?:could|can|would|will|please|go|ask|check|tell|pop)\b)", ". ", text,
                   flags=re.IGNORECASE)  # "It's Priya's birthday, so could you ask her …": the reason, then the errand
-    text = re.sub(r"\s+-\s+", ": ", text)  # "Aisha - lunch today, yes or no?": a dash introduces, like a colon
     text = re.sub(r":\s+(?=(?:could you|can you|would you|will you|please|so could you|so can you)\b)", ". ", text,
                   flags=re.IGNORECASE)  # "There might be a contractor in office 13: can you ask …": two sentences
     parts = re.split(r"(?<=[.?!;])\s+|\s*;\s*", text)
@@ -647,7 +647,12 @@ def _seed(ctx: _Context, before: Program, gaz: Gazetteer) -> None:
 
 
 def _reason(why: str, room: str) -> str:
-    return why[len(room) + 1:] if why.lower().startswith(room.lower() + " ") else why
+    """ "store cupboard 3 is locked, …" said after the room's name: "it is locked, …"."""
+    for name in (room, f"the {room}"):
+        if why.lower().startswith(name.lower() + " "):
+            rest = why[len(name) + 1:]
+            return f"it {rest}" if re.match(r"^(?:is|has|was)\b", rest) else rest
+    return why
 
 
 _CORRECTION = re.compile(r"(?:,\s*|\.\s+|\s+)(?:(?:er+|um+|uh+)[,\s]+)?(?:no,?\s+sorry|sorry|actually,?\s+no|actually|"
@@ -798,6 +803,10 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
     if _COME_BACK.match(low):
         return _go("home", ctx)
+    trailing = re.match(r"^(?P<act>.+?)\s+if (?P<cond>it is|it's there|there is one|there's one|so|it is there|"
+                        r"they are|they're there|yes|you find (?:it|one|them))$", clause, re.IGNORECASE)
+    if trailing and (ctx.last_looks or ctx.last_asks):  # "photo if it is": the branch, said last
+        return _branch("yes", trailing.group("act"), gaz, ctx, reading, otherwise=False)
     m = re.match(r"^(?P<who>[A-Z][a-z]+)\s*[:,]\s+(?P<q>.+)$", clause)
     if m and gaz.person(m.group("who")) is not None and not _LEADING_VERB.match(m.group("q")):
         # "Hannah: would she like a snack?", "Aisha: lunch today, yes or no?"
@@ -1043,6 +1052,20 @@ def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: Erran
         raise _Unread(f"Which answer should “if …, {rest}” depend on? I asked more than one question before it.")
     if ctx.pending is not None and ctx.pending[0] == key:
         ctx.pending = None  # "is anyone there? if yes, ask them …": the errand uses the answer itself
+    looks_here = [(room, lk) for room, lk in ctx.last_looks if any(st is lk for st in reading.steps)]
+    if not otherwise and len(looks_here) > 1 and key == ctx.last_looks[-1][1].key:
+        # "each store cupboard: is the ladder in there? photo if it is": a branch after each room's look
+        for room, each in looks_here:
+            at = next(i for i, st in enumerate(reading.steps) if st is each)
+            ctx.here = room
+            ctx.branch_look = (room, each.kind, value == "yes")
+            try:
+                body = _read_branch_body(rest, gaz, ctx, reading)
+            finally:
+                ctx.branch_look = None
+            reading.steps.insert(at + 1, Branch(each.key, value, body))
+        ctx.here = None
+        return []
     if key in ctx.free_keys:  # "if it's free": nobody there
         value = "no" if value == "yes" else "yes"
     if otherwise:  # the else of the branch just made
@@ -1572,7 +1595,8 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     m_there = re.search(r"\b(?:is there|there's|there is|if there's|whether there's|whether there is|if there is|"
                         r"check there's|check there is|check that there's|are there)\s+(?:(?:an?|any|some|the)\s+)?"
                         r"([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:in|on|at|and|then|there|still|left)\b)", low)
-    m_is = re.search(r"\b(?:if|whether|that)?\s*the ([a-z][a-z -]*?) (?:is|are) (?:still )?(?:there|in|at)\b", low)
+    m_is = re.search(r"\b(?:if|whether|that)?\s*the ([a-z][a-z -]*?) (?:is|are) (?:still )?(?:there|in|at)\b", low) or \
+        re.search(r"(?:^|:\s*)(?:and )?(?:is|are) (?:the|a|an|any) ([a-z][a-z -]*?) (?:still )?(?:in|at|there)\b", low)
     if every_kind is not None and every_kind[0] not in ("office", "meeting room", "lab", "store cupboard",
                                                        "corridor", "kitchen") and not m_for and not someone:
         return None  # "every plant": things, not rooms (a photo of each, below)
