@@ -62,6 +62,10 @@ class _Partial:
     partial: Program | None
 
 
+ON_THE_WAY = re.compile(r"\bon (?:the|your) way(?: back)?\b|\bbefore (?:you )?(?:come|coming|get|getting) back\b",
+                        re.IGNORECASE)
+
+
 @dataclass
 class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Teaching):
     """One teacher, one task at a time, in one world."""
@@ -142,6 +146,13 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         out = re.sub(r"(?<!you )\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b",
                      rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
         return out
+
+    def _home_visit(self) -> int | None:
+        """The task's last step that comes back to the teacher, if it is on every way to the end."""
+        graph = self.task.graph
+        homes = [v for v, c in graph.vertices.items() if isinstance(c, Do) and c.action.name == "Navigate"
+                 and c.action.args == ("home",)]
+        return max(homes) if len(homes) == 1 else None
 
     def _so_far(self) -> Program | None:
         """The task taught so far, for the errand reader's context; None while empty or not yet whole."""
@@ -352,7 +363,11 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         ends_last = self.task.empty or self.task.ends_last()  # then the new steps read last: number them so
         before = self.task.copy()
         fragment, program = built
-        ids = self.task.graph.splice_at_end(self.task.end, fragment)
+        home = self._home_visit() if translation.errand and ON_THE_WAY.search(text) else None
+        if home is not None:  # "… and check the kitchen on the way": before coming back, not after
+            ids = self.task.graph.insert_before(home, fragment)
+        else:
+            ids = self.task.graph.splice_at_end(self.task.end, fragment)
         self.task.adopt(translation, ids, self.turns, text)
         self._resolve_gotos(translation, ids, before)
         cannot = self._drop_unable(set(ids.values()))

@@ -252,3 +252,11 @@ def test_a_change_it_cannot_make_is_asked_about_and_nothing_is_added() -> None:
                                          "for everyone who says yes, tell them it's in the kitchen")
     assert "change" in said[1]  # said as a change it can't make from an errand's words, with how to say it
     assert program is None or "kitchen" not in program
+
+
+def test_something_to_do_on_the_way_goes_before_coming_back() -> None:
+    _, program = converse_in_building("ask Priya whether she'd like tea or coffee, then come back and tell me",
+                                      "and check the kitchen for a first aid kit on the way", "that's all")
+    assert program is not None
+    order = re.findall(r'Navigate\("([^"]+)"\)', program)
+    assert order == ["office 1", "kitchen", "home"]
