@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from graphbuilder.assemble import ABILITIES
+from graphbuilder.assemble import ABILITIES, Hole
 from graphbuilder.errands import is_background
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, GoTo, Program
@@ -60,6 +60,15 @@ from .understand import (
 @dataclass
 class _Partial:
     partial: Program | None
+
+
+def _rest_as_turn(translation: Translation) -> Translation:
+    """The part of an errand the robot can do, as a chat turn of its own (its end is the way on)."""
+    assert translation.rest is not None
+    end = next(v.id for v in translation.rest.vertices if v.content.kind == "end")
+    hole = Hole(vertex=end, kind="next_step", question="What should I do next?", expects="steps", parameter="next")
+    return translation.model_copy(update={"status": "needs_clarification", "partial": translation.rest,
+                                          "holes": (hole,), "rest": None})
 
 
 ON_THE_WAY = re.compile(r"\bon (?:the|your) way(?: back)?\b|\bbefore (?:you )?(?:come|coming|get|getting) back\b",
@@ -352,7 +361,10 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
                 changed = self._errand_change(text)
                 if changed is not None:
                     return changed
-            if translation.holes[0].kind != "unknown_verb":
+            if translation.holes[0].parameter == "rest" and translation.rest is not None:
+                rest = _rest_as_turn(translation)  # "I can't bring you a coffee … I can do the rest. Shall I?"
+                self.pending = Pending(question, [], on_yes=lambda: self._instruction(text, rest))
+            elif translation.holes[0].kind != "unknown_verb":
                 self.pending = Pending(question, [], on_text=lambda answer: self._errand_answer(text, answer))
             return self._remind(question)
         if built is None or translation.status == "not_understood":

@@ -26,6 +26,7 @@ import yaml
 from interpreter.ast import Call, Do, End, If, Program, Vertex
 
 from .assemble import CARRY_INSTEAD
+from .assemble import _to_listener as said_back
 from .speech import _base as speech_base
 from .speech import _sentence, direct_question, statement, to_listener
 
@@ -330,6 +331,7 @@ class _Context:
     told_question: str | None = None  # a question the teacher stated before "ask him" ("I need to know if …")
     told_direct: bool = False  # ... said as a direct question ("Which day suits Hannah …?")
     count_wanted: bool = False  # "how many of A, B and C …?": the report is a count
+    last_thing: str | None = None  # the last "a coffee" said, for a later "if he wants one"
     someone_word: str = "anyone"  # how the teacher said "a person" ("anybody", "someone")
     free_keys: set[str] = field(default_factory=set)  # looks for someone that ask whether a room is free
     left_out: dict[str, str] = field(default_factory=dict)
@@ -435,6 +437,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             bare = _strip_lead(clause)
             if not bare or _is_filler(bare):
                 continue
+            thing = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", bare.lower())
+            if thing:
+                ctx.last_thing = thing[-1]
             if _is_context(bare, gaz) and not re.search(r"\?$", clause) and \
                     re.search(r"\b(?:is|are|was|were|has|have|works?|sits?|lives?)\b|'s\b|'re\b", bare):
                 # "nobody works there", "she's on leave": the reason, not a step
@@ -1019,8 +1024,8 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
             if re.match(r"(?:give|get|grab) (?:me )?(?:a |the )?(?:photo|picture|snap|number|answer|total|count|list)",
                         low[m.start():]):
                 continue  # "get me a photo of …", "give me the number": a photo, a report
-            raise _Refused(f"I can't {to_listener(clause[m.start():]).rstrip('.')}: I can't carry things (I have "
-                           f"no arm). {CARRY_INSTEAD}")
+            raise _Refused(f"I can't {said_back(_cut_at_next_order(clause[m.start():])).rstrip('.')}: I can't carry "
+                           f"things (I have no arm). {CARRY_INSTEAD}")
         if what == "open":
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't open doors.")
         if what == "water":
@@ -1030,12 +1035,37 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
         if what == "handle":
             if re.search(r"\b(?:if|whether|tell|let|remind|ask)\b", low[:m.start()]):
                 continue
-            raise _Refused(f"I can't {to_listener(clause[m.start():]).rstrip('.')}: I have no arm, so I can't "
-                           f"handle things. {CARRY_INSTEAD}")
+            raise _Refused(f"I can't {said_back(_cut_at_next_order(clause[m.start():])).rstrip('.')}: I have no "
+                           f"arm, so I can't handle things. {CARRY_INSTEAD}")
     for place in gaz.places_in(clause):
         why = gaz.unreachable(place)
         if why and not re.search(r"\bdoor\b", low):
             raise _Refused(f"I can't get into {place}: {_reason(why, place)}.")
+
+
+def _cut_at_next_order(words_: str) -> str:
+    """The refused part alone: "bring me a coffee and ask Ben …" → "bring me a coffee"."""
+    return re.split(r",?\s+(?:and then|and|then)\s+(?=" + _CLAUSE_LEAD + r"\b)", words_, maxsplit=1,
+                    flags=re.IGNORECASE)[0]
+
+
+def summary(steps: list[Step]) -> str:
+    """The errand steps in a few words, for "I can do the rest: …"."""
+    said: list[str] = []
+    for st in steps:
+        if isinstance(st, AskStep):
+            said.append(f"ask {st.person or 'whoever is there'} “{st.question}”")
+        elif isinstance(st, LookStep):
+            said.append("look for someone" if st.kind == "person" else f"look for the {st.kind}")
+        elif isinstance(st, SayStep):
+            said.append(f"say “{st.words}”")
+        elif isinstance(st, PhotoStep):
+            said.append("take a photo")
+        elif isinstance(st, Visit) and st.place == "home":
+            said.append("come back")
+        elif isinstance(st, Branch):
+            said.append("then, depending on the answer, " + summary(st.then))
+    return ", ".join(dict.fromkeys(said)) or "nothing more"
 
 
 def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading, *,
@@ -1162,6 +1192,8 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     if re.search(r"\b(um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your)\s*$",
                  q.strip(" .?!"), re.IGNORECASE):
         raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
+    if ctx.last_thing and re.search(r"\bone(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?.")):
+        q = re.sub(r"\bone((?:\s+(?:too|as well|then))?\s*[?.]?\s*)$", ctx.last_thing + r"\1", q.strip())  # "wants one"
     question, choices, group = _question(q, direct, people)
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
     if room is not None and not people:  # whoever is in a room

@@ -21,7 +21,7 @@ from interpreter.statics import check
 
 from .assemble import PRIORITY, Assembly, Hole, assemble
 from .coverage import Coverage, cover, respelled
-from .errands import ErrandReading, read_errand
+from .errands import ErrandReading, read_errand, summary
 from .frames import read_doc
 from .pipeline import load_pipeline
 
@@ -42,6 +42,7 @@ class Translation(BaseModel):
     normalised: str = ""  # the words after normalisation, for debugging and the chat
     sources: dict[int, str] = {}  # vertex id -> the normalised words of the clause it came from
     gotos: dict[int, int | str | None] = {}  # goto vertex -> the step it was told to go to ("start", a number)
+    rest: Program | None = None  # an errand's part it can do, offered when another part is refused
     errand: bool = False  # read by the errand reader (graphbuilder.errands): asking, looking, reporting back
     unread: tuple[str, ...] = ()  # the phrases no step, filler or vocabulary accounts for (graphbuilder.coverage)
 
@@ -146,11 +147,14 @@ def _errand_translation(errand: ErrandReading, text: str, whole_task: bool = Tru
                                holes=(next_step,), assumptions=assumptions, normalised=text, errand=True)
         return Translation(status="complete", program=errand.program, partial=errand.program,
                            assumptions=assumptions, normalised=text, errand=True)
-    holes = [Hole(vertex=0, kind="unknown_verb", question=r, expects="instruction") for r in errand.refusals]
+    rest = errand.program if errand.refusals and not errand.questions and errand.program is not None else None
+    offer = f" I can do the rest ({summary(errand.steps)}). Shall I?" if rest is not None else ""
+    holes = [Hole(vertex=0, kind="unknown_verb", question=r + (offer if i == 0 else ""), expects="instruction",
+                  parameter="rest" if rest is not None else None) for i, r in enumerate(errand.refusals)]
     holes += [Hole(vertex=0, kind="unread", question=q, expects="instruction",
                    parameter="change" if errand.changes_earlier else None) for q in errand.questions]
     return Translation(status="needs_clarification", program=None, partial=None, holes=tuple(holes),
-                       assumptions=assumptions, normalised=text, errand=True)
+                       assumptions=assumptions, normalised=text, errand=True, rest=rest)
 
 
 def _unread_holes(built: Assembly, coverage: Coverage) -> list[Hole]:

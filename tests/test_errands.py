@@ -260,3 +260,15 @@ def test_something_to_do_on_the_way_goes_before_coming_back() -> None:
     assert program is not None
     order = re.findall(r'Navigate\("([^"]+)"\)', program)
     assert order == ["office 1", "kitchen", "home"]
+
+
+def test_a_part_it_cannot_do_is_said_and_the_rest_offered_then_added_on_yes() -> None:
+    r = translate("bring me a coffee and ask Ben if he wants one", BUILDING)
+    assert r.program is None and r.rest is not None
+    assert r.questions[0].startswith("I can't bring you a coffee") and "Shall I?" in r.questions[0]
+    assert "“Do you want a coffee?”" in r.questions[0]  # "one" is the coffee just spoken of
+    said, program = converse_in_building("bring me a coffee and ask Ben if he wants one", "yes", "that's all")
+    assert "Shall I?" in said[0] and said[1].startswith("Added steps 1-2")
+    assert program is not None and 'Ask("Ben", "Do you want a coffee?"' in program
+    said, program = converse_in_building("bring me a coffee and ask Ben if he wants one", "no")
+    assert program is None
