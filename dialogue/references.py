@@ -76,14 +76,14 @@ def read_reference(phrase: str) -> Reference:
     content: list[str] = []
     for i, w in enumerate(words):
         before = words[i - 1] if i else ""
-        if (w.isdigit() or w in NUMBERS) and before in ("step", "number", "no", "#", "") and number is None and \
+        if (w.isdecimal() or w in NUMBERS) and before in ("step", "number", "no", "#", "") and number is None and \
                 (before or len(words) <= 2):
-            number = int(w) if w.isdigit() else NUMBERS[w]
+            number = int(w) if w.isdecimal() else NUMBERS[w]
             continue
         if w in ORDINALS and ordinal is None:
             ordinal = ORDINALS[w]
             continue
-        if w in STOP or w.isdigit() or w in NUMBERS:
+        if w in STOP or w.isdecimal() or w in NUMBERS:
             continue
         content.append(canonical(w.removesuffix("'s")))
     if ordinal is not None and not content and number is None and ordinal > 0:

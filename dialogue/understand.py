@@ -176,7 +176,7 @@ def _count(text: str) -> int:
     number = None
     for m in re.finditer(r"\b(\d+|once|twice|thrice|one|two|three|four|five|six|seven|eight|nine|ten|a couple|"
                          r"couple|a few)\b", t):
-        number = int(m.group(1)) if m.group(1).isdigit() else NUMBER_WORDS[m.group(1)]
+        number = int(m.group(1)) if m.group(1).isdecimal() else NUMBER_WORDS[m.group(1)]
         word = m.group(1)
         after = t[m.end():m.end() + 12]
         if re.match(r"\s*(?:steps?|things?|of them|bits?|moves?|turns?)\b", after):

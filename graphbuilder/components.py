@@ -291,7 +291,7 @@ class Corrections:
             if spot is not None:
                 first = spot if before_l[spot] in counts else spot - 1
                 return before[:first] + rep + before[spot + 1:]
-        rep_is_number = rep_l[0][:1].isdigit() or _value_of(rep_l[0]) is not None
+        rep_is_number = rep_l[0][:1].isdecimal() or _value_of(rep_l[0]) is not None
         if rep_is_number and not numeric and len(rep_l) > 1:
             # "take a photo, no, two photos": the count of a thing said with "a"
             noun = rep_l[-1].rstrip("s")

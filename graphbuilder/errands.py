@@ -558,7 +558,7 @@ def _unaccounted(sentences: list[str], program: Program, gaz: Gazetteer,
         run: list[str] = []
         for t in [*tokens, ""]:
             stem = _stem(t) if t else ""
-            if t and not t.isdigit() and not (_forms(t) & used) and not (_forms(t) & known) and len(stem) > 2:
+            if t and not t.isdecimal() and not (_forms(t) & used) and not (_forms(t) & known) and len(stem) > 2:
                 run.append(t)
             elif run:
                 return " ".join(run), sentence.strip()

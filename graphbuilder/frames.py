@@ -685,7 +685,7 @@ class Reader:
             if aimed is not None and aimed[0] is None and aimed[1].lower().split()[-1:] and \
                     aimed[1].lower().split()[-1] in generic:
                 aimed = None  # "a picture of the object on your left": no landmark to face
-            count = next((int(x) for x in bwords[verb_at + 1:verb_at + 4] if x.isdigit() and 1 < int(x) <= 20), 1)
+            count = next((int(x) for x in bwords[verb_at + 1:verb_at + 4] if x.isdecimal() and 1 < int(x) <= 20), 1)
             if any(bwords[k:k + 3] == ["a", "couple", "of"] for k in range(verb_at, verb_at + 3)):
                 count = 2
             if aimed is not None and not any(x in generic[:5] for x in bwords[of:]):
@@ -768,7 +768,7 @@ class Reader:
                 return [Action("turn", dtheta=round(sign * theta, 4), v=v, w=w, words=text)]
             bare = next((float(x) for x in bwords if x in ("90", "180", "270")), None)
             if bare is None:  # "turn left sixty": a bare number with a turn is degrees
-                bare = next((float(x) for x in bwords if x.isdigit() and 0 < int(x) <= 360), None)
+                bare = next((float(x) for x in bwords if x.isdecimal() and 0 < int(x) <= 360), None)
             if bare is not None and not spin:  # "do a one eighty"
                 return [Action("turn", dtheta=round((sign or 1.0) * bare * 0.017453292519943295, 4), v=v, w=w,
                                words=text)]
@@ -991,10 +991,10 @@ def _loop_steps(steps: list[Step], inside: bool = False) -> None:
             if a.kind == "move" and a.missing == "distance" and a.until is None:
                 a.missing = None
             if a.kind == "turn" and a.until is None and a.missing == "direction" and \
-                    not any(x.isdigit() for x in a.words.split()):
+                    not any(x.isdecimal() for x in a.words.split()):
                 a.dtheta, a.missing = 0.2618, None  # "keep turning while …": no side given, to the left
             if a.kind == "turn" and a.until is None and abs(a.dtheta) == 1.5708 and \
-                    not any(x.isdigit() or x in ("degrees", "degree", "quarter", "ninety") for x in a.words.split()):
+                    not any(x.isdecimal() or x in ("degrees", "degree", "quarter", "ninety") for x in a.words.split()):
                 a.dtheta = 0.2618 if a.dtheta > 0 else -0.2618  # a loop turns a step at a time, looking
 
 

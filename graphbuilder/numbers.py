@@ -111,10 +111,10 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
         value, j = found
     # decimals: "two point five", "point seven five"
     if j < len(words) and words[j] == "point" and j + 1 < len(words) and (words[j + 1] in ONES
-                                                                          or words[j + 1].isdigit()):
+                                                                          or words[j + 1].isdecimal()):
         digits = ""
         k = j + 1
-        while k < len(words) and ((words[k] in ONES and ONES[words[k]] < 10) or words[k].isdigit()):
+        while k < len(words) and ((words[k] in ONES and ONES[words[k]] < 10) or words[k].isdecimal()):
             digits += str(ONES[words[k]]) if words[k] in ONES else words[k]
             k += 1
         value, j = float(f"{int(value)}.{digits}"), k

@@ -111,3 +111,12 @@ def test_sessions_lists_every_journal_beside_a_broken_one(tmp_path: Path, monkey
     assert list_sessions(None) == 0  # type: ignore[arg-type]
     out = capsys.readouterr().out
     assert "a-good" in out and "b-bad" in out and "unreadable line(s) skipped" in out
+
+
+def test_a_superscript_digit_is_not_a_number_to_count_with(tmp_path: Path) -> None:
+    # found by the random-turns test above: "²".isdigit() holds, but int("²") fails
+    from dialogue.session import Session
+
+    session = Session(OFFICE, tmp_path / "tasks")
+    for turn in ("TUNR ²", "turn ² degrees", "repeat that ² times"):
+        assert not session.turn(turn).text.startswith("Sorry, something went wrong")
