@@ -41,6 +41,11 @@ slips:
   adn: and
   meetng: meeting
   plz: please
+  corridoor: corridor
+  corridoors: corridors
+  corrider: corridor
+  corriders: corridors
+  stationary cupboard: store cupboard
   pls: please
 
 # whole sentences or leading words that are politeness, greeting or filler: never a step

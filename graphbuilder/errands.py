@@ -319,6 +319,7 @@ class _Context:
     keys: set[str] = field(default_factory=set)
     here: str | None = None
     background: list[str] = field(default_factory=list)  # sentences taken as context, in order
+    mentioned_thing: str | None = None  # the last kind of thing a background sentence named ("the spare chairs")
     mentioned: str | None = None  # the last place a sentence named ("a delivery for someone in the design lab")
     every: list[str] = field(default_factory=list)  # the rooms "each one" ranges over
     every_kind: str | None = None  # their kind
@@ -395,6 +396,17 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         ctx.mentioned = gaz.place(sentence.split(":")[0]) if ":" in sentence and gaz.place(sentence.split(":")[0]) \
             else ctx.mentioned
         wanted = _WANT_TO_KNOW.match(_strip_lead(sentence))
+        lot = re.match(r"^how many (?:of )?(?:the )?(?:people in (?:the )?)?(?P<room>[a-z0-9 ]+?)"
+                       r"(?: lot| people| team| folk| crowd)? (?P<rest>(?:are|is|want|wants|can|will|would|have|has|"
+                       r"heard|need|fancy)\b.+)$", _strip_lead(sentence), re.IGNORECASE)
+        room_lot = gaz.place(lot.group("room")) if lot else None
+        if lot and room_lot is not None and [p for p in gaz.people if gaz.room_of(p) == room_lot]:
+            # "How many of the design lab lot are up for the team photo?": a count of the people there
+            ctx.people = [p for p in gaz.people if gaz.room_of(p) == room_lot]
+            ctx.told_question, ctx.told_direct = "they " + lot.group("rest").strip(" ?."), False
+            ctx.count_wanted = True
+            read_sentences.append(sentence)
+            continue
         short = re.fullmatch(r"(?P<room>[\w' -]+?)[,:]?\s+(?:anyone|anybody|someone|somebody)"
                              r"(?: there| in| in there)?\?",
                              _strip_lead(sentence.strip()) + ("?" if sentence.strip().endswith("?") else ""),
@@ -427,6 +439,11 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         if _is_context(sentence, gaz):
             ctx.background.append(sentence.strip().rstrip("."))
             ctx.mentioned = gaz.place(sentence) or ctx.mentioned
+            for noun in re.findall(r"\bthe ([a-z][a-z -]*?)(?=\s+(?:for|got|is|are|has|was|in|at|and|,|'s)\b|[,.]|"
+                                   r"'s|$)", sentence.lower()):
+                kind = gaz.kind(noun)
+                if kind is not None and kind not in _ROOM_KINDS:
+                    ctx.mentioned_thing = kind
             named = gaz.people_named(sentence)
             if named:
                 ctx.people = named
@@ -478,6 +495,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             ctx.pending = (look.key, room, look.kind, bool(re.search(r"\bfree\b", sentence, re.IGNORECASE)))
     if ctx.told_question and ctx.people:  # the teacher's question, never asked by a later clause: ask it now
         reading.steps += _ask_told(list(ctx.people), gaz, ctx)
+    if ctx.count_wanted and ctx.here != "home" and reading.steps and not reading.questions:
+        reading.steps += _report("how many", gaz, ctx)  # "how many of them …?": the count is told back
     if ctx.pending is not None and reading.steps:  # "is anyone in office 13?": the answer is told back
         reading.steps += [*_go("home", ctx), _answer_teacher(ctx)]
     elif ctx.pending_which and ctx.here != "home":  # "every meeting room: is there a whiteboard in it?"
@@ -581,7 +600,7 @@ _FUNCTION = {"the", "a", "an", "to", "of", "and", "or", "is", "are", "be", "you"
              "wednesday", "thursday", "friday", "minute", "minutes", "hour", "half", "past", "quarter"}
 
 
-_TEACHER_ASKS = re.compile(r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|the [a-z0-9' ]+ free|"
+_TEACHER_ASKS = re.compile(r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|the [a-z0-9' ]+ free|"
                            r"[a-z0-9' ]+ free|[A-Z][a-z]+ (?:in|at (?:his|her) desk|around))\b", re.IGNORECASE)
 
 
@@ -1638,6 +1657,9 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         thing = m_there.group(1)
     elif m_is:
         thing = m_is.group(1)
+    m_it = re.search(r"(?:^|:\s*)(?:and )?(?:is|are) (?:it|they) (?:still )?(?:in|at|there)\b", low)
+    if (m_it or thing in ("it", "them", "they", "one", "ones")) and ctx.mentioned_thing:
+        thing = ctx.mentioned_thing  # "Someone's borrowed the spare chairs … check each room for them"
     if someone and (thing is None or _SOMEONE.search(thing or "")):
         thing = "person"
     if thing is None:
@@ -1760,14 +1782,6 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         if k is not None:
             every_kind = k
     steps: list[Step] = []
-    if every_kind is not None and every_kind not in ("office", "meeting room", "lab", "store cupboard", "corridor"):
-        order, left = gaz.visiting_order(every_kind)
-        ctx.left_out.update(left)
-        for thing in order:
-            steps += _go(thing, ctx)
-            steps += [PhotoStep(thing)]
-            ctx.here = thing
-        return steps
     kind = gaz.kind(re.sub(r"^(?:each|every|the)\s+", "", target_words)) if target_words else None
     if len(ctx.recent_visits) > 1 and re.search(r"\beach\b|\bevery\b|\bin them\b", low) and kind is not None:
         rooms = list(ctx.recent_visits)
@@ -1778,6 +1792,15 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
             if inside is None:
                 raise _Unread(f"There is no {kind} in {room} that I know of.")
             steps += [*_go(room, ctx), PhotoStep(inside)]
+        return steps
+    rooms_ranged = bool(ctx.every) and ctx.every_kind in _ROOM_KINDS
+    if every_kind is not None and every_kind not in _ROOM_KINDS and not rooms_ranged:
+        order, left = gaz.visiting_order(every_kind)  # "a photo of every whiteboard": each one, nearest first
+        ctx.left_out.update(left)
+        for thing in order:
+            steps += _go(thing, ctx)
+            steps += [PhotoStep(thing)]
+            ctx.here = thing
         return steps
     if ctx.every and ctx.every_kind is not None and every_kind is None and (
             ctx.every_kind == kind or (kind is None and re.search(r"\b(each|every|it|them|one)\b", low))) and \
@@ -1877,6 +1900,7 @@ def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     rest = target.lower()
     for alias in sorted((a for a, n in gaz.places.items() if n in places), key=len, reverse=True):
         rest = re.sub(rf"\b{re.escape(alias)}\b", " ", rest)
+    rest = re.sub(r"\b(?:meeting rooms|offices|store cupboards)\b", " ", rest)  # "meeting rooms 3 and 4"
     if re.sub(r"\b(the|to|and|please|first|then|now|after that|next|finally|\d+)\b", "", rest).strip(" ,.:!"):
         return None  # more words than a visit: not read here
     if not m and not re.fullmatch(r"(?:the\s+)?[a-z0-9 ,'-]+", target):
