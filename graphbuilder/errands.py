@@ -152,8 +152,15 @@ def _clauses(sentence: str) -> list[str]:
     lead = re.compile(r"^(?:(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r")(?![\w'])|"
                       r"if (?:he|she|they) (?:wants?|"
                       r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
-                      r"whoever (?:says yes|is free|can))$", re.IGNORECASE)
+                      r"whoever (?:says yes|is free|can)|"
+                      r"if (?:the )?[a-z0-9 ]+ one (?:is missing|isn't there|is not there|has gone|is gone|is there|"
+                      r"is still there))$", re.IGNORECASE)
     for c in out:
+        second = re.sub(r"^(?:then|and)\s+", "", c, flags=re.IGNORECASE)
+        if merged and re.fullmatch(r"(?:ask|check with)\s+[A-Za-z]+", _strip_lead(merged[-1]), re.IGNORECASE) and \
+                re.match(r"^[A-Z][a-z]+,?\s+(?:whether|if)\b", second):
+            merged[-1] = f"{merged[-1]} and {second}"  # "Ask Wei, then Daniel, whether …": one question to both
+            continue
         if merged and lead.match(_strip_lead(merged[-1])):
             merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
         elif c:
@@ -814,6 +821,14 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         rest = re.sub(r"^then\s+", "", rest, flags=re.IGNORECASE)
         return _branch(value, rest, gaz, ctx, reading, otherwise=bool(n and n.group(1) in ("otherwise", "or else",
                                                                                          "else")))
+    m = re.match(r"^if (?:the )?(?P<room>[a-z0-9 ]+?) one (?P<how>is missing|isn't there|is not there|has gone|is gone|"
+                 r"is there|is still there)\b[\s,]*(?P<rest>.*)$", low)
+    if m and gaz.place(m.group("room")):
+        room = gaz.place(m.group("room"))
+        look = next((lk for r, lk in reversed(ctx.last_looks_all) if r == room), None)
+        if look is not None and m.group("rest"):
+            value = "yes" if m.group("how") in ("is there", "is still there") else "no"
+            return _branch_on(look.key, value, clause[m.start("rest"):], gaz, ctx, reading)
     m = re.match(r"^if (?:he|she|they) (?:wants?|picks?|chooses?|says?|prefers?|would like) (.+)$", low)
     if m and ctx.last_asks and ctx.last_asks[-1].choices != _YESNO:
         chosen = _choice_named(m.group(1), ctx.last_asks[-1].choices)
@@ -1206,6 +1221,12 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     if re.search(r"\bor\b", who_text) and not gaz.people_named(who_text) and not q:
         raise _Unread()
     people, room = _who(who_text, gaz, ctx)
+    names = _alternation(list(gaz.person_names)) or "(?!)"
+    also = re.search(rf",?\s+(?:and|then|also)\s+((?:(?:{names})(?:,\s*|\s+and\s+|\s+)?)+)\s*"
+                     r"(?:too|as well|also)\s*[?.!]*$", q, re.IGNORECASE)
+    if also and people and room is None:
+        people = people + [p for p in gaz.people_named(also.group(1)) if p not in people]
+        q = q[:also.start()]
     if not q.strip():
         raise _Unread(f"What should I ask {who_text or 'them'}?")
     if re.search(r"\b(um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your)\s*$",
@@ -1933,6 +1954,10 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     looks = [lk for _, lk in ctx.last_looks]
     asks = ctx.last_asks
     latest_is_look = bool(looks) and looks[-1].key == keys_latest
+    if latest_is_look and asks and what and not re.search(
+            r"\b(?:anyone|anybody|someone|somebody|nobody|empty|free|there|where|which (?:room|ones?|cupboard|office)|"
+            + re.escape(looks[-1].kind.split()[-1]) + r")\b", what):
+        latest_is_look = False  # "… check there's a kit, then tell me the drinks": the answers, not the look
     if latest_is_look:
         group = looks[-1].group
         many = len(ctx.groups.get(group, [])) > 1

@@ -272,3 +272,25 @@ def test_a_part_it_cannot_do_is_said_and_the_rest_offered_then_added_on_yes() ->
     assert program is not None and 'Ask("Ben", "Do you want a coffee?"' in program
     said, program = converse_in_building("bring me a coffee and ask Ben if he wants one", "no")
     assert program is None
+
+
+@pytest.mark.parametrize(("text", "asked"), [
+    ("Ask Sofia whether she wants tea or coffee, and Daniel too.", ["Sofia", "Daniel"]),
+    ("Ask Wei, then Daniel, whether they got the email about the fire drill.", ["Wei", "Daniel"]),
+])
+def test_one_question_to_several_people_said_in_passing(text: str, asked: list[str]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None
+    asks = [c for c, _ in calls(r.program) if c.name == "Ask"]
+    assert [c.args[0] for c in asks] == asked and len({c.args[1] for c in asks}) == 1
+    assert "Daniel" not in str(asks[0].args[1])  # the name is who is asked, not words of the question
+
+
+def test_a_branch_on_one_room_of_several_looked_in() -> None:
+    r = translate("Check the kitchen and meeting room 1 for first-aid kits. If the kitchen one is missing, tell Priya.",
+                  BUILDING)
+    assert r.program is not None
+    branch = next(v.content for v in r.program.vertices if v.content.kind == "if")
+    assert branch.condition == Call(name="Is", args=("kit/kitchen", "no"))  # type: ignore[union-attr]
+    said = [c.args[0] for c, _ in calls(r.program) if c.name == "Say"]
+    assert said == ["There is no first-aid kit in the kitchen"]
