@@ -147,14 +147,25 @@ class ErrandEdits(Teaching):
                     self.task = before
                     return None  # an "if she says yes" or a report about the answer: asked about, not guessed
                 visit = self._visit_before(vertex, person.room) if person is not None else None
-                for v in [vertex] + ([visit] if visit is not None else []):
-                    if v in self.task.graph.vertices:
-                        described.append(self._describe(v, before.outline().numbers))
-                        self.task.forget(self.task.graph.delete(v, self.task.end))
+                described += self._delete([vertex] + ([visit] if visit is not None else []), before)
+        return self._said_left_out(names, list(reversed(described)), before)
+
+    def _delete(self, vertices: list[int], before: Any) -> list[str]:
+        """Delete the vertices still in the task; each one as the read-back before the change said it."""
+        numbers = before.outline().numbers
+        said = []
+        for v in vertices:
+            if v in self.task.graph.vertices:
+                said.append(self._describe(v, numbers))
+                self.task.forget(self.task.graph.delete(v, self.task.end))
+        return said
+
+    def _said_left_out(self, what: list[str], described: list[str], before: Any) -> Reply | None:
         if not described:
+            self.task = before
             return None
         self.task.finished = False
-        said = f"Left out {' and '.join(names)}: deleted {'; '.join(reversed(described))}."
+        said = f"Left out {' and '.join(what)}: deleted {'; '.join(described)}."
         self._commit(said, before)
         return Reply(self._next_question(said))
 
@@ -185,32 +196,13 @@ class ErrandEdits(Teaching):
                     break
                 chain.append(nxt)
                 nxt = n.then
-            if any(self._key_is_read(v) for v in chain if v in self.task.graph.vertices and
-                   isinstance(self.task.graph.vertices[v], Do) and self.task.graph.vertices[v].keep and  # type: ignore[union-attr]
-                   not self._read_by_group_only(v)):
+            # an answer read by name (an "if", a report of it) is asked about; one read only through its group
+            # ("{which person = no}") stays right without it
+            if any(self._key_is_read(v) for v in chain if v in self.task.graph.vertices):
                 self.task = before
                 return None
-            for v in chain:
-                if v in self.task.graph.vertices:
-                    described.append(self._describe(v, before.outline().numbers))
-                    self.task.forget(self.task.graph.delete(v, self.task.end))
-        if not described:
-            return None
-        self.task.finished = False
-        said = f"Left out {' and '.join(rooms)}: deleted {'; '.join(described)}."
-        self._commit(said, before)
-        return Reply(self._next_question(said))
-
-    def _read_by_group_only(self, vertex: int) -> bool:
-        """A kept answer read only through its group ("{which person = no}"), which leaving it out keeps right."""
-        c = self.task.graph.vertices[vertex]
-        key = c.keep if isinstance(c, Do) else None
-        if not key:
-            return True
-        return not any(isinstance(o, If) and o.condition.args and o.condition.args[0] == key
-                       for o in self.task.graph.vertices.values()) and \
-            not any(isinstance(o, Do) and o.action.name == "Say" and "{" + key + "}" in str(o.action.args[0])
-                    for o in self.task.graph.vertices.values())
+            described += self._delete(chain, before)
+        return self._said_left_out(rooms, described, before)
 
     def _steps_said(self, vertices: list[int]) -> str:
         numbers = self.task.outline().numbers

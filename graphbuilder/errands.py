@@ -1337,6 +1337,14 @@ def _key(group: str, who: str, ctx: _Context) -> str:
     return key
 
 
+def _take_visits(ctx: _Context) -> list[str]:
+    """The places just visited, taken over by "… and in each one": their visits come out of the reading (the
+    caller's steps visit them again, each with its part)."""
+    ctx.drop_visits = len(ctx.recent_visits)
+    ctx.here = None
+    return list(ctx.recent_visits)
+
+
 def _go(place: str, ctx: _Context, gaz: Gazetteer | None = None) -> list[Step]:
     if ctx.here == place or (gaz is not None and _inside(ctx.here or "", place, gaz)):
         return []
@@ -1352,9 +1360,7 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
         return list(ctx.people), None
     if re.search(r"\b(whoever|the person|each person|everyone|everybody|people|them)\b", low) and \
             len(ctx.recent_visits) > 1 and not gaz.place(low):
-        rooms = list(ctx.recent_visits)
-        ctx.drop_visits = len(rooms)
-        ctx.here = None
+        rooms = _take_visits(ctx)
         return [], rooms
     if low in ("them", "they", "him", "her", "") and not ctx.people and ctx.last_looks and \
             ctx.last_looks[-1][1].kind == "person":
@@ -1380,12 +1386,6 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
         if not people:
             return [], place
         return people, place
-    if re.search(r"\bwhoever\b|\bthe person\b|\bwhoever's\b|\bpeople in\b|\beach person\b", low) and \
-            len(ctx.recent_visits) > 1 and not gaz.place(low):
-        rooms = list(ctx.recent_visits)
-        ctx.drop_visits = len(rooms)
-        ctx.here = None
-        return [], rooms
     if re.search(r"\bwhoever\b|\bthe person in\b|\bwhoever's\b|\bpeople in\b", low) or \
             (low in ("them", "people") and ctx.every):
         if ctx.every and not gaz.place(low):
@@ -1701,16 +1701,12 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         rooms += [r for r in gaz.places_in(clause[every_kind[1].end():]) if r not in rooms
                   and getattr(gaz.find(r), "category", None) != thing]
     elif len(ctx.recent_visits) > 1 and re.search(r"\b(?:in )?each(?: one| of them)?\b", low):
-        rooms = list(ctx.recent_visits)
-        ctx.drop_visits = len(rooms)
-        ctx.here = None
+        rooms = _take_visits(ctx)
     else:
         rooms = [r for r in _rooms_listed(clause, gaz) if gaz.find(r) is not None and
                  getattr(gaz.find(r), "category", None) not in (thing,)]
         if not rooms and len(ctx.recent_visits) > 1 and re.search(r"\b(each|every|them|there|in it)\b", low):
-            rooms = list(ctx.recent_visits)
-            ctx.drop_visits = len(rooms)
-            ctx.here = None
+            rooms = _take_visits(ctx)
         if not rooms:
             if ctx.every:
                 rooms = list(ctx.every)
@@ -1805,9 +1801,7 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     steps: list[Step] = []
     kind = gaz.kind(re.sub(r"^(?:each|every|the)\s+", "", target_words)) if target_words else None
     if len(ctx.recent_visits) > 1 and re.search(r"\beach\b|\bevery\b|\bin them\b", low) and kind is not None:
-        rooms = list(ctx.recent_visits)
-        ctx.drop_visits = len(rooms)
-        ctx.here = None
+        rooms = _take_visits(ctx)
         for room in rooms:
             inside = _thing_in(kind, room, gaz)
             if inside is None:
