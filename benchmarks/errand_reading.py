@@ -80,7 +80,54 @@ def load(folder: Path) -> list[Errand]:
 
 
 def _canonical(program: Program) -> Program:
-    return relabel(program, renumbering(program))
+    merged = _yes_first(_says_merged(program))
+    return relabel(merged, renumbering(merged))
+
+
+def _yes_first(program: Program) -> Program:
+    """`if Is(k, "no") then A else B` on a yes/no answer is `if Is(k, "yes") then B else A`: one branch, said
+    either way round."""
+    yes_no = {v.content.keep for v in program.vertices if isinstance(v.content, Do) and v.content.keep and
+              (v.content.action.name == "LookFor" or (v.content.action.name == "Ask" and
+               len(v.content.action.args) == 3 and set(v.content.action.args[2]) == {"yes", "no"}))}  # type: ignore[arg-type]
+    def flipped(v: Any) -> Any:
+        c = v.content
+        if isinstance(c, If) and c.condition.name == "Is" and c.condition.args[0] in yes_no and \
+                c.condition.args[1] == "no":
+            cond = Call(name="Is", args=(c.condition.args[0], "yes"))
+            return v.model_copy(update={"content": If(condition=cond, then=c.orelse, orelse=c.then)})
+        return v
+    return Program(vertices=tuple(flipped(v) for v in program.vertices))
+
+
+def _says_merged(program: Program) -> Program:
+    """Two Says in a row, the second reached only from the first, are one report in two sentences: "Someone
+    is in {which …}" then "Nobody in {which …}" says what "Someone is in {…}; nobody in {…}" says."""
+    by_id = {v.id: v for v in program.vertices}
+    into: dict[int, int] = {}
+    for v in program.vertices:
+        for t in v.content.targets():
+            into[t] = into.get(t, 0) + 1
+    gone: set[int] = set()
+    merged: dict[int, Do] = {}
+    for v in program.vertices:
+        c = merged.get(v.id, v.content)
+        if v.id in gone or not (isinstance(c, Do) and c.action.name == "Say" and c.keep is None):
+            continue
+        while True:
+            nxt = by_id.get(c.then)
+            n = nxt.content if nxt is not None else None
+            if nxt is None or nxt.id == v.id or into.get(nxt.id, 0) != 1 or nxt.id == program.vertices[0].id or \
+                    not (isinstance(n, Do) and n.action.name == "Say" and n.keep is None):
+                break
+            words = f"{str(c.action.args[0]).rstrip(' .;')}; {n.action.args[0]!s}"
+            c = Do(action=Call(name="Say", args=(words,)), then=n.then)
+            gone.add(nxt.id)
+        merged[v.id] = c
+    if not gone:
+        return program
+    return Program(vertices=tuple(v.model_copy(update={"content": merged.get(v.id, v.content)})
+                                  for v in program.vertices if v.id not in gone))
 
 
 def _words(text: str) -> set[str]:
@@ -106,6 +153,8 @@ def _texts_close(a: str, b: str, keys: dict[str, str]) -> bool:
     wa, wb = _words(re.sub(r"\{[^}]*\}", " ", a)), _words(re.sub(r"\{[^}]*\}", " ", b))
     if not wa and not wb:
         return True
+    if holes_a and wa <= wb:  # a report that says the gold's answers and words, with the question for context:
+        return True           # "Aisha: {tour/Aisha}" and "Aisha can do the tour on Friday: {tour/Aisha}"
     return len(wa & wb) / max(1, len(wa | wb)) >= 0.5
 
 

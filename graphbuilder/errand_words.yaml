@@ -92,14 +92,25 @@ if_yes: [if so, if yes, if they do, if he does, if she does, if they are, if he 
          if he wants one, if she wants one, if they want one, if he wants to, if she wants to, if they want to,
          if he does want one, if she does want one, if they're in, if he's in, if she's in, if anyone is,
          if anyone's there, if anyone is there, if there's anyone, if there's someone, if someone is there,
-         if so then, if yes then, if it's free, if it is free, if he's free, if she's free, if they're free]
+         if so then, if yes then, if it's free, if it is free, if he's free, if she's free, if they're free,
+         if he said yes, if she said yes, if they said yes, if the answer was yes, if it's a yes, if he did,
+         if she did, if they did, if he was, if she was, if they were, if he could, if she could,
+         if they could, if he says he can, if she says she can, if they say they can, if it's there,
+         if it is there, if he's there, if she's there, if they're there, if it's still there]
 if_no: [if not, if no, if they don't, if he doesn't, if she doesn't, if they aren't, if he isn't, if she isn't,
         if they can't, if he can't, if she can't, if it isn't, if there isn't, if there isn't one,
         if there aren't any, if it doesn't, if he hasn't, if she hasn't, if they haven't, if they won't,
         if he won't, if she won't, if they say no, if he says no, if she says no, if the answer is no,
         otherwise, if not then, or else, else, if there's nobody, if nobody's there, if nobody is there,
         if there's no one, if it's missing, if it is missing, if he hasn't got it, if she hasn't got it,
-        if he doesn't know, if she doesn't know]
+        if he doesn't know, if she doesn't know, if he said no, if she said no, if they said no,
+        if the answer was no, if it's a no, if that's a no, if he didn't, if she didn't, if they didn't,
+        if he wasn't, if she wasn't, if they weren't, if he's not, if she's not, if they're not,
+        if he couldn't, if she couldn't, if they couldn't, if not then, if he says he can't,
+        if she says she can't, if they say they can't, if it isn't there, if it's not there, if it is not there,
+        if he isn't there, if she isn't there, if he's not there, if she's not there, if they aren't there,
+        if they're not there, if it's not in there, if it isn't in there, if there's none, if you can't find it,
+        if you don't find it, if it's gone]
 
 # "every office", "all the labs", "each of the meeting rooms"
 every_words: [every single, every one of the, each one of the, each of the, all of the, all the, every, each, all,

@@ -134,12 +134,17 @@ def _sentences(text: str) -> list[str]:
                   flags=re.IGNORECASE)  # "It's Priya's birthday, so could you ask her …": the reason, then the errand
     text = re.sub(r":\s+(?=(?:could you|can you|would you|will you|please|so could you|so can you)\b)", ". ", text,
                   flags=re.IGNORECASE)  # "There might be a contractor in office 13: can you ask …": two sentences
+    text = re.sub(r":\s+(?=(?:when|once|as soon as|after) you(?:'ve| have)? (?:find|found|spot|spotted)\b)", ". ", text,
+                  flags=re.IGNORECASE)  # "it's usually in the lab: once you've found it, …": where, then what
+    text = re.sub(r"(\buntil you (?:find|spot|come across|track down) [\w' -]+?)(?:,\s*|\s+)(?:and\s+)?then\s+",
+                  r"\1; when you find it, ", text, flags=re.IGNORECASE)  # what to do then is what to do when found
     parts = re.split(r"(?<=[.?!;])\s+|\s*;\s*", text)
     return [p.strip() for p in parts if p and p.strip(" .?!;")]
 
 
 _CLAUSE_LEAD = (r"(?:ask|tell|come|go|check|look|take|report|let|see|find|visit|swing|pop|nip|head|photograph|"
-                r"count|if|otherwise|when|whoever|for everyone|for each|then(?!\s+\d)|after that|and then|remind|knock|"
+                r"count|if|otherwise|when|whoever|for everyone|for each|then(?!\s+\d)|anyone who|anybody who|"
+                r"everyone who|everybody who|those who|once you|as soon as you|after that|and then|remind|knock|"
                 r"try|on your way|return|get back|back to|skip|and tell|and let|bring|fetch|carry|grab|hand|give|"
                 r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all)")
 _SPLIT = re.compile(r",?\s+(?:and then|and after that|then(?!\s+\d)|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
@@ -152,10 +157,16 @@ def _clauses(sentence: str) -> list[str]:
     lead = re.compile(r"^(?:(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r")(?![\w'])|"
                       r"if (?:he|she|they) (?:wants?|"
                       r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
-                      r"whoever (?:says yes|is free|can)|"
+                      r"(?:for\s+)?(?:everyone|everybody|each person|each one|every one|all those|the ones|"
+                      r"each of them|anyone|anybody|those|whoever)(?:\s+(?:who|that))?\s+[\w' -]+|"
                       r"if (?:the )?[a-z0-9 ]+ one (?:is missing|isn't there|is not there|has gone|is gone|is there|"
                       r"is still there))$", re.IGNORECASE)
+    found = False
     for c in out:
+        if found:  # "when you find it, come back and tell me which one": all of it is what to do then
+            merged[-1] = f"{merged[-1]}, {c}"
+            continue
+        found = bool(_FOUND_LEAD.match(_strip_lead(c)))
         second = re.sub(r"^(?:then|and)\s+", "", c, flags=re.IGNORECASE)
         if merged and re.fullmatch(r"(?:ask|check with)\s+[A-Za-z]+", _strip_lead(merged[-1]), re.IGNORECASE) and \
                 re.match(r"^[A-Z][a-z]+,?\s+(?:whether|if)\b", second):
@@ -351,6 +362,18 @@ class _Context:
     pending: tuple[str, str, str, bool] | None = None
     pending_hole: bool = False  # "office 14, anyone?": the answer told back as it is
     pending_which: bool = False  # the teacher asked a question of every room: which ones is told back
+    called: dict[str, str] = field(default_factory=dict)  # room -> what the teacher called it ("boardroom")
+    search: list[tuple[str, LookStep]] = field(default_factory=list)  # rooms looked in one after another, until found
+    search_plan: list[str] = field(default_factory=list)  # "usually in the print room but it might be in …"
+    sought: str | None = None  # "look for Ben": the person to find, before where
+    thing_said: dict[str, str] = field(default_factory=dict)  # kind -> the teacher's word ("step ladder")
+    unknown_thing: str | None = None  # a thing to find that the world has no kind for ("the projector")
+    found: str | None = None  # while reading "when you find him, ask him …": he is where he was found
+
+    def the(self, room: str) -> str:
+        """A room as said back, in the teacher's word for it: "the boardroom", "office 9"."""
+        name = self.called.get(room, room)
+        return name if re.match(r"^(?:office|meeting room|store cupboard) \d|^[A-Z]\w*'s ", name) else f"the {name}"
 
 
 class _Unread(Exception):
@@ -454,6 +477,17 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             named = gaz.people_named(sentence)
             if named:
                 ctx.people = named
+            plan = re.search(r"\busually (?:in|at) (?P<a>[\w' ]+?)(?:,| but| or| and)+ (?:it|he|she|they)"
+                             r"(?:'s| is| are)? (?:might|may|could|sometimes|also)(?: also)?(?: be)? (?:in|at) "
+                             r"(?P<b>[\w' ]+?)[.!]*$",
+                             sentence, re.IGNORECASE)
+            if plan and gaz.place(plan.group("a")) and gaz.place(plan.group("b")):
+                ctx.search_plan = [gaz.place(plan.group("a")), gaz.place(plan.group("b"))]  # type: ignore[list-item]
+                subject = re.match(r"^(?:the|my|our|a) ([a-z][a-z -]*?)(?:'s|\s+is|\s+has|\s+was)\b", sentence.lower())
+                if subject and gaz.kind(subject.group(1)) is None and gaz.person(subject.group(1)) is None:
+                    ctx.unknown_thing = subject.group(1)
+                ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", sentence)))
+                continue  # where to look, one room after the other: used when "once you've found it" comes
             reading.assumptions.append(f"I took “{sentence.strip()}” as background, not as something to do.")
             continue
         read_sentences.append(_PURPOSE.sub("", sentence))  # the teacher's reason is theirs, not a step
@@ -464,7 +498,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             thing = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", bare.lower())
             if thing:
                 ctx.last_thing = thing[-1]
-            if _is_context(bare, gaz) and not re.search(r"\?$", clause) and \
+            if _is_context(bare, gaz) and not re.search(r"\?$", clause) and not _FOR_EACH_WHO.match(bare) and \
                     re.search(r"\b(?:is|are|was|were|has|have|works?|sits?|lives?)\b|'s\b|'re\b", bare):
                 # "nobody works there", "she's on leave": the reason, not a step
                 ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", bare)))
@@ -616,7 +650,7 @@ def _answer_teacher(ctx: _Context) -> Branch:
     assert ctx.pending is not None
     key, room, kind, free = ctx.pending
     ctx.pending = None
-    the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+    the = ctx.the(room)
     if kind == "person" and free:
         return Branch(key, "no", [SayStep(f"{_sentence(the)} is free")], [SayStep(f"Someone is in {the}")])
     if kind == "person":
@@ -735,6 +769,10 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
         return True
     if _EVERY.search(text) and any(gaz.kind(m.group(2)) for m in _EVERY.finditer(text)):
         return True
+    if re.search(r"\busually (?:in|at)\b.*\b(?:might|may|could|sometimes)\b", low) and len(gaz.places_in(text)) > 1:
+        return True  # "it's usually in the print room but it might be in store cupboard 2": where to look, in turn
+    if re.search(r"\buntil you (?:find|spot|come across|track down)\b", low) and len(gaz.places_in(text)) > 1:
+        return True  # "meeting room 2, then 1, until you find a plant" (one place is a teaching "until")
     if re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b", low):
         return True
     for place in gaz.places_in(text):  # the locked server room: said when taught, never driven to
@@ -821,6 +859,23 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         rest = re.sub(r"^then\s+", "", rest, flags=re.IGNORECASE)
         return _branch(value, rest, gaz, ctx, reading, otherwise=bool(n and n.group(1) in ("otherwise", "or else",
                                                                                          "else")))
+    m = _FOUND.match(clause)
+    if m:  # "when you find it, take a picture": after each room looked in, if it is there
+        return _when_found(m.group("rest"), gaz, ctx, reading)
+    m = re.match(r"^(?:then |else |or |otherwise )?(?:try|check|look in|go on to)\s+(?P<room>.+?)(?: instead| next)?$",
+                 clause, re.IGNORECASE)
+    if m and ctx.branch_look is not None and not ctx.branch_look[2] and gaz.place(m.group("room")) and \
+            gaz.place(m.group("room")) == gaz.places.get(re.sub(r"^the ", "", m.group("room").lower())):
+        # "if there isn't one, try meeting room 1": the same look, in the next room
+        room = gaz.place(m.group("room"))
+        assert room is not None
+        kind = ctx.branch_look[1]
+        before = next(((r, lk) for r, lk in reversed(ctx.last_looks_all) if lk.kind == kind), None)
+        tried = _look_in([room], kind, gaz, ctx)
+        if before is not None and (not ctx.search or ctx.search[-1][1] is not before[1]):
+            ctx.search = [before]
+        ctx.search += ctx.last_looks
+        return tried
     m = re.match(r"^if (?:the )?(?P<room>[a-z0-9 ]+?) one (?P<how>is missing|isn't there|is not there|has gone|is gone|"
                  r"is there|is still there)\b[\s,]*(?P<rest>.*)$", low)
     if m and gaz.place(m.group("room")):
@@ -842,6 +897,18 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
     if _COME_BACK.match(low):
         return _go("home", ctx)
+    m = re.match(r"^(?:then\s+)?(tell|remind|ask|get) me to\s+(.+)$", clause, re.IGNORECASE)
+    if m:  # "if she said no, tell me to cancel the room": a note for the teacher, said when the robot is back
+        lead = "Remember to" if m.group(1).lower() == "remind" else "Please"
+        ctx.consumed.update(_forms(m.group(1)), _forms("me"))
+        said = to_listener(m.group(2).strip(" .!"))
+        seen = ctx.branch_look
+        if seen is not None and seen[1] != "person":  # "if there isn't one, tell me to order one"
+            said = re.sub(r"\b(?:one|another)\b(?! of)", f"a {seen[1]} for {ctx.the(seen[0])}", said, count=1)
+        return [*_go("home", ctx), SayStep(f"{lead} {said}")]
+    if re.fullmatch(r"(?:go and |just )?(?:have a (?:look|peek|quick look)|take a look|look|check|go and see|"
+                    r"go see|pop your head in|stick your head in)", low) and ctx.last_looks:
+        return []  # "Is the boardroom free? Have a look": the look just made
     trailing = re.match(r"^(?P<act>.+?)\s+if (?P<cond>it is|it's there|there is one|there's one|so|it is there|"
                         r"they are|they're there|yes|you find (?:it|one|them))$", clause, re.IGNORECASE)
     if trailing and (ctx.last_looks or ctx.last_asks):  # "photo if it is": the branch, said last
@@ -865,9 +932,7 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     if m and _skip(m.group(1), gaz, ctx, reading):
         ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
         return []
-    m = re.match(r"^for (?:everyone|everybody|each person|anyone|those|each one|every one|all those|the ones|"
-                 r"whoever|each of them) (?:who|that)\s+(?P<cond>.+?)[,\s]+(?P<rest>(?:tell|say|ask|remind|let)\b.*)$",
-                 clause, re.IGNORECASE)
+    m = _FOR_EACH_WHO.match(clause)
     if m:
         return _for_each_who(m.group("cond"), m.group("rest"), gaz, ctx, reading)
     report = _REPORT.search(clause)
@@ -927,6 +992,12 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     if report:
         return _report(report.group(2), gaz, ctx)
     raise _Unread()
+
+
+_FOR_EACH_WHO = re.compile(r"^(?:for (?:everyone|everybody|each person|anyone|anybody|those|each one|every one|"
+                           r"all those|the ones|whoever|each of them) (?:who|that)|(?:everyone|everybody|anyone|"
+                           r"anybody|those) (?:who|that)|whoever)\s+(?P<cond>.+?)[,\s]+"
+                           r"(?P<rest>(?:tell|say|ask|remind|let|give)\b.*)$", re.IGNORECASE)
 
 
 def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
@@ -1013,30 +1084,51 @@ def _skip_rooms(which: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReadin
 
 def _for_each_who(cond: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
     """ "for everyone who says yes, tell them it's in the boardroom": a branch after each of their questions."""
-    asks = list(ctx.last_asks)
-    if not asks:
+    if not ctx.last_asks:
         raise _Unread(f"“Everyone who {cond}”: who did I ask what? There is no question before it.")
+    group = ctx.last_asks[-1].group  # "ask Lena …; if she can't, ask Hannah. Whoever says yes …": both of them
+    asks = [a for a in ctx.asks_all if a.group == group] or list(ctx.last_asks)
     choices = asks[-1].choices
     value = _choice_named(cond, choices) if choices != _YESNO else None
     if value is None:
         value = "no" if re.search(r"\b(no|not|can't|won't|doesn't|don't|didn't|isn't)\b", cond) else "yes"
         if choices != _YESNO:
             raise _Unread(f"“Everyone who {cond}”: which answer, {_or_list(choices)}?")
-    if any(all(st is not ask for st in reading.steps) for ask in asks):
+    places = [_holding(reading.steps, ask) for ask in asks]
+    if any(p is None for p in places):
         raise _Unread(f"“Everyone who {cond}” is about questions of an earlier turn: say it together with the "
                       "question, or as an edit of those steps.")
     for ask in asks:
-        at = next(i for i, st in enumerate(reading.steps) if st is ask)
+        place = _holding(reading.steps, ask)  # found again: each insertion moves the steps after it
+        assert place is not None
+        steps, at = place
         people = [gaz.person(ask.person)] if ask.person else []
         saved = ctx.people
         ctx.people = [p for p in people if p is not None]
         here = ctx.here
-        previous = reading.steps[at - 1] if at > 0 else None
+        previous = steps[at - 1] if at > 0 else None
         ctx.here = previous.place if isinstance(previous, Visit) else here
         body = _read_branch_body(rest, gaz, ctx, reading)
         ctx.people, ctx.here = saved, here
-        reading.steps.insert(at + 1, Branch(ask.key, value, body))
+        after = steps[at + 1] if at + 1 < len(steps) else None
+        if isinstance(after, Branch) and after.key == ask.key and after.value != value and not after.orelse and \
+                (value in _YESNO and after.value in _YESNO):
+            after.orelse = body  # "if she can't, ask Hannah" already branches on her answer: this is its other way
+        else:
+            steps.insert(at + 1, Branch(ask.key, value, body))
     return []
+
+
+def _holding(steps: list[Step], step: Step) -> tuple[list[Step], int] | None:
+    """The list of steps (the errand's, or a branch's) that holds `step`, and where."""
+    for i, st in enumerate(steps):
+        if st is step:
+            return steps, i
+        if isinstance(st, Branch):
+            found = _holding(st.then, step) or _holding(st.orelse, step)
+            if found is not None:
+                return found
+    return None
 
 
 def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
@@ -1295,7 +1387,8 @@ def _ask_people(people: list[Any], question: str, choices: tuple[str, ...], grou
     steps: list[Step] = []
     asks: list[AskStep] = []
     for p in people:
-        steps += _go(gaz.room_of(p), ctx, gaz)
+        if p.name != ctx.found:
+            steps += _go(gaz.room_of(p), ctx, gaz)
         ask = _new_ask(p.name, question, choices, group, ctx)
         steps.append(ask)
         asks.append(ask)
@@ -1585,7 +1678,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             what_text = ctx.background[-1]
         elif ctx.branch_look is not None:  # "if not, go and tell Marco": what was (not) found
             room, kind, found = ctx.branch_look
-            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            the = ctx.the(room)
             what_text = f"there is {'a' if found else 'no'} {kind} in {the}" if kind != "person" else \
                 f"{'someone' if found else 'nobody'} is in {the}"
             m = re.match(r"^(?P<who>.*)$(?P<what>)", m.group("who"))
@@ -1644,9 +1737,44 @@ _LOOK_VERB = r"(?:check|look|have a look|see|search|go and check|go and look|go 
              r"look around|go round|go around|go down|visit|go to|pop into|pop in to|look in|check in|peek in|nip into)"
 
 
+_PRESENT = re.compile(r"(?:^|\b(?:is|if|whether)\s+)(?P<who>[A-Z][a-z]+)(?:'s|\s+is)?\s+(?:in|at (?:his|her|their) "
+                      r"desk|around|about|there|in (?:his|her|their) office|back|at work)"
+                      r"(?:\s+(?:today|now|yet|at the moment|right now|this morning|this afternoon))?\s*[?.!]*$",
+                      re.IGNORECASE)
+
+
 def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     """ "check the kitchen for a first-aid kit", "is anyone in office 13", "check every meeting room for a plant"."""
     low = clause.lower()
+    until = re.search(r"\s*,?\s*\buntil you (?:find|spot|see|come across|track down)\s+(?:the |an? |some )?"
+                      r"(?P<thing>[a-z][a-z -]*?)\s*$", low)
+    if until:  # "look in each store cupboard until you find the step ladder": one room after another
+        kind = gaz.kind(until.group("thing")) or ("person" if gaz.person(until.group("thing")) else None)
+        if kind is None:
+            raise _Unread(f"I don't know what “{until.group('thing')}” looks like: it isn't anything I know in this "
+                          "building.")
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", until.group(0))))
+        ctx.thing_said[kind] = until.group("thing")
+        rooms_clause = clause[:until.start()]
+        every = next((gaz.kind(m.group(2)) for m in _EVERY.finditer(rooms_clause) if gaz.kind(m.group(2))), None)
+        if every is None:  # "check the store cupboards until …": all of them
+            every = next((kind_ for plural, kind_ in words()["plural_kinds"].items()
+                          if re.search(rf"\b(?:the|all)\s+{re.escape(plural)}\b", rooms_clause, re.IGNORECASE) and
+                          kind_ in _ROOM_KINDS), None)
+        if every is not None:
+            order, left = gaz.visiting_order(every)
+            in_turn = _subset(order, rooms_clause, gaz)
+            ctx.left_out.update(left)
+        else:
+            in_turn = [r for r in _rooms_listed(rooms_clause, gaz) if hasattr(gaz.find(r), "min")]
+        if not in_turn:
+            raise _Unread(f"Where should I look for the {until.group('thing')}? Which rooms, in what order?")
+        return _search(in_turn, kind, gaz, ctx)
+    sought = re.fullmatch(r"(?:look|search|hunt|go looking) (?:for|around for) (?P<who>[a-z]+)", low)
+    if sought and gaz.person(sought.group("who")) is not None:
+        ctx.sought = gaz.person(sought.group("who")).name  # "Look for Ben. He's usually in office 11 but …"
+        ctx.people = [gaz.person(sought.group("who"))]
+        return []
     thing: str | None = None
     rooms: list[str] = []
     every_kind = None
@@ -1659,7 +1787,17 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     said = re.search(r"\b(anyone|anybody|someone|somebody)\b", low)
     if said:
         ctx.someone_word = said.group(1)
-    free = bool(re.search(r"\b(?:is|'s)\s+free\b|\bfree\?|\bempty\b|\bin use\b", low)) and \
+    present = _PRESENT.search(clause)
+    person = gaz.person(present.group("who")) if present else None
+    if person is not None and not _EVERY.search(clause):  # "is Daniel at his desk", "check whether Grace is in"
+        room = gaz.room_of(person)
+        ctx.someone_word = "someone"
+        if room.startswith("office"):
+            ctx.called[room] = f"{person.name}'s office"
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", present.group(0))))  # type: ignore[union-attr]
+        return _look_in([room], "person", gaz, ctx)
+    free = bool(re.search(r"\b(?:is|'s)\s+free\b|\bfree\?|\bempty\b|\bin use\b|\boccupied\b|"
+                          r"^(?:is|are)\s+(?:the\s+)?[\w' ]+?\s+(?:free|available)$", low)) and \
         not gaz.people_named(clause)
     someone = someone or free
     m_for = re.search(r"\bfor (?:(?:an?|the|any|some)\s+)?([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:and|then|in|on|please)\b)",
@@ -1705,6 +1843,10 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     else:
         rooms = [r for r in _rooms_listed(clause, gaz) if gaz.find(r) is not None and
                  getattr(gaz.find(r), "category", None) not in (thing,)]
+        if not rooms:  # "a first-aid kit in the kitchen" names the kit there: the room it is in
+            rooms = [room for r in _rooms_listed(clause, gaz) if getattr(gaz.find(r), "category", None) == thing
+                     for room in gaz.places_in(clause[clause.lower().rfind(" in ") + 4:]) if
+                     hasattr(gaz.find(room), "min") and room != r][:1]
         if not rooms and len(ctx.recent_visits) > 1 and re.search(r"\b(each|every|them|there|in it)\b", low):
             rooms = _take_visits(ctx)
         if not rooms:
@@ -1725,6 +1867,10 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
                     raise _Unread(f"Which {kind_said}? There are {len(gaz.world.of_kind(kind_said))}: {names}. "
                                   "Or all of them?")
                 raise _Unread(f"Where should I look for the {thing}? Which room?")
+    for alias, canon in gaz.places.items():  # "is the boardroom free?": said back as "the boardroom"
+        alias = re.sub(r"^the ", "", alias)
+        if canon in rooms and alias != canon.lower() and re.search(rf"\b{re.escape(alias)}\b", low):
+            ctx.called[canon] = alias
     for room in rooms:
         why = gaz.unreachable(room)
         if why:
@@ -1733,6 +1879,93 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     if free:
         ctx.free_keys.update(look.key for _, look in ctx.last_looks)
     return looked
+
+
+_FOUND_LEAD = re.compile(r"^(?:when|once|if|as soon as|after)\s+you(?:'ve| have)?\s+(?:find|found|spot|spotted|"
+                         r"locate|located|track down|tracked down|get hold of|got hold of)\b", re.IGNORECASE)
+_FOUND = re.compile(r"^(?:when|once|if|as soon as|after)\s+you(?:'ve| have)?\s+(?:find|found|spot|spotted|locate|"
+                    r"located|track down|tracked down|get hold of|got hold of)\s+(?:it|one|him|her|them|the [\w -]+?|"
+                    r"an? [\w -]+?)(?=[\s,]|$)[\s,]*(?:then\s+)?(?P<rest>.*)$", re.IGNORECASE)
+
+
+def _search(rooms: list[str], kind: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
+    """Looking in `rooms` one after another, each only if the one before did not have it: the steps for the
+    first room, with the rest under "if it isn't there"."""
+    steps = _look_in(rooms[:1], kind, gaz, ctx)
+    ctx.search = list(ctx.last_looks)
+    tail = steps
+    for room in rooms[1:]:
+        more = _look_in([room], kind, gaz, ctx)
+        ctx.search += ctx.last_looks
+        branch = Branch(ctx.search[-2][1].key, "no", more)
+        tail.append(branch)
+        tail = more
+    ctx.last_looks = list(ctx.search)
+    return steps
+
+
+def _when_found(rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
+    """ "when you find it, take a picture of it" / "once you've found it, come back and tell me where it is":
+    what to do in whichever room has it; when it is in none, said when back (if anything is told)."""
+    made: list[Step] = []
+    if not ctx.search and (ctx.search_plan or ctx.sought):
+        rooms = ctx.search_plan or [gaz.room_of(gaz.person(ctx.sought or ""))]
+        kind = "person" if ctx.sought else (ctx.mentioned_thing or "")
+        if not kind and ctx.unknown_thing:
+            raise _Unread(f"I don't know what “{ctx.unknown_thing}” looks like: it isn't anything I know in this "
+                          "building.")
+        if not kind:
+            raise _Unread("What should I look for? I don't know what “it” is.")
+        made = _search(rooms, kind, gaz, ctx)
+        reading.steps.extend(made)
+    chain = ctx.search or [(r, lk) for r, lk in ctx.last_looks if _holding(reading.steps, lk) is not None]
+    if not chain:
+        raise _Unread("When I find what? I haven't looked for anything before it.")
+    if not rest:
+        raise _Unread("What should I do when I find it?")
+    kind = chain[0][1].kind
+    thing = f"the {ctx.sought or ctx.thing_said.get(kind, kind)}" if kind != "person" or ctx.sought else "someone"
+    where = re.search(r"\b(?:where (?:it|he|she|they) (?:is|are|was)|which (?:one|room|cupboard|office)(?: (?:it|he|"
+                      r"she)(?:'s| is| was))?(?: in)?|where you found (?:it|him|her))\b", rest, re.IGNORECASE)
+    reports = bool(where) or bool(_REPORT.search(rest))
+    keys, groups = set(ctx.keys), {g: list(k) for g, k in ctx.groups.items()}
+    for i, (room, look) in enumerate(chain):
+        if i:  # only one room's steps run: the same question keeps one key in each
+            ctx.keys, ctx.groups = set(keys), {g: list(k) for g, k in groups.items()}
+        ctx.found = ctx.sought
+        place = _holding(reading.steps, look)
+        assert place is not None
+        steps, at = place
+        here = ctx.here
+        ctx.here, ctx.branch_look = room, (room, look.kind, True)
+        try:
+            if where:
+                body: list[Step] = [Visit("home"), SayStep(f"{_sentence(thing)} is in {ctx.the(room)}")]
+                ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", rest)))
+            else:
+                body = _read_branch_body(rest, gaz, ctx, reading)
+        finally:
+            ctx.branch_look, ctx.found = None, None
+            ctx.here = here
+        after = steps[at + 1] if at + 1 < len(steps) else None
+        if isinstance(after, Branch) and after.key == look.key and after.value == "no" and not after.orelse:
+            after.orelse = body
+        else:
+            missed: list[Step] = []
+            if reports and i == len(chain) - 1:
+                nowhere = _or_list(tuple(ctx.the(r) for r, _ in chain)) if len(chain) > 1 else ctx.the(room)
+                said = f"I could not find {thing} in {nowhere}"
+                for left, why in ctx.left_out.items():
+                    said += f". I left out {left}: {_reason(why, left)}"
+                ctx.left_out.clear()
+                missed = [Visit("home"), SayStep(said)]
+            if missed and isinstance(body[0], Visit) and body[0].place == "home":  # home either way: go first
+                steps[at + 1:at + 1] = [body[0], Branch(look.key, "yes", body[1:], missed[1:])]
+            else:
+                steps.insert(at + 1, Branch(look.key, "yes", body, missed))
+    ctx.here = "home" if reports else None
+    ctx.search = []
+    return []
 
 
 def _look_in(rooms: list[str], thing: str, gaz: Gazetteer, ctx: _Context, keep_every: bool = False) -> list[Step]:
@@ -1940,6 +2173,12 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     steps: list[Step] = []
     if ctx.told_question and ctx.people:  # "I need a quick answer from Aisha: …? Let me know what she says."
         steps += _ask_told(list(ctx.people), gaz, ctx)
+    asked = re.match(r"^(?:if|whether)\s+(.+)$", what)
+    if asked and not ctx.last_asks and not ctx.last_looks and not steps:
+        looked = _look(asked.group(1), gaz, ctx)  # "tell me whether anyone's in the robotics lab": the look first
+        if looked is not None:
+            steps += looked
+            what = ""
     steps += _go("home", ctx)
     if ctx.pending is not None:
         steps.append(_answer_teacher(ctx))
@@ -1957,14 +2196,14 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         many = len(ctx.groups.get(group, [])) > 1
         if not many and looks[-1].key in ctx.free_keys:
             room = ctx.last_looks[-1][0]
-            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            the = ctx.the(room)
             steps.append(Branch(looks[-1].key, "no", [SayStep(f"{_sentence(the)} is free")],
                                 [SayStep(f"Someone is in {the}")]))
             return steps
         if not many:
             room = ctx.last_looks[-1][0]
             thing = _sentence(ctx.someone_word) if looks[-1].kind == "person" else f"A {looks[-1].kind}"
-            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            the = ctx.the(room)
             steps.append(SayStep(f"{thing} in {the}: {{{looks[-1].key}}}"))
             return steps
         value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no)\b", what) else "yes"
@@ -2026,7 +2265,7 @@ def _report_group(group: str, ctx: _Context) -> str:
     keys = ctx.groups[group]
     for room, look in ctx.last_looks_all:
         if look.key == keys[0] and len(keys) == 1:
-            the = room if re.match(r"^(office|meeting room|store cupboard) \d", room) else f"the {room}"
+            the = ctx.the(room)
             thing = _sentence(ctx.someone_word) if look.kind == "person" else _sentence(look.kind)
             return f"{thing} in {the}: {{{look.key}}}"
     asks = [a for a in ctx.asks_all if a.key in keys]

@@ -97,7 +97,7 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
     errand = read_errand(cleaned, world, context, background or [])
     if errand is not None:  # asking people, looking in rooms, reporting back: read as a whole errand
         cats = parse_utterance(cleaned, world, acts=True).cats if acts else {}
-        return _errand_translation(errand, cleaned, whole_task), cats
+        return _errand_translation(errand, cleaned, whole_task, context is not None), cats
     doc = parse_utterance(cleaned, world, acts=acts)
     cats = doc.cats
     reading = read_doc(doc, world)
@@ -132,13 +132,21 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
                        gotos=built.gotos, unread=unread), cats
 
 
-def _errand_translation(errand: ErrandReading, text: str, whole_task: bool = True) -> Translation:
+def _errand_translation(errand: ErrandReading, text: str, whole_task: bool = True,
+                        follows: bool = False) -> Translation:
     """An errand's reading as a translation: the program when every clause was read, else its questions (a
     refusal first: "I can't carry things …"), with no program, so nothing half-read is ever run."""
     assumptions = tuple(errand.assumptions)
     if errand.complete and errand.program is not None:
-        for d in check(errand.program, turtlebot()).diagnostics:
-            assumptions += (d.message,)
+        problems = check(errand.program, turtlebot()).diagnostics
+        if problems and not follows:  # the reader's own program fails its check: a misreading, so ask
+            # (a chat turn that follows others is checked with them, where its keys are kept)
+            question = (f"I read that as {summary(errand.steps)}, but that doesn't hold together "
+                        f"({problems[0].message}). Could you say the errand another way?")
+            return Translation(status="needs_clarification", program=None, partial=None,
+                               holes=(Hole(vertex=0, kind="unread", question=question, expects="instruction"),),
+                               assumptions=assumptions, normalised=text, errand=True)
+        assumptions += tuple(d.message for d in problems)
         if not whole_task:  # one turn of a chat: its end is where the next turn goes on
             end = next(v.id for v in errand.program.vertices if v.content.kind == "end")
             next_step = Hole(vertex=end, kind="next_step", question="What should I do next?", expects="steps",

@@ -191,8 +191,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 160, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 25, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 178, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -294,3 +294,108 @@ def test_a_branch_on_one_room_of_several_looked_in() -> None:
     assert branch.condition == Call(name="Is", args=("kit/kitchen", "no"))  # type: ignore[union-attr]
     said = [c.args[0] for c, _ in calls(r.program) if c.name == "Say"]
     assert said == ["There is no first-aid kit in the kitchen"]
+
+
+# -- looking until found, "whoever says yes", a question put to the robot, notes for the teacher -----------
+def _branches(program: object) -> list[tuple[str, str]]:
+    return [(str(v.content.condition.args[0]), str(v.content.condition.args[1]))  # type: ignore[attr-defined]
+            for v in program.vertices if v.content.kind == "if"]  # type: ignore[attr-defined]
+
+
+def _said(program: object) -> list[str]:
+    return [str(c.args[0]) for c, _ in calls(program) if c.name == "Say"]
+
+
+@pytest.mark.parametrize("text", [
+    "the toolbox's usually in the robotics lab but it might be in store cupboard 1. once you've found it, take a "
+    "picture of it",
+    "Look for the toolbox in the robotics lab; if it isn't there, try store cupboard 1. When you find it, photo please",
+])
+def test_looking_in_one_room_then_the_next_stops_where_it_is_found(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    looked = [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"]
+    assert looked == ["robotics lab", "store cupboard 1"]
+    assert sum(c.name == "Photo" for c, _ in calls(r.program)) == 2  # one in each room, only where it was found
+    # the second room is visited only when the first had no toolbox
+    first = next(v for v in r.program.vertices if v.content.kind == "if")
+    assert first.content.condition.args == ("toolbox/robotics lab", "no")  # type: ignore[attr-defined]
+    assert not check(r.program, turtlebot()).diagnostics
+
+
+def test_until_you_find_it_then_tell_me_where_says_the_room_it_was_in_or_that_it_was_nowhere() -> None:
+    r = translate("check the store cupboards until you find the step ladder, then come back and tell me where it is",
+                  BUILDING)
+    assert r.program is not None, r.questions
+    said = _said(r.program)
+    assert "The step ladder is in store cupboard 1" in said and "The step ladder is in store cupboard 2" in said
+    assert any(s.startswith("I could not find the step ladder") and "store cupboard 3" in s for s in said)
+    assert [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"].count("store cupboard 3") == 0
+
+
+def test_looking_for_a_thing_the_building_has_no_kind_for_asks() -> None:
+    r = translate("the projector is usually in meeting room 3 but it might be in the print room. when you find it "
+                  "take a photo of it", BUILDING)
+    assert r.program is None and "projector" in " ".join(r.questions)
+
+
+@pytest.mark.parametrize("text", [
+    "ask Sofia if she can cover reception at noon. if not, ask Daniel. whoever says yes, tell them the keys are at "
+    "the front desk",
+    "ask Sofia if she can cover reception at noon, and if she can't ask Daniel; whoever can, tell them the keys are "
+    "at the front desk",
+])
+def test_whoever_says_yes_is_told_where_they_said_it(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    said = _said(r.program)
+    assert said == ["The keys are at the front desk"] * 2
+    branches = _branches(r.program)
+    assert len(branches) == 2  # Sofia's answer decides Daniel's visit and her message; Daniel's decides his
+    assert not check(r.program, turtlebot()).diagnostics
+
+
+def test_anyone_who_says_yes_in_the_same_breath_as_the_question_is_a_branch_after_each() -> None:
+    r = translate("ask everyone in the design lab if they want pizza and anyone who says yes, tell them it's in "
+                  "the kitchen at 1", BUILDING)
+    assert r.program is not None, r.questions
+    asked = [c.args[1] for c, _ in calls(r.program) if c.name == "Ask"]
+    assert asked == ["Do you want pizza?"] * 3  # the branch is not part of the question
+    assert [value for _, value in _branches(r.program)] == ["yes"] * 3
+
+
+@pytest.mark.parametrize(("text", "room"), [
+    ("is Ben in? let me know", "office 11"),
+    ("tell me whether anybody's in the kitchen", "kitchen"),
+    ("could you go and check if Wei is at his desk and tell me", "office 5"),
+])
+def test_a_question_about_who_is_where_is_a_look_told_back(text: str, room: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    kinds = [(c.name, c.args[0] if c.args else None) for c, _ in calls(r.program)]
+    assert kinds[:2] == [("Navigate", room), ("LookFor", "person")]
+    assert ("Navigate", "home") in kinds and _said(r.program)
+
+
+def test_tell_me_to_or_remind_me_to_is_a_note_for_the_teacher_when_back() -> None:
+    r = translate("ask Marco whether the printer is fixed and if it isn't remind me to call IT", BUILDING)
+    assert r.program is not None, r.questions
+    assert _said(r.program) == ["Remember to call IT"]
+    assert ("fixed/Marco", "no") in _branches(r.program) or any(v == "no" for _, v in _branches(r.program))
+    r = translate("see if there's a first-aid kit in the kitchen, and if there isn't, tell me to order one",
+                  BUILDING)
+    assert r.program is not None, r.questions
+    assert "Please order a first-aid kit for the kitchen" in _said(r.program)
+
+
+def test_a_reading_whose_program_fails_its_check_is_asked_about_not_run() -> None:
+    from graphbuilder.errands import ErrandReading, SayStep, compile_steps
+    from graphbuilder.translate import _errand_translation
+    from interpreter.syntax import parse
+
+    broken = parse('P(V(1, if Is("lunch/Ben", "yes") then 2 else 2), V(2, do Say("hi") then 3)::V(3, end)::nil)')
+    reading = ErrandReading(steps=[SayStep("hi")], program=broken)
+    t = _errand_translation(reading, "x")
+    assert t.program is None and t.holes and "doesn't hold together" in t.holes[0].question
+    assert _errand_translation(ErrandReading(steps=[SayStep("hi")], program=compile_steps([SayStep("hi")])),
+                               "x").program is not None
