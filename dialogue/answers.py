@@ -48,7 +48,8 @@ def _answer_words(text: str) -> str:
     if m:
         t = m.group("new")
     cleaned = HEDGES.sub(" ", t)
-    cleaned = re.sub(r"[,!?.]+", " ", cleaned)
+    cleaned = re.sub(r"[!?]+|[,.](?!\d)|(?<!\d),", " ", cleaned)
+    # (but "0.00001" and "1,000" keep theirs: a number's point and commas are part of it)
     return " ".join(cleaned.split())
 
 
@@ -168,6 +169,9 @@ class Answers(Teaching):
             translation = _read(joined, self.world)
             fixed = translation.partial is not None and not any(
                 h.kind == hole.kind and h.parameter == hole.parameter for h in translation.holes)
+        refused = next((h for h in translation.holes if h.kind == "unknown_verb"), None)
+        if refused is not None:  # "1e-5 seconds", "10^21 metres": said back as the amount it is, step unchanged
+            return Reply(f"{refused.question} {hole.question}")
         if not fixed:
             return Reply(f"Sorry, I didn't get that as an answer. {hole.question}")
         translation = self._only_the_step(hole.vertex, words, translation)

@@ -97,9 +97,11 @@ DELETE = re.compile(r"^(?:(?:please )?(?:delete|deleting|remove|removing|drop|dr
                     r"leave off|we can do without|do without) (?P<ref>.+)$")
 REF_TAIL = re.compile(r"(?:,|\s+(?:so|as|because|since|we|it's|that's)\b).*$")
 REPLACE = [
-    re.compile(r"^(?:swap|replace|change|switch|exchange|substitute|turn|trade|sub|swapping|replacing|changing)"
+    re.compile(r"^(?:swap|replace|change|switch|exchange|substitute|trade|sub|swapping|replacing|changing)"
                r"(?: out)? (?P<ref>.+?) (?:out )?"
                r"(?:for|with|to|into|by|so it's|so that it's|so it is|so that it is) (?P<new>.+)$"),
+    # "turn the wait into a photo" (never "turn left … then go to the kitchen": a turn, then more steps)
+    re.compile(r"^turn (?!left\b|right\b|around\b|round\b|back\b)(?P<ref>.+?) into (?P<new>.+)$"),
     re.compile(r"^(?:instead of|rather than) (?P<ref>[^,]+), (?P<new>.+)$"),
     re.compile(r"^(?:instead of|rather than) (?P<ref>.+?) (?P<new>.+)$"),
     re.compile(r"^(?:in|for|at|on) (?P<ref>step \w+|the \w+ step|number \w+)[,:]? (?P<new>.+?)(?:,? instead)?$"),
@@ -229,6 +231,8 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
         return "delete", Edit("delete", REF_TAIL.sub("", ref) or ref), "", "", 0
     for pattern in REPLACE:
         m = pattern.match(t)
+        if m and re.search(r"\b(?:and then|then|after that)\b", m.group("ref")):
+            continue  # "… and then …" inside what a step is called: steps said one after another, not an edit
         if m:
             ref, new = m.group("ref"), m.group("new")
             fixed = re.search(r"[, ]+(?:no|sorry|i mean|i meant|no i mean|no sorry)[, ]+(?P<ref>(?:step|number) "

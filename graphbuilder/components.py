@@ -345,7 +345,8 @@ def make_corrections(nlp: Language, name: str) -> Corrections:
 
 
 # -- quantities --------------------------------------------------------------------------
-TURN_FRACTIONS = {"quarter": 1.5708, "half": 3.1416, "full": 6.2832, "whole": 6.2832, "complete": 6.2832}
+TURN_FRACTIONS = {"quarter": 1.5708, "third": 2.0944, "half": 3.1416, "full": 6.2832, "whole": 6.2832,
+                  "complete": 6.2832}
 
 
 class Quantities:
@@ -372,7 +373,8 @@ class Quantities:
         self.matcher.add("one_unit", [[{"LOWER": {"IN": ["a", "an", "one", "another"]}}, {"LOWER": {"IN": safe}}]])
         self.matcher.add("every_unit", [[{"LOWER": {"IN": ["every", "each", "per"]}}, {"LOWER": {"IN": safe}}]])
         turns = {"LOWER": {"IN": list(self.TURNS)}}
-        self.matcher.add("number_turns", [[number, turns]])
+        self.matcher.add("number_turns", [[number, turns], [number, {"LOWER": "of"}, {"LOWER": {"IN": ["a", "an"]}},
+                                                            turns]])  # "a third of a turn", "0.75 of a turn"
         self.matcher.add("fraction_turn", [[{"LOWER": {"IN": list(TURN_FRACTIONS)}}, turns]])
 
     def __call__(self, doc: Doc) -> Doc:

@@ -23,6 +23,7 @@ from spacy.tokens import Doc, Token
 
 from .frames import CONDITION_MARKERS, SPARE, Action, Condition, Reading, Step
 from .lexicon import lexicon
+from .numbers import FRACTIONS, ORDINALS
 
 
 @dataclass(frozen=True)
@@ -76,6 +77,9 @@ def noun_spellings() -> frozenset[str]:
                      {"picture", "degrees", "meters", "metres", "seconds"} if len(w) > 3)
 
 
+_AMOUNT_WORDS = frozenset((*ORDINALS, *FRACTIONS, "sixth", "seventh", "eighth", "ninth", "hundredth", "thousandth"))
+
+
 def respelled(doc: Doc, coverage: Coverage, world: Any = None) -> dict[int, str]:
     """Words one slip from a word of the vocabulary ("foward", "tunr", "nintety"): index → the word meant.
 
@@ -96,6 +100,8 @@ def respelled(doc: Doc, coverage: Coverage, world: Any = None) -> dict[int, str]
         word = token.lower_
         if not word.isalpha() or word in known_words() or len(word) < 3 or word in names:
             continue  # a word of a place's name is a real word, whatever it is one slip from ("cone", "come")
+        if word.rstrip("s") in _AMOUNT_WORDS:
+            continue  # "a fifth of a turn" is not "a fifty": an amount's own word is asked about, never changed
         opens = token.i == 0 or doc[token.i - 1].lower_ in ("and", ",", "then", ".", "please")
         if (token.i in unread and token.i not in phrases) or (token.i in unknown and opens):
             pool = vocabulary

@@ -318,7 +318,8 @@ _YESNO = ("yes", "no")
 _SOMEONE = re.compile(r"\b(anyone|anybody|someone|somebody|any one|no one|nobody|who's in|who is in|"
                       r"who is there|who's there|people)\b", re.IGNORECASE)
 _EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|all|round the|around the)\s+"
-                    r"([a-z][a-z -]*?)(?=$|[,.?!:;]|\s+(?:for|and|to|in|on|then|is|are|have|has|that|with|"
+                    r"([a-z][a-z -]*?)(?=$|[,.?!:;]|\s+(?:for|and|to|in|on|then|is|are|have|has|that|with|along|off|"
+                    r"down|at|near|by|across|"
                     r"please|of|looking|if|whether|,))", re.IGNORECASE)
 _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?tell me|report back(?: to me)?|"
                      r"let me know|tell me|get back to me|back to me with everything|report to me|give me|"
@@ -1013,7 +1014,9 @@ def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
                      r"walk round|walk down|walk along|"
                      r"look round|look around|pop into|try|do|for|in|at|knock on|knock at|go and visit|go and check|"
                      r"head round|head to|walk round)?\s*(?P<every>(?:every single|every|each of the|each|all of the|"
-                     r"all the|all|the|round the|around the)\s+[a-z -]+?)(?: in the building| on this floor| here)?",
+                     r"all the|all|the|round the|around the)\s+[a-z -]+?)(?: in the building| on this floor| here)?"
+                     r"(?:,?\s*(?:in|on|along|off|down|at|of) the (?:east|west|north|south)(?:ern)?"
+                     r"(?: side| row| wing| end| half| part| corridor| hallway)?(?: of (?:offices|rooms))?)?",
                      low)
     if not m:
         return False
@@ -1021,13 +1024,15 @@ def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
     if found is None:
         return False
     noun = found.group(2) if found.re is _EVERY else found.group(1)
-    if not m.group("every").strip().endswith(noun.strip()):
+    area = r"\s+(?:in|on|along|off|down|at|of)\s+the\s+(?:east|west|north|south)\b.*$"
+    noun = re.sub(area, "", noun)
+    if not re.sub(area, "", m.group("every").strip()).endswith(noun.strip()):
         return False  # "check all the cupboards for the chairs": more than the rooms, read as a look
     kind = gaz.kind(noun.strip())
     if kind is None or (found.re is not _EVERY and not noun.strip().endswith("s")):
         return False
     order, left = gaz.visiting_order(kind)
-    ctx.every = _subset(order, clause, gaz)
+    ctx.every = _subset(order, clause, gaz, ctx)
     ctx.every_kind = kind
     ctx.left_out.update(left)
     return True
@@ -1763,7 +1768,7 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
                           kind_ in _ROOM_KINDS), None)
         if every is not None:
             order, left = gaz.visiting_order(every)
-            in_turn = _subset(order, rooms_clause, gaz)
+            in_turn = _subset(order, rooms_clause, gaz, ctx)
             ctx.left_out.update(left)
         else:
             in_turn = [r for r in _rooms_listed(rooms_clause, gaz) if hasattr(gaz.find(r), "min")]
@@ -1834,9 +1839,13 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         return None
     if every_kind is not None and every_kind[0] != thing:
         order, left = gaz.visiting_order(every_kind[0])
-        rooms = _subset(order, clause, gaz)
+        rooms = _subset(order, clause, gaz, ctx)
         ctx.left_out.update(left)
-        rooms += [r for r in gaz.places_in(clause[every_kind[1].end():]) if r not in rooms
+        area = re.search(r"\b(?:east|west|north|south)(?:ern)? (?:corridor|hallway|hall)\b", low)
+        rest = clause[every_kind[1].end():]
+        if area:  # "the offices along the north corridor": the corridor says which offices; it isn't one of them
+            rest = re.sub(re.escape(area.group(0)), " ", rest, flags=re.IGNORECASE)
+        rooms += [r for r in gaz.places_in(rest) if r not in rooms
                   and getattr(gaz.find(r), "category", None) != thing]
     elif len(ctx.recent_visits) > 1 and re.search(r"\b(?:in )?each(?: one| of them)?\b", low):
         rooms = _take_visits(ctx)
@@ -2002,17 +2011,39 @@ def _rooms_listed(clause: str, gaz: Gazetteer) -> list[str]:
     return out
 
 
-def _subset(order: list[str], clause: str, gaz: Gazetteer) -> list[str]:
+def _subset(order: list[str], clause: str, gaz: Gazetteer, ctx: _Context | None = None) -> list[str]:
     low = clause.lower()
-    if re.search(r"\b(east|west|north|south)(?: side| row| wing| end)?\b", low) and not re.search(
-            r"\b(east|west|north) corridor\b", low):
-        raise _Unread("Which rooms are those? I don't know which side of the building each one is on; "
-                      "name them, or say every one.")
+    corridor = re.search(r"\b(east|west|north|south)(?:ern)? (?:corridor|hallway|hall)\b", low)
+    side = re.search(r"\b(east|west|north|south)(?:ern)?(?:\s+(?:side|row|wing|end|half|part))?\b", low)
+    if corridor or side:  # "the offices off the east corridor", "just the ones on the south row"
+        where = (corridor or side).group(1)  # type: ignore[union-attr]
+        order = [r for r in order if _is_at(r, where, bool(corridor), gaz)]
+        if ctx is not None:
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", (corridor or side).group(0))))  # type: ignore[union-attr]
+        if not order:
+            raise _Unread(f"Which rooms are those? None of them is on the {where} "
+                          f"{'corridor' if corridor else 'side'}; name them, or say every one.")
     skip = re.search(r"\b(?:but |except |apart from |not )?skip(?:ping)?\s+(.+)$|\bexcept\s+(.+)$", low)
     if skip:
         nums = re.findall(r"\d+", skip.group(1) or skip.group(2) or "")
         return [o for o in order if o.split()[-1] not in nums]
     return order
+
+
+def _is_at(room: str, where: str, corridor: bool, gaz: Gazetteer) -> bool:
+    """Whether `room` is off the `where` corridor (its door is in one of that corridor's walls), or on the
+    `where` side of the floor (its middle past the floor's middle that way): the world's own geometry."""
+    world = gaz.world
+    if corridor:
+        doors = [d for d in getattr(world, "doorways", ()) if d.name.lower() == f"{room.lower()} door"]
+        return any(d.wall.lower().startswith(f"{where}_corridor") for d in doors)
+    found = gaz.find(room)
+    if found is None or not hasattr(found, "min"):
+        return False
+    axis, sign = {"east": (0, 1), "west": (0, -1), "north": (1, 1), "south": (1, -1)}[where]
+    middle = (found.min[axis] + found.max[axis]) / 2
+    floor = (world.floor.min[axis] + world.floor.max[axis]) / 2
+    return bool((middle - floor) * sign > 0)
 
 
 # -- photos and visits -------------------------------------------------------------------------------------
@@ -2063,7 +2094,7 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         return steps
     if every_kind is not None:
         order, left = gaz.visiting_order(every_kind)
-        rooms = _subset(order, clause, gaz)
+        rooms = _subset(order, clause, gaz, ctx)
         ctx.left_out.update(left)
     if rooms and kind is not None:
         for room in rooms:

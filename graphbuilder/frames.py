@@ -1090,6 +1090,9 @@ def _compass(words: list[str]) -> list[float]:
 
 SMALL = {"slightly", "bit", "little", "tad", "touch", "smidge", "fraction"}
 LIMITS = {"length": 1000.0, "angle": 62.8319, "time": 86400.0}  # a kilometre, ten full turns, a day
+# the least amount a step can be: below the robot's control (and the 4 decimals a program keeps)
+SMALLEST = {"move": 0.005, "turn": math.radians(0.5), "wait": 0.01}
+SMALLEST_SAID = {"move": "5 mm", "turn": "half a degree", "wait": "a hundredth of a second"}
 
 
 def _unusable(kind: str | None, lengths: list[float], angles: list[float], times: list[float]) -> str | None:
@@ -1106,6 +1109,10 @@ def _unusable(kind: str | None, lengths: list[float], angles: list[float], times
         return f"{verb} a negative amount ({shown:g} {unit}); say which way and how much"
     if value == 0:
         return f"{verb} 0 {unit}: that would do nothing"
+    least = SMALLEST[kind]
+    if value < least:  # "wait 1e-5 seconds": no step the robot can take, and never silently a second instead
+        said_as = f"{math.degrees(value):.3g}°" if kind == "turn" else f"{value:.3g} {unit}"
+        return f"{verb} {said_as}: that is less than the least I can ({SMALLEST_SAID[kind]})"
     limit = LIMITS[{"move": "length", "turn": "angle", "wait": "time"}[kind]]
     if value > limit:
         most = {"move": "1000 m", "turn": "3600° (ten full turns)", "wait": "a day (86400 s)"}[kind]

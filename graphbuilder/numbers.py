@@ -91,6 +91,8 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
         return 0.5, j
     elif w in ("a", "an") and i + 1 < len(words) and words[i + 1] in ("half", "quarter"):
         return FRACTIONS[words[i + 1]], i + 2
+    elif w in ("a", "an", "one") and i + 2 < len(words) and words[i + 1] == "third" and words[i + 2] == "of":
+        return FRACTIONS["third"], i + 2  # "a third of a turn" ("a third time" is a count, not an amount)
     elif w in ("a", "an") and i + 1 < len(words) and words[i + 1] == "couple":
         j = i + 2
         if j < len(words) and words[j] == "of":

@@ -214,3 +214,29 @@ def test_step_numbers_follow_the_read_back_even_with_branches(tmp_path: Path) ->
     assert replies(data)[4].startswith("Replaced step 3: turn 90° left → turn 90° right.")
     assert data["program"] == ('P(V(1, if Visible("crate") then 2 else 4),\nV(2, do Photo() then 3)\n'
                                "::V(3, end)\n::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)\n::nil)\n")
+
+
+@pytest.mark.parametrize(("question", "answer", "said"), [
+    ("move forward", "1,000,000,000,000,000,000,000 meters", "more than 1000 m"),
+    ("wait", "0.00001 seconds", "less than the least I can"),
+    ("wait", "1e-320 seconds", "less than the least I can"),
+    ("turn left until you see the red cone then move forward", "1e-30 meters", "less than the least I can"),
+])
+def test_an_answer_the_robot_cannot_use_is_said_back_as_said_and_changes_nothing(
+        tmp_path: Path, question: str, answer: str, said: str) -> None:
+    data = chat(tmp_path, question, answer, "2 meters" if "move" in question else "3 seconds")
+    _, second, third = replies(data)[:3]
+    assert said in second and "is now" not in second  # never "Step 1 is now: wait 0 s"
+    assert "is now" in third
+    program = str(data["program"])
+    assert "Wait(1)" not in program and "Wait(0)" not in program and "Move(0, 0, 0," not in program
+
+
+@pytest.mark.parametrize("second", [
+    "turn left and then take a picture and then say hello and then go to the kitchen",
+    "turn right, then say hi, and after that go to the kitchen",
+])
+def test_steps_said_one_after_another_are_added_never_read_as_an_edit(tmp_path: Path, second: str) -> None:
+    said = replies(chat(tmp_path, "go to the lab", second, extra=("--world", "office")))
+    assert said[1].startswith("Added steps 2-"), said[1]
+    assert "Changed" not in said[1] and "Replaced" not in said[1]

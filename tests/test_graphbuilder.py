@@ -149,3 +149,37 @@ def test_a_missing_model_says_how_to_install_it(monkeypatch: pytest.MonkeyPatch)
         monkeypatch.undo()
         pipeline.load_pipeline.cache_clear()
     assert "parser" in pipeline.load_pipeline().pipe_names
+
+
+@pytest.mark.parametrize("text", ["wait 0.00001 seconds", "wait 1e-5 seconds", "wait 1e-320 seconds",
+                                  "turn left 1e-300 degrees", "move forward 1e-30 meters",
+                                  "go back 0.001 metres", "turn right 0.1 degrees"])
+def test_an_amount_too_small_to_do_is_refused_never_replaced(text: str) -> None:
+    r = translate(text, None)
+    assert r.program is None, r.program
+    assert any("less than the least I can" in h.question for h in r.holes), r.holes
+
+
+@pytest.mark.parametrize(("text", "call"), [("wait 0.05 seconds", "Wait(0.05)"), ("turn left 1 degree", "0.0175"),
+                                            ("move forward 1 cm", "0.01")])
+def test_the_least_amounts_it_can_do_are_kept_as_said(text: str, call: str) -> None:
+    from interpreter.printer import print_program
+
+    r = translate(text, None)
+    assert r.program is not None, r.questions
+    assert call in print_program(r.program)
+
+
+@pytest.mark.parametrize(("text", "radians"), [("turn left a third of a turn", 2.0944),
+                                               ("turn left two thirds of a turn", 4.1888),
+                                               ("turn left three quarters of a turn", 4.7124),
+                                               ("turn left a quarter of a turn", 1.5708)])
+def test_a_fraction_of_a_turn_is_that_fraction_never_the_default_quarter(text: str, radians: float) -> None:
+    r = translate(text, None)
+    assert r.program is not None, r.questions
+    assert r.program.vertices[0].content.action.args[2] == pytest.approx(radians, abs=1e-3)  # type: ignore[union-attr]
+
+
+def test_an_amount_word_it_does_not_know_is_asked_about_never_respelled() -> None:
+    r = translate("turn left a fifth of a turn", None)  # never "fifty" degrees
+    assert r.program is None and not any("fifty" in a for a in r.assumptions)
