@@ -96,7 +96,9 @@ if_yes: [if so, if yes, if they do, if he does, if she does, if they are, if he 
          if he said yes, if she said yes, if they said yes, if the answer was yes, if it's a yes, if he did,
          if she did, if they did, if he was, if she was, if they were, if he could, if she could,
          if they could, if he says he can, if she says she can, if they say they can, if it's there,
-         if it is there, if he's there, if she's there, if they're there, if it's still there]
+         if it is there, if he's there, if she's there, if they're there, if it's still there,
+         if somebody is, if someone is, if anybody is, if anybody's there, if somebody's there,
+         if there is someone, if there's somebody, if it's busy, if it's occupied]
 if_no: [if not, if no, if they don't, if he doesn't, if she doesn't, if they aren't, if he isn't, if she isn't,
         if they can't, if he can't, if she can't, if it isn't, if there isn't, if there isn't one,
         if there aren't any, if it doesn't, if he hasn't, if she hasn't, if they haven't, if they won't,
@@ -110,7 +112,8 @@ if_no: [if not, if no, if they don't, if he doesn't, if she doesn't, if they are
         if she says she can't, if they say they can't, if it isn't there, if it's not there, if it is not there,
         if he isn't there, if she isn't there, if he's not there, if she's not there, if they aren't there,
         if they're not there, if it's not in there, if it isn't in there, if there's none, if you can't find it,
-        if you don't find it, if it's gone]
+        if you don't find it, if it's gone, if nobody is, if no one is, if no one's there, if it's empty,
+        if empty, if nobody's in, if no one's in, if there's nobody there, if there's no one there]
 
 # "every office", "all the labs", "each of the meeting rooms"
 every_words: [every single, every one of the, each one of the, each of the, all of the, all the, every, each, all,

@@ -174,12 +174,17 @@ def _clauses(sentence: str) -> list[str]:
             continue
         if merged and lead.match(_strip_lead(merged[-1])):
             merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
+        elif merged and re.search(r",\s*(?:then\s+)?come(?: back| straight back)?$", merged[-1], re.IGNORECASE) and \
+                re.match(r"^(?:and\s+)?(?:tell|let) me\b", c, re.IGNORECASE) and \
+                re.match(r"^(?:if|otherwise|or else|else)\b", _strip_lead(merged[-1]), re.IGNORECASE):
+            merged[-1] = f"{merged[-1]} and {c}"  # "if she didn't, come and tell me": the telling is the branch's
         elif c:
             merged.append(c)
     return merged
 
 
 _PURPOSE = re.compile(r",?\s+(?:so (?:that )?(?:i|we) (?:can|could|know|don't)|"
+                      r"and (?:then )?(?:i'll|i will|i can|we'll)\b|"
                       r"(?:as |because )?i (?:want|need|'d like) "
                       r"to (?:check|see|know|make sure)|i forgot|i've forgotten)\b.*$", re.IGNORECASE)
 
@@ -467,7 +472,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             ctx.told_question, ctx.told_direct = rest, False
             read_sentences.append(sentence)
             continue
-        if _is_context(sentence, gaz):
+        if _is_context(sentence, gaz) and not _FOR_EACH_WHO.match(_strip_lead(sentence)):
             ctx.background.append(sentence.strip().rstrip("."))
             ctx.mentioned = gaz.place(sentence) or ctx.mentioned
             for noun in re.findall(r"\bthe ([a-z][a-z -]*?)(?=\s+(?:for|got|is|are|has|was|in|at|and|,|'s)\b|[,.]|"
@@ -642,7 +647,9 @@ _FUNCTION = {"the", "a", "an", "to", "of", "and", "or", "is", "are", "be", "you"
              "wednesday", "thursday", "friday", "minute", "minutes", "hour", "half", "past", "quarter"}
 
 
-_TEACHER_ASKS = re.compile(r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|the [a-z0-9' ]+ free|"
+_TEACHER_ASKS = re.compile(r"^(?:(?:is|are)\s+(?:there\s+)?)?(?:anyone|anybody|someone|somebody)(?:'s)?\s+(?:in|at|"
+                           r"there)\b|"
+                           r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|the [a-z0-9' ]+ free|"
                            r"[a-z0-9' ]+ free|[A-Z][a-z]+ (?:in|at (?:his|her) desk|around))\b", re.IGNORECASE)
 
 
@@ -772,7 +779,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
         return True
     if re.search(r"\busually (?:in|at)\b.*\b(?:might|may|could|sometimes)\b", low) and len(gaz.places_in(text)) > 1:
         return True  # "it's usually in the print room but it might be in store cupboard 2": where to look, in turn
-    if re.search(r"\buntil you (?:find|spot|come across|track down)\b", low) and len(gaz.places_in(text)) > 1:
+    if re.search(r"\b(?:until|when|once) you(?:'ve| have)? (?:find|found|spot|spotted|come across|track down)\b", low) \
+            and len(gaz.places_in(text)) > 1:
         return True  # "meeting room 2, then 1, until you find a plant" (one place is a teaching "until")
     if re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b", low):
         return True
@@ -860,6 +868,25 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         rest = re.sub(r"^then\s+", "", rest, flags=re.IGNORECASE)
         return _branch(value, rest, gaz, ctx, reading, otherwise=bool(n and n.group(1) in ("otherwise", "or else",
                                                                                          "else")))
+    m = re.fullmatch(r"(?:try|check|look in|start (?:with|in)|go to|look in) (?P<room>.+?) first", low)
+    if m and gaz.place(m.group("room")) and (ctx.mentioned_thing or ctx.sought) and not ctx.search:
+        # "The step ladder's wandered off again. Try store cupboard 2 first, then meeting room 2": room by room
+        room = gaz.place(m.group("room"))
+        assert room is not None
+        return _search([room], "person" if ctx.sought else ctx.mentioned_thing or "", gaz, ctx)
+    m = re.fullmatch(r"(?:and |or )?(?:then |next |after that )?(?:try |check |look in |go to )?(?P<room>.+?)"
+                     r"(?: next| after that| then)?", low)
+    if m and ctx.search and _holding(reading.steps, ctx.search[-1][1]) is not None and gaz.place(m.group("room")) \
+            and gaz.place(m.group("room")) == gaz.places.get(re.sub(r"^the ", "", m.group("room"))):
+        room = gaz.place(m.group("room"))  # "…, then meeting room 2": the next room, if not found before it
+        assert room is not None
+        holder, at = _holding(reading.steps, ctx.search[-1][1])  # type: ignore[misc]
+        previous = ctx.search[-1][1]
+        more = _look_in([room], previous.kind, gaz, ctx)
+        holder.insert(at + 1, Branch(previous.key, "no", more))
+        ctx.search += ctx.last_looks
+        ctx.last_looks = list(ctx.search)
+        return []
     m = _FOUND.match(clause)
     if m:  # "when you find it, take a picture": after each room looked in, if it is there
         return _when_found(m.group("rest"), gaz, ctx, reading)
@@ -943,8 +970,9 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         if low.startswith(verb + " ") or low == verb:
             return _ask(clause[len(verb):].strip(), gaz, ctx)
     m = re.match(r"^(?:find out|see|check|know)\s+(?:if|whether)\s+(.+)$", low)
-    if m and ctx.people and len(ctx.people) == 1 and re.match(r"(?:he|she|they)\b(?!'s in| is in| is there)",
-                                                             m.group(1)):
+    if m and ctx.people and len(ctx.people) == 1 and re.match(
+            r"(?:he|she|they)\b(?!(?:'s| is| are|'re) (?:in|there|around|about|back|at (?:his|her|their) desk|in "
+            r"(?:his|her|their) office)\b)", m.group(1)):
         return _ask(f"{ctx.people[0].name} whether {clause[m.start(1):]}", gaz, ctx)  # "see if he wants to join"
     if m and len(ctx.people) > 1 and re.match(r"they\b(?!'re in| are in| are there)", m.group(1)):
         question, choices, group = _question(clause[m.start(1):], False, ctx.people)
@@ -1024,7 +1052,8 @@ def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
     if found is None:
         return False
     noun = found.group(2) if found.re is _EVERY else found.group(1)
-    area = r"\s+(?:in|on|along|off|down|at|of)\s+the\s+(?:east|west|north|south)\b.*$"
+    area = (r",?\s*(?:in|on|along|off|down|at|of)\s+the\s+(?:east|west|north|south)(?:ern)?"
+            r"(?: side| row| wing| end| half| part| corridor| hallway)?(?: of (?:offices|rooms))?$")
     noun = re.sub(area, "", noun)
     if not re.sub(area, "", m.group("every").strip()).endswith(noun.strip()):
         return False  # "check all the cupboards for the chairs": more than the rooms, read as a look
@@ -1284,7 +1313,9 @@ _EMBED = re.compile(r"^(?P<who>.*?)\s*(?:,\s*)?(?::\s*|\b(?P<conj>if|whether|wet
 def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = False) -> list[Step]:
     """ "ask Priya if she can make it" (the words after the verb)."""
     rest = rest.strip(" ,")
-    rest.lower()
+    named = re.match(r"^([A-Z][a-z]+)(?='s\b)", rest)
+    if named and gaz.person(named.group(1)) is not None:
+        _not_someone_else(named.group(1), rest[named.end():])  # "ask Marco's boss …"
     # who: named people, pronouns, everyone in a room, whoever is there
     m = _EMBED.match(rest)
     if m and not m.group("conj") and re.search(r"\b(?:which|what|when|where|how|who|would|will|could|can|do|does|"
@@ -1326,8 +1357,7 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
         q = q[:also.start()]
     if not q.strip():
         raise _Unread(f"What should I ask {who_text or 'them'}?")
-    if re.search(r"\b(um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your)\s*$",
-                 q.strip(" .?!"), re.IGNORECASE):
+    if _CUT_OFF.search(q.strip(" .?!")):
         raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
     if ctx.last_thing and re.search(r"\bone(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?.")):
         q = re.sub(r"\bone((?:\s+(?:too|as well|then))?\s*[?.]?\s*)$", ctx.last_thing + r"\1", q.strip())  # "wants one"
@@ -1346,6 +1376,19 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
         ctx.latest = asks[-1].key
         return steps + list(asks)
     return _ask_people(people, question, choices, group, gaz, ctx)
+
+
+def _not_someone_else(who: str, after: str) -> None:
+    """ "Tell Priya's manager …": someone known only through Priya, whom the robot cannot find: asked about."""
+    other = re.match(r"^'s\s+(?!(?:office|desk|room|door|place)\b(?!\s+(?:mate|neighbour)))((?:office )?[a-z]+)",
+                     after.strip(), re.IGNORECASE)
+    if other:
+        raise _Unread(f"Who is {who}'s {other.group(1)}? I only know the people who work here by name; say "
+                      "who it is.")
+
+
+_CUT_OFF = re.compile(r"\b(?:um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your|he|she|they|we|i|his|their|is|"
+                      r"are|can|could|would|will|have)\s*$", re.IGNORECASE)  # "ask Wei whether he": cut off
 
 
 def _stated_question(sentence: str, gaz: Gazetteer) -> tuple[list[Any], str] | None:
@@ -1576,15 +1619,19 @@ def _choices(q: str) -> tuple[str, ...]:
     if m is None:
         return ()
     last = _item(re.split(r"\s+(?:when|because|so|if|before|after|at|this|next|today|tomorrow|tonight|instead|"
-                          r"please|for (?:the|a|her|his|their|lunch|dinner))\b", m.group("last"))[0])
+                          r"please|from|on|off|for (?:the|a|her|his|their|lunch|dinner))\b", m.group("last"))[0])
     items = [x for x in re.split(r",\s+", m.group("list"))]
     # the words before the list are not choices: "she wants her permit for the front car park" → front car park
     first = re.split(r"\b(?:she|he|they|you|wants?|like|prefers?|fancy|fancies|takes?|have|has|her|his|their|"
                      r"would|'d|rather|choose|pick|for|to|whether|if|in|on|between|be|is|are)\b", items[0])[-1]
     first = _item(first)
     size = len(re.sub(r"^(?:with|without|on|in|at|by|for)\s+", "", last).split())
-    if size == 1 and len(first.split()) > 1 and not _KNOWN_MULTIWORD.search(first):
-        first = " ".join(first.split()[-size:])  # "to present first or second": first
+    if len(first.split()) > size and not _KNOWN_MULTIWORD.search(first):
+        first = " ".join(first.split()[-size:])  # "to present first or second": first; "sit at table 1": table 1
+    said = items[0].split()
+    if len(last.split()) == 2 and len(first.split()) == 1 and len(said) >= 2 and said[-1] == first and \
+            re.fullmatch(r"in|on|over|by|at", said[-2], re.IGNORECASE):
+        first = f"{said[-2]} {first}"  # "in person or over Teams": the two ways, each with its own word
     out = [first, *(_item(x) for x in items[1:]), last]
     out = [x for x in out if x and x.lower() not in _NOT_CHOICE]
     if sum(x.lower() in _DAYS for x in out) >= 2:  # "for her appraisal, Monday, Wednesday or Friday": the days
@@ -1601,7 +1648,7 @@ _KNOWN_MULTIWORD = re.compile(r"\b(meeting room \d+|office \d+|store cupboard \d
 
 def _item(text: str, last: bool = False) -> str:
     text = text.strip()
-    text = re.sub(r"^(?:the|a|an|just|some|on|in)\s+", "", text, flags=re.IGNORECASE)
+    text = re.sub(r"^(?:the|a|an|just|some|on(?! \w+ or\b)|in(?= the\b))\s+", "", text, flags=re.IGNORECASE)
     if last:
         text = re.split(r"\s+(?:at|on|in|for|with|this|next|today|tomorrow|instead|please)\b", text)[0] \
             if not _KNOWN_MULTIWORD.search(text) else text
@@ -1676,6 +1723,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
                  r"(?:\s+know)?(?:\s+that|\s+about|\s*,|\s*:)?\s*(?P<what>.*)$", clause, re.IGNORECASE)
     if not m:
         raise _Unread()
+    _not_someone_else(m.group("who"), m.group("what"))
     if not m.group("what").strip():
         if ctx.background:  # "So the 3 o'clock has moved. Could you tell Priya?": the news is the sentence before
             m = re.match(r"^(?P<who>.*)$(?P<what>)", m.group("who"))
@@ -1692,6 +1740,9 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             raise _Unread(f"What should I tell {m.group('who')}?")
     else:
         what_text = m.group("what")
+        if _CUT_OFF.search(what_text.strip(" .?!")) or (len(what_text.split()) == 1 and \
+                what_text.strip(" .?!").lower() in _STOPWORDS):
+            raise _Unread(f"The errand stops at “{what_text.strip()}”: what should I tell {m.group('who')}?")
     who, what = m.group("who"), what_text
     low_who = who.lower()
     if low_who.endswith(" know"):
@@ -1742,7 +1793,8 @@ _LOOK_VERB = r"(?:check|look|have a look|see|search|go and check|go and look|go 
              r"look around|go round|go around|go down|visit|go to|pop into|pop in to|look in|check in|peek in|nip into)"
 
 
-_PRESENT = re.compile(r"(?:^|\b(?:is|if|whether)\s+)(?P<who>[A-Z][a-z]+)(?:'s|\s+is)?\s+(?:in|at (?:his|her|their) "
+_PRESENT = re.compile(r"(?:^|\b(?:is|if|whether)\s+)(?P<who>[A-Z][a-z]+|he|she)(?:'s|\s+is)?\s+"
+                      r"(?:in|at (?:his|her|their) "
                       r"desk|around|about|there|in (?:his|her|their) office|back|at work)"
                       r"(?:\s+(?:today|now|yet|at the moment|right now|this morning|this afternoon))?\s*[?.!]*$",
                       re.IGNORECASE)
@@ -1794,6 +1846,8 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         ctx.someone_word = said.group(1)
     present = _PRESENT.search(clause)
     person = gaz.person(present.group("who")) if present else None
+    if present and person is None and present.group("who").lower() in ("he", "she") and len(ctx.people) == 1:
+        person = ctx.people[0]  # "Omar's meant to be back today: can you see if he's at his desk?"
     if person is not None and not _EVERY.search(clause):  # "is Daniel at his desk", "check whether Grace is in"
         room = gaz.room_of(person)
         ctx.someone_word = "someone"

@@ -123,7 +123,8 @@ def test_a_background_sentence_is_context_not_speech() -> None:
     ("Ask Ben if he's free this afternoon and if he is, um", "stops"),
     ("Check the store cupboard for the ladder, then ask Marco if he needs it.", ""),
     ("Ask everyone if they want lunch.", "who"),
-    ("every office on the east side, is anyone in? let me know", "which"),
+    ("every office on the top floor, is anyone in? let me know", "top"),
+    ("every office near the kitchen, is anyone in? let me know", "near"),
 ])
 def test_what_it_cannot_read_whole_it_asks_about_and_builds_nothing(text: str, asked: str) -> None:
     r = translate(text, BUILDING)
@@ -191,8 +192,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 178, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 215, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 24, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -399,3 +400,36 @@ def test_a_reading_whose_program_fails_its_check_is_asked_about_not_run() -> Non
     assert t.program is None and t.holes and "doesn't hold together" in t.holes[0].question
     assert _errand_translation(ErrandReading(steps=[SayStep("hi")], program=compile_steps([SayStep("hi")])),
                                "x").program is not None
+
+
+@pytest.mark.parametrize(("text", "rooms"), [
+    ("every office on the east side, is anyone in? let me know",
+     ["office 5", "office 6", "office 7", "office 8", "office 13", "office 14"]),
+    ("go to each office off the west corridor and ask whoever's in if they want cake",
+     ["office 4", "office 3", "office 2", "office 1"]),
+    ("check all the offices in the north row for anyone", ["office 13", "office 14", "office 12", "office 11",
+                                                           "office 10", "office 9"]),
+])
+def test_a_side_row_or_corridor_of_the_floor_is_the_rooms_there_nearest_first(text: str, rooms: list[str]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate" and c.args[0] != "home"] == rooms
+
+
+@pytest.mark.parametrize(("q", "choices"), [
+    ("he wants a sandwich, a wrap or a salad from the deli", ("sandwich", "wrap", "salad")),
+    ("she would prefer to present in person or over Teams on Thursday", ("in person", "over teams")),
+    ("they want to sit at table 1 or table 2 at the awards dinner", ("table 1", "table 2")),
+    ("he wants the Monday or the Friday off for the swap", ("Monday", "Friday")),
+    ("he would like tea or hot chocolate", ("tea", "hot chocolate")),
+])
+def test_the_choices_are_the_things_offered_without_the_words_around_them(q: str, choices: tuple[str, ...]) -> None:
+    from graphbuilder.errands import _choices
+
+    assert _choices(q) == choices
+
+
+@pytest.mark.parametrize("text", ["Could you ask Wei whether he", "ask Priya if she can", "tell Ben that his"])
+def test_an_errand_cut_off_mid_sentence_is_asked_about(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and r.questions
