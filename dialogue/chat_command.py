@@ -60,14 +60,21 @@ def _journal_dir() -> Path:
 
 def list_sessions(args: argparse.Namespace) -> int:
     folder = _journal_dir()
-    journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime) if folder.exists() else []
-    from .task_files import read_library
+    journals = _journals(folder)
+    from interpreter.syntax import visible
+
+    from .library import check_task
+    from .task_files import by_name, read_library
 
     tasks, problems = read_library(home() / "tasks")
-    if tasks:
-        print("Saved tasks: " + ", ".join(sorted(t.name for t in tasks)))
-    for problem in problems:
-        print(f"(task library: {problem})")
+    chosen, clashes = by_name(home() / "tasks", tasks)
+    checked = {t.name: check_task(t) for t in chosen.values()}  # the statics, as using a task checks it
+    usable = sorted(name for name, program in checked.items() if not isinstance(program, str))
+    broken = [f"{program}; not used" for program in checked.values() if isinstance(program, str)]
+    if usable:
+        print("Saved tasks: " + ", ".join(usable))
+    for problem in [*problems, *clashes, *broken]:
+        print(f"(task library: {visible(problem)})")
     if not journals:
         print("No sessions yet. Start one with: igl chat")
         return 0
@@ -75,9 +82,26 @@ def list_sessions(args: argparse.Namespace) -> int:
         entries, problems = read_journal(path)
         users = [e["user"] for e in entries if "user" in e]
         first = users[0] if users else ""
-        note = f"  ({len(problems)} unreadable line(s) skipped)" if problems else ""
+        unread = [p for p in problems if not p.startswith("line ")]
+        note = f"  (not read: {visible(unread[0])})" if unread else \
+            f"  ({len(problems)} unreadable line(s) skipped)" if problems else ""
         print(f"{path.stem}  {len(users):3} turns  {first[:60]!r}{note}")
     return 0
+
+
+def _journals(folder: Path) -> list[Path]:
+    """The folder's journals, oldest first; a dangling link or a pipe among them is listed (and then said
+    to be unreadable), never a crash: its time is the link's own."""
+    def modified(path: Path) -> float:
+        try:
+            return path.stat().st_mtime
+        except OSError:
+            try:
+                return path.lstat().st_mtime
+            except OSError:
+                return 0.0
+
+    return sorted(folder.glob("*.jsonl"), key=modified) if folder.is_dir() else []
 
 
 def _lines(args: argparse.Namespace) -> Iterator[str]:
@@ -150,6 +174,10 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
     try:
         for said in lines:
             del consumed[:-1]  # this turn itself; what a run reads after it are answers
+            cut = ""
+            if len(said) > MAX_JOURNALLED_TURN:  # a huge paste: kept, journalled and replayed only in part
+                cut = f"(That line was {len(said):,} characters; I kept only the first {MAX_JOURNALLED_TURN:,}.) "
+                said = said[:MAX_JOURNALLED_TURN]
             timed = re.match(r"^@(\d+(?:\.\d+)?)\s+(.+)$", said.strip())
             if timed:  # words for the next run, at a simulated time
                 interjections.append((float(timed.group(1)), timed.group(2)))
@@ -162,6 +190,7 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             except Exception as err:  # an internal error is logged and the session goes on
                 _journal(journal, {"error": f"{type(err).__name__}: {err}"})
                 text = "Sorry, something went wrong on my side; I have noted it. Please go on."
+            text = cut + text
             _journal(journal, {"reply": text})
             talk.transcript.append({"user": said, "reply": text})
             talk.transcript += [{"user": a, "reply": "(the answer to my question during the run)"}
@@ -268,31 +297,63 @@ def _show(console: Any, text: str) -> None:
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,80}$")
 
 
+MAX_JOURNAL_BYTES = 1 << 30
+"""The largest journal read: ten thousand turns with their replies are a few MB; anything near this is not one."""
+MAX_JOURNAL_LINE = 16 << 20
+"""The longest journal line read (a reply reading back a long task is a few hundred KB); a longer one, a
+huge paste journalled whole by an older version, is skipped and named, never held in memory."""
+MAX_JOURNALLED_TURN = 20_000
+"""Characters of one turn kept (and journalled): ten times what the chat reads as one turn (`MAX_TURN`),
+so nothing a person says is cut, while a 300 MB paste costs no more than this on every resume."""
+
+
+def journal_problem(path: Path) -> str | None:
+    """Why the journal cannot be read at all (a dangling link, a pipe, a device, too large), or None."""
+    from interpreter.datafile import NotAFile, TooLarge, open_regular
+
+    try:
+        open_regular(path, MAX_JOURNAL_BYTES).close()
+    except (NotAFile, TooLarge) as err:
+        return str(err)
+    except OSError as err:
+        return f"cannot read {path}: {err.strerror or err}"
+    return None
+
+
 def read_journal(path: Path) -> tuple[list[dict[str, Any]], list[str]]:
     """The journal's entries that can be read, and a note for each line that cannot.
 
     A journal is appended to by a process that may be killed at any byte, and it is a file a
     person may edit: a torn last line, binary garbage, a NUL line or `{"user": 5}` is skipped
-    and named, and the rest of the session is kept.
+    and named, and the rest of the session is kept.  Only a regular file is read (a pipe named
+    `*.jsonl` would block, a link to `/dev/zero` never end), a line at a time, each bounded.
     """
+    from interpreter.datafile import NotAFile, TooLarge, bounded_lines, human_size, open_regular
+
     try:
-        data = path.read_bytes()
+        stream = open_regular(path, MAX_JOURNAL_BYTES)
+    except (NotAFile, TooLarge) as err:
+        return [], [str(err)]
     except OSError as err:
         return [], [f"cannot read {path}: {err.strerror or err}"]
     entries: list[dict[str, Any]] = []
     problems: list[str] = []
-    for number, raw in enumerate(data.split(b"\n"), 1):
-        if not raw.strip():
-            continue
-        try:
-            entry = json.loads(raw.decode("utf-8"))
-        except (UnicodeDecodeError, ValueError):
-            problems.append(f"line {number}: not a journal entry")
-            continue
-        if not isinstance(entry, dict) or not _well_formed(entry):
-            problems.append(f"line {number}: not a journal entry")
-            continue
-        entries.append(entry)
+    with stream:
+        for number, raw in enumerate(bounded_lines(stream, MAX_JOURNAL_LINE), 1):
+            if raw is None:
+                problems.append(f"line {number}: longer than {human_size(MAX_JOURNAL_LINE)}, skipped")
+                continue
+            if not raw.strip():
+                continue
+            try:
+                entry = json.loads(raw.decode("utf-8"))
+            except (UnicodeDecodeError, ValueError, RecursionError):
+                problems.append(f"line {number}: not a journal entry")
+                continue
+            if not isinstance(entry, dict) or not _well_formed(entry):
+                problems.append(f"line {number}: not a journal entry")
+                continue
+            entries.append(entry)
     return entries, problems
 
 
@@ -308,17 +369,22 @@ def _well_formed(entry: dict[str, Any]) -> bool:
 
 def _journal_to_resume(which: str, folder: Path) -> Path:
     """The journal `--resume` names: the newest, or one by its id (an id, never a path)."""
+    from interpreter.syntax import visible
+
     if which == "last":
-        journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime)
+        journals = [p for p in _journals(folder) if journal_problem(p) is None]
         if not journals:
             raise SystemExit("igl chat: there is no session to resume yet")
-        return journals[-1]
+        return journals[-1]  # the newest that can be read: a broken link or a pipe beside it is not a session
     if not SESSION_ID.match(which):
         raise SystemExit(f"igl chat: {which!r} is not a session id (ids are letters, digits, - and _; "
                          "see: igl sessions)")
     path = folder / f"{which}.jsonl"
-    if not path.is_file():
+    if not os.path.lexists(path):
         raise SystemExit(f"igl chat: there is no session {which!r} (see: igl sessions)")
+    problem = journal_problem(path)
+    if problem is not None:
+        raise SystemExit(f"igl chat: cannot resume {which}: {visible(problem)}")
     return path
 
 

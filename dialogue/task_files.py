@@ -21,8 +21,11 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
+from interpreter.datafile import NotAFile, TooLarge, read_bounded
+
 HEADER = "# task: "
 MAX_NAME = 60  # a name is something to say; a longer one is a paste
+MAX_TASK_BYTES = 4 * 2**20  # a taught task is a few KB; a 3,000-step one 200 KB; more is not a task file
 
 
 @dataclass(frozen=True)
@@ -30,6 +33,7 @@ class SavedTask:
     name: str
     path: Path
     text: str  # the program, without its name line
+    first_line: int = 1  # the line of the file the program starts on (2 after the name line)
 
 
 def name_problem(name: str) -> str | None:
@@ -72,20 +76,36 @@ def write_task(path: Path, name: str, program: str) -> None:
         path.with_suffix(".json").unlink()  # an older library's side file: the name now lives in the task
 
 
-def read_task(path: Path) -> SavedTask | None:
-    """The task in `path`, or None when it is not a readable text file."""
+def load_task(path: Path) -> SavedTask | str:
+    """The task in `path`, or why it cannot be read (a line naming the file).
+
+    Only a regular file of at most `MAX_TASK_BYTES` is read: a library is a folder anyone can drop
+    things in, and a pipe, a link to `/dev/zero` or a 1 GB file there must cost nothing each turn.
+    """
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
-        return None
+        data = read_bounded(path, MAX_TASK_BYTES, regular=True)
+    except (TooLarge, NotAFile) as err:
+        return f"{err}; skipped"
+    except OSError as err:
+        return f"{path}: cannot read it ({err.strerror or err}); skipped"
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        return f"{path}: not readable UTF-8 text, skipped"
     name = path.stem.replace("_", " ")
     first, _, rest = text.partition("\n")
     if first.startswith(HEADER):
-        return SavedTask(first[len(HEADER):].strip(), path, rest)
+        return SavedTask(first[len(HEADER):].strip(), path, rest, first_line=2)
     side = path.with_suffix(".json")  # a task saved before names moved into the file
-    with contextlib.suppress(OSError, ValueError, KeyError, TypeError, UnicodeDecodeError):
-        name = str(json.loads(side.read_text(encoding="utf-8"))["name"])
+    with contextlib.suppress(OSError, ValueError, KeyError, TypeError, UnicodeDecodeError, TooLarge, NotAFile):
+        name = str(json.loads(read_bounded(side, MAX_TASK_BYTES, regular=True).decode("utf-8"))["name"])
     return SavedTask(name, path, text)
+
+
+def read_task(path: Path) -> SavedTask | None:
+    """The task in `path`, or None when it is not a readable text file."""
+    task = load_task(path)
+    return task if isinstance(task, SavedTask) else None
 
 
 def read_library(library: Path) -> tuple[list[SavedTask], list[str]]:
@@ -95,16 +115,34 @@ def read_library(library: Path) -> tuple[list[SavedTask], list[str]]:
     tasks: list[SavedTask] = []
     problems: list[str] = []
     for path in sorted(library.glob("*.ig")):
-        if not path.is_file():
-            problems.append(f"{path}: not a file, skipped")
-            continue
-        task = read_task(path)
-        if task is None:
-            problems.append(f"{path}: not readable UTF-8 text, skipped")
-            continue
-        if name_problem(task.name) is None:
+        task = load_task(path)
+        if isinstance(task, str):
+            problems.append(task)
+        elif name_problem(task.name) is None:
             tasks.append(task)
     return tasks, problems
+
+
+def by_name(library: Path, tasks: list[SavedTask]) -> tuple[dict[str, SavedTask], list[str]]:
+    """Each name (lower case) with the one file that holds it, and a line for each name two files claim.
+
+    A file is found by the name it holds, so two files can claim one name (one copied by hand, say).
+    Then the file that name would be saved to wins, else the first by file name: saving and using
+    always agree on the file, and the other one is named, never silently read instead.
+    """
+    claims: dict[str, list[SavedTask]] = {}
+    for task in tasks:
+        claims.setdefault(task.name.lower(), []).append(task)
+    chosen: dict[str, SavedTask] = {}
+    clashes: list[str] = []
+    for key, holders in claims.items():
+        own = [t for t in holders if t.path == file_for(library, t.name)]
+        chosen[key] = (own or holders)[0]
+        if len(holders) > 1:
+            others = ", ".join(str(t.path) for t in holders if t is not chosen[key])
+            clashes.append(f"{others} also hold{'s' if len(holders) == 2 else ''} the task {chosen[key].name!r}; "
+                           f"I use {chosen[key].path}")
+    return chosen, clashes
 
 
 def remove_or_restore(path: Path, text: str | None, name: str) -> None:
