@@ -267,6 +267,9 @@ class Teaching:
     def _load(self, name: str) -> Program | None:
         raise NotImplementedError
 
+    def _broken_task_names(self) -> list[str]:
+        raise NotImplementedError
+
     def _use(self, name: str, text: str) -> Reply:
         raise NotImplementedError
 
@@ -427,8 +430,12 @@ class Teaching:
         return f"So far: {wording.summary(o.items, o.numbers, self.task.missing)}."
 
     def _abilities(self) -> str:
-        tasks = sorted(self._saved_names())
+        names = sorted(self._saved_names())
+        broken = self._broken_task_names()
+        tasks = [n for n in names if n not in broken]
         known = f" Tasks you taught me: {', '.join(tasks)}." if tasks else " You have not saved any tasks yet."
+        if broken:  # named, so that the teacher can ask what is wrong with each file
+            known += f" Saved tasks I can't use (ask \"what is NAME\" to hear why): {', '.join(broken)}."
         return (ABILITIES + known + " You can also say: undo, delete/change/insert a step, what's the plan, "
                 "show me the program, call this task NAME, that's all, go.")
 

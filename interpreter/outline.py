@@ -15,6 +15,19 @@ from dataclasses import dataclass, field
 from .ast import Content, Do, DoUntil, End, GoTo, If
 from .edit import Graph
 
+MAX_NESTING = 200
+"""How deep a reading may nest (an if inside an if inside …, a loop in a loop).  Reading, numbering and
+saying the steps recurse once per level; past this a task is refused with `TooDeep`, never a
+RecursionError, and no person reads back steps indented six hundred spaces."""
+
+
+class TooDeep(ValueError):
+    """The graph's steps nest more than `MAX_NESTING` deep."""
+
+    def __init__(self) -> None:
+        super().__init__(f"its steps nest more than {MAX_NESTING} deep (an if inside an if inside …), "
+                         "more than I can read back")
+
 
 @dataclass
 class Item:
@@ -70,7 +83,9 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
     reached: list[int | None] = [None]  # where the outermost reading stopped
     early = [False]  # the end is reached from inside a block read before the last step
 
-    def read(start: int, stop: int | None, outer: bool = False) -> list[Item]:
+    def read(start: int, stop: int | None, outer: bool = False, depth: int = 0) -> list[Item]:
+        if depth > MAX_NESTING:
+            raise TooDeep
         items: list[Item] = []
         k: int | None = start
         while k is not None and k != stop and k in graph.vertices:
@@ -102,14 +117,14 @@ def outline(graph: Graph, end: int | None = None, *, start: int | None = None, o
                 holds = then_back
                 body, leave = (content.then, content.orelse) if holds else (content.orelse, content.then)
                 item = number(Item("loop", k, content=content, body_holds=holds))
-                item.then = read(body, k)
+                item.then = read(body, k, depth=depth + 1)
                 items.append(item)
                 k = leave
                 continue
             join = graph.join(k)
             item = number(Item("if", k, content=content))
-            item.then = read(content.then, join)
-            item.orelse = read(content.orelse, join)
+            item.then = read(content.then, join, depth=depth + 1)
+            item.orelse = read(content.orelse, join, depth=depth + 1)
             items.append(item)
             k = join
         if outer:
