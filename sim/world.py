@@ -17,12 +17,12 @@ from typing import Annotated, Any, Literal, NamedTuple
 
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Discriminator,
     Field,
     Tag,
     ValidationError,
-    field_validator,
     model_validator,
 )
 
@@ -41,19 +41,34 @@ COLOURS: dict[str, tuple[float, float, float]] = {
 }
 
 
+MAX_COORDINATE = 1e7
+"""How far from the origin (in metres) anything may be: ten thousand kilometres.  The planner refuses a
+floor larger than about 200 x 200 m on its own, with a message; past this the arithmetic itself goes wrong."""
+MAX_HEIGHT = 100.0
+"""The tallest body or wall (metres): a world is a building's floor."""
+
+
 class _Model(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # allow_inf_nan: every number in a world is finite (a NaN heading or an infinite wall end has no place)
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+
+
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
+Point = tuple[Coordinate, Coordinate]
+"""A point in a world file: finite and within `MAX_COORDINATE`."""
+Extent = Annotated[float, Field(gt=0, le=2 * MAX_COORDINATE)]
+"""A size across the floor: positive; no larger than the floor is checked with the floor (`World`)."""
 
 
 class Pose(_Model):
-    x: float
-    y: float
+    x: Coordinate
+    y: Coordinate
     heading: float = Field(default=0.0, description="radians; 0 east, pi/2 north")
 
 
 class Floor(_Model):
-    min: Vec2 = (0.0, 0.0)
-    max: Vec2
+    min: Point = (0.0, 0.0)
+    max: Point
 
     @model_validator(mode="after")
     def _ordered(self) -> Floor:
@@ -64,10 +79,10 @@ class Floor(_Model):
 
 class Wall(_Model):
     name: str
-    start: Vec2
-    end: Vec2
-    thickness: float = Field(default=0.1, gt=0)
-    height: float = Field(default=1.0, gt=0)
+    start: Point
+    end: Point
+    thickness: Extent = 0.1
+    height: float = Field(default=1.0, gt=0, le=MAX_HEIGHT)
 
     @property
     def length(self) -> float:
@@ -86,12 +101,28 @@ class Doorway(_Model):
 
     name: str
     wall: str
-    at: float = Field(ge=0)
-    width: float = Field(default=0.9, gt=0)
+    at: float = Field(ge=0, le=2 * MAX_COORDINATE)
+    width: Extent = 0.9
     aliases: tuple[str, ...] = ()
 
 
-Colour = str | tuple[float, float, float]
+def _colour(value: Any) -> Any:
+    """A colour's name, or [r, g, b] with each between 0 and 1, checked as one field (so that a mistake is
+    one message at `….colour`, not one for each way the value fails to be a string or a triple)."""
+    if isinstance(value, str):
+        if value not in COLOURS:
+            raise ValueError(f"unknown colour {value!r}; known: {', '.join(sorted(COLOURS))}, or [r, g, b]")
+        return value
+    if isinstance(value, list | tuple) and len(value) == 3 and \
+            all(isinstance(c, int | float) and not isinstance(c, bool) for c in value):
+        if not all(math.isfinite(c) and 0 <= c <= 1 for c in value):
+            shown = ", ".join(f"{c:g}" for c in value)
+            raise ValueError(f"[{shown}]: each of r, g and b must be a number from 0 to 1")
+        return tuple(float(c) for c in value)
+    raise ValueError(f"a colour is a name ({', '.join(sorted(COLOURS))}) or [r, g, b] with each from 0 to 1")
+
+
+Colour = Annotated[str | tuple[float, float, float], BeforeValidator(_colour)]
 
 
 class _Landmark(_Model):
@@ -104,21 +135,13 @@ class _Landmark(_Model):
     def rgb(self) -> tuple[float, float, float]:
         return COLOURS[self.colour] if isinstance(self.colour, str) else self.colour
 
-    @field_validator("colour")
-    @classmethod
-    def _known_colour(cls, colour: Colour) -> Colour:
-        # A field validator (not a model one) so that the error's location ends in `.colour`.
-        if isinstance(colour, str) and colour not in COLOURS:
-            raise ValueError(f"unknown colour {colour!r}; known: {', '.join(sorted(COLOURS))}, or [r, g, b]")
-        return colour
-
 
 class Body(_Landmark):
     """A solid object: it blocks the robot and the camera."""
 
     kind: Literal["body"] = "body"
     shape: Literal["box", "cylinder", "sphere"] = "box"
-    size: tuple[float, float, float] = Field(
+    size: tuple[Extent, Extent, Annotated[float, Field(gt=0, le=MAX_HEIGHT)]] = Field(
         description="box: x, y, z; cylinder and sphere: diameter, diameter, height")
     pose: Pose
 
@@ -128,7 +151,7 @@ class Marker(_Landmark):
 
     kind: Literal["marker"] = "marker"
     shape: Literal["box", "cylinder"] = "cylinder"
-    size: Vec2 = Field(default=(0.3, 0.3), description="x, y extent (cylinder: diameter)")
+    size: tuple[Extent, Extent] = Field(default=(0.3, 0.3), description="x, y extent (cylinder: diameter)")
     pose: Pose
 
 
@@ -136,8 +159,8 @@ class Place(_Landmark):
     """A region such as a room: no body, an axis-aligned area."""
 
     kind: Literal["place"] = "place"
-    min: Vec2
-    max: Vec2
+    min: Point
+    max: Point
     unreachable: str | None = Field(
         default=None, description="why the robot cannot get in, as it would say it: 'the storeroom is locked'")
 
@@ -167,8 +190,8 @@ PERSON_SIZE = (0.5, 0.5, 1.7)
 
 
 class Spot(_Model):
-    x: float
-    y: float
+    x: Coordinate
+    y: Coordinate
 
 
 class Person(_Model):
@@ -336,6 +359,14 @@ class World(_Model):
                 continue
             if not (x0 <= lm.pose.x <= x1 and y0 <= lm.pose.y <= y1):
                 problems.append((f"{_label('landmarks', i, lm.name)}.pose", "outside the floor"))
+        across = max(x1 - x0, y1 - y0)
+        sized = [(_label("landmarks", i, lm.name), "size", max(lm.size[:2])) for i, lm in enumerate(self.landmarks)
+                 if isinstance(lm, Body | Marker)]
+        sized += [(_label("walls", i, w.name), "thickness", w.thickness) for i, w in enumerate(self.walls)]
+        for where, field, extent in sized:  # a body as big as the floor is a mistake in the file (1e9 m, say)
+            if extent > across:
+                problems.append((f"{where}.{field}",
+                                 f"{extent:g} m is larger than the floor ({x1 - x0:g} x {y1 - y0:g} m)"))
         if not (x0 < self.start.x < x1 and y0 < self.start.y < y1):
             problems.append(("start", "the robot's start is outside the floor"))
         rooms = {lm.name for lm in self.landmarks if isinstance(lm, Place)}

@@ -274,3 +274,65 @@ def test_a_missing_file_and_an_unknown_world_name(tmp_path: Path) -> None:
         load_world_file(tmp_path / "nope.yaml")
     with pytest.raises(WorldError, match=r"there is no world called 'atlantis'; known worlds: .*office"):
         load_world("atlantis")
+
+
+# -- numbers that are not a place on a floor (issue 19 item 11) -------------------------------------
+NAN, INF = float("nan"), float("inf")
+
+
+def _set(data: dict[str, Any], path: str, value: object) -> dict[str, Any]:
+    """`data` with the value at `landmarks.1.colour` (a dotted path; numbers index lists) replaced."""
+    *parents, last = [int(k) if k.isdigit() else k for k in path.split(".")]
+    node: Any = data
+    for key in parents:
+        node = node[key]
+    node[last] = value
+    return data
+
+
+@pytest.mark.parametrize(("path", "value", "expected"), [
+    ("landmarks.1.colour", [500, -3, NAN], "landmarks[1] (spot).colour: [500, -3, nan]: each of r, g and b must "
+                                           "be a number from 0 to 1"),
+    ("landmarks.1.colour", [1, 2], "landmarks[1] (spot).colour: a colour is a name"),
+    ("landmarks.2.pose.heading", INF, "landmarks[2] (crate).pose.heading: Input should be a finite number"),
+    ("start.heading", NAN, "start.heading: Input should be a finite number"),
+    ("start.x", NAN, "start.x: Input should be a finite number"),
+    ("landmarks.2.size", [NAN, 1, 1], "landmarks[2] (crate).size[0]: Input should be a finite number"),
+    ("landmarks.1.size", [0.3, -1], "landmarks[1] (spot).size[1]: Input should be greater than 0"),
+    ("walls.0.end", [INF, 0], "walls[0] (south).end[0]: Input should be a finite number"),
+    ("walls.0.thickness", 50, "walls[0] (south).thickness: 50 m is larger than the floor (6 x 4 m)"),
+    ("landmarks.2.size", [1e9, 1e9, 1e9], "landmarks[2] (crate).size[0]: Input should be less than or equal to"),
+    ("landmarks.2.size", [100, 1, 1], "landmarks[2] (crate).size: 100 m is larger than the floor (6 x 4 m)"),
+    ("landmarks.2.size", [1, 1, 1e9], "landmarks[2] (crate).size[2]: Input should be less than or equal to 100"),
+    ("floor.max", [1e300, 4], "floor.max[0]: Input should be less than or equal to 10000000"),
+    ("landmarks.0.min", [3, 4], "landmarks[0] (left room).max: must be above and to the right of min"),
+])
+def test_a_number_that_is_no_place_on_the_floor_is_named_with_its_field(tmp_path: Path, path: str, value: object,
+                                                                        expected: str) -> None:
+    message = _error(_write(tmp_path, _set(_base(), path, value)))
+    assert expected in message, message
+
+
+def test_a_place_with_min_above_max_is_refused_before_anything_navigates(tmp_path: Path) -> None:
+    data = _set(_set(_base(), "landmarks.0.min", [3, 4]), "landmarks.0.max", [0, 0])
+    assert "landmarks[0] (left room).max: must be above and to the right of min" in _error(_write(tmp_path, data))
+
+
+def test_yaml_nested_a_hundred_thousand_deep_is_an_error_for_every_reader(tmp_path: Path,
+                                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    # read_yaml recursed once per `[`: a RecursionError for a world, a signature and a corpus case alike
+    from dialogue.cli import main
+    from dialogue.corpus import CaseError, load_program_case
+    from interpreter.signature import SignatureError, load_signature
+
+    deep = _write(tmp_path, "[" * 100_000, "deep.yaml")
+    assert "nested too deeply to be a world file" in _error(deep)
+    with pytest.raises(SignatureError, match="nested too deeply"):
+        load_signature(deep)
+    with pytest.raises(CaseError, match="nested too deeply"):
+        load_program_case(deep)
+    program = tmp_path / "p.ig"
+    program.write_text("P(V(1, end), nil)\n")
+    for argv in (["check", "--signature", str(deep), str(program)], ["chat", "--world", str(deep), "--script", "-"]):
+        assert main(argv) == 1
+        assert f"igl: {deep}: nested too deeply" in capsys.readouterr().err
