@@ -25,6 +25,7 @@ listeners of its `Event`s.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -129,8 +130,13 @@ class Budget:
     """Limits after which the robot is stopped safely and the run reported."""
 
     max_steps: int = 10_000  # vertex transitions
-    max_sim_time: float = 600.0  # simulated seconds
+    max_sim_time: float = 600.0  # simulated seconds; real seconds count while simulated time stands still
     max_wall_time: float | None = None  # seconds of real time
+
+    def __post_init__(self) -> None:
+        # NaN compares false with everything: a NaN budget is one that never runs out
+        if math.isnan(self.max_sim_time) or (self.max_wall_time is not None and math.isnan(self.max_wall_time)):
+            raise ValueError("a budget's time must be a number, not NaN")
 
 
 RunStatus = Literal["terminated", "budget", "action_failed", "interrupted"]
@@ -170,7 +176,7 @@ class Executor:
 
     def __init__(self, program: Program, robot: Robot, *, oracle: Oracle | None = None,
                  budget: Budget | None = None, listeners: list[Listener] | None = None,
-                 check: bool = True) -> None:
+                 check: bool = True, clock: Callable[[], float] = time.monotonic) -> None:
         if check:
             require_valid(program, robot.signature)
         self.program = program
@@ -182,6 +188,7 @@ class Executor:
         self._stop_reason: str | None = None
         self._values: dict[tuple[int, Call], bool | None] = {}
         self.memory: dict[str, str] = {}
+        self.clock = clock  # real time: a parameter so that a test can say how fast it passes
 
     def add_listener(self, listener: Listener) -> None:
         self.listeners.append(listener)
@@ -199,7 +206,8 @@ class Executor:
         n = self.program.start.id if start is None else start
         if n not in self.contents:
             raise ValueError(f"vertex {n} is not in the program")
-        self._wall0 = time.monotonic()
+        self._wall0 = self.clock()
+        self._still_since = (self.robot.now(), self._wall0)  # simulated time, and when it was last seen to move
         self._steps = 0
         self.memory = {}  # each run starts with nothing kept, as the machine's initial configuration does
         self._actions: list[Call] = []
@@ -218,6 +226,7 @@ class Executor:
                 self._vertex = n
                 if self._steps >= self.budget.max_steps:
                     raise _BudgetExceeded(f"{self._steps} steps (the step budget)")
+                self._check_budget()  # a loop of ifs never ticks: its time is checked here
         except _BudgetExceeded as err:
             status, reason = "budget", str(err)
         except _ActionFailed as err:
@@ -227,7 +236,7 @@ class Executor:
         finally:
             self.robot.halt()
         result = RunResult(status, self._vertex, self._steps, self.robot.now(),
-                           time.monotonic() - self._wall0, self._actions, reason, dict(self.memory))
+                           self.clock() - self._wall0, self._actions, reason, dict(self.memory))
         self._emit(RunFinished(result.sim_time, result))
         return result
 
@@ -252,12 +261,23 @@ class Executor:
         if self._stop_reason is not None:
             reason, self._stop_reason = self._stop_reason, None
             raise _Interrupted(reason)
-        now = self.robot.now()
+        now, wall = self.robot.now(), self.clock()
         if now >= self.budget.max_sim_time:
             raise _BudgetExceeded(f"{self.budget.max_sim_time:g} s of simulated time (the time budget)")
-        if self.budget.max_wall_time is not None and \
-                time.monotonic() - self._wall0 >= self.budget.max_wall_time:
+        seen, since = self._still_since
+        if now != seen:
+            self._still_since = (now, wall)
+        elif now + (wall - since) >= self.budget.max_sim_time:
+            # steps that take no simulated time (a loop of ifs) would never reach the time budget: the
+            # real time they take counts instead, so a run still ends at its --max-time
+            raise _BudgetExceeded(f"{self.budget.max_sim_time:g} s of simulated time (the time budget; steps "
+                                  "that took no simulated time counted in real time)")
+        if self.budget.max_wall_time is not None and wall - self._wall0 >= self.budget.max_wall_time:
             raise _BudgetExceeded(f"{self.budget.max_wall_time:g} s of wall time (the wall-time budget)")
+
+    def _answered(self) -> None:
+        """After asking the oracle: the time a person took to answer is theirs, not the program's."""
+        self._still_since = (self.robot.now(), self.clock())
 
     def _keep(self, n: int, key: str, action: Call, result: str | None) -> None:
         """The keep rule: the action's result, or (when it had none) the oracle's answer, is kept as `key`."""
@@ -267,6 +287,7 @@ class Executor:
             self._emit(Waiting(self.robot.now(), n, asked))
             while True:
                 answer = self.oracle(asked, n) if self.oracle is not None else None
+                self._answered()
                 if answer is not None:
                     result = ("yes" if answer else "no") if isinstance(answer, bool) else str(answer)
                     break
@@ -301,6 +322,7 @@ class Executor:
         while True:
             if self.oracle is not None:
                 said = self.oracle(condition, n)
+                self._answered()
                 if said is not None:
                     answer = said if isinstance(said, bool) else said.strip().lower() in ("yes", "y", "true")
                     answered[condition] = answer

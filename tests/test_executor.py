@@ -124,6 +124,38 @@ def test_never_true_until_ends_at_the_budget_naming_the_vertex() -> None:
     assert robot.log[-1][0] == "halt" and not robot.moving
 
 
+def test_a_loop_that_takes_no_time_still_ends_at_the_time_budget() -> None:
+    # issue 19 item 18: `if` and `goto` never tick, so `--max-time 1 --max-steps 100000000` ran on past 20 s.
+    # Real time counts while simulated time stands still; the clock here is a counter, so nothing races.
+    ticks = iter(range(10**9))
+    text = 'P(V(1, if Visible("crate") then 1 else 1), nil)'
+    robot = FakeRobot(conditions={"Visible": lambda t: False})  # sensed at once: no tick, no time
+    result = Executor(parse(text), robot, budget=Budget(max_steps=10**8, max_sim_time=1.0),
+                      clock=lambda: next(ticks) * 0.001).run()
+    assert result.status == "budget" and result.vertex == 1
+    assert "time budget" in result.reason and "counted in real time" in result.reason
+    assert result.steps < 10_000  # about a thousand 1 ms steps; not the step budget
+
+
+def test_a_person_taking_long_to_answer_is_not_time_the_program_took() -> None:
+    # the real time a question waits for its answer is the person's, not the loop's
+    clock = [0.0]
+
+    def slow_answer(condition: Call, vertex: int) -> bool:
+        clock[0] += 50.0  # fifty seconds to think
+        return True
+
+    text = 'P(V(1, if Asked("ready?") then 2 else 2), V(2, do Say("go") then 3)::V(3, end)::nil)'
+    result = Executor(parse(text), FakeRobot(), oracle=slow_answer, budget=Budget(max_sim_time=10.0),
+                      clock=lambda: clock[0]).run()
+    assert result.status == "terminated"
+
+
+def test_a_nan_budget_is_refused() -> None:
+    with pytest.raises(ValueError, match="NaN"):
+        Budget(max_sim_time=float("nan"))
+
+
 def test_step_budget_stops_a_goto_loop() -> None:
     result = Executor(parse("P(V(1, goto 2), V(2, goto 1)::nil)"), FakeRobot(), budget=Budget(max_steps=50)).run()
     assert result.status == "budget" and result.steps == 50
