@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -64,6 +64,11 @@ class Near(_Strict):
         return self
 
 
+MAX_CASE_TIME = 3600.0
+"""The most simulated seconds a case's run may take: an hour; the longest case needs 1,500."""
+Seconds = Annotated[float, Field(ge=0, le=MAX_CASE_TIME, allow_inf_nan=False)]
+
+
 class ExpectedRun(_Strict):
     """How a run in the simulator must end."""
 
@@ -73,13 +78,15 @@ class ExpectedRun(_Strict):
     said: list[str] | None = None
     photos: int | None = None
     near: Near | None = None
-    tells: list[tuple[float, str]] = Field(default_factory=list, description="(simulated seconds, words) for Told")
+    tells: list[tuple[Seconds, Annotated[str, Field(min_length=1)]]] = Field(
+        default_factory=list, description="(simulated seconds, words) for Told")
     answers: list[bool | str] = Field(default_factory=list,
                                       description="the teacher's answers, in order: Asked questions (yes/no), "
                                                   "and what a person had no answer for (one of its choices)")
     kept: dict[str, str] | None = Field(default=None, description="what the run remembered, key by key")
     asked: list[str] | None = Field(default=None, description="each question and its answer, as the report says it")
-    max_time: float = 300.0
+    max_time: float = Field(default=300.0, gt=0, le=MAX_CASE_TIME, allow_inf_nan=False,
+                            description="simulated seconds the run may take (its time budget)")
 
 
 class ProgramCase(_Strict):

@@ -8,12 +8,15 @@ running them across processes gives the same results as running them in turn.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import math
 import re
+import signal
 import tempfile
+import threading
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -156,15 +159,50 @@ def run_program_case(path: Path) -> CaseResult:
     return CaseResult(path.stem, "program", str(path), case.tags, not out, out, time.monotonic() - started, actual)
 
 
-def run_case(path: str) -> CaseResult:
-    """One case by its file; a broken case file is a failure that says why, not a crash."""
-    p = Path(path)
+CASE_SECONDS = 600.0
+"""The most real time one case may take (the slowest takes about a minute on a busy machine): past it the
+case is stopped and fails, so one case that never ends cannot hold up the whole corpus."""
+
+
+class _CaseTimeout(BaseException):
+    """Raised into a case at its bound; not an `Exception`, so that nothing in the case swallows it."""
+
+
+@contextlib.contextmanager
+def _bounded(seconds: float) -> Iterator[None]:
+    """Stop the code inside after `seconds` of real time (a timer signal: only the main thread gets it)."""
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def expire(signum: int, frame: object) -> None:
+        raise _CaseTimeout
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
     try:
-        return run_dialogue(p) if p.parent.name == "dialogues" else run_program_case(p)
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def run_case(path: str) -> CaseResult:
+    """One case by its file; a broken case file is a failure that says why, not a crash, and a case that
+    runs past `CASE_SECONDS` is stopped and fails."""
+    p = Path(path)
+    kind = "dialogue" if p.parent.name == "dialogues" else "program"
+    try:
+        with _bounded(CASE_SECONDS):
+            return run_dialogue(p) if kind == "dialogue" else run_program_case(p)
+    except _CaseTimeout:
+        return CaseResult(p.stem, kind, path, ["timeout"], False,
+                          [f"took longer than {CASE_SECONDS:g} s of real time (the per-case bound), so it was "
+                           "stopped"])
     except CaseError as err:
         return CaseResult(p.stem, "case file", path, ["broken"], False, [str(err)])
     except Exception as err:  # the system under test failed: report it as the case's failure
-        return CaseResult(p.stem, "dialogue" if p.parent.name == "dialogues" else "program", path, ["error"], False,
+        return CaseResult(p.stem, kind, path, ["error"], False,
                           [f"raised {type(err).__name__}: {err}"])
 
 

@@ -63,6 +63,46 @@ def test_a_broken_case_file_is_a_failure_that_names_the_field(tmp_path: Path) ->
     assert not result.passed and "turn 5 is past the last turn (1)" in result.differences[0]
 
 
+@pytest.mark.parametrize(("run", "field"), [
+    ("{max_time: .nan}", "run.max_time: Input should be a finite number"),
+    ("{max_time: .inf}", "run.max_time: Input should be a finite number"),
+    ("{max_time: -5}", "run.max_time: Input should be greater than 0"),
+    ("{max_time: 1e12}", "run.max_time: Input should be less than or equal to 3600"),
+    ("{tells: [[.nan, stop]]}", "run.tells.0.0: Input should be a finite number"),
+    ("{tells: [[-1, stop]]}", "run.tells.0.0: Input should be greater than or equal to 0"),
+])
+def test_a_run_that_could_never_end_is_a_broken_case_file(tmp_path: Path, run: str, field: str) -> None:
+    # issue 19 item 15: `max_time: .nan` made a budget that never runs out, and the case never finished
+    folder = tmp_path / "programs"
+    folder.mkdir()
+    (folder / "p.ig").write_text('P(V(1, do Wait(1) then 1), nil)\n')
+    (folder / "p.yaml").write_text(f"about: a loop\nprogram: p.ig\ncheck: {{warnings: []}}\nrun: {run}\n")
+    result = run_case(str(folder / "p.yaml"))
+    assert not result.passed and result.kind == "case file"
+    assert field in result.differences[0]
+
+
+def test_a_case_that_runs_too_long_is_stopped_at_the_per_case_bound(tmp_path: Path,
+                                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    # issue 19 item 15: no case may hold up the corpus for ever; the case here spins (for at most a minute)
+    import time
+
+    from dialogue import corpus_runner
+
+    monkeypatch.setattr(corpus_runner, "CASE_SECONDS", 0.5)
+
+    def endless(path: Path) -> CaseResult:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            pass
+        return CaseResult(path.stem, "program", str(path), [], True)
+
+    monkeypatch.setattr(corpus_runner, "run_program_case", endless)
+    result = run_case(str(tmp_path / "programs" / "slow.yaml"))
+    assert not result.passed and result.tags == ["timeout"]
+    assert "per-case bound" in result.differences[0]
+
+
 def test_igl_corpus_writes_json_and_junit_and_exits_non_zero_on_a_failure(tmp_path: Path) -> None:
     broken = broken_copy(tmp_path)
     good = ROOT / "corpus" / "programs" / "hello.yaml"
