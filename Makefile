@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: chat demo test bench clean screenshots
+.PHONY: chat demo test bench clean screenshots screenshot-driver
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -29,17 +29,27 @@ demo: $(STAMP)
 
 # The recordings as a person sees them in rerun's own viewer (1600x1000, headless, software rendering):
 # a shot mid-run and one at the end of the README's demo and of the get-coffee program, in docs/screenshots.
-SCREENSHOT ?= ../shared/tools/rrd-screenshot
+# The tool is the project's own: sim/screenshot.py (`$(BIN)/python -m sim.screenshot --help`).
+# It needs one thing that is not a Python package: Mesa's software Vulkan driver (lavapipe), the Debian
+# package mesa-vulkan-drivers, because rerun's viewer does not start headless on OpenGL.  When the driver
+# is missing, `make screenshots` installs it with apt-get (as root) and says so before it does.
+SHOT  := $(BIN)/python -m sim.screenshot
 SHOTS := docs/screenshots
-screenshots: $(STAMP)
+screenshot-driver: $(STAMP)
+	@$(SHOT) --find-driver >/dev/null 2>&1 || { \
+	  echo "make screenshots: installing Mesa's software Vulkan driver, the Debian package mesa-vulkan-drivers (apt-get, as root)"; \
+	  apt-get update -qq && apt-get install -y -qq mesa-vulkan-drivers >/dev/null; }
+	@echo "make screenshots: rendering with $$($(SHOT) --find-driver)"
+
+screenshots: $(STAMP) screenshot-driver
 	@mkdir -p runs $(SHOTS)
 	$(BIN)/igl translate --world office "$(SAY)" > runs/demo.ig
 	$(BIN)/igl run runs/demo.ig --world office --quiet --rrd runs/demo.rrd
 	$(BIN)/igl run corpus/programs/getcoffee.ig --world coffee --quiet --rrd runs/getcoffee.rrd
-	$(SCREENSHOT) runs/demo.rrd $(SHOTS)/demo-mid.png --at 14 --python $(BIN)/python
-	$(SCREENSHOT) runs/demo.rrd $(SHOTS)/demo-end.png --at end --python $(BIN)/python
-	$(SCREENSHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-mid.png --at 12 --python $(BIN)/python
-	$(SCREENSHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-end.png --at end --python $(BIN)/python
+	$(SHOT) runs/demo.rrd $(SHOTS)/demo-mid.png --at 14
+	$(SHOT) runs/demo.rrd $(SHOTS)/demo-end.png --at end
+	$(SHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-mid.png --at 12
+	$(SHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-end.png --at end
 
 test: $(STAMP)
 	$(BIN)/ruff check .

@@ -1,0 +1,79 @@
+"""`make screenshots` works in any clone: its tool is the project's own (`sim/screenshot.py`), issue 19 item 32.
+
+It once called a script outside the repository and failed everywhere else with error 127.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from paths import PROGRAMS, ROOT
+
+TOOL = [sys.executable, "-m", "sim.screenshot"]
+IGL = str(Path(sys.executable).with_name("igl"))
+
+
+def shot(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
+    done = subprocess.run([*TOOL, *args], cwd=cwd, capture_output=True, text=True, timeout=300, check=False,
+                          env={**os.environ, "PYTHONPATH": os.pathsep.join(
+                              p for p in (str(ROOT), os.environ.get("PYTHONPATH")) if p)})
+    assert "Traceback" not in done.stderr, done.stderr
+    return done
+
+
+def test_the_screenshot_tool_is_in_the_repository_and_says_how_it_works() -> None:
+    assert (ROOT / "sim" / "screenshot.py").is_file()
+    done = shot("--help")
+    assert done.returncode == 0, done.stderr
+    assert "--headless" in done.stdout and "lavapipe" in done.stdout and "--at" in done.stdout
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="make is not installed, so there is no Makefile to read")
+def test_make_screenshots_runs_only_what_the_repository_has() -> None:
+    makefile = (ROOT / "Makefile").read_text(encoding="utf-8")
+    assert "../" not in makefile and "shared/" not in makefile
+    planned = subprocess.run(["make", "-n", "-B", "screenshots"], cwd=ROOT, capture_output=True, text=True,
+                             timeout=60, check=False)
+    assert planned.returncode == 0, planned.stderr
+    shots = [line for line in planned.stdout.splitlines() if "-m sim.screenshot runs/" in line]
+    assert len(shots) == 4, planned.stdout
+    assert "mesa-vulkan-drivers" in planned.stdout  # the one Debian package, installed only when missing
+
+
+def test_bad_arguments_get_one_line_each(tmp_path: Path) -> None:
+    missing = shot(str(tmp_path / "none.rrd"), str(tmp_path / "out.png"))
+    assert missing.returncode == 1 and missing.stderr.count("\n") == 1 and "none.rrd" in missing.stderr
+    recording = tmp_path / "run.rrd"
+    recording.write_bytes(b"not really")
+    over = shot(str(recording), str(recording))
+    assert over.returncode == 1 and "never over the recording" in over.stderr
+    assert recording.read_bytes() == b"not really"
+    when = shot(str(recording), str(tmp_path / "out.png"), "--at", "soon")
+    assert when.returncode == 2 and "'soon'" in when.stderr
+
+
+def test_a_screenshot_is_rerun_s_viewer_showing_the_run(tmp_path: Path) -> None:
+    driver = shot("--find-driver")
+    if driver.returncode != 0:
+        assert "mesa-vulkan-drivers" in driver.stderr  # says what to install
+        pytest.skip(f"no software Vulkan driver here ({driver.stderr.strip()}); `make screenshots` installs it")
+    from PIL import Image
+
+    recording = tmp_path / "getcoffee.rrd"
+    ran = subprocess.run([IGL, "run", str(PROGRAMS / "getcoffee.ig"), "--world", "coffee", "--quiet", "--rrd",
+                          str(recording)], cwd=tmp_path, capture_output=True, text=True, timeout=300, check=False,
+                         env={**os.environ, "IGL_HOME": str(tmp_path / "home")})
+    assert ran.returncode == 0, ran.stderr
+    out = tmp_path / "end.png"
+    done = shot(str(recording), str(out), "--at", "end", "--size", "800x500")
+    assert done.returncode == 0, done.stderr
+    with Image.open(out) as image:
+        assert image.size[0] >= 800 and image.size[1] >= 500
+        colours = image.convert("RGB").resize((80, 50)).getcolors(maxcolors=4000)
+    assert colours is None or len(colours) > 20, "the shot is blank"  # the map, the graph, the camera, text
+    assert not list(tmp_path.glob(".*.partial.png"))
