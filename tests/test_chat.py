@@ -120,12 +120,13 @@ def test_a_killed_session_resumes_intact(tmp_path: Path) -> None:
         child.stdin.write(turn + "\n")
         child.stdin.flush()
     journal_dir = tmp_path / "home" / "sessions"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
+    deadline = time.monotonic() + 300
+    while True:  # until the three turns are answered: the kill comes after them, however slow the machine
         journals = list(journal_dir.glob("*.jsonl")) if journal_dir.exists() else []
         if journals and journals[0].read_text().count('"reply"') >= 3:
             break
-        time.sleep(0.2)
+        assert time.monotonic() < deadline and child.poll() is None, "the chat never answered three turns"
+        time.sleep(0.05)
     child.send_signal(signal.SIGKILL)
     child.wait(timeout=30)
     script = tmp_path / "more.txt"

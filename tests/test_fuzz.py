@@ -202,12 +202,12 @@ def test_a_one_megabyte_string_literal_parses() -> None:
     text = f'P(V(1, do Say("{body}") then 2),\nV(2, end)\n::nil)\n'
     expected = body.replace('\\"', '"').replace("\\\\", "\x00").replace("\\n", "\n").replace("\\t", "\t")
     expected = expected.replace("\x00", "\\")
-    start = time.perf_counter()
+    start = time.process_time()  # CPU time: what the parser costs, however busy the machine is
     program = parse(text)
-    elapsed = time.perf_counter() - start
+    elapsed = time.process_time() - start
     assert program.start.content.action.args == (expected,)  # type: ignore[union-attr]
     assert parse_with_lark(text).program == program
-    assert elapsed < 10, f"parsing a 1 MB string took {elapsed:.1f} s"
+    assert elapsed < 10, f"parsing a 1 MB string took {elapsed:.1f} s of CPU"
 
 
 # ---------------------------------------------------------------------------
@@ -228,21 +228,27 @@ def test_huge_numbers_give_an_igl_error_or_a_program(text: str) -> None:
 def test_a_long_number_before_a_syntax_error_is_rejected_quickly() -> None:
     """The fast path must defer in linear time: a 100,000-digit argument followed by a typo.
 
-    Run in a child process with a timeout so that a quadratic regex cannot hang the suite.
+    Run in a child process with a timeout so that a quadratic regex cannot hang the suite; "quickly" is
+    the child's own CPU time for the parse, which a busy machine does not stretch as it does the wall clock.
     """
     script = (
+        "import time\n"
         "from interpreter.syntax import parse_source\n"
         "from interpreter.diagnostics import IGLError\n"
         "text = 'P(V(1, do Wait(' + '1' * 100_000 + 'x) then 1), nil)'\n"
+        "start = time.process_time()\n"
         "try:\n    parse_source(text)\nexcept IGLError as e:\n    print(e.diagnostics[0].position)\n"
+        "print('cpu', time.process_time() - start)\n"
     )
     try:
-        done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=10,
+        done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
                               cwd=Path(__file__).resolve().parent.parent)
     except subprocess.TimeoutExpired:
-        pytest.fail("rejecting a 100,000-digit number followed by a typo took more than 10 s")
+        pytest.fail("rejecting a 100,000-digit number followed by a typo did not end in 300 s")
     assert done.returncode == 0, done.stderr
     assert "Position(line=1, column=100016)" in done.stdout
+    cpu = float(done.stdout.split("cpu")[-1])
+    assert cpu < 10, f"rejecting a 100,000-digit number followed by a typo took {cpu:.1f} s of CPU"
 
 
 # ---------------------------------------------------------------------------

@@ -101,9 +101,10 @@ def test_another_sessions_change_is_said_when_saving_over_it(tmp_path: Path) -> 
     a.stdin.write("say one\ncall this task shared\n")
     a.stdin.flush()
     task = home / "tasks" / "shared.ig"
-    deadline = time.monotonic() + 120
-    while not task.exists() and time.monotonic() < deadline:
-        time.sleep(0.1)
+    deadline = time.monotonic() + 300
+    while not task.exists():  # A's first save is made: B saves over it now, never before
+        assert time.monotonic() < deadline and a.poll() is None, "session A never saved"
+        time.sleep(0.05)
     chat(home, "say two", "call this task shared")
     a.stdin.write("say three\ncall this task shared\n")
     out, _ = a.communicate(timeout=300)
@@ -185,6 +186,12 @@ def test_resume_keeps_the_teaching_recording_and_continues_it_in_a_new_one(tmp_p
     assert _turns_in(second) == 4  # the replayed turns, then the new ones
 
 
+def _replies(sessions: Path) -> int:
+    """How many replies the chat's journals hold: how far a running chat has got."""
+    journals = list(sessions.glob("*.jsonl")) if sessions.is_dir() else []
+    return sum(j.read_text(encoding="utf-8", errors="replace").count('{"reply"') for j in journals)
+
+
 def test_a_kill_during_saves_leaves_a_whole_task_and_a_resumable_journal(tmp_path: Path) -> None:
     home = tmp_path / "home"
     turns = []
@@ -195,10 +202,11 @@ def test_a_kill_during_saves_leaves_a_whole_task_and_a_resumable_journal(tmp_pat
     child = subprocess.Popen([IGL, "chat", "--script", str(script)], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL, env=_env(home), cwd=tmp_path)
     task = home / "tasks" / "shared.ig"
-    deadline = time.monotonic() + 120
-    while not task.exists() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    time.sleep(0.5)
+    deadline = time.monotonic() + 300
+    sessions = home / "sessions"
+    while _replies(sessions) < 10:  # five saves acknowledged, 55 to go: the kill lands among them, not by a sleep
+        assert time.monotonic() < deadline and child.poll() is None, "the chat never got through five saves"
+        time.sleep(0.02)
     child.kill()  # SIGKILL, somewhere in the middle of the saves
     child.wait(timeout=60)
     text = task.read_text(encoding="utf-8")

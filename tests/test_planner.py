@@ -186,8 +186,8 @@ def test_plans_start_a_little_inside_the_inflation() -> None:
 def test_planning_across_the_office_is_fast() -> None:
     office = _office()
     grid_for(office)
-    t = time.perf_counter()
+    t = time.process_time()  # CPU time: what planning costs, however busy the machine is
     path = plan(office, (15.5, 0.5), (0.5, 9.5))  # far corner to far corner, through two doorways
-    elapsed = time.perf_counter() - t
+    elapsed = time.process_time() - t
     assert path is not None and path_length(path) > 17
-    assert elapsed < 1.0, f"{elapsed:.2f} s"
+    assert elapsed < 1.0, f"{elapsed:.2f} s of CPU"

@@ -81,9 +81,9 @@ def test_ctrl_c_stops_the_robot_and_still_writes_report_and_recording(tmp_path: 
     assert child.stdout is not None
     line = child.stdout.readline()  # the first live line: the run has started
     assert "vertex 1" in line
-    while time.monotonic() < deadline and not rrd.exists():
-        time.sleep(0.1)
-    time.sleep(1.5)
+    while not rrd.exists():  # the recording has begun: the press lands in the run, whatever the machine's load
+        assert time.monotonic() < deadline and child.poll() is None, "the run never started its recording"
+        time.sleep(0.05)
     child.send_signal(signal.SIGINT)
     out, err = child.communicate(timeout=60)
     assert "interrupted at vertex 1" in out, err
