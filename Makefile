@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: chat demo test bench clean screenshots screenshot-driver
+.PHONY: chat demo test bench clean screenshots screenshot-driver acts
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -55,6 +55,12 @@ test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 	$(BIN)/python -m pytest -q -n 2 --dist loadgroup
+
+# Retrain the dialogue-act classifier after changing its data (graphbuilder/dialogue_acts/train.yaml, the
+# lexicon) or its trainer; the model is shipped in graphbuilder/dialogue_acts/model, so commit what this writes.
+# `make test` fails (tests/test_acts_model.py) while the shipped model is not the one they make.
+acts: $(STAMP)
+	$(BIN)/python -m graphbuilder.train_acts
 
 bench: $(STAMP)
 	$(BIN)/python -m benchmarks

@@ -6,67 +6,33 @@ scores travel with the Doc through the components that rewrite it.  The scores c
 small trained `textcat` (see `train_acts.py`); which act the chat then takes, with the pending
 question and the task in view, is the dialogue's decision (`dialogue/understand.py`).
 
-The classifier is trained from `dialogue_acts/train.yaml` on first use (three seeds, about half a minute) and
-kept in the user's cache folder under a key made of the data and spaCy's version, so a
-changed training file or a new spaCy retrains it and nothing stale is ever read.
+The classifier is shipped trained (`dialogue_acts/model`, package data), so the first reply of
+a fresh install does not wait for training; `tests/test_acts_model.py` fails when the model no
+longer matches its training data or code, and says how to retrain it (`make acts`).
 """
 
 from __future__ import annotations
 
-import hashlib
-import os
-import shutil
-import tempfile
 from functools import cache
-from pathlib import Path
 
 from spacy.language import Language
 from spacy.tokens import Doc
 
-from .act_data import FOLDER
-from .train_acts import Ensemble, featurise, train_ensemble
+from .train_acts import MODEL, RETRAIN, Ensemble, featurise
 
 SCORES = "igl_act_scores"
 
 
-def _key() -> str:
-    from spacy import about
-
-    digest = hashlib.sha256((FOLDER / "train.yaml").read_bytes())
-    digest.update(about.__version__.encode())
-    digest.update(Path(__file__).with_name("train_acts.py").read_bytes())
-    digest.update(Path(__file__).with_name("lexicon.yaml").read_bytes())  # the made instructions use its verbs
-    return digest.hexdigest()[:16]
-
-
-def _cache_dir() -> Path:
-    if os.environ.get("IGL_CACHE"):
-        return Path(os.environ["IGL_CACHE"])
-    from platformdirs import user_cache_dir
-
-    return Path(user_cache_dir("igl-robot"))
+class ModelMissing(RuntimeError):
+    """A model the pipeline needs is not installed; the message says how to get it."""
 
 
 @cache
 def classifier() -> Ensemble:
-    """The trained textcat ensemble: from the cache, or trained now and cached (atomically)."""
-    from .act_data import load_turns
-
-    target = _cache_dir() / f"dialogue-acts-{_key()}"
-    if (target / "meta.json").exists():
-        try:
-            return Ensemble.from_disk(target)
-        except Exception:  # a broken cache entry is retrained, not trusted
-            shutil.rmtree(target, ignore_errors=True)
-    model = train_ensemble(load_turns("train"))
-    target.parent.mkdir(parents=True, exist_ok=True)
-    scratch = Path(tempfile.mkdtemp(dir=target.parent, prefix=".training-"))
-    model.to_disk(scratch)
-    try:
-        scratch.rename(target)
-    except OSError:  # another process got there first: theirs is the same model
-        shutil.rmtree(scratch, ignore_errors=True)
-    return model
+    """The trained textcat ensemble, as shipped: read, never trained here."""
+    if not (MODEL / "meta.json").is_file():
+        raise ModelMissing(f"the dialogue-act model is missing from {MODEL}; train it with: {RETRAIN}")
+    return Ensemble.from_disk(MODEL)
 
 
 class DialogueActs:

@@ -1,20 +1,26 @@
 """Train the dialogue-act classifier (a spaCy `textcat`) from `dialogue_acts/train.yaml`.
 
-    python -m graphbuilder.train_acts          # train, save to dialogue_acts/model, score the held-out split
+    python -m graphbuilder.train_acts          # train, save to dialogue_acts/model, score both splits (make acts)
+    python -m graphbuilder.train_acts --check  # is the saved model the one its data and this code make?
 
 It is spaCy's ensemble text classifier (words and word pairs, plus a small CNN over word
 shapes and affixes), trained on CPU in about ten seconds a seed; three seeds are averaged
-(`Ensemble`).  `acts.py` trains it on first use and caches it.  The rules in
-`dialogue/understand.py` read step references and values; this reads what rules do not
-generalise to: the many ways of saying "take that back" or "that'll be all".  Training is
-seeded, so the same data gives the same weights.
+(`Ensemble`).  The trained model is shipped with the package (`dialogue_acts/model`), so no
+one waits for training when they first talk to the robot; beside it, `trained-from.json`
+holds the digest of what made it (the labelled turns, the made instructions, this file), and
+a test fails when they drift apart.  The rules in `dialogue/understand.py` read step
+references and values; this reads what rules do not generalise to: the many ways of saying
+"take that back" or "that'll be all".  Training is seeded, so the same data gives the same weights.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import random
+import shutil
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -117,6 +123,8 @@ def train(turns: list[LabelledTurn], epochs: int = 15, seed: int = 0) -> object:
 
 
 SEEDS = (0, 1, 2)
+DIGEST = "trained-from.json"
+RETRAIN = "make acts (or: python -m graphbuilder.train_acts)"
 
 
 class Ensemble:
@@ -125,32 +133,100 @@ class Ensemble:
     One seeded model is reproducible but not stable: adding a few lines of training data
     reshuffles it, and turns near a boundary ("forget it", "what do you have") flip act.  The
     mean of three is steadier and better on the held-out split (about 92% against 90%).
+    The three are components of one pipeline (`seed-0`, ...), so a turn is tokenised once and
+    loading builds one tokenizer, not three.
     """
 
-    def __init__(self, members: list[Any]) -> None:
-        self.members = members
+    def __init__(self, nlp: Any) -> None:
+        self.nlp = nlp
+        self.members = [pipe for _, pipe in nlp.pipeline]
+
+    @classmethod
+    def of(cls, members: list[Any]) -> Ensemble:
+        """The seeds' separately trained pipelines as one."""
+        import spacy
+
+        nlp = spacy.blank("en")
+        for seed, member in zip(SEEDS, members, strict=True):
+            nlp.add_pipe("textcat", name=f"seed-{seed}", source=member)
+        return cls(nlp)
 
     def scores(self, text: str) -> dict[str, float]:
+        doc = self.nlp.make_doc(text)
         total: dict[str, float] = {}
         for member in self.members:
-            for act, value in member(text).cats.items():
+            for act, value in member(doc).cats.items():
                 total[act] = total.get(act, 0.0) + value / len(self.members)
         return total
 
     def to_disk(self, path: Path) -> None:
-        for seed, member in zip(SEEDS, self.members, strict=True):
-            member.to_disk(path / f"seed-{seed}")
-        (path / "meta.json").write_text(json.dumps({"seeds": len(self.members)}), encoding="utf-8")
+        """Saved with its weights in half precision: half the size in the repository, and no turn's act changes
+        (the scores move by at most 0.001 on the 2,180 labelled and corpus turns)."""
+        import numpy
+
+        for _, pipe in self.nlp.pipeline:
+            for node in pipe.model.walk():
+                for name in node.param_names:
+                    if node.has_param(name):
+                        node.set_param(name, node.get_param(name).astype(numpy.float16))
+        self.nlp.meta["spacy_version"] = ">=3.8,<3.9"  # what pyproject.toml allows: the textcat is the same
+        self.nlp.to_disk(path, exclude=["tokenizer"])  # the tokenizer is English's own, built from the config
+        _widen(self.nlp)
 
     @classmethod
     def from_disk(cls, path: Path) -> Ensemble:
         import spacy
 
-        return cls([spacy.load(path / f"seed-{seed}") for seed in SEEDS])
+        return cls(_widen(spacy.load(path, exclude=["tokenizer"])))
+
+
+def _widen(nlp: Any) -> Any:
+    """Weights back in single precision, the type thinc computes in."""
+    import numpy
+
+    for _, pipe in nlp.pipeline:
+        for node in pipe.model.walk():
+            for name in node.param_names:
+                if node.has_param(name) and node.get_param(name).dtype != numpy.float32:
+                    node.set_param(name, node.get_param(name).astype(numpy.float32))
+    return nlp
 
 
 def train_ensemble(turns: list[LabelledTurn]) -> Ensemble:
-    return Ensemble([train(turns, seed=seed) for seed in SEEDS])
+    return Ensemble.of([train(turns, seed=seed) for seed in SEEDS])
+
+
+def training_digest() -> str:
+    """What the model is made of: every labelled turn it learns (the written ones and the made instructions,
+    so a change in the lexicon counts too), the acts it tells apart, and this file's code."""
+    turns = [[t.text, t.act] for t in load_turns("train") + synthetic_instructions()]
+    digest = hashlib.sha256(json.dumps([list(ACTS), turns], ensure_ascii=False).encode())
+    digest.update(Path(__file__).read_bytes())
+    return digest.hexdigest()
+
+
+def saved_digest(path: Path = MODEL) -> str | None:
+    try:
+        return str(json.loads((path / DIGEST).read_text(encoding="utf-8"))["digest"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def save(model: Ensemble, path: Path, digest: str) -> None:
+    """Written beside the old model and then swapped in, so an interrupted training leaves the old one whole."""
+    from spacy import about
+
+    fresh = path.with_name(f".{path.name}-new")
+    old = path.with_name(f".{path.name}-old")
+    for scratch in (fresh, old):
+        shutil.rmtree(scratch, ignore_errors=True)
+    model.to_disk(fresh)
+    (fresh / DIGEST).write_text(json.dumps({"digest": digest, "spacy": about.__version__}, indent=1) + "\n",
+                                encoding="utf-8")
+    if path.exists():
+        path.rename(old)
+    fresh.rename(path)
+    shutil.rmtree(old, ignore_errors=True)
 
 
 def score(model: Ensemble, turns: list[LabelledTurn]) -> dict[str, dict[str, float]]:
@@ -172,12 +248,24 @@ def score(model: Ensemble, turns: list[LabelledTurn]) -> dict[str, dict[str, flo
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Train the dialogue-act classifier and score the held-out split.")
     parser.add_argument("--out", type=Path, default=MODEL, help="where to save the trained pipeline")
+    parser.add_argument("--check", action="store_true",
+                        help="only say whether the saved model is the one its data and code make (exit 1 if not)")
     args = parser.parse_args(argv)
-    model = train_ensemble(load_turns("train"))
-    model.to_disk(args.out)
+    digest = training_digest()
+    if args.check:
+        if saved_digest(args.out) == digest:
+            print(f"{args.out}: made from the current training data and code")
+            return 0
+        print(f"{args.out}: not made from the current training data and code; retrain with {RETRAIN}",
+              file=sys.stderr)
+        return 1
+    print(f"training the dialogue-act classifier: {len(SEEDS)} seeds, about ten seconds each", flush=True)
+    save(train_ensemble(load_turns("train")), args.out, digest)
+    model = Ensemble.from_disk(args.out)  # scored as it is shipped
     for split in ("train", "heldout"):
         table = score(model, load_turns(split))
         print(f"{split}: accuracy {table['all']['accuracy']:.3f}")
+    print(f"saved to {args.out}")
     return 0
 
 
