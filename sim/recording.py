@@ -55,7 +55,12 @@ costs, and each row keeps its own time, so what a viewer shows is the same.
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import math
+import os
+import re
+import tempfile
 import threading
 import time
 import warnings
@@ -65,6 +70,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+# rerun's own log lines (a full disk: "ERROR re_log_encoding … Failed to write") are not for a person: what
+# went wrong is said once, by us (`RecordingStream.problem`).  Set before rerun starts; RUST_LOG=… still wins.
+os.environ.setdefault("RUST_LOG", "off")
 import rerun as rr
 import rerun.blueprint as rrb
 
@@ -82,6 +91,7 @@ from interpreter.executor import (
     Waiting,
 )
 from interpreter.exports import edges
+from interpreter.files import WriteError, make_folder
 from interpreter.syntax import visible
 
 from .geometry import distance_to
@@ -278,6 +288,90 @@ def target_landmark(world: World, content: Do | DoUntil | If | GoTo | End) -> st
     return None
 
 
+def _write_failure(err: RuntimeError, path: Path) -> WriteError:
+    """What rerun's error says went wrong writing `path`, as a `WriteError` ("No space left on device").
+
+    rerun names the OS's reason when a call fails ("Failed to write: No space left on device (os error 28)");
+    when its writer thread died in the background it says only that, so the folder is asked: a byte
+    written beside the file shows a full disk or a read-only folder, the size limit a full quota.
+    """
+    said = re.search(r"(?:: )?([^:]+?) \(os error (\d+)\)", str(err))
+    if said:
+        return WriteError(int(said.group(2)), said.group(1).strip(), str(path))
+    try:
+        with tempfile.TemporaryFile(dir=path.parent) as probe:
+            probe.write(b"\0")
+            probe.flush()
+            os.fsync(probe.fileno())
+    except OSError as probed:
+        return WriteError(probed.errno or errno.EIO, probed.strerror or str(probed), str(path))
+    import resource
+
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    if limit != resource.RLIM_INFINITY and path.exists() and path.stat().st_size >= limit:
+        return WriteError(errno.EFBIG, os.strerror(errno.EFBIG), str(path))
+    return WriteError(errno.EIO, f"the recording stopped part way ({err})", str(path))
+
+
+class RecordingStream:
+    """rerun's recording stream, with a failed write kept rather than raised or printed.
+
+    A full disk or a read-only folder must not end a run half way, nor fill a person's terminal with
+    rerun's log: the first failure becomes `problem` (a `WriteError` naming the file and the reason),
+    the calls after it do nothing, and whoever made the recording says once what happened to it.
+    Only creating the file raises: then nothing has been recorded, and the caller decides what to do.
+    """
+
+    def __init__(self, application: str, path: Path) -> None:
+        self.stream = rr.RecordingStream(application)
+        self.path = path
+        self.problem: WriteError | None = None
+
+    def _call(self, method: Callable[..., Any], *args: Any, **kwargs: Any) -> None:
+        if self.problem is not None:
+            return
+        try:
+            method(*args, **kwargs)
+        except RuntimeError as err:
+            self.problem = _write_failure(err, self.path)
+
+    def save(self) -> None:
+        """Write to `path`; a `WriteError` when the file cannot be made (a read-only folder, a full disk)."""
+        try:
+            self.stream.save(self.path)
+        except RuntimeError as err:
+            raise _write_failure(err, self.path) from None
+
+    def spawn(self) -> None:
+        self.stream.spawn(connect=False)
+        self.stream.set_sinks(rr.FileSink(str(self.path)), rr.GrpcSink())
+
+    def set_log_time_enabled(self, enabled: bool) -> None:
+        self.stream.set_log_time_enabled(enabled)
+
+    def send_blueprint(self, blueprint: rrb.Blueprint, **kwargs: Any) -> None:
+        self._call(self.stream.send_blueprint, blueprint, **kwargs)
+
+    def send_recording_name(self, name: str) -> None:
+        self._call(self.stream.send_recording_name, name)
+
+    def set_time(self, timeline: str, **kwargs: Any) -> None:
+        self._call(self.stream.set_time, timeline, **kwargs)
+
+    def log(self, entity: str | list[str], *args: Any, **kwargs: Any) -> None:
+        self._call(self.stream.log, entity, *args, **kwargs)
+
+    def send_columns(self, entity: str, **kwargs: Any) -> None:
+        self._call(self.stream.send_columns, entity, **kwargs)
+
+    def flush(self, timeout_sec: float) -> None:
+        self._call(self.stream.flush, timeout_sec=timeout_sec)
+
+    def disconnect(self) -> None:
+        with contextlib.suppress(RuntimeError):  # a stream whose writer already failed: `problem` says so
+            self.stream.disconnect()
+
+
 class _Rows:
     """Rows of one entity held back, then sent together as columns (`send_columns`).
 
@@ -296,7 +390,7 @@ class _Rows:
         self.times.append(at)
         self.values.append(value)
 
-    def send(self, rec: rr.RecordingStream) -> None:
+    def send(self, rec: RecordingStream) -> None:
         if not self.times:
             return
         rec.send_columns(self.entity, indexes=[rr.TimeColumn(TIMELINE, duration=self.times)],
@@ -424,8 +518,8 @@ class Recorder:
         self._held = 0
         self._sent_at = time.monotonic()
 
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.rec = rr.RecordingStream("igl")
+        make_folder(self.path.parent)
+        self.rec = RecordingStream("igl", self.path)
         # Only simulated time means anything in a run: wall-clock `log_time` would be a second,
         # misleading timeline in the viewer's time panel.
         self.rec.set_log_time_enabled(False)
@@ -433,20 +527,21 @@ class Recorder:
         if spawn:
             self._spawn()
         else:
-            self.rec.save(self.path)
+            self.rec.save()
         # Active, not only default: a viewer that already shows another run's layout switches to this one.
         self.rec.send_blueprint(self.blueprint, make_active=True, make_default=True)
         self.rec.send_recording_name(name)
+        if self.rec.problem is not None:  # not even the layout could be written: nothing to record into
+            raise self.rec.problem
 
     def _spawn(self) -> None:
         """Tee to a freshly spawned viewer and to the file; if no viewer can start, the file alone."""
         try:
-            self.rec.spawn(connect=False)
-            self.rec.set_sinks(rr.FileSink(str(self.path)), rr.GrpcSink())
+            self.rec.spawn()
         except Exception as err:  # no viewer binary, no display, port in use: the recording still matters
             warnings.warn(f"could not spawn the rerun viewer ({err}); recording to {self.path} only",
                           RuntimeWarning, stacklevel=3)
-            self.rec.save(self.path)
+            self.rec.save()
 
     # -- the layout -------------------------------------------------------------
     def _blueprint(self) -> rrb.Blueprint:
@@ -730,12 +825,14 @@ class Recorder:
                 self._send_rows()
                 if self._robot is not None and self.on_tick in self._robot.tick_listeners:
                     self._robot.tick_listeners.remove(self.on_tick)
-                try:
-                    self.rec.flush(timeout_sec=30.0)
-                except RuntimeError as err:  # a spawned viewer that went away: the file is still complete
-                    warnings.warn(f"rerun: {err}", RuntimeWarning, stacklevel=2)
+                self.rec.flush(timeout_sec=30.0)  # a failure (a full disk, a viewer gone) is `problem`
                 self.rec.disconnect()
         return self.path
+
+    @property
+    def problem(self) -> WriteError | None:
+        """Why the recording is incomplete (the disk filled, the file went away), or None."""
+        return self.rec.problem
 
     def __enter__(self) -> Recorder:
         return self
@@ -987,20 +1084,19 @@ class TeachingView:
 
     def __init__(self, path: Path, *, spawn: bool = False, name: str = "igl chat") -> None:
         self.path = Path(path).absolute()
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.rec = rr.RecordingStream("igl-chat")
+        make_folder(self.path.parent)
+        self.rec = RecordingStream("igl-chat", self.path)
         self.rec.set_log_time_enabled(False)
         self.turns = 0
         if spawn:
             try:
-                self.rec.spawn(connect=False)
-                self.rec.set_sinks(rr.FileSink(str(self.path)), rr.GrpcSink())
+                self.rec.spawn()
             except Exception as err:  # no viewer here: the file still shows the teaching afterwards
                 warnings.warn(f"could not spawn the rerun viewer ({err}); writing {self.path} only",
                               RuntimeWarning, stacklevel=2)
-                self.rec.save(self.path)
+                self.rec.save()
         else:
-            self.rec.save(self.path)
+            self.rec.save()
         self.rec.send_blueprint(rrb.Blueprint(
             rrb.Horizontal(rrb.GraphView(origin="task", name="The task as taught"),
                            rrb.Vertical(rrb.TextDocumentView(origin="turn", name="This turn"),
@@ -1009,6 +1105,8 @@ class TeachingView:
             rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
             rrb.TimePanel(state="collapsed", timeline="turn")), make_active=True, make_default=True)
         self.rec.send_recording_name(name)
+        if self.rec.problem is not None:
+            raise self.rec.problem
         self.program: Program | None = None
         self.drawn_turn = 0  # the turn whose task the graph shows
         self._drawn: Program | None = None
@@ -1064,9 +1162,11 @@ class TeachingView:
                      rr.GraphEdges(g.edge_pairs(), graph_type="directed"))
 
     def close(self) -> Path:
-        try:
-            self.rec.flush(timeout_sec=10.0)
-        except RuntimeError as err:
-            warnings.warn(f"rerun: {err}", RuntimeWarning, stacklevel=2)
+        self.rec.flush(timeout_sec=10.0)  # a failure is `problem`
         self.rec.disconnect()
         return self.path
+
+    @property
+    def problem(self) -> WriteError | None:
+        """Why the teaching recording stopped (the disk filled), or None: the chat goes on without it."""
+        return self.rec.problem
