@@ -19,7 +19,7 @@ import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 from .interrupts import first_press_only
 
@@ -60,6 +60,10 @@ def _journal_dir() -> Path:
 
 def list_sessions(args: argparse.Namespace) -> int:
     folder = _journal_dir()
+    for place in (home(), folder):
+        if place.exists() and not place.is_dir():  # not "no sessions yet": they may be elsewhere, or lost
+            print(f"igl sessions: cannot read {place}: it is a file, not a folder", file=sys.stderr)
+            return 1
     journals = sorted(folder.glob("*.jsonl"), key=lambda p: p.stat().st_mtime) if folder.exists() else []
     from .task_files import read_library
 
@@ -81,24 +85,42 @@ def list_sessions(args: argparse.Namespace) -> int:
 
 
 def _lines(args: argparse.Namespace) -> Iterator[str]:
-    if not args.script and not sys.stdin.isatty():
-        args.script = "-"  # piped in: read the turns from stdin rather than fail to open a prompt
-    if args.script:
-        stream = sys.stdin if args.script == "-" else open(args.script, encoding="utf-8", errors="replace")  # noqa: SIM115
-        with stream:
-            try:
-                for line in stream:
-                    line = line.rstrip("\n")
-                    if line.strip() and not line.lstrip().startswith("#"):
-                        yield line
-            except KeyboardInterrupt:  # Ctrl-C while waiting for the next line: the session ends, as at EOF
-                return
-        return
-    from prompt_toolkit import PromptSession
-    from prompt_toolkit.history import FileHistory
+    """The teacher's turns.  The script (or standard input) is opened now, not at the first turn, so a
+    missing file or a closed stdin is said before the session starts; bytes that are not UTF-8 become
+    U+FFFD, as in a script file."""
+    from interpreter.files import stdin_is_terminal, stdin_text
 
-    home().mkdir(parents=True, exist_ok=True)
-    prompt: PromptSession[str] = PromptSession(history=FileHistory(str(home() / "history")))
+    if not args.script and not stdin_is_terminal():
+        args.script = "-"  # piped in (or closed): read the turns from stdin rather than fail to open a prompt
+    if args.script:
+        stream = stdin_text() if args.script == "-" else open(args.script, encoding="utf-8", errors="replace")  # noqa: SIM115
+        return _script_lines(stream)
+    return _prompt_lines()
+
+
+def _script_lines(stream: TextIO) -> Iterator[str]:
+    with stream:
+        try:
+            for line in stream:
+                line = line.rstrip("\n")
+                if line.strip() and not line.lstrip().startswith("#"):
+                    yield line
+        except KeyboardInterrupt:  # Ctrl-C while waiting for the next line: the session ends, as at EOF
+            return
+
+
+def _prompt_lines() -> Iterator[str]:
+    from prompt_toolkit import PromptSession
+    from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+
+    history: History
+    try:
+        home().mkdir(parents=True, exist_ok=True)
+        (home() / "history").open("a").close()
+        history = FileHistory(str(home() / "history"))
+    except OSError:  # a read-only home: the prompt still works, it only forgets what was typed
+        history = InMemoryHistory()
+    prompt: PromptSession[str] = PromptSession(history=history)
     while True:
         try:
             yield prompt.prompt("you> ")
@@ -117,9 +139,17 @@ class Conversation:
 
 def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, spawn: bool = False,
              journal_path: Path | None = None, view: Any = None, show: bool = True,
-             conversation: Conversation | None = None) -> Conversation:
-    """The teacher's turns through a session; each journalled before its reply when there is a journal."""
+             conversation: Conversation | None = None, runs: Path | None = None) -> Conversation:
+    """The teacher's turns through a session; each journalled before its reply when there is a journal.
+
+    Runs go to folders of their own under `runs` (by default `runs` beside the `library`: in the chat,
+    `$IGL_HOME/runs`, so a read-only working folder does not stop "go").
+    """
+    from interpreter.files import problem, writing
+
     from .session import Session
+
+    runs_root = runs if runs is not None else library.parent / "runs"
 
     interjections: list[tuple[float, str]] = []  # "@12 stop, turn right instead": for the next run
 
@@ -130,7 +160,7 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 _journal(journal, {"change": {"vertex": vertex, "words": words}})
             return result
 
-        report = _run_program(program_text, world, spawn, console, lines, list(interjections), changed)
+        report = _run_program(program_text, world, spawn, console, lines, list(interjections), changed, runs_root)
         interjections.clear()
         talk.runs.append(report)
         return report
@@ -159,6 +189,9 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             ran_before = len(talk.runs)
             try:
                 text = talk.session.turn(said).text
+            except OSError as err:  # a file the turn needed (a save, a run's folder): which, and why
+                _journal(journal, {"error": f"{type(err).__name__}: {err}"})
+                text = f"Sorry, I {problem(err)}. Please go on."
             except Exception as err:  # an internal error is logged and the session goes on
                 _journal(journal, {"error": f"{type(err).__name__}: {err}"})
                 text = "Sorry, something went wrong on my side; I have noted it. Please go on."
@@ -168,34 +201,92 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                                 for a in consumed[1:]]
             if show:
                 _show(console, text)
-            if view is not None:
+            if view is not None and view.problem is None:
                 now = talk.session.translation()
                 view.show(now.partial if now is not None else None, said, text)
                 if len(talk.runs) > ran_before:  # this turn ran the task: its outcome, on the graph
                     last = talk.runs[-1]
                     view.show_run(str(last.get("status")), last.get("vertex"), str(last.get("summary", "")))
+                if view.problem is not None:  # said once; the session goes on without its recording
+                    _note(console, f"{problem(view.problem)}; going on without a recording of the teaching")
     finally:
         if journal is not None:
-            journal.close()
+            with writing(journal.name):  # a write that failed fails again here: it names the journal too
+                journal.close()
     return talk
+
+
+def _note(console: Any, text: str) -> None:
+    """A line about the session itself, not the robot's reply (a recording that cannot be written), on
+    stderr, where diagnostics go; `console` is the session's, for its width and colours."""
+    from rich.console import Console
+    from rich.markup import escape
+
+    from interpreter.syntax import visible
+
+    Console(stderr=True, highlight=False, width=getattr(console, "width", None)).print(
+        f"[yellow]({escape(visible(text))})[/]")
 
 
 def _journal(journal: Any, entry: dict[str, Any]) -> None:
     """One line of the journal.  What a resume replays (the teacher's words, a change made during a run) is
     on disk before anything is said about it; replies and errors are for reading and only flushed."""
+    from interpreter.files import writing
+
     if journal is None:
         return
-    journal.write(json.dumps(entry, ensure_ascii=False) + "\n")
-    journal.flush()
-    if "user" in entry or "change" in entry:
-        os.fsync(journal.fileno())
+    with writing(journal.name):  # a full disk says "cannot write" and names the journal
+        journal.write(json.dumps(entry, ensure_ascii=False) + "\n")
+        journal.flush()
+        if "user" in entry or "change" in entry:
+            os.fsync(journal.fileno())
+
+
+def _writable(journal: Path) -> str | None:
+    """None when the session's journal can be written; else what stops it ("cannot write …: Read-only
+    file system").  Asked before the first turn, so the person hears it at once, not after teaching."""
+    from interpreter.files import make_folder, problem, writing
+
+    try:
+        make_folder(journal.parent)
+        with writing(journal), journal.open("a", encoding="utf-8") as out:
+            out.write("\n")  # a blank line, which a resume skips: a full disk says so now, not at the first turn
+            out.flush()
+            os.fsync(out.fileno())
+    except OSError as err:
+        return problem(err)
+    return None
+
+
+def _teaching_view(path: Path, spawn: bool) -> Any:
+    """The teaching recording, or None (said once) when it cannot be written: the chat goes on without it."""
+    from interpreter.files import WriteError, problem
+    from sim.recording import TeachingView
+
+    try:
+        return TeachingView(path, spawn=spawn)
+    except WriteError as err:
+        _note(None, f"{problem(err)}; going on without a recording of the teaching")
+        return None
+
+
+def _close_view(view: Any, console: Any) -> None:
+    from interpreter.files import problem
+
+    if view is None:
+        return
+    failed_before = view.problem is not None
+    view.close()
+    if view.problem is not None and not failed_before:
+        _note(console, f"{problem(view.problem)}; the recording of the teaching is incomplete")
 
 
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.markup import escape
 
-    from sim.recording import TeachingView
+    from interpreter.files import WriteError, problem
+    from interpreter.syntax import visible
     from sim.world import load_world
 
     from .session import Session
@@ -203,25 +294,37 @@ def run(args: argparse.Namespace) -> int:
     console = Console(stderr=args.json, highlight=False)
     world = load_world(args.world)
     folder = _journal_dir()
-    folder.mkdir(parents=True, exist_ok=True)
-    lines = _lines(args)
+    lines = _lines(args)  # first: a closed stdin or a missing script is said before the session starts
     talk = Conversation(Session(world, home() / "tasks"))
-    if args.resume:
+    if args.resume is not None:
         journal_path = _journal_to_resume(args.resume, folder)
-        view = TeachingView(_fresh_recording(journal_path), spawn=args.spawn)
+        journal_problem = _writable(journal_path)
+        view = _teaching_view(_fresh_recording(journal_path), args.spawn)
         _resume(journal_path, talk.session, talk.transcript, console, view)
     else:
         journal_path = folder / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.jsonl"
-        console.print(f"[bold]Teach me a task in the {escape(world.name)} world.[/] Say what to do; say "
+        journal_problem = _writable(journal_path)
+        console.print(f"[bold]Teach me a task in the {escape(visible(world.name))} world.[/] Say what to do; say "
                       "\"that's all\" when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
-        view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
-    try:
-        converse(world, home() / "tasks", lines, console, spawn=args.spawn, journal_path=journal_path, view=view,
-                 show=not args.json or args.script is None, conversation=talk)
-    finally:
-        view.close()
+        view = _teaching_view(journal_path.with_suffix(".rrd"), args.spawn) if journal_problem is None else None
+    if journal_problem is not None:
+        _note(console, f"{journal_problem}; " + ("the turns from now on are not kept" if args.resume is not None else
+                                      "this session is not kept, so there will be nothing to resume"))
     stem = escape(journal_path.stem)
-    console.print(f"(session saved: {stem}; continue it with igl chat --resume {stem})")
+    try:
+        converse(world, home() / "tasks", lines, console, spawn=args.spawn,
+                 journal_path=journal_path if journal_problem is None else None, view=view,
+                 show=not args.json or args.script is None, conversation=talk)
+    except WriteError as err:  # the journal, mid-session (a full disk): what it holds is kept; it stops here
+        if Path(err.filename or "") != journal_path:
+            raise
+        print(f"igl chat: {visible(problem(err))}; the session stops here. The turns before this one are kept: "
+              f"continue with igl chat --resume {journal_path.stem}", file=sys.stderr)
+        return 1
+    finally:
+        _close_view(view, console)
+    if journal_problem is None:
+        console.print(f"(session saved: {stem}; continue it with igl chat --resume {stem})")
     if args.json:
         print(json.dumps({"transcript": talk.transcript, "program": talk.session.final_program_text(),
                           "tasks": talk.session.saved_tasks(), "runs": talk.runs}, indent=2, ensure_ascii=False))
@@ -363,7 +466,7 @@ def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console:
 
 
 def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines: Iterator[str],
-                 interjections: list[tuple[float, str]], on_stop: Any) -> dict[str, Any]:
+                 interjections: list[tuple[float, str]], on_stop: Any, runs: Path) -> dict[str, Any]:
     """Run the task on the simulated robot, saying what happens; the teacher may stop it and change a step.
 
     A stop comes from Ctrl-C (then the next line says what to do instead) or, in a script, from a line
@@ -376,6 +479,7 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
     from interpreter.ast import Call
     from interpreter.describe import condition_label, content_label
     from interpreter.executor import ActionStarted, Budget, ConditionChanged, Event, Executor, VertexEntered
+    from interpreter.files import WriteError, problem
     from interpreter.syntax import parse, visible
     from sim.recording import Recorder
     from sim.robot import SimRobot
@@ -404,8 +508,12 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
         answer = next(lines, "no")
         return answer.strip().lower().startswith(("y", "sure", "ok", "it is", "correct"))
 
-    run_dir = default_run_dir("chat")
-    robot = SimRobot(world, photo_dir=run_dir / "photos")
+    unrecorded = ""  # why a recording is missing or incomplete ("cannot write …: No space left on device")
+    try:
+        run_dir: Path | None = default_run_dir("chat", runs)
+    except WriteError as err:  # a read-only or full $IGL_HOME: the robot still runs, unrecorded
+        run_dir, unrecorded = None, problem(err)
+    robot = SimRobot(world, photo_dir=run_dir / "photos" if run_dir is not None else None)
     stops: list[tuple[float, str]] = []
     for at, words in interjections:
         robot.tell_at(at, words)
@@ -421,11 +529,17 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
     try:
         for part in range(1, 10):
             armed.rearm()
-            recorder = Recorder(run_dir / ("run.rrd" if part == 1 else f"run-{part}.rrd"), world, program,
-                                spawn=spawn, name=f"igl chat run {part}")
-            recorder.attach(robot)
+            recorder: Recorder | None = None
+            try:
+                if run_dir is not None:
+                    recorder = Recorder(run_dir / ("run.rrd" if part == 1 else f"run-{part}.rrd"), world, program,
+                                        spawn=spawn, name=f"igl chat run {part}")
+            except WriteError as err:  # a full disk or a read-only folder: the robot still runs, unrecorded
+                unrecorded = problem(err)
+            if recorder is not None:
+                recorder.attach(robot)
             executor = Executor(program, robot, oracle=oracle, budget=Budget(max_sim_time=robot.time + 1800.0),
-                                listeners=[recorder.on_event, progress])
+                                listeners=[progress] if recorder is None else [recorder.on_event, progress])
             stop_words: list[str] = []
             current: list[Any] = [None]  # the vertex's content now: is it listening for "stop"?
 
@@ -447,7 +561,10 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             robot.tick_listeners.append(hear)
             result = executor.run(start)
             robot.tick_listeners.remove(hear)
-            recordings.append(str(recorder.close()))
+            if recorder is not None:
+                recordings.append(str(recorder.close()))
+                if recorder.problem is not None:
+                    unrecorded = problem(recorder.problem)
             reports.append(result.summary())
             if result.status != "interrupted":
                 break
@@ -477,11 +594,14 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             f"drove {robot.distance:.2f} m, said: {', '.join(repr(s) for s in said) or 'nothing'}, "
             f"{len(robot.photos)} photo(s)"
             + "".join(f"; photo {i}: {p.caption()}" for i, p in enumerate(robot.photos, 1))
-            + f". Recording: {recordings[0]}"
-            + (f" (and {len(recordings) - 1} more after changes)" if len(recordings) > 1 else "")
-            + f" — open it with: rerun {recordings[0]}")
+            + (f". Recording: {recordings[0]}"
+               + (f" (and {len(recordings) - 1} more after changes)" if len(recordings) > 1 else "")
+               + f" — open it with: rerun {recordings[0]}" if recordings else "")
+            + (f". {'The recording is incomplete' if recordings else 'Not recorded'}: {unrecorded}"
+               if unrecorded else ""))
     return {"status": result.status, "vertex": result.vertex, "summary": "; then ".join(reports),
             "sim_time_s": round(robot.time, 3), "said": said, "photos": [str(p.path) for p in robot.photos],
             "photo_landmarks": [p.landmarks for p in robot.photos],
-            "pose": {"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)}, "recording": recordings[0],
-            "recordings": recordings, "program": program_text, "text": text}
+            "pose": {"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)},
+            "recording": recordings[0] if recordings else None, "recordings": recordings,
+            "recording_problem": unrecorded or None, "program": program_text, "text": text}

@@ -80,8 +80,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--input", default="", metavar="BITS",
                    help="the inputs I, e.g. 1,0,1 (also true/false, yes/no); a word is a result kept by "
                         "do a -> K (--input 'fruit,not here')")
-    p.add_argument("--max-steps", type=int, default=10_000, metavar="N",
-                   help="stop after N steps (a goto loop never ends on its own; default 10000)")
+    p.add_argument("--max-steps", type=run_command.count, default=10_000, metavar="N",
+                   help="stop after N steps (a goto loop never ends on its own; 0 shows the start only; "
+                        "default 10000)")
     p.set_defaults(run=_trace)
 
     p = command("schema", "Print the JSON Schema of a program's JSON form.")
@@ -153,8 +154,10 @@ def _check(args: argparse.Namespace) -> int:
                 print(err.render(), file=sys.stderr)
             continue
         except OSError as err:  # a folder, a missing or unreadable file: said, and the other files still checked
+            from interpreter.files import problem
+
             failed = True
-            message = f"cannot read {path}: {err.strerror or err}"
+            message = problem(err)
             report[path] = {"ok": False, "diagnostics": [{"severity": "error", "code": "file.unreadable",
                                                           "message": message, "line": None, "column": None,
                                                           "vertex": None}]}
@@ -309,25 +312,34 @@ def _world_show(args: argparse.Namespace) -> int:
     from rich.table import Table
     from rich.text import Text
 
+    from interpreter.files import overwrite_problem, writing
+    from interpreter.syntax import visible
     from sim.map import draw_map, landmark_table
-    from sim.world import load_world
+    from sim.world import load_world, world_path
 
     world = load_world(args.name)
     stem = re.sub(r"[^\w.-]+", "-", world.name)  # a world's name may hold spaces; a file name should not
-    png = draw_map(world, args.png or f"{stem}-map.png")
-    print(f"wrote {png}")
-    table = Table(title=f"{world.name}: {world.description}" if world.description else world.name)
+    target = args.png or f"{stem}-map.png"
+    refused = overwrite_problem(target, [("world file", world_path(args.name))])
+    if refused is not None:
+        raise _Usage(f"--png {target}: {refused}")
+    with writing(target):
+        png = draw_map(world, target)
+    print(f"wrote {visible(str(png))}")
+    name, description = visible(world.name), visible(world.description)
+    table = Table(title=f"{name}: {description}" if description else name)
     for column in ("name", "kind", "shape", "colour", "position", "aliases"):
         table.add_column(column, overflow="fold")
     items = {item.name: item for item in (*world.landmarks, *world.doorways)}
     for row in landmark_table(world):
         item = items[row["name"]]
-        colour = Text(row["colour"])
+        colour = Text(visible(row["colour"]))
         if row["colour"] and hasattr(item, "rgb"):
             r, g, b = (round(255 * c) for c in item.rgb)
             colour = Text("■ ", style=f"rgb({r},{g},{b})") + colour
         x, y = row["position"]
-        table.add_row(row["name"], row["kind"], row["shape"], colour, f"({x:g}, {y:g})", ", ".join(row["aliases"]))
+        table.add_row(*(Text(visible(str(row[k]))) for k in ("name", "kind", "shape")), colour, f"({x:g}, {y:g})",
+                      Text(visible(", ".join(row["aliases"]))))
     Console(width=None if sys.stdout.isatty() else 140).print(table)
     return 0
 
@@ -336,25 +348,29 @@ class _Usage(Exception):
     pass
 
 
-def _os_problem(err: OSError) -> str:
-    """What went wrong with a file, as a person would say it: reading and writing told apart."""
-    import errno
-    import os
+def _plain_warnings() -> None:
+    """A warning is one line for a person ("igl: could not spawn the viewer …"), not a source path and line."""
+    import warnings
 
-    name = err.filename or "the input"
-    path = Path(err.filename) if err.filename is not None else None
-    writing = err.errno in (errno.ENOSPC, errno.EROFS, errno.EDQUOT, errno.EFBIG) or \
-        (isinstance(err, PermissionError) and path is not None and path.exists() and os.access(path, os.R_OK))
-    return f"cannot {'write' if writing else 'read'} {name}: {err.strerror or err}"
+    def shown(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+              file: object = None, line: str | None = None) -> None:
+        from interpreter.syntax import visible
+
+        print(f"igl: {visible(str(message))}", file=sys.stderr)
+
+    warnings.showwarning = shown
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     from interpreter.diagnostics import IGLError
+    from interpreter.files import problem
     from interpreter.signature import SignatureError
+    from interpreter.syntax import visible
     from sim.world import WorldError
 
     parser = _parser()
     args = parser.parse_args(argv)
+    _plain_warnings()
     try:
         code: int = args.run(args)
         return code
@@ -362,7 +378,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(err.render(), file=sys.stderr)
         return 1
     except SignatureError as err:
-        print(f"igl: {err}", file=sys.stderr)
+        print(f"igl: {visible(str(err))}", file=sys.stderr)
         return 1
     except RuntimeError as err:
         from graphbuilder.pipeline import ModelMissing
@@ -372,12 +388,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"igl: {err}", file=sys.stderr)
         return 1
     except WorldError as err:  # a broken world file: the file, the field, the reason
-        print(f"igl: {err}", file=sys.stderr)
+        print(f"igl: {visible(str(err))}", file=sys.stderr)
         return 1
     except OSError as err:
         if isinstance(err, BrokenPipeError):  # `igl graph big.ig | head`
             return 0
-        print(f"igl: {_os_problem(err)}", file=sys.stderr)
+        print(f"igl: {visible(problem(err))}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:  # Ctrl-C before a command had its own handler (start-up, a prompt): no traceback
         print("igl: interrupted", file=sys.stderr)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -24,6 +25,23 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.add_argument("--update", action="store_true",
                    help="rewrite failing cases' expectations from what happens (review with git diff)")
     p.set_defaults(run=run)
+
+
+def _output_problem(args: argparse.Namespace, cases: list[Path]) -> str | None:
+    """Why `--json`/`--junit` cannot be written where they say (a folder, a case file), or None."""
+    from interpreter.files import overwrite_problem
+
+    inputs = [(what, path) for case in cases for what, path in
+              (("case file", case), ("program file", case.with_suffix(".ig")))]
+    for option, out in (("--json", args.json), ("--junit", args.junit)):
+        if out is None:
+            continue
+        if out.is_dir():
+            return f"{option} {out} is a folder; give a file name, e.g. {option} {out / 'results'}"
+        refused = overwrite_problem(out, inputs)
+        if refused is not None:
+            return f"{option} {out}: {refused}"
+    return None
 
 
 def _select(args: argparse.Namespace) -> list[Path]:
@@ -58,6 +76,8 @@ def run(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
+    from interpreter.files import writing
+
     from .corpus_runner import CaseResult, run_cases, to_json, to_junit, update
 
     console = Console(highlight=False)
@@ -65,6 +85,10 @@ def run(args: argparse.Namespace) -> int:
     if not paths:
         console.print("No cases match.")
         return 1
+    refused = _output_problem(args, paths)
+    if refused is not None:  # said before the cases run (minutes), not after
+        print(f"igl corpus: {refused}", file=sys.stderr)
+        return 2
     with Progress(TextColumn("corpus"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   TextColumn("{task.fields[last]}"), console=console, transient=True) as bar:
         task = bar.add_task("cases", total=len(paths), last="")
@@ -97,7 +121,9 @@ def run(args: argparse.Namespace) -> int:
     seconds = sum(r.seconds for r in results)
     console.print(f"\n{passed} passed, {len(failures)} failed ({seconds:.1f} s of case time, {args.jobs} job(s))")
     if args.json:
-        args.json.write_text(json.dumps(to_json(results), indent=2, ensure_ascii=False), encoding="utf-8")
+        with writing(args.json):
+            args.json.write_text(json.dumps(to_json(results), indent=2, ensure_ascii=False), encoding="utf-8")
     if args.junit:
-        args.junit.write_text(to_junit(results), encoding="utf-8")
+        with writing(args.junit):
+            args.junit.write_text(to_junit(results), encoding="utf-8")
     return 1 if failures else 0

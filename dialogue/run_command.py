@@ -22,14 +22,16 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p = command("run", "Run a program on the simulated TurtleBot (headless, faster than real time).")
     p.add_argument("file", metavar="FILE", help="program file ('-' for stdin)")
     p.add_argument("--world", default="office", help="a built-in world (office, coffee) or a world file")
-    p.add_argument("--rrd", type=Path, metavar="PATH", help="where to write the rerun recording")
+    p.add_argument("--rrd", type=Path, metavar="PATH", help="where to write the rerun recording (default: a folder "
+                   "of its own under $IGL_HOME/runs, with the photos)")
     p.add_argument("--spawn", action="store_true", help="open the rerun viewer on the recording")
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--gui", action="store_true", help="open pybullet's window (needs a display)")
     p.add_argument("--json", action="store_true", help="print the report as one JSON object on stdout")
     p.add_argument("--max-time", type=seconds, default=1800.0, metavar="S",
                    help="simulated-time budget (1800 s: an errand round the building takes minutes)")
-    p.add_argument("--max-steps", type=count, default=10_000, metavar="N", help="step budget (10000)")
+    p.add_argument("--max-steps", type=count, default=10_000, metavar="N",
+                   help="step budget: stop after N steps (10000); 0 checks the program and runs none of it")
     p.add_argument("--tell", action="append", default=[], metavar="T:WORDS",
                    help="say WORDS to the robot at simulated time T s (for Told conditions); repeatable")
     p.add_argument("--answers", default="", metavar="yes,no,...",
@@ -77,18 +79,36 @@ def _tells(items: list[str]) -> list[tuple[float, str]]:
     return out
 
 
+def _ask(question: str) -> str | None:
+    """What the person at the keyboard typed, or None when they ended the input (Ctrl-D)."""
+    from interpreter.syntax import visible
+
+    try:
+        return input(visible(question)).strip()
+    except EOFError:
+        return None
+
+
 def run(args: argparse.Namespace) -> int:
     from interpreter.ast import Call
     from interpreter.describe import event_line
     from interpreter.executor import Budget, Event
+    from interpreter.files import overwrite_problem, stdin_is_terminal
     from interpreter.syntax import parse_source, read_text
     from sim.run import RunOptions, default_run_dir, run_program
-    from sim.world import load_world
+    from sim.world import load_world, world_path
+
+    from .chat_command import home
 
     if args.rrd is not None and args.rrd.is_dir():
         print(f"igl run: --rrd {args.rrd} is a folder; give a file name, e.g. --rrd {args.rrd / 'run.rrd'}",
               file=sys.stderr)
         return 2
+    if args.rrd is not None:
+        refused = overwrite_problem(args.rrd, [("program file", args.file), ("world file", world_path(args.world))])
+        if refused is not None:
+            print(f"igl run: --rrd {args.rrd}: {refused}", file=sys.stderr)
+            return 2
     world = load_world(args.world)
     name = "<stdin>" if args.file == "-" else args.file
     parsed = parse_source(read_text(args.file), name)
@@ -101,16 +121,16 @@ def run(args: argparse.Namespace) -> int:
         if answers:
             said = answers.pop(0)
             return said if isinstance(choices, tuple) else said.lower() in ("y", "yes", "1", "true")
-        if not sys.stdin.isatty() or args.file == "-":
-            return None  # nobody to ask: the run waits until a budget ends it
+        if not stdin_is_terminal() or args.file == "-":
+            return None  # nobody to ask (piped, or closed): the run waits until a budget ends it
         if isinstance(choices, tuple):
             who = str(condition.args[0]) or "whoever is here"
-            reply = input(f"vertex {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the answer "
-                          f"({' / '.join(choices)}): ").strip()
-            return next((c for c in choices if c.lower() == reply.lower()), None)
+            reply = _ask(f"vertex {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the answer "
+                         f"({' / '.join(choices)}): ")
+            return next((c for c in choices if reply is not None and c.lower() == reply.lower()), None)
         question = str(condition.args[0]) if condition.args else condition.name
-        reply = input(f"vertex {vertex} asks: {question} [y/n] ").strip().lower()
-        return reply.startswith("y")
+        reply = _ask(f"vertex {vertex} asks: {question} [y/n] ")
+        return None if reply is None else reply.lower().startswith("y")
 
     def live(event: Event) -> None:
         line = event_line(event)
@@ -127,7 +147,7 @@ def run(args: argparse.Namespace) -> int:
         print("igl run: no display here, so no pybullet window; running headless", file=sys.stderr)
         gui = False
     speak = args.speak if args.speak is not None else bool(shutil.which("espeak-ng")) and sys.stdout.isatty()
-    run_dir = default_run_dir(Path(name).stem if args.file != "-" else "stdin")
+    run_dir = default_run_dir(Path(name).stem if args.file != "-" else "stdin", home() / "runs")
     options = RunOptions(budget=Budget(max_steps=args.max_steps, max_sim_time=args.max_time), run_dir=run_dir,
                          rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=speak,
                          tells=_tells(args.tell))

@@ -21,6 +21,8 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
+from interpreter.files import make_folder, writing
+
 HEADER = "# task: "
 MAX_NAME = 60  # a name is something to say; a longer one is a paste
 
@@ -55,8 +57,14 @@ def file_for(library: Path, name: str) -> Path:
 
 
 def write_task(path: Path, name: str, program: str) -> None:
-    """Write the task atomically: to a temporary file beside it, then renamed over it."""
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Write the task atomically: to a temporary file beside it, then renamed over it.  A failure is a
+    `WriteError` naming the task's file ("cannot write …/patrol.ig: No space left on device")."""
+    with writing(path):
+        _write_atomically(path, name, program)
+
+
+def _write_atomically(path: Path, name: str, program: str) -> None:
+    make_folder(path.parent)
     handle, scratch = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}-", suffix=".tmp")
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as out:

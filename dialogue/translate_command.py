@@ -10,7 +10,6 @@ are measured.  A line that makes the builder fail is reported as an
 from __future__ import annotations
 
 import argparse
-import io
 import json
 import sys
 from collections.abc import Callable
@@ -19,11 +18,12 @@ EXAMPLE = ('igl translate "go forward until you see the crate then take a pictur
            '  igl translate --world office --json "go to the kitchen and say good morning"\n'
            "  cut -f2 utterances.tsv | igl translate --jsonl -")
 EXIT = {"complete": 0, "needs_clarification": 3, "not_understood": 4}
+MAX_UTTERANCE_BYTES = 2**20  # an utterance is a few sentences; a megabyte on stdin is a wrong file, not a task
 
 
 def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p = command("translate", "Turn what a person says into an instruction graph, or say what is missing.")
-    p.add_argument("text", nargs="*", metavar="TEXT", help="the utterance (a whole task)")
+    p.add_argument("text", nargs="*", metavar="TEXT", help="the utterance (a whole task); '-' reads it from stdin")
     p.add_argument("--world", metavar="NAME", help="resolve landmark names against a world (office, coffee, a file)")
     p.add_argument("--json", action="store_true", help="print one JSON object: status, program, questions, assumptions")
     p.add_argument("--jsonl", metavar="FILE", help="read one utterance a line from FILE ('-' for stdin), "
@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
         world = load_world(args.world)
     if args.jsonl:
         return _jsonl(args.jsonl, world)
-    text = " ".join(args.text)
+    text = _stdin_utterance() if args.text == ["-"] else " ".join(args.text)
     if not text.strip():
         print('igl translate: say something, e.g. igl translate "turn left then take a picture"', file=sys.stderr)
         raise SystemExit(2)
@@ -62,12 +62,26 @@ def run(args: argparse.Namespace) -> int:
     return EXIT[result.status]
 
 
+def _stdin_utterance() -> str:
+    """`igl translate -`: the whole of standard input is the utterance (its lines joined, as a person
+    pasting a paragraph means one task); bytes that are not UTF-8 become U+FFFD."""
+    from interpreter.datafile import TooLarge, read_bounded
+
+    try:
+        data = read_bounded("-", MAX_UTTERANCE_BYTES)
+    except TooLarge as err:
+        print(f"igl translate: {err}", file=sys.stderr)
+        raise SystemExit(1) from None
+    return " ".join(data.decode("utf-8", errors="replace").split())
+
+
 def _jsonl(path: str, world: object) -> int:
     from graphbuilder.translate import translate
+    from interpreter.files import stdin_text
 
     # Undecodable bytes become U+FFFD rather than ending the run: a corpus is data, not always clean text.
     # newline="\n": a carriage return inside a line is part of it, not a line end (one answer a line).
-    stream = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace", newline="\n") if path == "-" \
+    stream = stdin_text(newline="\n") if path == "-" \
         else open(path, encoding="utf-8", errors="replace", newline="\n")  # noqa: SIM115
     try:
         for number, line in enumerate(stream, start=1):

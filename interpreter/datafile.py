@@ -24,10 +24,10 @@ class TooLarge(Exception):
 def read_bounded(path: Path | str, limit: int) -> bytes:
     """At most `limit` bytes of `path` (or of standard input for "-"), or `TooLarge`: reading `/dev/zero`
     or a multi-gigabyte paste stops here, with a message, instead of filling the memory."""
-    import sys
+    from .files import stdin_bytes
 
     if str(path) == "-":
-        data = sys.stdin.buffer.read(limit + 1)
+        data = stdin_bytes(limit)
     else:
         with open(path, "rb") as stream:
             data = stream.read(limit + 1)

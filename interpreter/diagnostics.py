@@ -34,14 +34,17 @@ class Diagnostic:
     notes: tuple[str, ...] = field(default=())
 
     def render(self, text: str | None = None, filename: str = "<input>") -> str:
-        """`file:line:col: error: message`, then the line and a caret, like gcc."""
-        where = filename
+        """`file:line:col: error: message`, then the line and a caret, like gcc.  A control character in a
+        file name, a message or a note (a world file's names are in them) is shown as its escape."""
+        from .syntax import visible
+
+        where = visible(filename)
         if self.position is not None:
-            where = f"{filename}:{self.position.line}:{self.position.column}"
-        out = [f"{where}: {self.severity}: {self.message}"]
+            where = f"{where}:{self.position.line}:{self.position.column}"
+        out = [f"{where}: {self.severity}: {visible(self.message)}"]
         if text is not None and self.position is not None:
             out.append(excerpt(text, self.position))
-        out.extend(f"  note: {n}" for n in self.notes)
+        out.extend(f"  note: {visible(n)}" for n in self.notes)
         return "\n".join(out)
 
     def to_dict(self) -> dict[str, object]:

@@ -209,6 +209,10 @@ class Executor:
         try:
             while True:
                 content = self.contents[n]
+                if self._steps >= self.budget.max_steps and not isinstance(content, End):
+                    # asked before a step, not after: `max_steps=0` runs none, and N steps that reach an
+                    # end have terminated, not run out of budget
+                    raise _BudgetExceeded(f"{self._steps} steps (the step budget)")
                 self._emit(VertexEntered(self.robot.now(), n, content))
                 if isinstance(content, End):
                     status = "terminated"
@@ -216,8 +220,6 @@ class Executor:
                 n = self._perform(n, content)
                 self._steps += 1
                 self._vertex = n
-                if self._steps >= self.budget.max_steps:
-                    raise _BudgetExceeded(f"{self._steps} steps (the step budget)")
         except _BudgetExceeded as err:
             status, reason = "budget", str(err)
         except _ActionFailed as err:

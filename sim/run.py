@@ -19,9 +19,10 @@ from typing import Any
 from interpreter.ast import Program
 from interpreter.diagnostics import Diagnostic, IGLError
 from interpreter.executor import Budget, Executor, Listener, Oracle, RunResult
+from interpreter.files import make_folder, problem, writing
 from interpreter.signature import turtlebot
 from interpreter.statics import check
-from interpreter.syntax import SourceMap
+from interpreter.syntax import SourceMap, visible
 
 from .checks import landmark_diagnostics
 from .robot import SimRobot
@@ -61,6 +62,7 @@ class RunReport:
     photo_landmarks: list[str] = field(default_factory=list)  # what each photo shows: "barista (20% of the frame)"
     asked: list[str] = field(default_factory=list)  # each question and its answer: "Priya: Can you …? → yes"
     kept: dict[str, str] = field(default_factory=dict)  # what the run remembered, in the order it was kept
+    recording_problem: str | None = None  # "cannot write …: No space left on device": the recording is incomplete
 
     def to_dict(self) -> dict[str, Any]:
         return dict(self.__dict__)
@@ -83,7 +85,9 @@ class RunReport:
             lines.append("  kept:" + "".join(f"\n    {key} = {value}" for key, value in self.kept.items()))
         if self.recording:
             lines.append(f"  recording: {self.recording}  (open it with: rerun {self.recording})")
-        return "\n".join(lines)
+        if self.recording_problem:
+            lines.append(f"  the recording is incomplete: {self.recording_problem}")
+        return visible("\n".join(lines))  # a world file's names reach the terminal shown, never obeyed
 
 
 def world_check(program: Program, world: World, source_map: SourceMap | None = None) -> list[Diagnostic]:
@@ -93,23 +97,25 @@ def world_check(program: Program, world: World, source_map: SourceMap | None = N
     return result.diagnostics + landmark_diagnostics(program, signature, world, source_map)
 
 
-def default_run_dir(name: str, root: Path | None = None) -> Path:
-    """A new folder of its own for one run, made now: two runs in the same second (two `igl run` at once,
-    several "go" in one scripted chat) never share a recording or a photo.
+def default_run_dir(name: str, root: Path) -> Path:
+    """A new folder of its own for one run under `root` (the tools give `$IGL_HOME/runs`, never the
+    working folder, which may be read-only or someone's checkout), made now: two runs in the same
+    second (two `igl run` at once, several "go" in one scripted chat) never share a recording or a photo.
 
     The folder is claimed with an exclusive `mkdir`, so processes racing for the same name each get
     another (`…-2`, `…-3`); the path is absolute, so what the log says can be opened from anywhere.
+    A folder that cannot be made is a `WriteError` naming it.
     """
-    base = (root or Path("runs")).absolute()
-    base.mkdir(parents=True, exist_ok=True)
+    base = make_folder(root.absolute())
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
     safe = re.sub(r"[^\w.-]+", "_", name).strip("._") or "run"
     for n in range(1, 10_000):
         folder = base / (f"{stamp}-{safe}" if n == 1 else f"{stamp}-{safe}-{n}")
-        try:
-            folder.mkdir()
-        except FileExistsError:
-            continue
+        with writing(folder):
+            try:
+                folder.mkdir()
+            except FileExistsError:  # another run's, this second: the next name
+                continue
         return folder
     raise OSError(f"cannot make a run folder under {base}: 10,000 runs this second")
 
@@ -139,7 +145,7 @@ def run_program(program: Program, world: World, options: RunOptions | None = Non
     if options.record and rrd is not None:
         from .recording import Recorder
 
-        rrd.parent.mkdir(parents=True, exist_ok=True)
+        make_folder(rrd.parent)
         recorder = Recorder(rrd, world, program, spawn=options.spawn, name=f"igl run in {world.name}")
         recorder.attach(robot)
         all_listeners.insert(0, recorder.on_event)
@@ -162,6 +168,7 @@ def run_program(program: Program, world: World, options: RunOptions | None = Non
         photo_landmarks=[p.caption() for p in robot.photos],
         pose={"x": round(x, 3), "y": round(y, 3), "heading": round(yaw, 4)},
         world=world.name, recording=recording, heard=[w for _, w in robot.heard],
+        recording_problem=problem(recorder.problem) if recorder is not None and recorder.problem else None,
         asked=[_asked(who, question, answer, result.memory) for _, who, question, answer in robot.conversations],
         kept=dict(result.memory),
     )

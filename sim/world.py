@@ -513,13 +513,18 @@ def world_names() -> list[str]:
     return sorted(p.stem for p in WORLDS.glob("*.yaml"))
 
 
+def world_path(name_or_path: str) -> Path:
+    """The file a world's name stands for: the path itself, or a built-in world's file (maybe not there)."""
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        return path
+    return WORLDS / f"{name_or_path}.yaml"
+
+
 @cache
 def load_world(name_or_path: str) -> World:
     """A built-in world by name (`office`, `coffee`), or a world file by path."""
-    path = Path(name_or_path)
-    if path.suffix in (".yaml", ".yml") or path.exists():
-        return load_world_file(path)
-    candidate = WORLDS / f"{name_or_path}.yaml"
-    if not candidate.exists():
+    path = world_path(name_or_path)
+    if path != Path(name_or_path) and not path.exists():  # a name, and no built-in world has it
         raise WorldError(f"there is no world called {name_or_path!r}; known worlds: {', '.join(world_names())}")
-    return load_world_file(candidate)
+    return load_world_file(path)

@@ -122,11 +122,11 @@ def test_rrd_naming_a_folder_is_a_usage_error(tmp_path: Path) -> None:
 
 
 def test_a_write_failure_says_write(tmp_path: Path) -> None:
-    from dialogue.cli import _os_problem
+    from interpreter.files import problem
 
     err = OSError(28, "No space left on device", str(tmp_path / "run.rrd"))
-    assert _os_problem(err).startswith("cannot write")
-    assert _os_problem(FileNotFoundError(2, "No such file or directory", "/nowhere/x.ig")).startswith("cannot read")
+    assert problem(err).startswith("cannot write")
+    assert problem(FileNotFoundError(2, "No such file or directory", "/nowhere/x.ig")).startswith("cannot read")
 
 
 # -- 12: Ctrl-C -----------------------------------------------------------------------------------------------

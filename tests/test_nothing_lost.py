@@ -56,7 +56,7 @@ def test_two_runs_in_the_same_second_get_folders_of_their_own(tmp_path: Path) ->
     program = tmp_path / "photo.ig"
     program.write_text("P(V(1, do Photo() then 2), V(2, end)::nil)\n", encoding="utf-8")
     runs = [subprocess.Popen([IGL, "run", str(program), "--json"], cwd=tmp_path, stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True) for _ in range(3)]
+                             stderr=subprocess.PIPE, text=True, env=_env(tmp_path / "home")) for _ in range(3)]
     reports = [json.loads(r.communicate(timeout=300)[0]) for r in runs]
     folders = {Path(r["photos"][0]).parent.parent for r in reports}
     assert len(folders) == 3  # even when all three started in the same second

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -15,9 +16,13 @@ IGL = str(Path(sys.executable).with_name("igl"))
 COFFEE = str(PROGRAMS / "getcoffee.ig")
 
 
+def _env(cwd: Path) -> dict[str, str]:
+    return {**os.environ, "IGL_HOME": str(cwd / "home")}  # runs go under $IGL_HOME/runs: the test's own
+
+
 def igl(*args: str, cwd: Path, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run([IGL, *args], cwd=cwd, input=stdin, capture_output=True, text=True, timeout=300,
-                          check=False)
+                          check=False, env=_env(cwd))
 
 
 def test_run_prints_a_live_log_and_a_report(tmp_path: Path) -> None:
@@ -38,7 +43,8 @@ def test_run_json_is_one_object_on_stdout(tmp_path: Path) -> None:
     assert {"status", "vertex", "sim_time_s", "wall_time_s", "said", "photos", "pose"} <= set(report)
     assert report["status"] == "terminated" and report["vertex"] == 8
     assert report["said"] == ["Can I get a coffee please?"]
-    assert Path(report["recording"]).exists()  # runs/<stamp>-getcoffee/run.rrd by default
+    assert Path(report["recording"]).exists()  # $IGL_HOME/runs/<stamp>-getcoffee/run.rrd by default
+    assert Path(report["recording"]).is_relative_to(tmp_path / "home" / "runs")
     assert "vertex 8: end" in done.stderr  # the live log moves to stderr
 
 
@@ -76,7 +82,7 @@ def test_ctrl_c_stops_the_robot_and_still_writes_report_and_recording(tmp_path: 
     rrd = tmp_path / "long.rrd"
     child = subprocess.Popen([IGL, "run", str(prog), "--world", "coffee", "--realtime", "--max-time", "120",
                               "--rrd", str(rrd)], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                             text=True)
+                             text=True, env=_env(tmp_path))
     deadline = time.monotonic() + 60
     assert child.stdout is not None
     line = child.stdout.readline()  # the first live line: the run has started
