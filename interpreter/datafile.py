@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import os
 import stat
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 from typing import BinaryIO
@@ -71,8 +70,10 @@ def read_bounded(path: Path | str, limit: int, *, regular: bool = False) -> byte
     `regular` reads only a regular file (`open_regular`): for files found in a folder rather than named
     by the person, where a pipe or a device is a mistake; a named program may be a pipe (`<(…)`).
     """
+    from .files import stdin_bytes
+
     if str(path) == "-":
-        data = sys.stdin.buffer.read(limit + 1)
+        data = stdin_bytes(limit)
     elif regular:
         with open_regular(path, limit) as stream:
             data = stream.read(limit + 1)

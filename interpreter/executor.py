@@ -217,6 +217,10 @@ class Executor:
         try:
             while True:
                 content = self.contents[n]
+                if self._steps >= self.budget.max_steps and not isinstance(content, End):
+                    # asked before a step, not after: `max_steps=0` runs none, and N steps that reach an
+                    # end have terminated, not run out of budget
+                    raise _BudgetExceeded(f"{self._steps} steps (the step budget)")
                 self._emit(VertexEntered(self.robot.now(), n, content))
                 if isinstance(content, End):
                     status = "terminated"
@@ -224,8 +228,6 @@ class Executor:
                 n = self._perform(n, content)
                 self._steps += 1
                 self._vertex = n
-                if self._steps >= self.budget.max_steps:
-                    raise _BudgetExceeded(f"{self._steps} steps (the step budget)")
                 self._check_budget()  # a loop of ifs never ticks: its time is checked here
         except _BudgetExceeded as err:
             status, reason = "budget", str(err)
