@@ -236,12 +236,13 @@ def _people_as_landmarks(data: Any) -> Any:
         return data
     data = dict(data)
     landmarks = [dict(lm) if isinstance(lm, dict) else lm for lm in landmarks]
-    rooms = {lm.get("name"): lm for lm in landmarks if isinstance(lm, dict) and lm.get("kind") == "place"}
+    rooms = {lm["name"]: lm for lm in landmarks if isinstance(lm, dict) and lm.get("kind") == "place" and
+             isinstance(lm.get("name"), str)}  # a name that is not text is the validation's to report
     for person in people if isinstance(people, list) else ():
         if not isinstance(person, dict) or not isinstance(person.get("name"), str):
             continue
         name = person["name"]
-        room = rooms.get(person.get("room"))
+        room = rooms.get(person["room"]) if isinstance(person.get("room"), str) else None
         if room is not None and isinstance(room.get("aliases", []), list | tuple):
             kind = room.get("category") or "room"
             own = [f"{name}'s {kind}", f"{name}'s room"] if kind != "room" else [f"{name}'s room"]

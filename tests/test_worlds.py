@@ -7,6 +7,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
 import yaml
 
 from sim.world import Body, Doorway, Marker, Place, World, WorldError, load_world, load_world_file, world_names
@@ -336,3 +338,60 @@ def test_yaml_nested_a_hundred_thousand_deep_is_an_error_for_every_reader(tmp_pa
     for argv in (["check", "--signature", str(deep), str(program)], ["chat", "--world", str(deep), "--script", "-"]):
         assert main(argv) == 1
         assert f"igl: {deep}: nested too deeply" in capsys.readouterr().err
+
+
+# -- a fuzz campaign over world files: every built-in world, damaged at random ---------------------------
+def _leaves(data: object, path: tuple[object, ...] = ()) -> list[tuple[object, ...]]:
+    """The paths to every number and string in a world's YAML data."""
+    if isinstance(data, dict):
+        return [p for k, v in data.items() for p in _leaves(v, (*path, k))]
+    if isinstance(data, list):
+        return [p for i, v in enumerate(data) for p in _leaves(v, (*path, i))]
+    return [path]
+
+
+def _replace(data: object, path: tuple[object, ...], value: object) -> object:
+    if not path:
+        return value
+    head, *rest = path
+    if isinstance(data, dict):
+        return {k: (_replace(v, tuple(rest), value) if k == head else v) for k, v in data.items()}
+    assert isinstance(data, list)
+    return [(_replace(v, tuple(rest), value) if i == head else v) for i, v in enumerate(data)]
+
+
+_DAMAGE = st.one_of(st.sampled_from([math.nan, math.inf, -math.inf, 1e308, -1e308, 0, -1, 1e9, "", "x", None, [],
+                                     {}, [1, 2, 3, 4], True, "\x1b[31m", "a" * 10_000]),
+                    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=20))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture],
+          phases=(Phase.explicit, Phase.reuse, Phase.generate))  # a failure is shown as found: shrinking a world
+@given(world=st.sampled_from(sorted(world_names())), picks=st.lists(st.tuples(st.integers(0, 10**6), _DAMAGE),
+                                                                    min_size=1, max_size=4))
+def test_a_damaged_world_file_loads_or_is_one_named_error(tmp_path: Path, world: str,
+                                                          picks: list[tuple[int, object]]) -> None:
+    from sim.world import world_path
+
+    data: object = yaml.safe_load(world_path(world).read_text(encoding="utf-8"))
+    for at, value in picks:
+        leaves = _leaves(data)
+        data = _replace(data, leaves[at % len(leaves)], value)
+    path = tmp_path / "damaged.yaml"
+    path.write_text(yaml.safe_dump(data, allow_unicode=True), encoding="utf-8")
+    try:
+        loaded = load_world_file(path)
+    except WorldError as err:
+        message = str(err)
+        assert message and "Traceback" not in message and len(message) < 5_000
+        return
+    numbers = [v for v in _numbers(loaded.model_dump())]
+    assert all(math.isfinite(v) for v in numbers)  # what loads is usable: every number a place or a size
+
+
+def _numbers(data: object) -> list[float]:
+    if isinstance(data, dict):
+        return [n for v in data.values() for n in _numbers(v)]
+    if isinstance(data, list | tuple):
+        return [n for v in data for n in _numbers(v)]
+    return [float(data)] if isinstance(data, int | float) and not isinstance(data, bool) else []
