@@ -21,7 +21,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .interrupts import first_press_only
+from .interrupts import signals
+from .journal import VERSION, Journal, JournalBusy, header_of, world_id
 
 EXAMPLE = ("igl chat                      # the office world\n"
            "  igl chat --script lesson.txt --json\n"
@@ -39,7 +40,8 @@ def home() -> Path:
 
 def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p = command("chat", "Teach the robot a task in conversation; it asks for what is missing, then runs it.")
-    p.add_argument("--world", default="office", help="the world (office, coffee, or a world file)")
+    p.add_argument("--world", help="the world (office, coffee, or a world file; default office); a resumed "
+                   "session keeps the world it was taught in")
     p.add_argument("--script", metavar="FILE", help="read the teacher's turns from FILE, one a line ('-' for stdin)")
     p.add_argument("--json", action="store_true", help="at the end, print one JSON object: transcript, program, "
                    "tasks, runs")
@@ -117,8 +119,13 @@ class Conversation:
 
 def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, spawn: bool = False,
              journal_path: Path | None = None, view: Any = None, show: bool = True,
-             conversation: Conversation | None = None) -> Conversation:
-    """The teacher's turns through a session; each journalled before its reply when there is a journal."""
+             conversation: Conversation | None = None, journal: Journal | None = None) -> Conversation:
+    """The teacher's turns through a session; each journalled before its reply when there is a journal.
+
+    `journal` is one the caller opened (and locked); `journal_path` is opened here.  Either way it is
+    closed when the turns end.  A signal noted while a run wound down (see `interrupts`) takes effect
+    once the reply is shown: Ctrl-C ends the session as at the prompt, SIGTERM stops it in order.
+    """
     from .session import Session
 
     interjections: list[tuple[float, str]] = []  # "@12 stop, turn right instead": for the next run
@@ -146,7 +153,8 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             yield line
 
     lines = answers()
-    journal = journal_path.open("a", encoding="utf-8") if journal_path is not None else None
+    if journal is None and journal_path is not None:
+        journal = Journal.open(journal_path)
     try:
         for said in lines:
             del consumed[:-1]  # this turn itself; what a run reads after it are answers
@@ -158,7 +166,10 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             _journal(journal, {"user": said})  # before the reply: a kill loses nothing
             ran_before = len(talk.runs)
             try:
-                text = talk.session.turn(said).text
+                reply = talk.session.turn(said)
+                text = reply.text
+                if reply.saved is not None:  # the save reached the library: a resume may take it as made
+                    _journal(journal, {"saved": str(reply.saved)})
             except Exception as err:  # an internal error is logged and the session goes on
                 _journal(journal, {"error": f"{type(err).__name__}: {err}"})
                 text = "Sorry, something went wrong on my side; I have noted it. Please go on."
@@ -174,21 +185,18 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 if len(talk.runs) > ran_before:  # this turn ran the task: its outcome, on the graph
                     last = talk.runs[-1]
                     view.show_run(str(last.get("status")), last.get("vertex"), str(last.get("summary", "")))
+            if signals.settle() is not None:  # Ctrl-C as the run wound down: the session ends, as at the prompt
+                break
     finally:
         if journal is not None:
             journal.close()
     return talk
 
 
-def _journal(journal: Any, entry: dict[str, Any]) -> None:
-    """One line of the journal.  What a resume replays (the teacher's words, a change made during a run) is
-    on disk before anything is said about it; replies and errors are for reading and only flushed."""
-    if journal is None:
-        return
-    journal.write(json.dumps(entry, ensure_ascii=False) + "\n")
-    journal.flush()
-    if "user" in entry or "change" in entry:
-        os.fsync(journal.fileno())
+def _journal(journal: Journal | None, entry: dict[str, Any]) -> None:
+    """One line of the journal (see `journal`): what a resume acts on is on disk before the reply."""
+    if journal is not None:
+        journal.write(entry)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -196,36 +204,80 @@ def run(args: argparse.Namespace) -> int:
     from rich.markup import escape
 
     from sim.recording import TeachingView
-    from sim.world import load_world
-
-    from .session import Session
 
     console = Console(stderr=args.json, highlight=False)
-    world = load_world(args.world)
     folder = _journal_dir()
     folder.mkdir(parents=True, exist_ok=True)
     lines = _lines(args)
-    talk = Conversation(Session(world, home() / "tasks"))
     if args.resume:
         journal_path = _journal_to_resume(args.resume, folder)
-        view = TeachingView(_fresh_recording(journal_path), spawn=args.spawn)
-        _resume(journal_path, talk.session, talk.transcript, console, view)
+        journal = _take(journal_path)
     else:
         journal_path = folder / f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.jsonl"
-        console.print(f"[bold]Teach me a task in the {escape(world.name)} world.[/] Say what to do; say "
-                      "\"that's all\" when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
-        view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
+        journal = None
     try:
-        converse(world, home() / "tasks", lines, console, spawn=args.spawn, journal_path=journal_path, view=view,
-                 show=not args.json or args.script is None, conversation=talk)
+        if journal is not None:
+            header = header_of(read_journal(journal_path)[0])
+            world = _world_of(header, args.world, journal_path.stem)
+            talk = Conversation(_session(world))
+            view = TeachingView(_fresh_recording(journal_path), spawn=args.spawn)
+            _resume(journal_path, talk.session, talk.transcript, console, view, header)
+        else:
+            world = _load_world(args.world or "office")
+            talk = Conversation(_session(world))
+            journal = Journal.open(journal_path, {"version": VERSION, "world": world_id(args.world or "office")})
+            console.print(f"[bold]Teach me a task in the {escape(world.name)} world.[/] Say what to do; say "
+                          "\"that's all\" when the task is done, \"go\" to try it, \"what's the plan\" to hear it "
+                          "back.")
+            view = TeachingView(journal_path.with_suffix(".rrd"), spawn=args.spawn)
+        try:
+            converse(world, home() / "tasks", lines, console, spawn=args.spawn, journal=journal, view=view,
+                     show=not args.json or args.script is None, conversation=talk)
+        finally:
+            with signals.deferred():  # the recording gets its footer, whatever signal comes now
+                view.close()
     finally:
-        view.close()
+        if journal is not None:
+            journal.close()
     stem = escape(journal_path.stem)
     console.print(f"(session saved: {stem}; continue it with igl chat --resume {stem})")
     if args.json:
         print(json.dumps({"transcript": talk.transcript, "program": talk.session.final_program_text(),
                           "tasks": talk.session.saved_tasks(), "runs": talk.runs}, indent=2, ensure_ascii=False))
     return 0
+
+
+def _session(world: Any) -> Any:
+    from .session import Session
+
+    return Session(world, home() / "tasks")
+
+
+def _load_world(name: str) -> Any:
+    from sim.world import load_world
+
+    return load_world(name)
+
+
+def _take(path: Path) -> Journal:
+    """The session's journal, for this process alone: a second chat on one session is refused, never merged."""
+    try:
+        return Journal.open(path)
+    except JournalBusy:
+        raise SystemExit(f"igl chat: session {path.stem} is open in another igl chat right now; finish that one "
+                         "first (one session is written by one chat at a time), or start a new session") from None
+
+
+def _world_of(header: dict[str, Any], given: str | None, session: str) -> Any:
+    """The world a resumed session was taught in (its journal says); another --world is refused, not mixed."""
+    journalled = header.get("world")
+    if not isinstance(journalled, str) or not journalled:
+        return _load_world(given or "office")  # a journal from before headers: the world as given
+    if given is not None and world_id(given) != journalled:
+        raise SystemExit(f"igl chat: session {session} was taught in the {journalled!r} world, and resuming it in "
+                         f"{given!r} would change what its turns mean; resume it without --world, or start a new "
+                         f"session with --world {given}")
+    return _load_world(journalled)
 
 
 def _listens_for(content: Any, words: str) -> bool:
@@ -331,17 +383,27 @@ def _fresh_recording(journal: Path) -> Path:
     return journal.with_name(f"{journal.stem}.{time.time_ns()}.rrd")
 
 
-def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console: Any, view: Any = None) -> None:
-    """Replay the journal's turns to the same task, history and undo stack (without the simulator)."""
+def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console: Any, view: Any = None,
+            header: dict[str, Any] | None = None) -> None:
+    """Replay the journal's turns to the same task, history and undo stack (without the simulator).
+
+    A save is replayed as made only if the journal shows it reached the library ("saved" after the
+    turn); otherwise the task stays in the session, as it did when the save failed.
+    """
     from rich.markup import escape
 
     entries, problems = read_journal(path)
+    header = header_of(entries) if header is None else header
+    if isinstance(header.get("world"), str):
+        console.print(escape(f"(in the {getattr(session.world, 'name', header['world'])} world, as it was taught)"))
+    saves_journalled = isinstance(header.get("version"), int) and header["version"] >= 2
     runner, session.runner = session.runner, None  # replaying does not run the simulator again
     session.replaying = True  # nor write the task library: what was saved then is not written over now
     failed = 0
     try:
-        for entry in entries:
+        for number, entry in enumerate(entries):
             if "user" in entry:
+                session.journal_saved = not saves_journalled or _saved_after(entries, number)
                 try:
                     reply = session.turn(entry["user"]).text
                 except Exception:  # a turn that failed then fails again: skipped, the rest replayed
@@ -357,9 +419,20 @@ def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console:
     finally:
         session.runner = runner
         session.replaying = False
+        session.journal_saved = True
     skipped = f" Skipped {len(problems)} unreadable journal line(s): {'; '.join(problems[:3])}." if problems else ""
     lost = f" {failed} turn(s) failed again and were skipped." if failed else ""
     console.print(escape(f"Resumed {path.stem}: {len(transcript)} turns.{skipped}{lost} " + session.where_we_are()))
+
+
+def _saved_after(entries: list[dict[str, Any]], turn: int) -> bool:
+    """Whether the journal shows the turn at `turn` wrote the library (a "saved" line before the next turn)."""
+    for entry in entries[turn + 1:]:
+        if "user" in entry:
+            return False
+        if "saved" in entry:
+            return True
+    return False
 
 
 def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines: Iterator[str],
@@ -397,11 +470,13 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             asked = escape(visible(str(condition.args[1])))
             console.print(f"[cyan]robot>[/] {escape(visible(who))} was asked \"{asked}\" and I don't know their "
                           f"answer. Which was it: {escape(' or '.join(choices))}?")
-            said = next(lines, "").strip().lower()
+            with signals.waiting():  # Ctrl-C while the robot waits for the answer: the run stops
+                said = next(lines, "").strip().lower()
             return next((c for c in choices if c.lower() in said), choices[-1])
         question = str(condition.args[0]) if condition.args else condition.name
         console.print(f"[cyan]robot>[/] {escape(visible(question[:1].upper() + question[1:]))} (yes/no)")
-        answer = next(lines, "no")
+        with signals.waiting():
+            answer = next(lines, "no")
         return answer.strip().lower().startswith(("y", "sure", "ok", "it is", "correct"))
 
     run_dir = default_run_dir("chat")
@@ -416,11 +491,8 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
     program, start = parse(program_text), None
     wall0 = time.monotonic()
     result = None
-    scope = contextlib.ExitStack()
-    armed = scope.enter_context(first_press_only())  # one Ctrl-C stops a part; more while it winds down are ignored
     try:
         for part in range(1, 10):
-            armed.rearm()
             recorder = Recorder(run_dir / ("run.rrd" if part == 1 else f"run-{part}.rrd"), world, program,
                                 spawn=spawn, name=f"igl chat run {part}")
             recorder.attach(robot)
@@ -445,9 +517,13 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
                     executor.request_stop("the teacher said stop")
 
             robot.tick_listeners.append(hear)
-            result = executor.run(start)
+            try:
+                with signals.running(executor):  # one Ctrl-C stops a part; after it ends, presses wait for the reply
+                    result = executor.run(start)
+            finally:
+                with signals.deferred():  # the recording gets its footer, whatever signal comes now
+                    recordings.append(str(recorder.close()))
             robot.tick_listeners.remove(hear)
-            recordings.append(str(recorder.close()))
             reports.append(result.summary())
             if result.status != "interrupted":
                 break
@@ -468,8 +544,8 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             console.print(f"[cyan]robot>[/] Stopped at step {result.vertex}; step {start} is now {escape(repr(now))}. "
                           "Going on from there.")
     finally:
-        robot.close()
-        scope.close()
+        with signals.deferred():
+            robot.close()
     assert result is not None
     x, y, yaw = robot.trajectory[-1][1:]
     said = [s for _, s in robot.said]

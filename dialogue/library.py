@@ -3,13 +3,21 @@
 A used task is inlined: its graph is copied into the task being taught, each of its `end`s going on
 with the rest.  That keeps the language (and its proofs) unchanged and every saved `.ig` runnable
 on its own; the price is that editing a saved task later does not change tasks that used it.
-A replayed journal (`--resume`) reads the turns again but never writes the library.
+A replayed journal (`--resume`) reads the turns again but never writes the library; a save the
+journal does not show reaching the library is replayed as not made, so the task stays.
+
+A name never takes over words: it is used only where a task is expected ("do patrol", "then
+patrol", "patrol again", or the name alone when it means nothing else), never inside an
+ordinary instruction ("take a picture" with a task called "a").  Session words ("undo", "go",
+"yes") cannot name a task, and a name that is an ordinary word is saved with a note saying so.
 """
 
 from __future__ import annotations
 
+import errno
 import re
 from collections.abc import Callable
+from functools import cache
 from pathlib import Path
 
 from interpreter.ast import End, Program
@@ -20,18 +28,22 @@ from . import wording
 from .task import Task, Taught, fragment_of, inline_fragment
 from .task_files import (
     MAX_NAME,
+    Changed,
     SavedTask,
+    cannot_write,
+    current_text,
     file_for,
     name_problem,
     read_library,
-    read_task,
-    remove_or_restore,
+    saved_task_of,
+    swap_task,
     tidy_name,
     write_task,
 )
-from .teaching import Pending, Reply, Teaching, _count_steps, _end, _has_verb, _read, _reads_as_steps
+from .teaching import RUN, Pending, Reply, Teaching, _count_steps, _end, _has_verb, _read, _reads_as_steps
 from .understand import (
     clean_name,
+    read_shape,
     strip,
 )
 
@@ -57,13 +69,58 @@ def parse_or_none(text: str) -> Program | None:
         return None
 
 
-def _restorer(path: Path, old: SavedTask | None) -> Callable[[], None]:
-    """How an undo puts the library back as it was before this save."""
-    return lambda: remove_or_restore(path, old.text if old else None, old.name if old else "")
+SESSION_WORDS = re.compile(
+    r"(?:undo(?: that| it)?|redo|go|run|run it|do it|try it|start|execute|stop|halt|help|quit|exit|bye|goodbye|"
+    r"yes|no|y|n|ok|okay|sure|yeah|yep|yup|nope|nah|cancel|never ?mind|nothing|done|finish|finished|that's all|"
+    r"that's it|save|save it|forget|forget it|restart|start over|begin again|again|repeat|once more|show|"
+    r"show me|what's the plan|plan|the plan|sessions|tasks|task|back|go back|continue|next|what|why|how)")
+STRONG_CUE = r"(?:do|run|perform|execute|repeat|go through|then|followed by|after that|afterwards)(?: do| run)?"
+WEAK_CUE = r"(?:and|also|now|next|finally|please)"
+JOIN = r"(?:and|then|after that|afterwards|before|followed by)"
+AGAIN = r"(?:again|once more|one more time|twice)"
+OWNER = r"(?:(?:the|my|your|our) )?"
+
+
+def session_word(name: str) -> bool:
+    """A word the chat itself answers to ("undo", "go", "yes", "that's all"): it cannot name a task."""
+    bare = strip(name)
+    return not bare or bare in RUN or bool(SESSION_WORDS.fullmatch(bare))
+
+
+@cache
+def _stop_words() -> frozenset[str]:
+    from spacy.lang.en.stop_words import STOP_WORDS
+
+    return frozenset(STOP_WORDS)
+
+
+def task_mention(bare: str, name: str, ordinary: bool) -> re.Match[str] | None:
+    """Where the turn asks for the task `name`, as a whole phrase where a task is expected; group "use".
+
+    Any name is used after "do", "run" or "then" ("then patrol"), before "again", said with "task"
+    ("the patrol task"), or as the whole turn (but a session word such as "undo" stays the
+    session's).  A made-up name is also used after "and" or between commas.  Inside any other words
+    ("take a picture" for a task called "a") a name is never used, so it cannot take them over.
+    """
+    n = re.escape(name)
+    after = rf"(?=$|[,;.!?]| {JOIN}\b| {AGAIN}\b)"
+    edge = rf"(?:^|[,;.!?] *|\b{JOIN} |\b{WEAK_CUE} )"
+    patterns = [rf"\b{STRONG_CUE} (?P<use>{OWNER}{n}){after}",
+                rf"{edge}(?P<use>{OWNER}{n}) {AGAIN}\b",
+                rf"(?:^|\W)(?P<use>{OWNER}(?:task|routine) {n}|{OWNER}{n} (?:task|routine))(?=$|\W)"]
+    if not session_word(name):
+        patterns.append(rf"^(?P<use>{OWNER}{n})$")
+    if not ordinary:
+        patterns.append(rf"{edge}(?P<use>{OWNER}{n}){after}")
+    for pattern in patterns:
+        m = re.search(pattern, bare)
+        if m:
+            return m
+    return None
 
 
 class Library(Teaching):
-    """Saved tasks: saving closes the task and starts a new one; a saved name is found inside any instruction."""
+    """Saved tasks: saving closes the task and starts a new one; a saved name is used where a task is asked for."""
 
     def saved_tasks(self) -> dict[str, str]:
         tasks, _problems = read_library(self.library)
@@ -76,16 +133,42 @@ class Library(Teaching):
 
     def _mentioned_task(self, bare: str, saved: dict[str, SavedTask]) -> str | None:
         for name in sorted(saved, key=len, reverse=True):
-            if re.search(r"\w", name) and re.search(r"(?:^|\b)(?:the )?" + re.escape(name) + r"(?:\b|$)", bare):
+            if re.search(r"\w", name) and task_mention(bare, name, self._ordinary(name) is not None):
                 return name
         return None
 
+    def _ordinary(self, name: str) -> str | None:
+        """Why `name` already means something here (a session word, an ordinary word, an instruction, a
+        place), or None for a made-up name; remembered, as it is asked on every turn for every task."""
+        key = name.lower()
+        if key not in self.ordinary_names:
+            self.ordinary_names[key] = self._meaning_of(key)
+        return self.ordinary_names[key]
+
+    def _meaning_of(self, name: str) -> str | None:
+        if session_word(name):
+            return "a word I answer to myself"
+        words = re.findall(r"[\w']+", name)
+        if words and all(w in _stop_words() for w in words):
+            return "an ordinary word" if len(words) == 1 else "ordinary words"
+        reading = _read(name, self.world)
+        if _reads_as_steps(reading) and not any(h.kind in ("unknown_verb", "unread") for h in reading.holes):
+            return "something I understand on its own"
+        place = self._landmark_in(name) if self.world is not None else None
+        if place is not None and strip(name).removeprefix("the ") == place.lower():
+            return "the name of something here"
+        return None
+
     def _save(self, name: str) -> Reply:
+        shape, _, _, said_name, _ = read_shape(name)
+        if shape == "save" and said_name:  # the answer to "What should I call it?" was "call it patrol"
+            name = said_name
         name = tidy_name(clean_name(name))
         if not name:  # "save it": the next words are its name
             self.pending = Pending("What should I call it?", [], on_text=self._save)
             return Reply("What should I call it?")
-        problem = name_problem(name)
+        problem = name_problem(name) or (f"{name!r} is a word I answer to myself (\"undo\", \"go\", \"yes\" …), "
+                                         "so it cannot also name a task" if session_word(name) else None)
         if problem is not None:
             self.pending = Pending("What should I call it?", [], on_text=self._save)
             return Reply(f"I can't call it {name[:MAX_NAME]!r}: {problem}. What should I call it?")
@@ -96,31 +179,105 @@ class Library(Teaching):
             return Reply(f"I can't save it yet: {hole.question}")
         program = self.task.program_text()
         path = file_for(self.library, name)
-        steps = _count_steps(self.task.size)
-        old = read_task(path) if path.is_file() else None
-        replaced = ""
-        if old is not None:
-            mine = self.written.get(path)
-            old_program = parse_or_none(old.text)
-            old_steps = _count_steps(sum(not isinstance(v.content, End) for v in old_program.vertices)) \
-                if old_program is not None else "a task I cannot read"
-            if mine is not None and mine != old.text:
-                replaced = f" It replaces {old.name!r} ({old_steps}), which another session had changed since I " \
-                           "saved it; say \"undo\" to bring that version back."
-            else:
-                replaced = f" It replaces the task {old.name!r} you had ({old_steps}); say \"undo\" to bring it back."
-        if not self.replaying:
-            write_task(path, name, program)
-            self.written[path] = program
-        note = ""
-        ordinary = _read(name, self.world)
-        if ordinary.partial is not None and ordinary.status != "not_understood":
-            note = f" Note: {name!r} is also something I understand on its own; in a task it will now mean yours."
-        restore = None if self.replaying else _restorer(path, old)
+        if self.replaying and not self.journal_saved:
+            return self._not_saved(name, "the save did not reach the library when this session first ran")
+        mine = self.written.get(path)
+        try:
+            before, raced = self._write(path, name, program)
+        except OSError as err:
+            return self._not_saved(name, cannot_write(path, err))
+        replaced = self._replaced(path, before, mine, raced)
+        meaning = self._ordinary(name)
+        note = f" Note: {name!r} is also {meaning}: said alone or after \"do\" or \"then\" it now means your task; " \
+               "inside other words it keeps its own meaning." if meaning is not None else ""
+        written = self.written.get(path)
+        restore = None if self.replaying else self._restorer(path, name, written, before)
         self._push(f"saved {name!r} and started a new task", restore=restore)
+        steps = _count_steps(self.task.size)
         self.task = Task()
         return Reply(f"Saved {name!r} ({steps}, {path}) and started a new task.{replaced}{note} "
-                     f"Use it by name, for example: \"then do {name}\". What should I do first?")
+                     f"Use it by name, for example: \"then do {name}\". What should I do first?",
+                     saved=None if self.replaying else path)
+
+    def _write(self, path: Path, name: str, program: str) -> tuple[str | None, bool]:
+        """Save over what the file holds now: what that was, and whether another session wrote it meanwhile.
+
+        Compare-and-swap, tried again while other sessions win the race; replaying writes nothing.
+        """
+        raced = False
+        for _ in range(20):
+            before = current_text(path)
+            if self.replaying:
+                return before, raced
+            try:
+                self.written[path] = write_task(path, name, program, before)
+                return before, raced
+            except Changed:
+                raced = True
+        raise OSError(errno.EBUSY, "other sessions keep changing it", str(path))
+
+    def _replaced(self, path: Path, before: str | None, mine: str | None, raced: bool) -> str:
+        """What the reply says about the task the save replaced (nothing for a new name)."""
+        if before is None:
+            return ""
+        old = saved_task_of(path, before)
+        old_program = parse_or_none(old.text)
+        old_steps = _count_steps(sum(not isinstance(v.content, End) for v in old_program.vertices)) \
+            if old_program is not None else "a task I cannot read"
+        if raced:
+            return f" It replaces {old.name!r} ({old_steps}), which another session saved just now; say \"undo\" " \
+                   "to bring that version back."
+        if mine is not None and mine != before:
+            return f" It replaces {old.name!r} ({old_steps}), which another session had changed since I " \
+                   "saved it; say \"undo\" to bring that version back."
+        return f" It replaces the task {old.name!r} you had ({old_steps}); say \"undo\" to bring it back."
+
+    def _not_saved(self, name: str, why: str) -> Reply:
+        """A save that did not happen: said, and the task kept, so nothing is lost."""
+        return Reply(f"I couldn't save {name!r}: {why}. The task is still here, nothing is lost; say "
+                     f"\"call it {name}\" again once that is fixed, or go on teaching.")
+
+    def _restorer(self, path: Path, name: str, now: str | None, then: str | None) -> Callable[[], str]:
+        """How an undo puts the file back from `now` (what this session left there) to `then`, and what it says.
+
+        Only while the file still holds `now`: a task another session saved since is theirs, and an undo
+        here must not delete it or put an older one over it.
+        """
+        def restore() -> str:
+            try:
+                swap_task(path, now, then)
+            except Changed:
+                return (f" I left the library's {name!r} as it is: another session has saved or changed it since, "
+                        "and undoing here would lose that.")
+            except OSError as err:
+                return f" I could not put the library's {name!r} back: {cannot_write(path, err)}."
+            if then is None:
+                self.written.pop(path, None)
+            else:
+                self.written[path] = then  # the file holds it because of this session now
+            return ""
+        return restore
+
+    def _forget(self, name: str) -> Reply:
+        """ "forget patrol": the saved task's file goes, and "undo" brings it back (if nobody saved one since)."""
+        saved = self._saved_names().get(name.lower())
+        if saved is None:
+            return self._remind(f"I don't have a task called {name!r}, so there is nothing to forget.")
+        said = f"forgot the task {saved.name!r}"
+        if self.replaying:
+            self._push(said)
+            return self._remind(f"Forgot the task {saved.name!r}.")
+        try:
+            text = current_text(saved.path)
+            swap_task(saved.path, text, None)
+        except Changed:
+            return self._remind(f"I didn't forget {saved.name!r}: another session changed it just now. Say it again "
+                                "if you still mean it.")
+        except OSError as err:
+            return self._remind(f"I couldn't forget {saved.name!r}: {cannot_write(saved.path, err)}.")
+        self.written.pop(saved.path, None)
+        self._push(said, restore=self._restorer(saved.path, saved.name, None, text))
+        return self._remind(f"Forgot the task {saved.name!r} ({saved.path} is gone); say \"undo\" to bring it back.")
 
     def _load(self, name: str) -> Program | None:
         saved = self._saved_names().get(name.lower())
@@ -135,8 +292,9 @@ class Library(Teaching):
         if program is None:
             return Reply(f"I can't read the task {name!r} from the library.")
         bare = strip(text)
-        m = re.search(r"(?:\bthe )?" + re.escape(name), bare)
-        head, tail = (bare[:m.start()], bare[m.end():]) if m else ("", "")
+        ordinary = self._ordinary(name) is not None
+        m = task_mention(bare, name, ordinary) or re.search(rf"(?P<use>{re.escape(name)})", bare)
+        head, tail = (bare[:m.start("use")], bare[m.end("use"):]) if m else ("", "")
         before_words = _content_words(head)
         after_words = _content_words(tail)
         if not self.task.open_end_reachable() and not self.task.empty:

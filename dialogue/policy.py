@@ -20,6 +20,7 @@ from .answers import _answer_words
 from .corrections import _is_direction, _quantity
 from .references import read_reference
 from .task import Open
+from .task_files import SavedTask
 from .teaching import META, RUN, Teaching, _has_verb, _only_stop, _read, _reads_as_steps
 from .understand import (
     CORRECTION_CUE,
@@ -40,6 +41,11 @@ from .understand import (
 FINISHING = re.compile(r"[,;.]?\s*(?:and |then )?(?:that's it|that is it|that's all|that is all|that's everything|"
                        r"then we're done|and we're done|we're done|then you're done|and you're done|then stop there|"
                        r"and that's the task|that's the whole task|and done|then done)\W*$", re.IGNORECASE)
+
+
+FORGET_TASK = re.compile(r"^(?P<verb>forget|delete|remove|erase|drop|get rid of|throw away)(?: about)? "
+                         r"(?:(?:the|my|your|our) )?(?:(?P<kind>saved task|task|routine|saved routine) )?(?P<name>.+?)"
+                         r"(?P<kind2> (?:task|routine))?(?: from (?:the|your|my) (?:library|memory|list|tasks))?$")
 
 
 YES_NO = re.compile(r"^(?:y|n|yes|yeah|yep|yup|ya|sure|ok|okay|correct|right|exactly|absolutely|definitely|of course|"
@@ -153,6 +159,9 @@ class Policy(Teaching):
         asked = clean_name(re.sub(r"^(?:in|inside|of|about|on|for) ", "", query.group("name"))) if query else ""
         if query and asked in saved:
             return Reading("query_task", 1.0, scores, name=asked)
+        forgotten = self._forgotten_task(bare, saved)
+        if forgotten is not None:
+            return Reading("forget_task", 1.0, scores, name=forgotten)
         mention = self._mentioned_task(bare, saved)
         if mention and _said_inside(mention, translation):
             mention = None  # "say patrol complete": the name is in the words to say, not a use of the task
@@ -255,6 +264,23 @@ class Policy(Teaching):
         if score < 0.35 and top not in ("not_instruction", "smalltalk", "help", "readback", "show", "yes", "no"):
             return Reading(top, score, scores, name=name)  # unsure: `_act` offers the readings back
         return Reading(top, score, scores, name=name)
+
+    def _forgotten_task(self, bare: str, saved: dict[str, SavedTask]) -> str | None:
+        """ "forget patrol", "delete the patrol task": the saved task to forget, or None.  Said without "task",
+        only "forget" forgets a saved task, and not while the name also names a step of this task."""
+        m = FORGET_TASK.match(bare)
+        if m is None:
+            return None
+        name = m.group("name").strip()
+        if name not in saved:
+            return None
+        if m.group("kind") or m.group("kind2"):
+            return name
+        if m.group("verb") != "forget":
+            return None
+        if not self.task.empty and self._names_steps(name, self._numbers()):
+            return None  # "forget the photo" while the task takes one: that step goes, not a saved task
+        return name
 
     def _fills(self, hole: Open, text: str, translation: Translation) -> bool:
         """Whether the words would answer the open question (tried on the side, nothing changes)."""

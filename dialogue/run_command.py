@@ -12,7 +12,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from .interrupts import first_press_only
+from .interrupts import signals
 
 EXAMPLE = ("igl run corpus/programs/getcoffee.ig --world coffee\n"
            "  igl run patrol.ig --tell 12:stop --json --rrd patrol.rrd")
@@ -105,11 +105,13 @@ def run(args: argparse.Namespace) -> int:
             return None  # nobody to ask: the run waits until a budget ends it
         if isinstance(choices, tuple):
             who = str(condition.args[0]) or "whoever is here"
-            reply = input(f"vertex {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the answer "
-                          f"({' / '.join(choices)}): ").strip()
+            with signals.waiting():  # Ctrl-C while the robot waits for the answer: the run stops
+                reply = input(f"vertex {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the "
+                              f"answer ({' / '.join(choices)}): ").strip()
             return next((c for c in choices if c.lower() == reply.lower()), None)
         question = str(condition.args[0]) if condition.args else condition.name
-        reply = input(f"vertex {vertex} asks: {question} [y/n] ").strip().lower()
+        with signals.waiting():
+            reply = input(f"vertex {vertex} asks: {question} [y/n] ").strip().lower()
         return reply.startswith("y")
 
     def live(event: Event) -> None:
@@ -131,16 +133,20 @@ def run(args: argparse.Namespace) -> int:
     options = RunOptions(budget=Budget(max_steps=args.max_steps, max_sim_time=args.max_time), run_dir=run_dir,
                          rrd=args.rrd, spawn=args.spawn, realtime=args.realtime, gui=gui, speak=speak,
                          tells=_tells(args.tell))
-    with first_press_only():  # a second Ctrl-C cannot break the report or the recording
-        try:
-            report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
-                                 source_map=parsed.source_map, text=parsed.text, filename=parsed.filename)
-        except BaseException:
-            with contextlib.suppress(OSError):
-                run_dir.rmdir()  # nothing ran, so the folder it claimed stays empty: take it back
-            raise
-        if args.json:
-            print(json.dumps(report.to_dict(), indent=2))
-        else:
-            print(report.text())
+    try:
+        # Ctrl-C stops the robot; once the run has ended a press waits for the report and the recording's
+        # footer, and the exit code says it (130); see `interrupts`
+        report = run_program(parsed.program, world, options, listeners=[live], oracle=oracle,
+                             source_map=parsed.source_map, text=parsed.text, filename=parsed.filename,
+                             on_robot=lambda robot, executor: signals.start_run(executor))
+    except BaseException:
+        with contextlib.suppress(OSError):
+            run_dir.rmdir()  # nothing ran, so the folder it claimed stays empty: take it back
+        raise
+    finally:
+        signals.end_run()
+    if args.json:
+        print(json.dumps(report.to_dict(), indent=2), flush=True)
+    else:
+        print(report.text(), flush=True)
     return 0 if report.status == "terminated" else 3

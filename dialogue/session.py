@@ -83,11 +83,13 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     library: Path
     runner: Runner | None = None
     replaying: bool = False  # resuming from a journal: read the turns again, write nothing to the library
+    journal_saved: bool = True  # replaying: whether the journal shows this turn's save reached the library
     task: Task = field(default_factory=Task)
     history: list[_Change] = field(default_factory=list)
     pending: Pending | None = None
     turns: int = 0
     written: dict[Path, str] = field(default_factory=dict)  # task files as this session last wrote them
+    ordinary_names: dict[str, str | None] = field(default_factory=dict)  # what a task's name means besides
     background: list[str] = field(default_factory=list)  # what the teacher told that is not a step (errands)
 
     # -- the task, for the chat, the corpus and runs ------------------------------------------
@@ -238,6 +240,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             "readback": lambda: Reply(self._plan()),
             "show": self._show,
             "save": lambda: self._save(reading.name),
+            "forget_task": lambda: self._forget(reading.name),
             "use_task": lambda: self._use(reading.name, text),
             "query_task": lambda: self._query(reading.name or clean_name(strip(text))),
             "repeat": lambda: self._repeat(reading.count or 1),
@@ -492,10 +495,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return self._remind("There is nothing to undo.")
         change = self.history.pop()
         self.task = change.before
-        if change.restore is not None:
-            change.restore()
+        note = change.restore() if change.restore is not None else ""
         self.pending = None
-        return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}."))  # as it was said back
+        return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}.{note}"))  # as it was said back
 
     def _restart(self, text: str) -> Reply:
         new = bool(re.search(r"\b(?:new|different|another|next|other|fresh|second)\b", text.lower()))

@@ -6,23 +6,35 @@ get a short digest of the name as written (`cafe-3f2a9c1d.ig`, `task-8b1e…`). 
 the file's first line, a comment the language ignores (`# task: café`), so the task and its name
 cannot drift apart the way a `.ig` and a side file can, and the file still runs on its own.
 Writes go to a temporary file in the same folder and are renamed over the old one, so a reader
-sees the old task or the new one, never half of either.
+sees the old task or the new one, never half of either.  Every change is a compare-and-swap: it
+happens only while the file still holds what the session last saw (`swap_task`), under the
+library's lock file, and a new name is claimed with a hard link that fails if the name is taken.
+So two sessions saving one name at once never both think they wrote first, and an undo never
+deletes or overwrites a task another session saved since.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
+import fcntl
 import hashlib
 import json
 import os
 import re
 import tempfile
 import unicodedata
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 HEADER = "# task: "
 MAX_NAME = 60  # a name is something to say; a longer one is a paste
+LOCK = ".lock"  # the library's lock file: every compare-and-swap of a task file holds it
+
+
+class Changed(Exception):
+    """The task file no longer holds what the session last saw: another session wrote or removed it since."""
 
 
 @dataclass(frozen=True)
@@ -54,22 +66,93 @@ def file_for(library: Path, name: str) -> Path:
     return library / f"{slug}.ig"
 
 
-def write_task(path: Path, name: str, program: str) -> None:
-    """Write the task atomically: to a temporary file beside it, then renamed over it."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, scratch = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}-", suffix=".tmp")
+def task_text(name: str, program: str) -> str:
+    """The whole file of a saved task: its name line, then the program."""
+    return f"{HEADER}{name}\n{program}"
+
+
+def current_text(path: Path) -> str | None:
+    """What the task file holds now, byte for byte (as text), or None when there is no file."""
     try:
-        with os.fdopen(handle, "w", encoding="utf-8") as out:
-            out.write(f"{HEADER}{name}\n{program}")
-            out.flush()
-            os.fsync(out.fileno())
-        os.replace(scratch, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(scratch)
-        raise
+        return path.read_bytes().decode("utf-8", errors="surrogateescape")
+    except FileNotFoundError:
+        return None
+
+
+@contextlib.contextmanager
+def library_lock(library: Path) -> Iterator[None]:
+    """The library's lock, held while a task file is compared and swapped (released when the process dies)."""
+    library.mkdir(parents=True, exist_ok=True)
+    handle = os.open(library / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(handle)
+
+
+def swap_task(path: Path, expected: str | None, text: str | None) -> None:
+    """Make the file hold `text` (None: no file), if it still holds `expected` (None: no file); else `Changed`.
+
+    The new text goes to a temporary file beside the task and is renamed (or, for a name nobody
+    holds yet, hard-linked) into place, so a reader never sees half a task, and a session that
+    does not take the lock still cannot claim a name another session claimed first.
+    """
+    with library_lock(path.parent):
+        if current_text(path) != expected:
+            raise Changed(path)
+        if text is None:
+            with contextlib.suppress(FileNotFoundError):
+                path.unlink()
+            return
+        handle, scratch = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}-", suffix=".tmp")
+        try:
+            with os.fdopen(handle, "w", encoding="utf-8", errors="surrogateescape") as out:
+                out.write(text)
+                out.flush()
+                os.fsync(out.fileno())
+            if expected is None:
+                _claim(scratch, path)
+            else:
+                os.replace(scratch, path)
+        finally:
+            with contextlib.suppress(OSError):
+                os.unlink(scratch)
     with contextlib.suppress(OSError):
         path.with_suffix(".json").unlink()  # an older library's side file: the name now lives in the task
+
+
+def _claim(scratch: str, path: Path) -> None:
+    """Put a new task in place only if the name is free (a hard link fails if it is taken)."""
+    try:
+        os.link(scratch, path)
+    except FileExistsError:
+        raise Changed(path) from None
+    except OSError as err:
+        if err.errno not in (errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP, errno.EMLINK, errno.EXDEV):
+            raise
+        os.replace(scratch, path)  # a file system without hard links: the lock alone keeps the name
+
+
+def write_task(path: Path, name: str, program: str, expected: str | None) -> str:
+    """Save the task over what the file held when the session looked (`expected`); the text written.
+
+    Raises `Changed` when another session wrote the file meanwhile, `OSError` when it cannot be written.
+    """
+    text = task_text(name, program)
+    swap_task(path, expected, text)
+    return text
+
+
+def cannot_write(path: Path, err: OSError) -> str:
+    """ "cannot write …/tasks/a.ig: …/tasks is a file, not a folder": the task's path and what stopped it."""
+    where = Path(err.filename) if err.filename else path
+    if isinstance(err, FileExistsError | NotADirectoryError):
+        blocking = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
+        if blocking is not None:
+            return f"cannot write {path}: {blocking} is a file, not a folder"
+    reason = err.strerror or str(err)
+    return f"cannot write {path}: {reason}" + (f" ({where})" if where != path else "")
 
 
 def read_task(path: Path) -> SavedTask | None:
@@ -78,6 +161,11 @@ def read_task(path: Path) -> SavedTask | None:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         return None
+    return saved_task_of(path, text)
+
+
+def saved_task_of(path: Path, text: str) -> SavedTask:
+    """The task a file's text holds: its name line, else an older library's side file, else the file name."""
     name = path.stem.replace("_", " ")
     first, _, rest = text.partition("\n")
     if first.startswith(HEADER):
@@ -105,12 +193,3 @@ def read_library(library: Path) -> tuple[list[SavedTask], list[str]]:
         if name_problem(task.name) is None:
             tasks.append(task)
     return tasks, problems
-
-
-def remove_or_restore(path: Path, text: str | None, name: str) -> None:
-    """Put the library back as it was before a save: the old task's text, or no file at all."""
-    if text is None:
-        with contextlib.suppress(OSError):
-            path.unlink()
-    else:
-        write_task(path, name, text)

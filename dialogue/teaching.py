@@ -35,6 +35,7 @@ class Reply:
     text: str
     program: str | None = None
     run: dict[str, Any] | None = None
+    saved: Path | None = None  # the task file this turn wrote: journalled, so a resume knows the save happened
 
 
 @dataclass
@@ -61,7 +62,7 @@ class Pending:
 class _Change:
     before: Task
     said: str  # how it was said back, for "Undone: …"
-    restore: Callable[[], None] | None = None  # what else an undo puts back (the library, after a save)
+    restore: Callable[[], str] | None = None  # what else an undo puts back (the library), and what it says of it
 
 
 StopHandler = Callable[[int, str], "tuple[str, int] | None"]
@@ -215,7 +216,9 @@ class Teaching:
     library: Path
     runner: Runner | None
     replaying: bool
+    journal_saved: bool
     written: dict[Path, str]
+    ordinary_names: dict[str, str | None]
     task: Task
     history: list[_Change]
     pending: Pending | None
@@ -264,6 +267,9 @@ class Teaching:
     def _save(self, name: str) -> Reply:
         raise NotImplementedError
 
+    def _forget(self, name: str) -> Reply:
+        raise NotImplementedError
+
     def _load(self, name: str) -> Program | None:
         raise NotImplementedError
 
@@ -287,7 +293,7 @@ class Teaching:
 
     # -- saying back ----------------------------------------------------------------------------------
     # -- changes and how they are said back --------------------------------------------------
-    def _push(self, said: str, restore: Callable[[], None] | None = None) -> None:
+    def _push(self, said: str, restore: Callable[[], str] | None = None) -> None:
         self.history.append(_Change(self.task.copy(), said, restore))
 
     def _commit(self, said: str, before: Task) -> None:
