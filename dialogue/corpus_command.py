@@ -7,6 +7,7 @@ import json
 import os
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 EXAMPLE = ("igl corpus                       # everything, on all cores\n"
            "  igl corpus --tag hole_else -k shovel --jobs 1\n"
@@ -53,12 +54,26 @@ def _select(args: argparse.Namespace) -> list[Path]:
     return paths
 
 
+def _update_all(failures: list[Any], console: Any) -> list[str]:
+    """Rewrite every failing case it can; a case that cannot be rewritten is named, and the rest go on."""
+    from .corpus_runner import update
+
+    changed: list[str] = []
+    for r in failures:
+        try:
+            if update(r):
+                changed.append(r.path)
+        except Exception as err:  # a broken case file (bad YAML, a missing program): said, never the end of the run
+            console.print(f"could not update {r.path}: {type(err).__name__}: {err}", markup=False)
+    return changed
+
+
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
-    from .corpus_runner import CaseResult, run_cases, to_json, to_junit, update
+    from .corpus_runner import CaseResult, run_cases, to_json, to_junit
 
     console = Console(highlight=False)
     paths = _select(args)
@@ -91,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
         for d in r.differences:
             console.print(d, markup=False)
     if args.update:
-        changed = [r.path for r in failures if update(r)]
+        changed = _update_all(failures, console)
         console.print(f"\nUpdated {len(changed)} case file(s) from what happened; review them with git diff.")
     passed = len(results) - len(failures)
     seconds = sum(r.seconds for r in results)
