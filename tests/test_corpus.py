@@ -116,3 +116,22 @@ def test_update_rewrites_a_program_cases_check_result(tmp_path: Path) -> None:
                    check=False)
     assert run_case(str(path)).passed
     assert yaml.safe_load(path.read_text())["check"]["errors"][0]["column"] == 36
+
+
+def test_update_goes_past_a_broken_case_and_still_writes_the_summary_and_json(tmp_path: Path) -> None:
+    folder = tmp_path / "programs"
+    folder.mkdir()
+    (folder / "a_gone.yaml").write_text("about: its program file is gone\nprogram: gone.ig\ntags: [x]\n"
+                                        "check: {errors: []}\n")  # first in order: it used to end the run
+    shutil.copy(ROOT / "corpus" / "programs" / "missing_vertex.ig", folder / "missing_vertex.ig")
+    case = yaml.safe_load((ROOT / "corpus" / "programs" / "missing_vertex.yaml").read_text())
+    case["check"]["errors"][0]["column"] = 99
+    (folder / "missing_vertex.yaml").write_text(yaml.safe_dump(case))
+    out = tmp_path / "results.json"
+    done = subprocess.run([IGL, "corpus", str(folder), "--update", "--jobs", "1", "--json", str(out)],
+                          capture_output=True, text=True, timeout=300, check=False)
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert f"couldnotupdate{folder / 'a_gone.yaml'}" in "".join(done.stdout.split())  # however rich wraps it
+    assert "Updated 1 case file(s)" in done.stdout and "0 passed, 2 failed" in done.stdout
+    assert json.loads(out.read_text())["failed"] == 2
+    assert run_case(str(folder / "missing_vertex.yaml")).passed  # the case after the broken one was rewritten
