@@ -295,7 +295,8 @@ def test_a_save_that_fails_says_cannot_write_and_where(tmp_path: Path) -> None:
     (home / "tasks").write_text("")
     done = igl("chat", "--script", "-", "--json", cwd=tmp_path, home=home, stdin="say hi\ncall it greet\n")
     reply = json.loads(done.stdout)["transcript"][1]["reply"]
-    assert reply.startswith(f"Sorry, I cannot write {home}/tasks: it is a file, not a folder"), reply
+    assert "cannot write" in reply and f"{home}/tasks is a file, not a folder" in reply, reply
+    assert "nothing is lost" in reply  # the task stays in the session
 
 
 # -- 29: runs live under $IGL_HOME ----------------------------------------------------------------------------

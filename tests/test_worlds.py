@@ -7,9 +7,9 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-import yaml
 
 from sim.world import Body, Doorway, Marker, Place, World, WorldError, load_world, load_world_file, world_names
 
