@@ -168,15 +168,20 @@ class _CaseTimeout(BaseException):
     """Raised into a case at its bound; not an `Exception`, so that nothing in the case swallows it."""
 
 
-@contextlib.contextmanager
-def _bounded(seconds: float) -> Iterator[None]:
+def _bounded(seconds: float) -> contextlib.AbstractContextManager[None]:
     """Stop the code inside after `seconds` of real time (a timer signal: only the main thread gets it)."""
+    return time_limit(seconds, _CaseTimeout)
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float, error: Callable[[], BaseException]) -> Iterator[None]:
+    """Raise `error()` into the code inside once `seconds` of real time have passed (main thread only)."""
     if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer"):
         yield
         return
 
     def expire(signum: int, frame: object) -> None:
-        raise _CaseTimeout
+        raise error()
 
     previous = signal.signal(signal.SIGALRM, expire)
     signal.setitimer(signal.ITIMER_REAL, seconds)

@@ -10,9 +10,7 @@ from __future__ import annotations
 import io
 import json
 import os
-import signal
-from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import AbstractContextManager
 from pathlib import Path
 
 import pytest
@@ -27,6 +25,7 @@ from dialogue.chat_command import (
     list_sessions,
     read_journal,
 )
+from dialogue.corpus_runner import time_limit
 from dialogue.session import Session
 from dialogue.task_files import read_library
 from interpreter.datafile import NotAFile, TooLarge, bounded_lines, read_bounded
@@ -39,19 +38,9 @@ def _quiet() -> Console:
     return Console(file=io.StringIO(), width=120)
 
 
-@contextmanager
-def _never_blocks(seconds: float = 60.0) -> Iterator[None]:
+def _never_blocks(seconds: float = 60.0) -> AbstractContextManager[None]:
     """Fail (rather than hang the suite) if the code inside blocks: a guard, not a measurement."""
-    def blocked(signum: int, frame: object) -> None:
-        raise AssertionError(f"blocked for {seconds:g} s")
-
-    previous = signal.signal(signal.SIGALRM, blocked)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+    return time_limit(seconds, lambda: AssertionError(f"blocked for {seconds:g} s"))
 
 
 # -- the helper ------------------------------------------------------------------------------------
