@@ -1128,6 +1128,14 @@ def _trailing_count(words: list[str]) -> tuple[int, int] | None:
         return 1, 2 if words[-1] == "twice" else 3
     if words[-1] == "times" and _is_number(words[-2]) and words[-3:-2] != ["more"]:
         return 2, int(float(words[-2]))
+    k, agains = len(words), 0  # "turn left and again and again": once, and once more for each "again"
+    while k >= 2 and words[k - 1] == "again" and words[k - 2] in ("and", ","):
+        k -= 2
+        while k >= 1 and words[k - 1] in ("and", ","):
+            k -= 1
+        agains += 1
+    if agains and k >= 1:
+        return len(words) - k, agains + 1
     return None
 
 

@@ -183,3 +183,16 @@ def test_a_fraction_of_a_turn_is_that_fraction_never_the_default_quarter(text: s
 def test_an_amount_word_it_does_not_know_is_asked_about_never_respelled() -> None:
     r = translate("turn left a fifth of a turn", None)  # never "fifty" degrees
     assert r.program is None and not any("fifty" in a for a in r.assumptions)
+
+
+@pytest.mark.parametrize(("text", "copies"), [("turn left and again", 2), ("take a photo and again and again", 3),
+                                              ("turn left, and again", 2)])
+def test_and_again_is_once_more_each_time(text: str, copies: int) -> None:
+    r = translate(text, None)
+    assert r.program is not None, r.questions
+    assert sum(v.content.kind == "do" for v in r.program.vertices) == copies
+
+
+def test_and_again_past_the_repeat_limit_is_refused_not_cut_to_one_step() -> None:
+    r = translate("turn left" + " and again" * 150, None)
+    assert r.program is None and any("151 times" in h.question for h in r.holes), r.holes
