@@ -217,6 +217,12 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             if len(said) > MAX_JOURNALLED_TURN:  # a huge paste: kept, journalled and replayed only in part
                 cut = f"(That line was {len(said):,} characters; I kept only the first {MAX_JOURNALLED_TURN:,}.) "
                 said = said[:MAX_JOURNALLED_TURN]
+            if LEAVE.fullmatch(said.strip().lower()):  # "bye": the session ends here, kept for --resume
+                text = "Bye! Everything so far is kept." if journal is not None else "Bye!"
+                talk.transcript.append({"user": said, "reply": text})
+                if show:
+                    _show(console, text)
+                break
             timed = re.match(r"^@(\d+(?:\.\d+)?)\s+(.+)$", said.strip())
             if timed:  # words for the next run, at a simulated time
                 interjections.append((float(timed.group(1)), timed.group(2)))
@@ -358,7 +364,8 @@ def run(args: argparse.Namespace) -> int:
         except OSError as err:
             journal_problem = problem(err)
         console.print(f"[bold]Teach me a task in the {escape(visible(world.name))} world.[/] Say what to do; say "
-                      "\"that's all\" when the task is done, \"go\" to try it, \"what's the plan\" to hear it back.")
+                      "\"that's all\" when the task is done, \"go\" to try it, \"what's the plan\" to hear it back, "
+                      "\"bye\" (or Ctrl-D) to leave.")
         view = _teaching_view(journal_path.with_suffix(".rrd"), args.spawn) if journal_problem is None else None
     if journal_problem is not None:
         _note(console, f"{journal_problem}; " + ("the turns from now on are not kept" if args.resume is not None else
@@ -454,6 +461,12 @@ def _show(console: Any, text: str) -> None:
         console.print(table)
         return
     console.print(Text("robot> ", style="cyan") + Text(visible(text)))
+
+
+LEAVE = re.compile(r"\W*(?:ok(?:ay)?[, ]+|right[, ]+|thanks?[, ]+|thank you[, ]+)*(?:bye(?:[- ]bye)?|goodbye|good bye|"
+                   r"quit|exit|see (?:you|ya)(?: later)?|cheerio|ta-?ra|i'm off|that's all for (?:now|today))"
+                   r"(?:[, ]+(?:for now|then|robot|thanks|thank you))*\W*")
+"""A turn that ends the session ("bye", "quit", "ok thanks, see you"); the session is kept, as with Ctrl-D."""
 
 
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,80}$")

@@ -241,3 +241,13 @@ def test_steps_said_one_after_another_are_added_never_read_as_an_edit(tmp_path: 
     said = replies(chat(tmp_path, "go to the lab", second, extra=("--world", "office")))
     assert said[1].startswith("Added steps 2-"), said[1]
     assert "Changed" not in said[1] and "Replaced" not in said[1]
+
+
+@pytest.mark.parametrize("leave", ["bye", "ok thanks, bye", "quit", "goodbye robot", "see you later"])
+def test_bye_ends_the_session_and_keeps_it(tmp_path: Path, leave: str) -> None:
+    data = chat(tmp_path, "go forward 1 meter", leave, "say hi")
+    said = replies(data)
+    assert said[-1].startswith("Bye!") and len(said) == 2  # nothing after "bye" is taught
+    assert 'Say("hi")' not in str(data["program"])
+    journals = list((tmp_path / "home" / "sessions").glob("*.jsonl"))
+    assert journals and "go forward 1 meter" in journals[0].read_text(encoding="utf-8")
