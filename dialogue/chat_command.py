@@ -249,8 +249,7 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
             if show:
                 _show(console, text)
             if view is not None and view.problem is None:
-                now = talk.session.translation()
-                view.show(now.partial if now is not None else None, said, text)
+                view.show(lambda: _partial(talk.session), said, text, size=talk.session.task.size + 1)
                 if len(talk.runs) > ran_before:  # this turn ran the task: its outcome, on the graph
                     last = talk.runs[-1]
                     view.show_run(str(last.get("status")), last.get("vertex"), str(last.get("summary", "")))
@@ -262,6 +261,12 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
         if journal is not None:
             journal.close()
     return talk
+
+
+def _partial(session: Any) -> Any:
+    """The task as taught so far (what the teaching recording draws), or None."""
+    now = session.translation()
+    return now.partial if now is not None else None
 
 
 def _note(console: Any, text: str) -> None:

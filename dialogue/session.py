@@ -143,8 +143,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     def _resolve_pronouns(self, text: str) -> str:
         """ "and then go to it", "take a picture of it", "go there": the place or thing the last step named;
         "ask her …" / "tell him …": the person the task last asks."""
-        person = self._last_person()
-        if person:
+        person = self._last_person() if re.search(r"\b(?:her|him)\b", text, flags=re.IGNORECASE) else None
+        if person:  # (the task is scanned only when the words have a "her" or "him" to resolve)
             text = re.sub(r"^(\W*(?:(?:and|then|also|now|ok|so)[, ]+)*(?:ask|tell|remind|check with))\s+(?:her|him)\b",
                           rf"\1 {person}", text, flags=re.IGNORECASE)
         if not re.search(r"\b(?:it|there|them)\b", text, flags=re.IGNORECASE):
@@ -166,8 +166,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         return max(homes) if len(homes) == 1 else None
 
     def _so_far(self) -> Program | None:
-        """The task taught so far, for the errand reader's context; None while empty or not yet whole."""
-        if self.task.empty:
+        """The task taught so far, for the errand reader's context; None while empty or not yet whole, and
+        in a world with nobody to ask (the errand reader reads nothing there, so the task is not built)."""
+        if self.task.empty or not getattr(self.world, "people", None):
             return None
         try:
             return self.task.program()

@@ -1108,20 +1108,27 @@ class TeachingView:
         if self.rec.problem is not None:
             raise self.rec.problem
         self.program: Program | None = None
+        self._build: Callable[[], Program | None] | None = None  # how to build this turn's task, if not built yet
         self.drawn_turn = 0  # the turn whose task the graph shows
         self._drawn: Program | None = None
         self._turn_text = ""
 
-    def show(self, program: Program | None, said: str, reply: str) -> None:
+    def show(self, program: Program | Callable[[], Program | None] | None, said: str, reply: str, *,
+             size: int | None = None) -> None:
+        """One turn: what was said, and the task.  `program` may be a function that builds it, with `size` its
+        number of vertices: a long task is drawn only every so many turns, and is then built only then, so
+        a turn costs the same at 10 steps and at 10,000."""
         self.turns += 1
         self.rec.set_time("turn", sequence=self.turns)
         self.rec.log("chat", rr.TextLog(f"teacher: {said}"))
         self.rec.log("chat", rr.TextLog(f"robot: {reply}"))
-        self.program = program
-        size = len(program.vertices) if program is not None else 0
+        self._build = program if callable(program) else None
+        self.program = None if callable(program) else program
+        if size is None:
+            size = len(self.program.vertices) if self.program is not None else 0
         every = max(1, math.ceil(size / TEACHING_FULL_VERTICES))
         if self.drawn_turn == 0 or (program is not self._drawn and self.turns - self.drawn_turn >= every):
-            self._draw(program)
+            self._draw(self._program())
         elif program is self._drawn:
             self.drawn_turn = self.turns  # nothing changed: what the graph shows is this turn's task
         # the turn in full, wrapped (a log row cuts a long reply at the width of its column)
@@ -1131,9 +1138,15 @@ class TeachingView:
             f"drawn every {every:,} turns.*")
         self.rec.log("turn", rr.TextDocument(self._turn_text + note, media_type="text/markdown"))
 
+    def _program(self) -> Program | None:
+        """This turn's task, built now if it was given as a function."""
+        if self._build is not None:
+            self.program, self._build = self._build(), None
+        return self.program
+
     def show_run(self, status: str, vertex: int | None, reason: str = "") -> None:
         """A run's outcome on the graph: where it ended, green when it got to an end, red (and why) when not."""
-        if self.program is None:
+        if self._program() is None:
             return
         stale = self.drawn_turn != self.turns
         self._draw(self.program, vertex, _DONE if status == "terminated" else _FAILED,
