@@ -33,6 +33,7 @@ from .step_edits import StepEdits
 from .task import Open, Task, Taught, fragment_of, inline_fragment
 from .teaching import (
     MAX_TURN,
+    UNDO_DEPTH,
     WHAT_NEXT,
     Option,
     Pending,
@@ -493,7 +494,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     # -- session moves -----------------------------------------------------------------------------
     def _undo(self) -> Reply:
         if not self.history:
-            return self._remind("There is nothing to undo.")
+            return self._remind("There is nothing to undo." if self.turns <= UNDO_DEPTH
+                                else f"There is nothing more to undo: I keep the last {UNDO_DEPTH} changes.")
         change = self.history.pop()
         self.task = change.before
         note = change.restore() if change.restore is not None else ""

@@ -58,6 +58,10 @@ class Pending:
     on_text: Callable[[str], Reply | None] | None = None  # a question whose answer is the words themselves (a name)
 
 
+UNDO_DEPTH = 500
+"""How many changes "undo" can take back, one after another."""
+
+
 @dataclass
 class _Change:
     before: Task
@@ -297,10 +301,17 @@ class Teaching:
     # -- saying back ----------------------------------------------------------------------------------
     # -- changes and how they are said back --------------------------------------------------
     def _push(self, said: str, restore: Callable[[], str] | None = None) -> None:
-        self.history.append(_Change(self.task.copy(), said, restore))
+        self._remember(_Change(self.task.copy(), said, restore))
 
     def _commit(self, said: str, before: Task) -> None:
-        self.history.append(_Change(before, said))
+        self._remember(_Change(before, said))
+
+    def _remember(self, change: _Change) -> None:
+        """One change for "undo"; only the last `UNDO_DEPTH` are kept, since each holds the task as it was
+        (10,000 turns kept whole took 5.7 GB)."""
+        self.history.append(change)
+        if len(self.history) > UNDO_DEPTH:
+            del self.history[:len(self.history) - UNDO_DEPTH]
 
     def _next_question(self, said: str) -> str:
         hole = self.task.first_hole()

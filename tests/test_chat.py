@@ -251,3 +251,23 @@ def test_bye_ends_the_session_and_keeps_it(tmp_path: Path, leave: str) -> None:
     assert 'Say("hi")' not in str(data["program"])
     journals = list((tmp_path / "home" / "sessions").glob("*.jsonl"))
     assert journals and "go forward 1 meter" in journals[0].read_text(encoding="utf-8")
+
+
+def test_undo_takes_back_the_last_changes_up_to_its_depth_and_says_when_no_more(monkeypatch: pytest.MonkeyPatch,
+                                                                                tmp_path: Path) -> None:
+    # each change keeps the task as it was: all of 10,000 turns took 5.7 GB (issue 19 item 17)
+    from dialogue import session as session_module
+    from dialogue import teaching
+    from dialogue.session import Session
+    from sim.world import load_world
+
+    monkeypatch.setattr(teaching, "UNDO_DEPTH", 5)
+    monkeypatch.setattr(session_module, "UNDO_DEPTH", 5)
+    s = Session(load_world("office"), tmp_path / "tasks")
+    for _ in range(8):
+        s.turn("turn left")
+    assert len(s.history) == 5
+    said = [s.turn("undo").text for _ in range(6)]
+    assert all(x.startswith("Undone") for x in said[:5])
+    assert "I keep the last 5 changes" in said[5]
+    assert s.task.size == 3  # the three changes older than the depth stay
