@@ -469,7 +469,7 @@ def _show(console: Any, text: str) -> None:
 
 
 LEAVE = re.compile(r"\W*(?:ok(?:ay)?[, ]+|right[, ]+|thanks?[, ]+|thank you[, ]+)*(?:bye(?:[- ]bye)?|goodbye|good bye|"
-                   r"quit|exit|see (?:you|ya)(?: later)?|cheerio|ta-?ra|i'm off|that's all for (?:now|today))"
+                   r"quit|exit|see (?:you|ya)(?: later)?|cheerio|ta-?ra|i'm off)"
                    r"(?:[, ]+(?:for now|then|robot|thanks|thank you))*\W*")
 """A turn that ends the session ("bye", "quit", "ok thanks, see you"); the session is kept, as with Ctrl-D."""
 
