@@ -94,8 +94,7 @@ def condition(call: Call, holds: bool = True) -> str:
     if call.name == "Told" and a:
         return f"you {'say' if holds else 'don' + chr(39) + 't say'} \"{a[0]}\""
     if call.name == "Is" and len(a) == 2:
-        key, value = str(a[0]), str(a[1])
-        return f"the answer kept as {key} is {'' if holds else 'not '}“{value}”"
+        return _kept(str(a[0]), str(a[1]), holds)
     if call.name == "Asked" and a:
         return f"you answer {'yes' if holds else 'no'} to \"{a[0]}\""
     return f"{call.name}({', '.join(str(x) for x in a)}){'' if holds else ' is false'}"
@@ -190,3 +189,25 @@ def summary(items: list[Item], numbers: dict[int, int], missing: Callable[[int],
 
 def _cap(text: str) -> str:
     return text[:1].upper() + text[1:]
+
+
+_ROOM = re.compile(r"^(?:office|meeting room|store cupboard) \d+$|(?:lab|kitchen|lobby|room|corridor|cupboard|"
+                   r"boardroom|reception|studio)$")
+
+
+def _kept(key: str, value: str, holds: bool) -> str:
+    """A branch on a kept answer, in words: "there is no toolbox in the robotics lab", "Marco says “yes”".
+
+    A key is `topic/who` as the errand reader makes it: a look in a room ("toolbox/robotics lab",
+    "person/office 13") or a person's answer ("coffee/Marco"); another key is named as it is."""
+    topic, _, who = key.partition("/")
+    topic = re.sub(r"\d+$", "", topic)
+    if who and _ROOM.search(who) and value in ("yes", "no"):
+        found = (value == "yes") == holds
+        place = who if re.match(r"^(?:office|meeting room|store cupboard) \d", who) else f"the {who}"
+        if topic == "person":
+            return f"{'someone' if found else 'nobody'} is in {place}"
+        return f"there is {'a' if found else 'no'} {topic} in {place}"
+    if who:
+        return f"{who} {'says' if holds else 'does not say'} “{value}”"
+    return f"the answer kept as {key} is {'' if holds else 'not '}“{value}”"

@@ -433,3 +433,15 @@ def test_the_choices_are_the_things_offered_without_the_words_around_them(q: str
 def test_an_errand_cut_off_mid_sentence_is_asked_about(text: str) -> None:
     r = translate(text, BUILDING)
     assert r.program is None and r.questions
+
+
+@pytest.mark.parametrize(("key", "value", "holds", "said"), [
+    ("toolbox/robotics lab", "no", True, "there is no toolbox in the robotics lab"),
+    ("person/office 13", "yes", False, "nobody is in office 13"),
+    ("coffee/Marco", "yes", True, "Marco says “yes”"),
+])
+def test_a_branch_on_a_kept_answer_is_said_as_what_was_seen_or_answered(key: str, value: str, holds: bool,
+                                                                       said: str) -> None:
+    from dialogue.wording import condition
+
+    assert condition(Call(name="Is", args=(key, value)), holds) == said
