@@ -35,6 +35,10 @@ class Scene:
             self.client.disconnect()
 
 
+SOLVER_ITERATIONS = 20
+"""Constraint-solver iterations per physics step."""
+
+
 def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = False,
                 physics_hz: float = 120.0) -> Scene:
     """A fresh physics client holding `world` and a TurtleBot at the world's start pose."""
@@ -44,7 +48,9 @@ def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = Fals
     client.resetSimulation()
     client.setGravity(0, 0, -9.81)
     client.setTimeStep(1.0 / physics_hz)
-    client.setPhysicsEngineParameter(deterministicOverlappingPairs=1)
+    # 20 solver iterations, not bullet's 50: a two-wheeled base on a flat floor settles in far fewer, and
+    # the physics step is most of a bare run's time (issue 16: 0.53 s of the 60 s turn at 50, 0.31 s at 20).
+    client.setPhysicsEngineParameter(deterministicOverlappingPairs=1, numSolverIterations=SOLVER_ITERATIONS)
     if gui:
         client.configureDebugVisualizer(p.COV_ENABLE_GUI, 0)
     floor_col = client.createCollisionShape(p.GEOM_PLANE)
