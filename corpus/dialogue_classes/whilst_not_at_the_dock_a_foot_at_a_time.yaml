@@ -1,0 +1,13 @@
+name: whilst not at the dock a foot at a time
+tags: [reading, whilst, while, british, feet]
+world: office
+turns:
+  - "whilst you're not at the charging dock, go forward one foot"
+  - "done"
+replies:
+  - {turn: 2, match: 'Done: that is the whole task'}
+program: |
+  P(V(1, if Stop(0.5, "charging dock") then 2 else 3),
+  V(2, end)
+  ::V(3, do Move(0.3048, 0, 0, 0.5, 0.5) then 1)
+  ::nil)
