@@ -196,7 +196,7 @@ def run_case(path: str) -> CaseResult:
     """One case by its file; a broken case file is a failure that says why, not a crash, and a case that
     runs past `CASE_SECONDS` is stopped and fails."""
     p = Path(path)
-    kind = "dialogue" if p.parent.name == "dialogues" else "program"
+    kind = "program" if p.parent.name == "programs" else "dialogue"  # dialogues/, dialogue_classes/, held out
     try:
         with _bounded(CASE_SECONDS):
             return run_dialogue(p) if kind == "dialogue" else run_program_case(p)

@@ -9,6 +9,7 @@ act or the step meant is unclear it asks, and changes nothing until it is answer
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -24,6 +25,8 @@ from interpreter.signature import turtlebot
 from interpreter.statics import check
 
 from .answers import Answers
+from .changes import Plan, contradicted, diff, undone, unsaid
+from .changes import said as said_changes
 from .corrections import Corrections
 from .errand_edits import ErrandEdits
 from .library import Library
@@ -108,6 +111,20 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
 
     # -- a turn ----------------------------------------------------------------------------
     def turn(self, said: str) -> Reply:
+        """One turn; what it says it changed is checked against what the plan shows changed (issue 20), and
+        a claim the plan does not hold ("Changed step 9" when step 9 is as it was) is said again from the
+        plan's own difference."""
+        before = Plan.of(self.task)
+        reply = self._turn(said)
+        changes = diff(before, Plan.of(self.task))
+        if contradicted(reply.text, changes):
+            reply = dataclasses.replace(reply, text=self._next_question(said_changes(changes)))
+        elif reply.saved is None and (self.task.size or not before.steps) and \
+                0 < len(missed := unsaid(reply.text, changes)) <= 3:  # a saved, new or restored task is said as such
+            reply = dataclasses.replace(reply, text=f"{said_changes(missed)} {reply.text}")
+        return reply
+
+    def _turn(self, said: str) -> Reply:
         self.turns += 1
         cleaned = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[@-_]", " ", said)  # terminal escape sequences
         text = " ".join("".join(ch if ch.isprintable() else " " for ch in cleaned).split())
@@ -497,10 +514,14 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return self._remind("There is nothing to undo." if self.turns <= UNDO_DEPTH
                                 else f"There is nothing more to undo: I keep the last {UNDO_DEPTH} changes.")
         change = self.history.pop()
+        before = Plan.of(self.task)
         self.task = change.before
         note = change.restore() if change.restore is not None else ""
         self.pending = None
-        return Reply(self._next_question(f"Undone: {_lower(change.said).rstrip('.')}.{note}"))  # as it was said back
+        made = diff(before, Plan.of(self.task))
+        # said from what the plan now shows; a change outside the steps (a saved task, a name) as it was said
+        said = undone(made) if made and not change.said.startswith("started") else _lower(change.said).rstrip(".")
+        return Reply(self._next_question(f"Undone: {said}.{note}"))
 
     def _restart(self, text: str) -> Reply:
         new = bool(re.search(r"\b(?:new|different|another|next|other|fresh|second)\b", text.lower()))

@@ -144,6 +144,10 @@ class StepEdits(Teaching):
 
     def _replace_step(self, vertex: int, new: str, o: Outline) -> Reply:
         content = self.task.graph.vertices[vertex]
+        if isinstance(content, Do | DoUntil):  # "make the turn a left one": the same turn, its until kept
+            flipped = self._flip_direction(Taught("", [vertex], vertex), new)
+            if flipped is not None:
+                return flipped
         new = re.sub(r"^(?:a |an )?(left|right)(?: one| turn)?$", r"turn \1", new.strip()) \
             if isinstance(content, Do) and _is_turn(content) else new
         translation = _read(new, self.world)
@@ -165,7 +169,8 @@ class StepEdits(Teaching):
             if corrected is None:
                 return Reply(f"I didn't understand {new!r} as a step. What should step {o.numbers.get(vertex)} be?")
             retranslated = _read(corrected, self.world)
-            if retranslated.partial is None:
+            built = fragment_of(retranslated) if retranslated.partial is not None else None
+            if built is None or (isinstance(content, Do | DoUntil) and len(built[0].vertices) > 1):  # both kept
                 return Reply(f"I didn't understand {new!r} as a step. What should step {o.numbers.get(vertex)} be?")
             return self._replace_taught(last, corrected, retranslated)
         if isinstance(content, Do | DoUntil):

@@ -216,6 +216,8 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
         return "save", None, "", "", 0
     for pattern in MOVE:
         m = pattern.match(t)
+        if m and re.match(r"(?:put|place|do|bring|pop|stick) (?:a|an|another|one more|some|a new)\b", t):
+            continue  # "put a wait of 3 s after the photo": a new step (an insert), not the wait there is
         if m:
             pos = m.groupdict().get("pos") or "swap"
             ref2 = self_corrected(m.group("ref2") or "")
@@ -303,12 +305,20 @@ AS_INSTRUCTION = [
 ]
 
 
+GERUNDS = {"backing": "back", "going": "go", "turning": "turn", "taking": "take", "saying": "say", "waiting": "wait",
+           "moving": "move", "driving": "drive", "heading": "head", "reversing": "reverse", "rotating": "rotate",
+           "spinning": "spin", "pausing": "pause", "stopping": "stop", "snapping": "snap", "asking": "ask",
+           "looking": "look", "facing": "face", "stepping": "step", "rolling": "roll", "telling": "tell"}
+GERUND = re.compile(r"^(" + "|".join(GERUNDS) + r")\b")
+
+
 def as_instruction(words: str) -> str:
     """A step named as a noun phrase ("a photo", "a 2 second pause", "a right turn") as an instruction."""
     w = strip(words) or words
     w = re.sub(r"^(?:i'd (?:rather|like) (?:you|it) (?:to )?|i would (?:rather|like) (?:you|it) (?:to )?|"
                r"i want you to |you should |you could |just |please |have it |have you |it should )", "", w)
     w = re.sub(r"^(?:said|says)\b", "say", w)
+    w = GERUND.sub(lambda m: GERUNDS[m.group(1)], w)  # "swap it for backing up two metres": "back up two metres"
     for pattern, template in AS_INSTRUCTION:
         m = pattern.match(w)
         if m:

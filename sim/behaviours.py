@@ -27,6 +27,7 @@ BLOCKED_AFTER = 2.0  # s without progress while commanded to move
 POSITION_TOLERANCE = 0.02  # m
 HEADING_TOLERANCE = 0.01  # rad
 AIM_TOLERANCE = 0.05  # rad: turn toward the goal first until this close
+HOLD_TOLERANCE = 0.05  # rad: a heading this close to the one the move before meant is taken as that one
 
 
 class _Motion(Behaviour):
@@ -50,6 +51,7 @@ class _Motion(Behaviour):
 
     def terminate(self, new_status: Status) -> None:
         self.robot.command = (0.0, 0.0)
+        self.robot.heading_hold = None  # a drive of another kind leaves no heading for a Move to keep
 
     def turn_speed(self, remaining: float, cap: float) -> float:
         """A yaw rate that reaches `remaining` radians without overshoot under the robot's limits."""
@@ -75,14 +77,27 @@ class Move(_Motion):
         self.dx, self.dy, self.dtheta, self.v, self.w = dx, dy, dtheta, v, w
         self.phase = "aim"
         self.goal = (0.0, 0.0)
+        self.offset = 0.0
+        self.final_heading = 0.0
         self.reverse = dx < 0 and dy == 0
         self.turn_start = 0.0
+
+    holds_heading = True
+    """Whether the move is relative to the heading the move before meant to end on (see `SimRobot.heading_hold`)."""
 
     def initialise(self) -> None:
         super().initialise()
         x, y, yaw = self.robot.pose()
-        c, s = math.cos(yaw), math.sin(yaw)
+        hold = self.robot.heading_hold
+        self.offset = 0.0  # the heading error the move before left, made good by this one
+        if self.holds_heading and hold is not None and math.hypot(x - hold[1], y - hold[2]) < 2 * POSITION_TOLERANCE \
+                and abs(wrap(hold[0] - yaw)) < HOLD_TOLERANCE:
+            self.offset = wrap(hold[0] - yaw)
+            x, y = hold[1], hold[2]  # from where the move before meant to end: its shortfall is not carried on
+        ref = yaw + self.offset
+        c, s = math.cos(ref), math.sin(ref)
         self.goal = (x + self.dx * c - self.dy * s, y + self.dx * s + self.dy * c)
+        self.final_heading = ref + self.dtheta
         self.turn_start = self.robot.turned
         self.phase = "aim" if math.hypot(self.dx, self.dy) > POSITION_TOLERANCE else "turn"
 
@@ -115,7 +130,7 @@ class Move(_Motion):
                 robot.command = (-speed if self.reverse else speed, w)
                 return Status.FAILURE if self.blocked() else Status.RUNNING
             self.phase = "turn"
-        remaining_turn = self.dtheta - (robot.turned - self.turn_start)
+        remaining_turn = self.dtheta + self.offset - (robot.turned - self.turn_start)
         if abs(remaining_turn) > HEADING_TOLERANCE:
             if self.w <= 0:
                 self.feedback = "cannot turn: the turn rate w is 0"
@@ -132,9 +147,12 @@ class Move(_Motion):
         return self.repeats and self.dtheta == 0 and math.hypot(self.dx, self.dy) > POSITION_TOLERANCE
 
     def terminate(self, new_status: Status) -> None:
-        if new_status is Status.SUCCESS and self.flows():
-            return  # the next repetition takes over the wheels as they are
-        super().terminate(new_status)
+        if not (new_status is Status.SUCCESS and self.flows()):  # else the next repetition takes the wheels as they are
+            super().terminate(new_status)
+        if new_status is Status.SUCCESS:  # a Face or LookAt too: the next Move keeps the heading it turned to
+            x, y, _ = self.robot.pose()
+            gx, gy = self.goal if math.hypot(self.dx, self.dy) > POSITION_TOLERANCE else (x, y)
+            self.robot.heading_hold = (wrap(self.final_heading), gx, gy)
 
 
 class Face(Move):
@@ -144,6 +162,7 @@ class Face(Move):
         super().__init__(robot, 0.0, 0.0, 0.0, 0.0, 1.5)
         self.name = "Face"
         self.heading = heading
+        self.holds_heading = False  # a compass heading, not one relative to the move before
 
     def initialise(self) -> None:
         self.dtheta = wrap(self.heading - self.robot.pose()[2])
@@ -157,6 +176,7 @@ class LookAt(Move):
         super().__init__(robot, 0.0, 0.0, 0.0, 0.0, 1.5)
         self.name = "LookAt"
         self.landmark = landmark
+        self.holds_heading = False  # a bearing to the landmark, not one relative to the move before
         self.missing = False
 
     def initialise(self) -> None:
@@ -503,6 +523,7 @@ class Ask(Behaviour):
 
     def terminate(self, new_status: Status) -> None:
         self.robot.command = (0.0, 0.0)
+        self.robot.heading_hold = None  # a drive of another kind leaves no heading for a Move to keep
 
 
 class LookFor(Behaviour):
@@ -551,3 +572,4 @@ class LookFor(Behaviour):
 
     def terminate(self, new_status: Status) -> None:
         self.robot.command = (0.0, 0.0)
+        self.robot.heading_hold = None  # a drive of another kind leaves no heading for a Move to keep

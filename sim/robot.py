@@ -80,6 +80,9 @@ class SimRobot:
         self.distance = 0.0  # metres driven
         self.active: Behaviour | None = None
         self.turned = 0.0  # radians turned, unwrapped (counter-clockwise positive)
+        # (heading, x, y) a Move meant to end on: the next Move, started from there, keeps that heading and point
+        # rather than the measured ones, so moves one after another do not add up their small errors
+        self.heading_hold: tuple[float, float, float] | None = None
         x, y, yaw = self.pose()
         self._odometer = (x, y)  # where the distance was last counted from
         self.trajectory: list[tuple[float, float, float, float]] = [(0.0, x, y, yaw)]

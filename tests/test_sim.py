@@ -66,6 +66,17 @@ def test_move_reaches_the_point_and_the_heading(move: str, x: float, y: float, h
     assert math.remainder(report.pose["heading"] - heading, 2 * math.pi) == pytest.approx(0, abs=0.03)
 
 
+def test_moves_one_after_another_keep_the_heading_the_first_began_on() -> None:
+    """Twelve half-metre moves in a row end on the line they started on: each keeps the heading the move before
+    meant to end on, so the small heading error a move leaves (under its tolerance) does not add up."""
+    moves = [f"do Move(0.5, 0, 0, 0.5, 0.5) then {i + 2}" for i in range(12)]
+    report = go(program(*moves, "end"))
+    assert report.status == "terminated"
+    assert report.pose["x"] == pytest.approx(7.0, abs=0.08)
+    assert report.pose["y"] == pytest.approx(3.0, abs=0.05)
+    assert math.remainder(report.pose["heading"], 2 * math.pi) == pytest.approx(0, abs=0.02)
+
+
 def test_move_counts_whole_turns() -> None:
     robot = SimRobot(ROOM)
     from interpreter.executor import Executor

@@ -12,7 +12,7 @@ turns:
 replies:
   - {turn: 3, match: '^1\. If I see the crate:\n   2\. Take a photo\.\n   Otherwise:\n   3\. Turn 90° left\.\n4\. Say "hi"\.$'}
   - {turn: 4, match: '^Deleted step 4 \(say "hi"\)\.'}
-  - {turn: 5, match: '^Replaced step 3: turn 90° left → turn 90° right\.'}
+  - {turn: 5, match: '^Changed step 3: turn 90° left → turn 90° right\.'}
 program: |
   P(V(1, if Visible("crate") then 2 else 4),
   V(2, do Photo() then 3)

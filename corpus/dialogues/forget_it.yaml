@@ -7,7 +7,7 @@ turns:
   - "take a picture"
   - "done"
 replies:
-  - {turn: 2, match: 'Undone: added step 1 \(go to the storeroom\)\.'}
+  - {turn: 2, match: 'Undone: took out step 1 \(go to the storeroom\)\.'}
 program: |
   P(V(1, do Photo() then 2),
   V(2, end)

@@ -8,7 +8,7 @@ turns:
   - "turn left"
   - "done"
 replies:
-  - {turn: 3, match: 'Undone: added step 2 \(turn 90° right\)'}
+  - {turn: 3, match: 'Undone: took out step 2 \(turn 90° right\)'}
   - {turn: 4, match: 'Added step 2: turn 90° left'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),

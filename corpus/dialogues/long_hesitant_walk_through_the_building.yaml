@@ -37,7 +37,7 @@ replies:
   - {turn: 13, match: '(?<!\d)5\. Say "wear your hard hat"\.'}
   - {turn: 13, match: '(?<!\d)6\. Move forward until I see the shovel\.'}
   - {turn: 13, match: '(?<!\d)8\. Turn 90° left\.'}
-  - {turn: 18, match: 'Undone: added step 17 \(say "coffee"\)\.'}
+  - {turn: 18, match: 'Undone: took out step 17 \(say "coffee"\)\.'}
   - {turn: 22, match: 'Changed step 19: move forward 2 m → move forward 3 m\.'}
   - {turn: 26, match: 'Added step 23: go to the charging dock\.'}
   - {turn: 27, match: 'Done: that is the whole task'}

@@ -37,7 +37,7 @@ replies:
   - {turn: 13, match: '(?<!\d)10\. Move forward until I see the crate\.'}
   - {turn: 13, match: '(?<!\d)11\. Take a photo\.'}
   - {turn: 16, match: 'Changed step 13: face north → face south\.'}
-  - {turn: 20, match: 'Undone: added step 16 \(take a photo\)\.'}
+  - {turn: 20, match: 'Undone: took out step 16 \(take a photo\)\.'}
   - {turn: 21, match: 'Added step 16: say "storeroom checked"\.'}
   - {turn: 27, match: '(?<!\d)13\. Face south\.'}
   - {turn: 27, match: '(?<!\d)16\. Say "storeroom checked"\.'}

@@ -46,7 +46,7 @@ replies:
   - {turn: 21, match: '(?<!\d)3\. Go to the kitchen\.'}
   - {turn: 21, match: '(?<!\d)7\. Move forward until I see the crate\.'}
   - {turn: 21, match: '(?<!\d)11\. Face east\.'}
-  - {turn: 24, match: 'Undone: added step 17 \(say "storeroom"\)\.'}
+  - {turn: 24, match: 'Undone: took out step 17 \(say "storeroom"\)\.'}
   - {turn: 27, match: '''crate hunt'' is:'}
   - {turn: 27, match: '(?<!\d)4\. Turn 180° left'}
   - {turn: 30, match: 'Using your task ''breakfast check'''}

@@ -42,7 +42,7 @@ replies:
   - {turn: 20, match: '(?<!\d)11\. Go to the hallway\.'}
   - {turn: 20, match: '(?<!\d)12\. Go to the office\.'}
   - {turn: 20, match: '(?<!\d)13\. Face west\.'}
-  - {turn: 24, match: 'Undone: added step 17 \(take a photo\)\.'}
+  - {turn: 24, match: 'Undone: took out step 17 \(take a photo\)\.'}
   - {turn: 26, match: 'Deleted step 4 \(move forward 2 m\)\.'}
   - {turn: 28, match: '(?<!\d)4\. Go to the kitchen\.'}
   - {turn: 28, match: '(?<!\d)16\. Say "found the crate"\.'}

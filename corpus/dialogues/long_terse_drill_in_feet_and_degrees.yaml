@@ -37,7 +37,7 @@ replies:
   - {turn: 15, match: '(?<!\d)9\. Move right 3 m\.'}
   - {turn: 15, match: '(?<!\d)10\. Turn 120° right\.'}
   - {turn: 15, match: '(?<!\d)12\. Move forward 1\.5 m\.'}
-  - {turn: 21, match: 'Undone: added step 18 \(turn 45° left\)\.'}
+  - {turn: 21, match: 'Undone: took out step 18 \(turn 45° left\)\.'}
   - {turn: 22, match: 'Added step 18: turn 45° right\.'}
   - {turn: 26, match: 'Move\(1\.524, 0, 0, 0\.5, 0\.5\)'}
   - {turn: 26, match: 'Move\(0, 0, -2\.0944, 0\.5, 0\.5\)'}

@@ -31,7 +31,7 @@ turns:
   - "show the program"
   - "done"
 replies:
-  - {turn: 9, match: 'Undone: added step 8 \(wait 2 s\)\.'}
+  - {turn: 9, match: 'Undone: took out step 8 \(wait 2 s\)\.'}
   - {turn: 10, match: 'Added step 8: wait 5 s\.'}
   - {turn: 18, match: 'Inserted before step 2: wait 1 s\.'}
   - {turn: 21, match: '(?<!\d)2\. Wait 1 s\.'}

@@ -9,7 +9,7 @@ turns:
   - "Thank you, that's the whole task."
 replies:
   - {turn: 2, match: 'Added steps 2-3: go to the office; take a photo'}
-  - {turn: 3, match: 'Undone: added steps 2-3'}
+  - {turn: 3, match: 'Undone: took out steps 2-3'}
 program: |
   P(V(1, do Navigate("lab") then 2),
   V(2, do Navigate("kitchen") then 3)

@@ -8,7 +8,7 @@ turns:
   - "take a photo"
   - "that's it"
 replies:
-  - {turn: 3, match: 'Undone: added step'}
+  - {turn: 3, match: 'Undone: took out step'}
   - {turn: 4, match: 'Added step 2: take a photo'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),

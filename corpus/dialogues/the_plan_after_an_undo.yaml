@@ -9,7 +9,7 @@ turns:
   - "what's the plan"
   - "that's all"
 replies:
-  - {turn: 3, match: 'Undone: added step 2'}
+  - {turn: 3, match: 'Undone: took out step 2'}
   - {turn: 5, match: '1\. Go to the hallway\.'}
   - {turn: 5, match: '2\. Turn 90° right\.'}
   - {turn: 5, match: '^(?![\s\S]*180)'}

@@ -12,9 +12,9 @@ turns:
   - "then go to the office"
   - "that's it"
 replies:
-  - {turn: 5, match: 'Undone: added step 4 \(say "bye"\)'}
-  - {turn: 6, match: 'Undone: added step 3 \(turn 180° left'}
-  - {turn: 7, match: 'Undone: added step 2 \(take a photo\)'}
+  - {turn: 5, match: 'Undone: took out step 4 \(say "bye"\)'}
+  - {turn: 6, match: 'Undone: took out step 3 \(turn 180° left'}
+  - {turn: 7, match: 'Undone: took out step 2 \(take a photo\)'}
   - {turn: 8, match: 'Added step 2: go to the office'}
 program: |
   P(V(1, do Navigate("lab") then 2),

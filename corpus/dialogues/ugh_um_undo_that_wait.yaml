@@ -9,7 +9,7 @@ turns:
   - "um, take a picture"
   - "yeah, that's it"
 replies:
-  - {turn: 4, match: 'Undone: added step 3 \(wait 2 s\)'}
+  - {turn: 4, match: 'Undone: took out step 3 \(wait 2 s\)'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, -0.7854, 0.5, 0.5) then 3)

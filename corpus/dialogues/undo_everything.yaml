@@ -8,6 +8,6 @@ turns:
   - "undo"
   - "undo"
 replies:
-  - {turn: 4, match: 'Undone: added step 1 \(turn 90° left\)\.'}
+  - {turn: 4, match: 'Undone: took out step 1 \(turn 90° left\)\.'}
   - {turn: 5, match: 'There is nothing to undo\.'}
 program: null

@@ -8,7 +8,7 @@ turns:
   - "forward 2 m"
   - "done"
 replies:
-  - {turn: 3, match: 'Undone: added step 2 \(face south\)'}
+  - {turn: 3, match: 'Undone: took out step 2 \(face south\)'}
 program: |
   P(V(1, do Face(1.5708) then 2),
   V(2, do Move(2, 0, 0, 0.5, 0.5) then 3)

@@ -9,7 +9,7 @@ turns:
   - "that's it"
 replies:
   - {turn: 3, match: 'Inserted before step 2: say "smile"'}
-  - {turn: 4, match: 'Undone: inserted before step 2'}
+  - {turn: 4, match: 'Undone: took out step 2'}
 program: |
   P(V(1, do Move(1.2192, 0, 0, 0.5, 0.5) then 2),
   V(2, do Photo() then 3)

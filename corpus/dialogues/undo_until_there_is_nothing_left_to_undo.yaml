@@ -9,7 +9,7 @@ turns:
   - "go to the kitchen"
   - "that's the task"
 replies:
-  - {turn: 2, match: 'Undone: added step 1 \(say "hello"\)'}
+  - {turn: 2, match: 'Undone: took out step 1 \(say "hello"\)'}
   - {turn: 3, match: 'There is nothing to undo'}
 program: |
   P(V(1, do Say("good morning") then 2),
