@@ -3,7 +3,7 @@
 The recorder follows a run from outside, like the chat's live log: it is an
 executor listener (`on_event`) and a robot tick listener (`on_tick`), so
 neither the executor nor the robot knows it exists.  Everything is logged on
-one timeline, `sim_time` (simulated seconds), and the recording carries a
+one timeline, `simulated_time` (simulated seconds), and the recording carries a
 blueprint that lays the views out for a person:
 
 * a map (``map/...``): the world's floor plan as drawn by `sim.map` (an image), and on it, in its
@@ -64,8 +64,7 @@ import tempfile
 import threading
 import time
 import warnings
-from collections import deque
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -79,7 +78,7 @@ import rerun.blueprint as rrb
 
 from interpreter.ast import Do, DoUntil, End, GoTo, If, Program, calls
 from interpreter.behaviour import Status
-from interpreter.describe import action_label, condition_label, content_label, vertex_label
+from interpreter.describe import action_label, condition_label, content_label
 from interpreter.executor import (
     ActionFinished,
     ActionStarted,
@@ -90,36 +89,30 @@ from interpreter.executor import (
     VertexEntered,
     Waiting,
 )
-from interpreter.exports import edges
 from interpreter.files import WriteError, make_folder
 from interpreter.syntax import visible
 
 from .geometry import distance_to
+from .graph_layout import (
+    ACTIVE,
+    ACTIVE_RADIUS,
+    DONE,
+    FAILED,
+    RGB,
+    TAKEN_RADIUS,
+    VERTEX_RADIUS,
+    GraphLayout,
+    marked,
+    wrap,
+)
 from .map import map_picture
 from .robot import Photo, SimRobot
 from .sensing import render
 from .world import Body, Doorway, Marker, Place, World
 
-TIMELINE = "sim_time"
-
-RGB = tuple[int, int, int]
-
-# Graph colours.  Kinds of vertex get calm colours; the active vertex a loud one.
-# Not yet reached: calm colours; visited: the same, brighter; now: loud orange and large; failed: red.
-_VERTEX_COLOURS: dict[str, RGB] = {"do": (60, 95, 150), "do_until": (60, 95, 150), "if": (115, 75, 150),
-                                   "goto": (110, 110, 110), "end": (175, 175, 175)}
-_VISITED_COLOURS: dict[str, RGB] = {"do": (90, 170, 255), "do_until": (90, 170, 255), "if": (190, 130, 255),
-                                    "goto": (200, 200, 200), "end": (60, 200, 90)}
-_ACTIVE: RGB = (255, 140, 0)
-_DONE: RGB = (40, 200, 80)
-_FAILED: RGB = (230, 40, 40)
-_EDGE_COLOURS: dict[str, RGB] = {"then": (46, 125, 50), "else": (198, 40, 40), "until": (21, 101, 192)}
-_TAKEN_COLOURS: dict[str, RGB] = {"then": (90, 230, 100), "else": (255, 90, 90), "until": (80, 160, 255)}
-_VERTEX_RADIUS, _ACTIVE_RADIUS, _EDGE_LABEL_RADIUS, _TAKEN_RADIUS = 9.0, 22.0, 3.0, 7.0
-_DX, _DY = 230.0, 62.0  # graph layout: spacing of vertices within a layer, and between layers; compact, so that
-# the view, which zooms to fit the whole graph, shows its labels near their own size
-_LABEL_CHARS = 30  # a vertex label longer than this is cut, so the layout stays narrow
-_ROWS, _COLUMN_GAP = 10, 330.0  # layers in a column before the graph wraps into the next, and the gap between
+TIMELINE = "simulated_time"
+"""The recording's timeline, in simulated seconds.  Its name is also the log's time column's header, and the
+viewer sizes that column to its header: a name this long keeps a time like +1000.950s whole."""
 
 FULL_GRAPH_NODES = 250
 """Up to this many graph nodes the recorder re-logs every node's label, colour and radius at each change of the
@@ -142,136 +135,6 @@ _OVERLAY: tuple[RGB, ...] = ((255, 0, 255), (0, 255, 255), (255, 255, 0), (255, 
 def _rgb(colour: tuple[float, float, float]) -> RGB:
     r, g, b = (max(0, min(255, round(c * 255))) for c in colour)
     return (r, g, b)
-
-
-class GraphLayout:
-    """The instruction graph as rerun graph nodes and edges.
-
-    rerun 0.41's GraphEdges carry no label and no colour, so an edge whose
-    kind matters (an If's then and else, a DoUntil's until loop) is drawn
-    through a small extra node labelled with the kind: a -> "else" -> b.  Plain
-    sequencing edges (a Do's or GoTo's then) stay direct, as in the DOT and
-    Mermaid exports.
-
-    Positions are computed here (layers by breadth-first depth from the start)
-    rather than left to the viewer's force layout: the viewer recomputes a
-    force layout whenever the data it shows changes, and the node colours change
-    every time the active vertex does, so an unpositioned graph would jump
-    around while the run plays back.
-    """
-
-    def __init__(self, program: Program) -> None:
-        seen: dict[int, int] = {}
-        self.vertex_ids: list[int] = []
-        self.node_ids: list[str] = []
-        self.labels: list[str] = []
-        self.base_colours: list[RGB] = []
-        self.base_radii: list[float] = []
-        self.visited_colours: list[RGB] = []
-        self.edge_kinds: list[str] = []  # per edge-label node
-        self.edge_label: dict[tuple[int, int, str], int] = {}  # (src, dst, kind) -> index of its label node
-        for v in program.vertices:
-            if v.id in seen:
-                continue  # the executor uses the first vertex with an id; so does the picture
-            seen[v.id] = len(self.node_ids)
-            self.vertex_ids.append(v.id)
-            self.node_ids.append(str(v.id))
-            label = vertex_label(v)
-            self.labels.append(label if len(label) <= _LABEL_CHARS else label[:_LABEL_CHARS - 1] + "…")
-            self.base_colours.append(_VERTEX_COLOURS.get(v.content.kind, (120, 120, 120)))
-            self.visited_colours.append(_VISITED_COLOURS.get(v.content.kind, (200, 200, 200)))
-            self.base_radii.append(_VERTEX_RADIUS)
-        self.index = seen
-        contents = {v.id: v.content for v in reversed(program.vertices)}
-        branching = {n for n, c in contents.items() if isinstance(c, If)}
-        positions = _layers(program, self.vertex_ids)
-        pos = [positions[n] for n in self.vertex_ids]
-        self.edges: list[tuple[str, str]] = []
-        used = {(round(x), round(y)) for x, y in pos}
-        done: set[tuple[int, int, str]] = set()
-        for src, dst, kind in edges(program):
-            if (src, dst, kind) in done or src not in seen or dst not in seen:
-                continue
-            done.add((src, dst, kind))
-            if kind == "then" and src not in branching:
-                self.edges.append((str(src), str(dst)))
-                continue
-            label_id = f"{kind}:{src}->{dst}"
-            (x0, y0), (x1, y1) = positions[src], positions[dst]
-            if src == dst:  # the until loop: beside the vertex, clear of its (long) label
-                x, y = x0 + max(80.0, 3.6 * len(self.labels[seen[src]]) + 40.0), y0 - _DY * 0.3
-            else:
-                x, y = (x0 + x1) / 2, (y0 + y1) / 2
-                if y1 <= y0:  # an edge back up (a loop) or sideways: keep its label off the forward edges
-                    x += _DX * 0.4
-            while (round(x), round(y)) in used:
-                y += 20.0
-            used.add((round(x), round(y)))
-            self.edge_label[(src, dst, kind)] = len(self.node_ids)
-            self.node_ids.append(label_id)
-            self.labels.append(kind)
-            self.base_colours.append(_EDGE_COLOURS.get(kind, (120, 120, 120)))
-            self.visited_colours.append(_TAKEN_COLOURS.get(kind, (200, 200, 200)))
-            self.base_radii.append(_EDGE_LABEL_RADIUS)
-            self.edge_kinds.append(kind)
-            pos.append((x, y))
-            self.edges += [(str(src), label_id), (label_id, str(dst))]
-        self.positions = pos
-
-    def edge_pairs(self) -> np.ndarray:
-        """The edges as a two-column array of node ids: rerun converts it whole, not an edge at a time."""
-        return np.asarray(self.edges, dtype=str).reshape(-1, 2)
-
-    def highlight(self, vertex: int | None, colour: RGB = _ACTIVE, visited: set[int] | None = None,
-                  taken: set[tuple[int, int, str]] | None = None) -> tuple[list[RGB], list[float]]:
-        """Colours and radii that tell the run so far: the vertices it went through and the branches it took
-        brighter, `vertex` (if any) loud and large."""
-        colours, radii = list(self.base_colours), list(self.base_radii)
-        for n in visited or ():
-            if n in self.index:
-                colours[self.index[n]] = self.visited_colours[self.index[n]]
-        for edge in taken or ():
-            if edge in self.edge_label:
-                i = self.edge_label[edge]
-                colours[i], radii[i] = self.visited_colours[i], _TAKEN_RADIUS
-        if vertex is not None and vertex in self.index:
-            i = self.index[vertex]
-            colours[i], radii[i] = colour, _ACTIVE_RADIUS
-        return colours, radii
-
-
-def _layers(program: Program, ids: Sequence[int]) -> dict[int, tuple[float, float]]:
-    """Vertex positions: a layer per breadth-first depth from the start, unreachable vertices below."""
-    succ: dict[int, list[int]] = {n: [] for n in ids}
-    for src, dst, _ in edges(program):
-        if src != dst and src in succ and dst in succ and dst not in succ[src]:
-            succ[src].append(dst)
-    depth: dict[int, int] = {}
-    order: list[int] = []
-    for root in ids:  # the start first; then whatever it cannot reach, each as a new root
-        if root in depth:
-            continue
-        depth[root] = (max(depth.values()) + 1) if depth else 0
-        queue = deque([root])
-        while queue:
-            n = queue.popleft()
-            order.append(n)
-            for m in succ[n]:
-                if m not in depth:
-                    depth[m] = depth[n] + 1
-                    queue.append(m)
-    rows: dict[int, list[int]] = {}
-    for n in order:
-        rows.setdefault(depth[n], []).append(n)
-    # A long task wraps into columns of at most `_ROWS` layers, side by side, so the graph keeps the shape
-    # of its panel (wider than tall) instead of a thin column the view must shrink to fit.
-    width = max((len(row) - 1) * _DX for row in rows.values()) + _COLUMN_GAP
-    out: dict[int, tuple[float, float]] = {}
-    for d, row in rows.items():
-        column, layer = divmod(d, _ROWS)
-        for i, n in enumerate(row):
-            out[n] = (column * width + (i - (len(row) - 1) / 2) * _DX, layer * _DY)
-    return out
 
 
 def target_landmark(world: World, content: Do | DoUntil | If | GoTo | End) -> str | None:
@@ -567,12 +430,17 @@ class Recorder:
         # sees and has photographed, the log and the plots
         top = rrb.Horizontal(rrb.Tabs(map_view, world_view, active_tab=0),
                              rrb.GraphView(name="Instruction graph", origin="graph"), column_shares=[1, 1])
-        bottom = rrb.Horizontal(rrb.TextLogView(name="Log", origin="log"),
+        # the log's columns: the time, the level and the line; not the entity path (every line is /log's)
+        columns = rrb.archetypes.TextLogColumns(
+            timeline_columns=[rrb.encodings.TimelineColumn(TIMELINE)],
+            text_log_columns=[rrb.encodings.TextLogColumn("EntityPath", visible=False), "LogLevel", "Body"])
+        bottom = rrb.Horizontal(rrb.TextLogView(name="Log", origin="log", columns=columns),
                                 rrb.Spatial2DView(name="Camera", origin="world/robot/camera"),
                                 rrb.Spatial2DView(name="Latest photo", origin="photos"), plots,
                                 column_shares=[9, 3, 3, 3])
         return rrb.Blueprint(
-            rrb.Vertical(top, bottom, row_shares=[13, 7]),
+            rrb.Vertical(top, bottom, row_shares=[7, 3]),  # the graph as tall as it can be: the camera views
+            # below are as wide as they are tall anyway
             rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
             rrb.TimePanel(state="collapsed", timeline=TIMELINE),
         )
@@ -643,7 +511,7 @@ class Recorder:
             labels=["robot", ""], show_labels=False), static=True)
         rec.log("world/robot/heading", rr.Arrows3D(vectors=[(b.radius * 1.6, 0.0, 0.0)],
                                                    origins=[(0.0, 0.0, d.height + 0.02)],
-                                                   colors=[_ACTIVE], radii=0.015), static=True)
+                                                   colors=[ACTIVE], radii=0.015), static=True)
         # The pinhole uses the robot's own axes (x forward, y left, z up), so only the tilt turns it.
         focal = (cam.height / 2) / math.tan(math.radians(cam.fov) / 2)
         rec.log("world/robot/camera", rr.Transform3D(
@@ -670,7 +538,7 @@ class Recorder:
         # the robot on the map: its size and colours once; where it is and faces per pose
         rec.log("map/robot", rr.Points2D.from_fields(radii=[b.radius * self.map.pixels_per_metre],
                                                      colors=[(30, 30, 30)], draw_order=10.0),
-                rr.Arrows2D.from_fields(colors=[_ACTIVE], radii=[2.5], draw_order=11.0), static=True)
+                rr.Arrows2D.from_fields(colors=[ACTIVE], radii=[2.5], draw_order=11.0), static=True)
         rec.log("plots/speed/linear", rr.SeriesLines(names="forward speed (m/s)", colors=[(31, 119, 180)]),
                 static=True)
         rec.log("plots/speed/angular", rr.SeriesLines(names="turn rate (rad/s)", colors=[(255, 127, 14)]),
@@ -714,6 +582,8 @@ class Recorder:
                     self._take((previous, event.vertex, kind))  # type: ignore[arg-type]
                 elif isinstance(branch, DoUntil) and previous == event.vertex:
                     self._take((previous, event.vertex, "until"))
+                elif previous is not None and (previous, event.vertex, "then") in self.graph.edge_label:
+                    self._take((previous, event.vertex, "then"))  # a loop's way back, marked on its edge
                 if previous is not None:
                     self._visit(previous)
                 self._vertex = event.vertex
@@ -722,7 +592,7 @@ class Recorder:
                 self._target = target_landmark(self.world, event.content)
                 self._target_item = self.world.find(self._target) if self._target is not None else None
                 if isinstance(event.content, End):
-                    self._log_highlight(event.vertex, _DONE)
+                    self._log_highlight(event.vertex, DONE)
                 else:
                     self._log_highlight(event.vertex)
                 self._text("log", f"→ {event.vertex}: {content_label(event.content)}", "INFO")
@@ -766,8 +636,8 @@ class Recorder:
 
     def _fail(self, vertex: int, reason: str) -> None:
         """The vertex where the run failed: red, with the reason in its label."""
-        self._failure = (vertex, reason if len(reason) <= 60 else reason[:59] + "…")
-        self._log_highlight(vertex, _FAILED)
+        self._failure = (vertex, reason if len(reason) <= 120 else reason[:119] + "…")
+        self._log_highlight(vertex, FAILED)
 
     def _visit(self, vertex: int) -> None:
         if vertex not in self._visited:
@@ -862,7 +732,7 @@ class Recorder:
                                         time.monotonic() - self._sent_at >= _SEND_SECONDS):
             self._send_rows()
 
-    def _log_highlight(self, vertex: int | None, colour: RGB = _ACTIVE) -> None:
+    def _log_highlight(self, vertex: int | None, colour: RGB = ACTIVE) -> None:
         if not self._whole_graph:
             self._log_marks(vertex, colour)
             return
@@ -872,12 +742,12 @@ class Recorder:
         labels = list(g.labels)
         for n in self._visited:
             if n in g.index:
-                labels[g.index[n]] = f"✓ {labels[g.index[n]]}"
+                labels[g.index[n]] = marked(labels[g.index[n]], "✓")
         if vertex is not None and vertex in g.index:
-            labels[g.index[vertex]] = f"▶ {g.labels[g.index[vertex]]}"
+            labels[g.index[vertex]] = marked(g.labels[g.index[vertex]], "▶")
         if self._failure is not None and self._failure[0] in g.index:
             at = g.index[self._failure[0]]
-            labels[at] = f"✗ {g.labels[at]}: {self._failure[1]}"
+            labels[at] = marked(g.labels[at], "✗", self._failure[1])
         self._hold(self._rows["graph"], (None, None, labels, colours, radii))
 
     def _log_marks(self, vertex: int | None, colour: RGB) -> None:
@@ -891,11 +761,11 @@ class Recorder:
                 if i < len(g.vertex_ids):
                     if g.vertex_ids[i] not in self._visited:
                         continue
-                    labels.append(f"✓ {g.labels[i]}")
+                    labels.append(marked(g.labels[i], "✓"))
                     radii.append(g.base_radii[i])
                 elif i in self._taken_nodes:
                     labels.append(g.labels[i])
-                    radii.append(_TAKEN_RADIUS)
+                    radii.append(TAKEN_RADIUS)
                 else:
                     continue
                 ids.append(g.node_ids[i])
@@ -910,14 +780,14 @@ class Recorder:
         # drawn after the visited blocks (the view draws entities in path order): on top of them
         now: dict[int, tuple[str, RGB]] = {}
         if vertex is not None and vertex in g.index:
-            now[g.index[vertex]] = (f"▶ {g.labels[g.index[vertex]]}", colour)
+            now[g.index[vertex]] = (marked(g.labels[g.index[vertex]], "▶"), colour)
         if self._failure is not None and self._failure[0] in g.index:
             at = g.index[self._failure[0]]
-            now[at] = (f"✗ {g.labels[at]}: {self._failure[1]}", now.get(at, ("", _FAILED))[1])
+            now[at] = (marked(g.labels[at], "✗", self._failure[1]), now.get(at, ("", FAILED))[1])
         if now:  # (nothing before the first vertex; a vertex ever after)
             self._hold(self._rows["visiting"], ([g.node_ids[i] for i in now], [g.positions[i] for i in now],
                                                 [label for label, _ in now.values()], [c for _, c in now.values()],
-                                                [_ACTIVE_RADIUS] * len(now)))
+                                                [ACTIVE_RADIUS] * len(now)))
 
     def _log_photo(self, number: int, photo: Photo, so_far: list[Photo]) -> None:
         """A photo as an image at the moment it was taken, with what is in it, and on the map where."""
@@ -941,7 +811,7 @@ class Recorder:
         if photo.image is not None:  # what is in it, written on it (a spatial view shows no text documents)
             self.rec.log("photos/caption", rr.Points2D([(photo.image.shape[1] / 2, 14.0)], radii=0.1,
                                                        colors=[(255, 255, 255)],
-                                                       labels=[f"photo {number}: {photo.caption()}"],
+                                                       labels=[wrap(f"photo {number}: {photo.caption()}", 22)],
                                                        show_labels=True))
         self._text("log", f"photo {number}: {photo.caption()}", "INFO", photo.time)
         if photo.path:
@@ -1023,6 +893,15 @@ class Recorder:
         self._next_frame = (math.floor(robot.time * self.camera_hz + 1e-6) + 1) / self.camera_hz
 
 
+def _chat_columns() -> rrb.archetypes.TextLogColumns:
+    """The chat log's columns: the turn and the line ("teacher: …", "robot: …"); its lines have no entity path
+    to tell apart nor a level."""
+    return rrb.archetypes.TextLogColumns(
+        timeline_columns=[rrb.encodings.TimelineColumn("turn")],
+        text_log_columns=[rrb.encodings.TextLogColumn("EntityPath", visible=False),
+                          rrb.encodings.TextLogColumn("LogLevel", visible=False), "Body"])
+
+
 def _photo_names(numbers: list[int]) -> str:
     """ "photo 3", "photos 1-4", "photos 1, 2, 5": the photos a map label stands for."""
     if len(numbers) == 1:
@@ -1063,9 +942,12 @@ def _landmark(lm: Body | Marker | Place) -> rr.Boxes3D | rr.Cylinders3D | rr.Ell
                            colors=colour, fill_mode=solid, labels=[lm.name], show_labels=True)
 
 
-__all__ = ["FULL_GRAPH_NODES", "MARK_BLOCK", "TEACHING_FULL_VERTICES", "TIMELINE", "GraphLayout", "Recorder",
-           "TeachingView", "target_landmark"]
+__all__ = ["EMPTY_TASK", "FULL_GRAPH_NODES", "MARK_BLOCK", "TEACHING_FULL_VERTICES", "TIMELINE", "GraphLayout",
+           "Recorder", "TeachingView", "target_landmark"]
 
+
+EMPTY_TASK = "No steps yet: say what to do first."
+"""The teaching graph of a task with no steps (before the first turn; after a save it also says what happened)."""
 
 TEACHING_FULL_VERTICES = 200
 """A taught task of up to this many vertices is drawn anew at every chat turn; a larger one every
@@ -1100,13 +982,17 @@ class TeachingView:
         self.rec.send_blueprint(rrb.Blueprint(
             rrb.Horizontal(rrb.GraphView(origin="task", name="The task as taught"),
                            rrb.Vertical(rrb.TextDocumentView(origin="turn", name="This turn"),
-                                        rrb.TextLogView(origin="chat", name="Chat"), row_shares=[2, 3]),
+                                        rrb.TextLogView(origin="chat", name="Chat", columns=_chat_columns()),
+                                        row_shares=[2, 3]),
                            column_shares=[3, 2]),
             rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
             rrb.TimePanel(state="collapsed", timeline="turn")), make_active=True, make_default=True)
         self.rec.send_recording_name(name)
+        self.rec.set_time("turn", sequence=0)
+        self._log_empty(EMPTY_TASK)  # before the first turn: the graph says there is nothing yet, not nothing at all
         if self.rec.problem is not None:
             raise self.rec.problem
+        self._reply = ""
         self.program: Program | None = None
         self._build: Callable[[], Program | None] | None = None  # how to build this turn's task, if not built yet
         self.drawn_turn = 0  # the turn whose task the graph shows
@@ -1119,6 +1005,7 @@ class TeachingView:
         number of vertices: a long task is drawn only every so many turns, and is then built only then, so
         a turn costs the same at 10 steps and at 10,000."""
         self.turns += 1
+        self._reply = reply
         self.rec.set_time("turn", sequence=self.turns)
         self.rec.log("chat", rr.TextLog(f"teacher: {said}"))
         self.rec.log("chat", rr.TextLog(f"robot: {reply}"))
@@ -1149,30 +1036,47 @@ class TeachingView:
         if self._program() is None:
             return
         stale = self.drawn_turn != self.turns
-        self._draw(self.program, vertex, _DONE if status == "terminated" else _FAILED,
+        self._draw(self.program, vertex, DONE if status == "terminated" else FAILED,
                    "" if status == "terminated" else reason or status)
         if stale:  # the turn's text said the graph was older; now it is this turn's
             self.rec.log("turn", rr.TextDocument(self._turn_text, media_type="text/markdown"))
 
-    def _draw(self, program: Program | None, vertex: int | None = None, colour: RGB = _ACTIVE,
+    def _draw(self, program: Program | None, vertex: int | None = None, colour: RGB = ACTIVE,
               why: str = "") -> None:
         self._log_task(program, vertex, colour, why)
         self.drawn_turn, self._drawn = self.turns, program
 
-    def _log_task(self, program: Program | None, vertex: int | None = None, colour: RGB = _ACTIVE,
+    def _log_task(self, program: Program | None, vertex: int | None = None, colour: RGB = ACTIVE,
                   why: str = "") -> None:
-        if program is None:
-            self.rec.log("task", rr.GraphNodes([], labels=[]), rr.GraphEdges([], graph_type="directed"))
+        if program is None or not program.vertices:
+            self._log_empty(self._empty_note())
             return
         g = GraphLayout(program)
         colours, radii = g.highlight(vertex, colour)
         labels = list(g.labels)
         if vertex is not None and vertex in g.index:
-            mark = "✓" if colour == _DONE else "✗"
-            labels[g.index[vertex]] = f"{mark} {labels[g.index[vertex]]}" + (f": {why[:60]}" if why else "")
+            mark = "✓" if colour == DONE else "✗"
+            labels[g.index[vertex]] = marked(labels[g.index[vertex]], mark, why if len(why) <= 120 else why[:119] + "…")
         self.rec.log("task", rr.GraphNodes(g.node_ids, labels=labels, positions=g.positions, colors=colours,
                                            radii=radii, show_labels=True),
                      rr.GraphEdges(g.edge_pairs(), graph_type="directed"))
+
+    def _empty_note(self) -> str:
+        """What the graph says when the task has no steps: at the start, or after a save, a start over, a scrap."""
+        before = self._drawn
+        if before is None or not before.vertices:
+            return EMPTY_TASK
+        saved = re.search(r"Saved '([^']+)'", self._reply)
+        steps = len({v.id for v in before.vertices if not isinstance(v.content, End)})  # as the chat counts them
+        what = f"Saved '{saved.group(1)}' ({steps} steps)." if saved else \
+            f"The task before ({steps} steps) is put aside."
+        return f"{wrap(what, 36)}\nA new task. {EMPTY_TASK}"
+
+    def _log_empty(self, note: str) -> None:
+        """The graph of a task with no steps: one box that says so (an empty view would say nothing)."""
+        self.rec.log("task", rr.GraphNodes(["empty"], labels=[note], positions=[(0.0, 0.0)], colors=[(200, 200, 200)],
+                                           radii=[VERTEX_RADIUS], show_labels=True),
+                     rr.GraphEdges(np.empty((0, 2), dtype=str), graph_type="directed"))
 
     def close(self) -> Path:
         self.rec.flush(timeout_sec=10.0)  # a failure is `problem`

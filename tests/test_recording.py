@@ -13,12 +13,15 @@ from typing import Any
 import numpy as np
 import pytest
 import rerun as rr
+from paths import ROOT
 from rerun.chunk import RrdReader
 
 from interpreter.describe import vertex_label
 from interpreter.executor import Budget, Executor, RunResult
 from interpreter.syntax import parse
-from sim.recording import FRAME_WAIT, Recorder
+from sim.graph_layout import box as label_box
+from sim.graph_layout import wrap
+from sim.recording import FRAME_WAIT, TIMELINE, Recorder
 from sim.robot import SimRobot
 from sim.turtlebot import turtlebot2
 from sim.world import WORLDS, World, load_world
@@ -59,9 +62,9 @@ class Entity:
         return [t for t, cols in self.rows if cols.get(name) is not None]
 
 
-def read(path: Path, store: str = "recording", timeline: str = "sim_time") -> dict[str, Entity]:
+def read(path: Path, store: str = "recording", timeline: str = TIMELINE) -> dict[str, Entity]:
     """Every entity's data; temporal rows on `timeline` (sim_time in seconds; a sequence as it is)."""
-    scale = 1e9 if timeline == "sim_time" else 1.0
+    scale = 1e9 if timeline == TIMELINE else 1.0
     reader = RrdReader(path)
     entry = reader.recordings()[0] if store == "recording" else reader.blueprints()[0]
     out: dict[str, Entity] = {}
@@ -153,11 +156,8 @@ def test_the_graph_has_a_labelled_node_per_vertex_and_kind_nodes_on_branching_ed
     program = parse(SHORT)
     ids, labels = graph["GraphNodes:node_ids"], short.data["/graph"].column("GraphNodes:labels")[0]
     vertex_nodes = dict(zip(ids[: len(program)], labels[: len(program)], strict=True))
-    def cut(label: str) -> str:  # long labels are cut, to keep the layout narrow and readable
-        return label if len(label) <= 30 else label[:29] + "…"
-
-    assert vertex_nodes == {str(v.id): cut(vertex_label(v)) for v in program.vertices}
-    assert vertex_nodes["1"] == "1: Move 2 m until within 0.1 …"
+    assert vertex_nodes == {str(v.id): wrap(vertex_label(v)) for v in program.vertices}
+    assert vertex_nodes["1"] == "1: Move 2 m until within 0.1 m of\nlandmark[1]"  # wrapped, whole, never cut
     kinds = dict(zip(ids[len(program):], labels[len(program):], strict=True))
     assert kinds == {"until:1->1": "until", "then:2->3": "then", "else:2->4": "else"}
     edges = {(e["first"], e["second"]) for e in graph["GraphEdges:edges"]}
@@ -220,7 +220,7 @@ def test_the_blueprint_lays_out_the_views_and_keeps_the_trail(short: Run) -> Non
     assert {"Map", "World (3D)", "Instruction graph", "Camera", "Latest photo", "Log"} <= names
     assert any(p.endswith("/overrides/world/trajectory/visualizers") for p in blueprint)
     assert any(p.endswith("/overrides/map/trail/visualizers") for p in blueprint)
-    assert any(e.static.get("TimePanelBlueprint:timeline") == ["sim_time"] for e in blueprint.values())
+    assert any(e.static.get("TimePanelBlueprint:timeline") == [TIMELINE] for e in blueprint.values())
 
 
 # -- log and plots ------------------------------------------------------------------------
@@ -472,14 +472,19 @@ def test_photos_taken_at_one_spot_share_one_label(tmp_path: Path) -> None:
     assert len(run.data["/map/photos"].column("Points2D:positions")[-1]) == 3  # each photo still has its point
 
 
-def test_a_long_task_wraps_into_columns_to_keep_its_labels_readable() -> None:
+def test_a_long_task_is_one_column_of_layers_and_only_a_huge_one_wraps_into_columns() -> None:
+    from sim.graph_layout import LAYERED_NODES
     from sim.recording import GraphLayout
 
     steps = "".join(f"::V({i}, do Wait(1) then {i + 1})" for i in range(2, 25))
     layout = GraphLayout(parse(f"P(V(1, do Wait(1) then 2), V(25, end){steps}::nil)"))
     xs = [x for x, _ in layout.positions[:25]]
-    ys = [y for _, y in layout.positions[:25]]
-    assert max(ys) - min(ys) < 10 * 62.0 and max(xs) - min(xs) > 2 * 300  # three columns, not one tall one
+    ys = [layout.positions[layout.index[i]][1] for i in (*range(1, 25), 25)]
+    assert layout.layered and max(xs) - min(xs) < 1.0  # one straight column, in order, not wrapped
+    assert ys == sorted(ys) and len(set(ys)) == 25
+    huge = GraphLayout(parse(wait_chain(LAYERED_NODES + 1)))  # past the Sugiyama drawing: linear layers
+    hx = [x for x, _ in huge.positions]
+    assert not huge.layered and max(hx) - min(hx) > 2 * 300  # wrapped into columns
 
 
 # -- large programs: the recorder's work per step and the chat's per turn stay bounded ------------------------
@@ -695,3 +700,127 @@ def test_a_chat_turn_builds_the_whole_task_only_when_the_teaching_graph_is_drawn
     view.close()
     every = math.ceil(800 / 200)  # TEACHING_FULL_VERTICES: a task of 800 steps is drawn every 4 turns
     assert 0 < built[0] <= 40 // every + 1, built[0]  # before: two builds a turn, 80
+
+
+# -- the graph's layout: a 13-step task with an if and a while, as the chat's teaching view and a run draw it -----
+ROUND = ROOT / "docs" / "screenshots" / "inputs" / "morning_round.ig"  # what `make screenshots` runs and shows
+
+
+def drawn(path: Path, entity: str = "/task", timeline: str = "turn") -> tuple[dict[str, tuple[float, float]],
+                                                                               dict[str, str], list[tuple[str, str]]]:
+    """The last graph logged to `entity`, read back: node id -> position, node id -> label, the edges."""
+    data = read(path, timeline=timeline)[entity]
+    cols = {**data.static, **next(cols for _, cols in reversed(data.rows) if cols.get("GraphNodes:node_ids"))}
+    ids = cols["GraphNodes:node_ids"]
+    positions = {i: (p[0], p[1]) for i, p in zip(ids, cols["GraphNodes:positions"], strict=True)}
+    labels = dict(zip(ids, cols["GraphNodes:labels"], strict=True))
+    return positions, labels, [(e["first"], e["second"]) for e in cols["GraphEdges:edges"]]
+
+
+def cross(p: tuple[float, float], q: tuple[float, float], r: tuple[float, float], s: tuple[float, float]) -> bool:
+    """Whether the segments p-q and r-s cross (properly: not merely touching at an end)."""
+    def side(a: tuple[float, float], b: tuple[float, float], c: tuple[float, float]) -> float:
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    return side(r, s, p) * side(r, s, q) < 0 and side(p, q, r) * side(p, q, s) < 0
+
+
+def rect(at: tuple[float, float], label: str) -> tuple[float, float, float, float]:
+    (x, y), (w, h) = at, label_box(label)
+    return x - w / 2, y - h / 2, x + w / 2, y + h / 2
+
+
+@pytest.fixture(scope="module")
+def round_task(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from sim.recording import TeachingView
+
+    path = tmp_path_factory.mktemp("layout") / "round.rrd"
+    view = TeachingView(path)
+    view.show(parse(ROUND.read_text(encoding="utf-8")), "the morning round", "ok")
+    view.close()
+    return path
+
+
+def test_a_13_step_task_with_an_if_and_a_while_is_drawn_in_layers_without_crossings(round_task: Path) -> None:
+    program = parse(ROUND.read_text(encoding="utf-8"))
+    assert len(program.vertices) == 13
+    positions, labels, pairs = drawn(round_task)
+    crossings = [(a, b) for a, b in itertools.combinations(pairs, 2) if not {*a} & {*b}
+                 and cross(positions[a[0]], positions[a[1]], positions[b[0]], positions[b[1]])]
+    assert crossings == []
+    assert len(set(positions.values())) == len(positions)  # every node a place of its own
+    boxes = {i: rect(positions[i], labels[i]) for i in positions if labels[i]}
+    for (i, a), (j, b) in itertools.combinations(boxes.items(), 2):  # no label box over another
+        assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], (i, j)
+    # branches side by side: the if's two ways, and the while's body beside its way out
+    assert positions["4"][1] == positions["6"][1] and positions["4"][0] != positions["6"][0]
+    assert positions["9"][1] == positions["10"][1] and positions["9"][0] != positions["10"][0]
+    # down the page in the order of the task, each step below the one it follows
+    for a, b in (("1", "2"), ("2", "3"), ("5", "7"), ("6", "7"), ("7", "8"), ("10", "11"), ("12", "13")):
+        assert positions[a][1] < positions[b][1]
+    # labels whole, wrapped at spaces, numbered by the program's vertex ids
+    for v in program.vertices:
+        assert labels[str(v.id)].replace("\n", " ") == vertex_label(v) and "…" not in labels[str(v.id)]
+
+
+def test_a_while_loops_way_back_is_a_node_and_a_path_of_its_own(round_task: Path) -> None:
+    positions, labels, pairs = drawn(round_task)
+    back = "back:9->8"
+    assert labels[back] == "back to 8"
+    assert ("9", back) in pairs and (back, "8") in pairs and ("9", "8") not in pairs  # not drawn over the way in
+    # beside the forward edge 8 -> else -> 9, not on it: its own place in the layer between
+    (bx, by), (ex, ey) = positions[back], positions["else:8->9"]
+    assert by == ey and abs(bx - ex) >= (label_box("back to 8")[0] + label_box("else")[0]) / 2
+    colours = read(round_task, timeline="turn")["/task"]
+    last = next(cols for _, cols in reversed(colours.rows) if cols.get("GraphNodes:node_ids"))
+    by_id = dict(zip(last["GraphNodes:node_ids"], last["GraphNodes:colors"], strict=True))
+    assert len({rgba(by_id[back]), rgba(by_id["else:8->9"]), rgba(by_id["then:8->10"])}) == 3  # a colour of its own
+
+
+def test_a_goto_back_to_an_earlier_step_bends_round_the_boxes_between() -> None:
+    from sim.recording import GraphLayout
+
+    text = ('P(V(1, do Say("start") then 2), V(2, do Move(1, 0, 0, 0.5, 0.5) then 3)'
+            '::V(3, if Visible("crate") then 4 else 6)::V(4, do Say("crate") then 5)::V(5, do Photo() then 7)'
+            '::V(6, do Move(0, 0, 1.5708, 0.5, 0.5) until Visible("crate") then 7)::V(7, do Wait(1) then 8)'
+            '::V(8, if Obstacle(0.5) then 9 else 2)::V(9, end)::nil)')
+    g = GraphLayout(parse(text))
+    assert g.back == {(8, 2)} and g.labels[g.edge_label[(8, 2, "else")]] == "else, back to 2"
+    at = dict(zip(g.node_ids, g.positions, strict=True))
+    label = dict(zip(g.node_ids, g.labels, strict=True))
+    segments = list(g.edges)
+    assert any(a.startswith("via:") for a, _ in segments)  # it bends: a straight line would cross boxes
+    for a, b in segments:  # no segment passes over a box not its own
+        for node, (x0, y0, x1, y1) in ((n, rect(at[n], label[n])) for n in g.node_ids if label[n]):
+            if node in (a, b):
+                continue
+            samples = [(at[a][0] + (at[b][0] - at[a][0]) * t / 50, at[a][1] + (at[b][1] - at[a][1]) * t / 50)
+                       for t in range(51)]
+            assert not any(x0 < x < x1 and y0 < y < y1 for x, y in samples), (a, b, node)
+    assert not [(p, q) for p, q in itertools.combinations(segments, 2) if not {*p} & {*q}
+                and cross(at[p[0]], at[p[1]], at[q[0]], at[q[1]])]
+
+
+def test_a_run_marks_the_loops_way_back_when_it_takes_it(tmp_path: Path) -> None:
+    text = ('P(V(1, do Wait(0) then 2), V(2, if Stop(0.1, "crate") then 4 else 3)'
+            '::V(3, do Move(0.5, 0, 0, 0.5, 0.5) then 2)::V(4, end)::nil)')
+    run = record(tmp_path / "loop.rrd", text, seconds=4.0, camera_hz=0.0)
+    graph = run.data["/graph"]
+    ids = graph.static["GraphNodes:node_ids"]
+    assert "back:3->2" in ids
+    radii = dict(zip(ids, graph.column("GraphNodes:radii")[-1], strict=True))
+    assert radii["back:3->2"] > radii["then:2->4"]  # taken, and marked; the way out was not
+
+
+def test_an_empty_task_says_so_and_after_a_save_says_what_happened(tmp_path: Path) -> None:
+    from sim.recording import EMPTY_TASK, TeachingView
+
+    view = TeachingView(tmp_path / "teach.rrd")
+    view.show(parse(say_task(3)), "say hi twice", "Added steps 1-2")
+    view.show(None, "save it as greeting", "Saved 'greeting' (2 steps, tasks/greeting.ig) and started a new task.")
+    view.show(None, "hm", "What should I do first?")
+    view.close()
+    rows = read(tmp_path / "teach.rrd", timeline="turn")["/task"].rows
+    said = {int(t): cols["GraphNodes:labels"] for t, cols in rows if cols.get("GraphNodes:labels")}
+    assert said[0] == [EMPTY_TASK]  # before the first turn: not a blank view
+    assert said[2] == [f"Saved 'greeting' (2 steps).\nA new task. {EMPTY_TASK}"]  # what the save did
+    assert 3 not in said  # still no steps: the graph shown stays what it said
