@@ -28,7 +28,10 @@ demo: $(STAMP)
 	$(BIN)/igl run corpus/programs/getcoffee.ig --world coffee --quiet
 
 # The recordings as a person sees them in rerun's own viewer (1600x1000, headless, software rendering):
-# a shot mid-run and one at the end of the README's demo and of the get-coffee program, in docs/screenshots.
+# a shot mid-run and one at the end of the README's demo, of the get-coffee program and of a 13-step task with an
+# if and a while (docs/screenshots/inputs/morning_round.ig), and two of the chat's teaching recording (a lesson
+# read from docs/screenshots/inputs/lesson.txt: the task with its while loop, and the view after the save), in
+# docs/screenshots.
 # The tool is the project's own: sim/screenshot.py (`$(BIN)/python -m sim.screenshot --help`).
 # It needs one thing that is not a Python package: Mesa's software Vulkan driver (lavapipe), the Debian
 # package mesa-vulkan-drivers, because rerun's viewer does not start headless on OpenGL.  When the driver
@@ -50,6 +53,14 @@ screenshots: $(STAMP) screenshot-driver
 	$(SHOT) runs/demo.rrd $(SHOTS)/demo-end.png --at end
 	$(SHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-mid.png --at 12
 	$(SHOT) runs/getcoffee.rrd $(SHOTS)/getcoffee-end.png --at end
+	$(BIN)/igl run $(SHOTS)/inputs/morning_round.ig --world office --quiet --rrd runs/round.rrd
+	$(SHOT) runs/round.rrd $(SHOTS)/round-mid.png --at 30
+	$(SHOT) runs/round.rrd $(SHOTS)/round-end.png --at end
+	rm -rf runs/teach-home
+	IGL_HOME=$(CURDIR)/runs/teach-home $(BIN)/igl chat --world office --script $(SHOTS)/inputs/lesson.txt > runs/teach.txt
+	cp runs/teach-home/sessions/*.rrd runs/teach.rrd
+	$(SHOT) runs/teach.rrd $(SHOTS)/teach-mid.png --at 8
+	$(SHOT) runs/teach.rrd $(SHOTS)/teach-end.png --at end
 
 test: $(STAMP)
 	$(BIN)/ruff check .

@@ -41,7 +41,7 @@ def test_make_screenshots_runs_only_what_the_repository_has() -> None:
                              timeout=60, check=False)
     assert planned.returncode == 0, planned.stderr
     shots = [line for line in planned.stdout.splitlines() if "-m sim.screenshot runs/" in line]
-    assert len(shots) == 4, planned.stdout
+    assert len(shots) == 8, planned.stdout  # demo, get-coffee, the 13-step round (mid, end); the teaching
     assert "mesa-vulkan-drivers" in planned.stdout  # the one Debian package, installed only when missing
 
 
