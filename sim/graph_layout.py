@@ -70,6 +70,8 @@ _ROWS = 10  # the breadth-first layout: layers in a column before it wraps into 
 
 def wrap(text: str, width: int = WRAP) -> str:
     """`text` on lines of at most `width` characters, broken at spaces (a longer word alone on its lines): whole."""
+    if len(text) <= width and "\n" not in text:
+        return text  # most labels: one line as they are
     glued = _UNIT.sub("\u00a0", text)  # "0.5 m" stays on one line (textwrap breaks at ASCII spaces only)
     lines = textwrap.wrap(glued, width, break_on_hyphens=False, replace_whitespace=False) or [""]
     return "\n".join(lines).replace("\u00a0", " ")
@@ -152,10 +154,10 @@ class GraphLayout:
         contents = {v.id: v.content for v in reversed(program.vertices)}
         branching = {n for n, c in contents.items() if isinstance(c, If)}
         succ: dict[int, list[int]] = {n: [] for n in self.vertex_ids}
-        unique: list[tuple[int, int, str]] = []
+        unique: dict[tuple[int, int, str], None] = {}  # the edges once each, in order
         for src, dst, kind in edges(program):
             if src in seen and dst in seen and (src, dst, kind) not in unique:
-                unique.append((src, dst, kind))
+                unique[(src, dst, kind)] = None
                 if src != dst and dst not in succ[src]:
                     succ[src].append(dst)
         start = program.start.id
