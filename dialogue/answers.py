@@ -21,6 +21,7 @@ from .teaching import (
     Reply,
     Teaching,
     _count_steps,
+    _has_verb,
     _kinds,
     _read,
     _reads_as_steps,
@@ -58,6 +59,33 @@ LEAVE_OUT = re.compile(r"^(?:y|yes|yeah|yep|yup|ya|sure|ok|okay|fine|right|corre
                        r"that's fine|thats fine|that is fine|just do (?:it|that)|just that)\b")
 
 
+SEQUENCING = re.compile(r"^(?:(?:oh|ok|okay|right|and|cheers|thanks|so|um+|uh+|er+m?)[, ]+)*(?:and then|then|next|"
+                        r"after that|afterwards|after this|and after that)\b")
+_NUMBER_WORDS = (r"\d|\ban? (?:metre|meter|foot|yard|bit|little|second|minute|moment|tad|step|inch|hour)|"
+                 r"\b(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|thirty|"
+                 r"forty|fifty|sixty|ninety|hundred|half|quarter|couple|few)\b")
+_GIVES = {
+    "distance": re.compile(_NUMBER_WORDS + r"|\b(?:until|till|til|unless|as far as|all the way|up to)\b"),
+    "seconds": re.compile(_NUMBER_WORDS),
+    "direction": re.compile(r"\b(?:left|right|clockwise|anti ?clockwise|counter ?clockwise|port|starboard)\b"),
+    "heading": re.compile(r"\b(?:north|south|east|west|up|down)\b"),
+    "condition": re.compile(r"\b(?:until|till|til|see|spot|reach|get to|hit|find|wall|bump|obstacle|there|arrive)"),
+}
+
+
+def _instead_of_answer(hole: Open, text: str, translation: Translation) -> bool:
+    """Whether a turn said while a step's value is asked for is a new instruction, not the answer: it reads as
+    steps of its own, starts as an instruction does, and says nothing of the kind the question asks for."""
+    gives = _GIVES.get(hole.parameter or "")
+    bare = strip(text)
+    if gives is None and hole.parameter == "text":
+        return bool(SEQUENCING.match(bare)) and _reads_as_steps(translation) and _has_verb(text)
+    if gives is None or gives.search(bare.split(" then ")[0] if hole.parameter != "direction" else bare):
+        return False
+    return _reads_as_steps(translation) and _has_verb(text) and not any(
+        h.kind == "unknown_verb" for h in translation.holes)
+
+
 class Answers(Teaching):
     """Answers to the question the task has open: how far, which way, what to say, what otherwise, which place."""
 
@@ -74,9 +102,16 @@ class Answers(Teaching):
         if hole.kind == "missing_else":
             if means_nothing(text) or finishing or bare in ("no", "nope", "nah"):
                 return self._else_nothing(hole, finish=finishing)
+            if SEQUENCING.match(bare) and _reads_as_steps(translation) and _has_verb(text):
+                # "what if the barista isn't there?" — "then go to the lab": the next step; otherwise nothing
+                self._else_nothing(hole)
+                return self._instruction(text, translation)
             return self._else_steps(hole, text, translation)
         if finishing:
             return Reply(f"Before we finish I need to know: {hole.question}")
+        if hole.kind == "missing_parameter" and _instead_of_answer(hole, text, translation):
+            # "how far?" — "take a photo": a new step, not the answer; the question stays open and is asked again
+            return self._instruction(text, translation)
         if hole.kind == "unknown_landmark":
             return self._answer_landmark(hole, text)
         if hole.kind == "unknown_verb":

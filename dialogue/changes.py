@@ -143,9 +143,13 @@ _CLAIMS: tuple[tuple[Kind, re.Pattern[str]], ...] = (
 )
 
 
+_UNDONE = re.compile(r"\bUndone:.*?(?:\.(?=\s|$)|$)", re.DOTALL)
+
+
 def claims(reply: str) -> set[tuple[Kind, int]]:
     """The changes a reply says it made, as (kind, step number) pairs, read from the chat's own phrasings."""
     out: set[tuple[Kind, int]] = set()
+    reply = _UNDONE.sub(" ", reply)  # an undo is said from its diff ("Undone: deleted step 2 (…) is back")
     for kind, pattern in _CLAIMS:
         for m in pattern.finditer(reply):
             numbers = [int(g) for g in m.groups() if g]
@@ -197,12 +201,12 @@ def undone(changes: list[Change]) -> str:
         words = "; ".join(c.words for c in run)
         if kind == "deleted":
             parts.append(f"took out {numbers} ({words})")
-        elif kind == "added":
-            parts.append(f"{numbers} {'is' if len(run) == 1 else 'are'} back ({words})")
+        elif kind == "added":  # "the deleted step 2 is back"
+            parts.append(f"deleted {numbers} ({words}) {'is' if len(run) == 1 else 'are'} back")
         elif kind == "changed":
-            parts.append("; ".join(f"step {c.number} is back to: {c.words} (instead of: {c.was})" for c in run))
+            parts.append("; ".join(f"changed step {c.number} is back to: {c.words} (instead of: {c.was})" for c in run))
         else:
-            parts.append("; ".join(f"“{c.words}” is back at step {c.number}" for c in run))
+            parts.append("; ".join(f"moved “{c.words}” is back at step {c.number}" for c in run))
     return "; ".join(parts) if parts else "nothing changed"
 
 

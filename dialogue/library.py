@@ -49,6 +49,7 @@ from .task_files import (
 )
 from .teaching import RUN, Pending, Reply, Teaching, _count_steps, _end, _has_verb, _read, _reads_as_steps
 from .understand import (
+    NUMBER_WORDS,
     clean_name,
     read_shape,
     strip,
@@ -153,6 +154,12 @@ def _stop_words() -> frozenset[str]:
     from spacy.lang.en.stop_words import STOP_WORDS
 
     return frozenset(STOP_WORDS)
+
+
+TIMES = re.compile(r"^\s*(?P<n>twice|thrice|\d+|two|three|four|five|six|seven|eight|nine|ten)(?: times| x)?\b"
+                   r"|^\s*x ?(?P<n2>\d+)\b")
+MAX_TASK_TIMES = 20
+"""At most this many copies of a saved task from one "do X N times" (a repeat past it is a typo, not a task)."""
 
 
 def task_mention(bare: str, name: str, ordinary: bool) -> re.Match[str] | None:
@@ -387,23 +394,23 @@ class Library(Teaching):
         if program is None:
             return Reply(f"I can't read the task {name!r} from the library.")
         bare = strip(text)
-        ordinary = self._ordinary(name) is not None
-        m = task_mention(bare, name, ordinary) or re.search(rf"(?P<use>{re.escape(name)})", bare)
-        head, tail = (bare[:m.start("use")], bare[m.end("use"):]) if m else ("", "")
-        before_words = _content_words(head)
-        after_words = _content_words(tail)
         if not self.task.open_end_reachable() and not self.task.empty:
             return Reply("The task never goes past its last step, so I can't add after it.")
+        pieces = self._task_pieces(bare, name, program)
+        used = [piece[0] for piece in pieces if isinstance(piece, tuple)]
         before = self.task.copy()
         added: list[int] = []
-        for part in (before_words, None, after_words):
-            if part is None:
-                ids = self.task.graph.splice_at_end(self.task.end, inline_fragment(program))
-                for _old, new in ids.items():
-                    self.task.origin[new] = name
-                    self.task.turn_of[new] = self.turns
-                added += list(ids.values())
-            elif part:
+        for piece in pieces:
+            if isinstance(piece, tuple):
+                used_name, used_program, times = piece
+                for _ in range(times):  # "do the lap three times": the task's steps, one copy after another
+                    ids = self.task.graph.splice_at_end(self.task.end, inline_fragment(used_program))
+                    for _old, new in ids.items():
+                        self.task.origin[new] = used_name
+                        self.task.turn_of[new] = self.turns
+                    added += list(ids.values())
+            elif piece:
+                part = piece
                 translation = _read(part, self.world)
                 built = fragment_of(translation)
                 if built is not None and _reads_as_steps(translation) and \
@@ -419,9 +426,38 @@ class Library(Teaching):
             self.task = before
             return Reply(f"I can't add {name!r} there: with it, {err}. " + self._next_question(""))
         where, steps = self._steps_line(added, o)
-        said = f"Using your task {name!r}. Added {where}: {_end(steps)}{self._clash_note(name)}"
+        names = list(dict.fromkeys(used))
+        tasks = " and ".join(f"your task {n!r}" for n in names)
+        said = f"Using {tasks}. Added {where}: {_end(steps)}{self._clash_note(name)}"
         self._commit(said, before)
         return Reply(self._next_question(said))
+
+    def _task_pieces(self, bare: str, name: str, program: Program) -> list[str | tuple[str, Program, int]]:
+        """The turn cut at the saved tasks it names: words to read as steps, and (task, program, times) to inline.
+
+        "do the kitchen check and then the lab check" uses both; "do corner twice" uses one twice."""
+        ordinary = self._ordinary(name) is not None
+        m = task_mention(bare, name, ordinary) or re.search(rf"(?P<use>{re.escape(name)})", bare)
+        if not m:
+            return [(name, program, 1)]
+        head, tail = bare[:m.start("use")], bare[m.end("use"):]
+        count = TIMES.match(tail)
+        times = 1
+        if count:
+            word = count.group("n") or count.group("n2")
+            times = int(word) if word.isdecimal() else NUMBER_WORDS.get(word, 1)
+            tail = tail[count.end():]
+        times = max(1, min(times, MAX_TASK_TIMES))
+        return [*self._other_tasks(head, name), (name, program, times), *self._other_tasks(tail, name)]
+
+    def _other_tasks(self, words: str, but: str) -> list[str | tuple[str, Program, int]]:
+        for other in sorted(self._saved_names(), key=len, reverse=True):
+            if other.lower() == but.lower() or not re.search(rf"\b{re.escape(other.lower())}\b", words):
+                continue
+            program = self._load(other)
+            if program is not None and self._task_problem(other) is None:
+                return self._task_pieces(words, other, program)
+        return [_content_words(words)]
 
     def _query(self, name: str) -> Reply:
         problem = self._task_problem(name)

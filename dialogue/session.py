@@ -66,6 +66,12 @@ class _Partial:
     partial: Program | None
 
 
+_NOT_THINGS = {"way", "other", "same", "left", "right", "end", "start", "first", "last", "next", "time", "moment",
+               "answer", "photo", "picture", "pic", "snap", "shot", "bit", "little", "while", "turn", "step", "task",
+               "room", "place", "floor", "wall", "one", "corner", "door", "doorway", "middle", "centre",
+               "center", "front", "back", "side"}
+
+
 def _rest_as_turn(translation: Translation) -> Translation:
     """The part of an errand the robot can do, as a chat turn of its own (its end is the way on)."""
     assert translation.rest is not None
@@ -165,9 +171,16 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         if person:  # (the task is scanned only when the words have a "her" or "him" to resolve)
             text = re.sub(r"^(\W*(?:(?:and|then|also|now|ok|so)[, ]+)*(?:ask|tell|remind|check with))\s+(?:her|him)\b",
                           rf"\1 {person}", text, flags=re.IGNORECASE)
-        if not re.search(r"\b(?:it|there|them)\b", text, flags=re.IGNORECASE):
+        pronoun = re.search(r"\b(?:it|there|them)\b", text, flags=re.IGNORECASE)
+        if not pronoun:
             return text
-        name = self._last_landmark()
+        named = self._named_before(text[:pronoun.start()])
+        if named == "" or (named and re.search(r"\b(?:if|when|whenever|once)\b", text[:pronoun.start()], re.I) and
+                           re.search(r"\b(?:picture|photo|pic|snap|shot|photograph) of (?:it|them)\b", text, re.I)):
+            # "if the printer is free, take a picture of it": a thing of this turn, not the last place; "if you see
+            # the crate, take a photo of it": the robot looks at what it sees already (a plain photo)
+            return text
+        name = named or self._last_landmark()
         if name is None:
             return text
         out = re.sub(r"\b(to|at|of|towards|toward|near|by|from|past|around|facing|face) (?:it|them)\b",
@@ -175,6 +188,25 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         out = re.sub(r"(?<!you )\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b",
                      rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
         return out
+
+    def _named_before(self, words: str) -> str | None:
+        """What the words before a pronoun name: the landmark named last, "" for a thing the world does not know
+        ("the printer"), None when they name nothing (then "it" is what the task named last)."""
+        if self.world is None:
+            return None
+        low = words.lower()
+        best: tuple[int, str] | None = None
+        for lm in self.world.landmarks:
+            for alias in (lm.name, *lm.aliases):
+                for m in re.finditer(rf"\b{re.escape(alias.lower())}\b", low):
+                    if best is None or m.end() > best[0]:
+                        best = (m.end(), lm.name)
+        things = [m for m in re.finditer(r"\b(?:the|a|an|that|this) ([a-z][a-z-]+)\b", low)
+                  if m.group(1) not in _NOT_THINGS]
+        if things and (best is None or things[-1].end() > best[0]) and \
+                not any(m.group(1) in (lm.name.split()[-1] for lm in self.world.landmarks) for m in things[-1:]):
+            return ""
+        return best[1] if best else None
 
     def _home_visit(self) -> int | None:
         """The task's last step that comes back to the teacher, if it is on every way to the end."""

@@ -225,6 +225,13 @@ class StepEdits(Teaching):
         self._commit(said, before)
         return Reply(self._next_question(said))
 
+    def _saved_task_block(self, words: str, o: Outline) -> list[int]:
+        """The steps a saved task put into this one, in reading order, when `words` name the task ("the lap")."""
+        name = re.sub(r"^(?:the|my|your|our)\s+|\s+(?:task|routine|bit|part)$", "", words.strip().lower())
+        if not name or name not in {n.lower() for n in self._saved_names()}:
+            return []
+        return [i.vertex for i in o.steps() if i.number and self.task.origin.get(i.vertex, "").lower() == name]
+
     def _insert_split(self, edit: Edit, o: Outline, steps: list[tuple[int, Any]]) -> Reply:
         """ "ahead of the turn(,) say ready": the reference is the shortest start that names a step."""
         rest = edit.ref
@@ -235,6 +242,10 @@ class StepEdits(Teaching):
             candidates.append((" ".join(tokens[:k]), " ".join(tokens[k:])))
         by_number = {i.number: i for i in o.steps() if i.number}
         for ref_words, new in candidates:
+            block = self._saved_task_block(ref_words, o)
+            if block and _has_verb(new):  # "before the recharge, say hi": the saved task's steps, inlined here
+                return self._insert(new, block[0] if edit.position == "before" else block[-1],
+                                    "before" if edit.position == "before" else "after", o)
             ref = read_reference(ref_words)
             if ref.empty or not _has_verb(new):
                 continue

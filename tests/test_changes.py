@@ -57,8 +57,8 @@ def test_a_deleted_step_an_added_one_a_changed_one_and_a_moved_one_are_each_thei
 def test_undoing_a_deletion_says_the_step_is_back_not_deleted_again() -> None:
     s = session(*TAUGHT, "delete the photo")
     reply = s.turn("hang on, undo that").text
-    assert reply.startswith("Undone: step 3 is back (take a photo).")
-    assert "deleted" not in reply.lower()
+    assert reply.startswith("Undone: deleted step 3 (take a photo) is back.")
+    assert claims(reply) == set()  # it claims no deletion: the step is back
     assert "take a photo" in lines(s)
 
 

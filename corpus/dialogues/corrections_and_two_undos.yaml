@@ -17,7 +17,7 @@ replies:
   - {turn: 2, match: 'Changed step 1: turn 90° right → turn 90° left\.'}
   - {turn: 4, match: 'Changed step 2: move forward 0\.91 m → move forward 3\.05 m\.'}
   - {turn: 6, match: 'Undone: took out step 3 \(take a photo\)\.'}
-  - {turn: 7, match: 'Undone: step 2 is back to: move forward 0\.91 m \(instead of: move forward 3\.05 m\)\.'}
+  - {turn: 7, match: 'Undone: changed step 2 is back to: move forward 0\.91 m \(instead of: move forward 3\.05 m\)\.'}
   - {turn: 9, match: 'Deleted step 1 \(turn 90° left\)\.'}
 program: |
   P(V(1, do Move(0.9144, 0, 0, 0.5, 0.5) then 2),

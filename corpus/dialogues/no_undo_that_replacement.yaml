@@ -10,7 +10,7 @@ turns:
   - "done"
 replies:
   - {turn: 4, match: 'Replaced step 2: wait 5 s → turn 90° right'}
-  - {turn: 5, match: 'Undone: step 2 is back to: wait 5 s'}
+  - {turn: 5, match: 'Undone: changed step 2 is back to: wait 5 s'}
 program: |
   P(V(1, do Navigate("storeroom") then 2),
   V(2, do Wait(5) then 3)

@@ -10,7 +10,7 @@ turns:
   - "OK, that's the whole task."
 replies:
   - {turn: 4, match: 'Deleted step 2 \(say "coffee is ready"\)'}
-  - {turn: 5, match: 'Undone: step 2 is back'}
+  - {turn: 5, match: 'Undone: deleted step 2 .* is back'}
 program: |
   P(V(1, do Navigate("coffee machine") then 2),
   V(2, do Say("coffee is ready") then 3)

@@ -9,7 +9,7 @@ turns:
   - "finished"
 replies:
   - {turn: 2, match: 'Changed step 1: move forward 2 m → move forward 3 m'}
-  - {turn: 3, match: 'Undone: step 1 is back to'}
+  - {turn: 3, match: 'Undone: changed step 1 is back to'}
 program: |
   P(V(1, do Move(2, 0, 0, 0.5, 0.5) then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

@@ -10,7 +10,7 @@ turns:
   - "that's everything"
 replies:
   - {turn: 4, match: 'Deleted step 2 \(take a photo\)'}
-  - {turn: 5, match: 'Undone: step 2 is back \(take a photo\)'}
+  - {turn: 5, match: 'Undone: deleted step 2 \(take a photo\) is back'}
 program: |
   P(V(1, do Navigate("office") then 2),
   V(2, do Photo() then 3)

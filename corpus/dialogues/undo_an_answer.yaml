@@ -8,7 +8,7 @@ turns:
   - "three meters"
   - "done"
 replies:
-  - {turn: 3, match: 'Undone: step 1 is back to: move forward — how far\? \(instead of: move forward 2 m\)'}
+  - {turn: 3, match: 'Undone: changed step 1 is back to: move forward — how far\? \(instead of: move forward 2 m\)'}
   - {turn: 4, match: 'Step 1 is now: move forward 3 m\.'}
 program: |
   P(V(1, do Move(3, 0, 0, 0.5, 0.5) then 2),

@@ -12,7 +12,7 @@ turns:
 replies:
   - {turn: 2, match: 'Changed step 1: turn 90° left → turn 45° left'}
   - {turn: 4, match: 'Undone: took out step 2 \(go to the charging dock\)'}
-  - {turn: 5, match: 'Undone: step 1 is back to'}
+  - {turn: 5, match: 'Undone: changed step 1 is back to'}
   - {turn: 6, match: 'Added step 2: go to the charging dock'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),

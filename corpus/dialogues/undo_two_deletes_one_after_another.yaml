@@ -14,8 +14,8 @@ turns:
 replies:
   - {turn: 5, match: 'Deleted step 2 \(take a photo\)'}
   - {turn: 6, match: 'Deleted step 3 \(take a photo\)'}
-  - {turn: 7, match: 'Undone: step 3 is back \(take a photo\)'}
-  - {turn: 8, match: 'Undone: step 2 is back \(take a photo\)'}
+  - {turn: 7, match: 'Undone: deleted step 3 \(take a photo\) is back'}
+  - {turn: 8, match: 'Undone: deleted step 2 \(take a photo\) is back'}
 program: |
   P(V(1, do Navigate("red cone") then 2),
   V(2, do Photo() then 3)

@@ -12,7 +12,7 @@ turns:
   - "done"
 replies:
   - {turn: 5, match: 'Deleted step 2 \(wait 3 s\)'}
-  - {turn: 6, match: 'Undone: step 2 is back \(wait 3 s\)'}
+  - {turn: 6, match: 'Undone: deleted step 2 \(wait 3 s\) is back'}
   - {turn: 7, match: 'Deleted step 3 \(take a photo\)'}
 program: |
   P(V(1, do Navigate("lab") then 2),
