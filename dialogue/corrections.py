@@ -8,6 +8,7 @@ step into another kind of step is asked about first.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from typing import Any
@@ -15,7 +16,7 @@ from typing import Any
 from graphbuilder.translate import Translation
 from interpreter.ast import Do, DoUntil, as_float
 
-from .task import Taught, fragment_of
+from .task import Taught, fragment_of, with_argument
 from .teaching import Pending, Reply, Teaching, _calls, _diff, _flip, _has_verb, _kinds, _read, _summary_of, _tidy
 
 
@@ -70,6 +71,9 @@ class Corrections(Teaching):
 
     # -- corrections of the last step -------------------------------------------------------------
     def _correct(self, payload: str, text: str) -> Reply:
+        swapped = self._swap_landmark(text)
+        if swapped is not None:
+            return swapped
         last = self.task.last
         if last is None or any(v not in self.task.graph.vertices for v in last.vertices):
             if self.task.empty:
@@ -107,6 +111,29 @@ class Corrections(Teaching):
             self.pending = Pending(question, [], on_yes=go)
             return Reply(question)
         return self._replace_taught(last, new_words, translation)
+
+    def _swap_landmark(self, text: str) -> Reply | None:
+        """ "not the kitchen, the lab" / "the lab, not the kitchen": the newest step naming the one names the other
+        (its until, its condition and the rest of it kept); None when the words are not of that shape."""
+        if self.world is None:
+            return None
+        t = re.sub(r"^\W*(?:(?:hmm+|no+|nope|oh|oops|actually|sorry|wait|um+|uh+|er+m?|i mean|i meant)[, ]+)*", "",
+                   text.lower()).strip(" .!")
+        m = re.fullmatch(r"not (?:the |a |an )?(?P<old>[\w' -]+?),? (?:but |i meant |i mean |rather )?(?:the |a |an )?"
+                         r"(?P<new>[\w' -]+?)(?: instead)?", t) or \
+            re.fullmatch(r"(?:the |a |an )?(?P<new>[\w' -]+?),? not (?:the |a |an )?(?P<old>[\w' -]+?)", t)
+        if not m:
+            return None
+        old, new = self.world.find(m.group("old")), self.world.find(m.group("new"))
+        if old is None or new is None or old.name == new.name:
+            return None
+        for item in reversed(self._numbers().steps()):
+            content = self.task.graph.vertices.get(item.vertex)
+            changed = with_argument(content, old.name, new.name) if content is not None else None
+            if changed is not None and changed != content:
+                return self._set_content(item.vertex, functools.partial(_renamed, old=old.name, new=new.name),
+                                         verb="Changed")
+        return None
 
     def _ask_whose_value(self, last: Taught, payload: str) -> Reply:
         """ "make it 45 degrees" just after a step that says something: the newest step that takes such a
@@ -266,3 +293,7 @@ class Corrections(Teaching):
         self._commit(said, before)
         return Reply(self._next_question(said))
 
+
+
+def _renamed(content: Any, old: str, new: str) -> Any:
+    return with_argument(content, old, new)

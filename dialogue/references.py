@@ -83,6 +83,10 @@ def read_reference(phrase: str) -> Reference:
         if w in ORDINALS and ordinal is None:
             ordinal = ORDINALS[w]
             continue
+        if w == "move" and i > 0 and before in ("the", "that", "this", "forward", "first", "last", "second", "third",
+                                               "back", "metre", "meter", "foot", "long", "short", "big", "small"):
+            content.append("move")  # "the move", "the forward move": a noun here (a verb before "step 3")
+            continue
         if w in STOP or w.isdecimal() or w in NUMBERS:
             continue
         content.append(canonical(w.removesuffix("'s")))
@@ -105,6 +109,8 @@ def keywords(c: Content | None) -> set[str]:
                 out.add("forward" if dx > 0 else "back" if dx < 0 else "left" if dy > 0 else "right")
                 if dy:
                     out |= {"sideways", "side", "strafe"}
+            if not (dx or dy):
+                out.discard("move")  # "the move" is a drive; a turn in place is "the turn"
             if dtheta:
                 out |= {"turn", "left" if dtheta > 0 else "right", "degrees", "degree"}
                 if abs(abs(dtheta) - math.pi) < 0.01:

@@ -189,6 +189,25 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
                      rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
         return out
 
+    def _known_here(self, text: str) -> str | None:
+        """ "what places do you know?", "where can you go?", "what landmarks do you know?": the world's names."""
+        if self.world is None:
+            return None
+        low = text.lower()
+        places = re.search(r"\b(?:places|rooms|where (?:can|could|do) you go|where can i send you|locations)\b|"
+                           r"\bwhat (?:place|room)s?\b", low)
+        things = re.search(r"\b(?:landmarks?|objects|what (?:things|stuff) (?:can you see|do you see|are (?:there|"
+                           r"here|around)|do you know(?: about)?|is (?:there|here|around)))\b", low)
+        if not places and not things:
+            return None
+        kinds: dict[str, list[str]] = {"place": [], "thing": []}
+        for lm in self.world.landmarks:
+            kinds["place" if lm.kind == "place" else "thing"].append(lm.name)
+        parts = [f"Places I know here: {', '.join(kinds['place'])}."]
+        if things:
+            parts.append(f"Things I can find or look at: {', '.join(kinds['thing'])}.")
+        return " ".join(parts) + " " + self._next_question("").strip()
+
     def _named_before(self, words: str) -> str | None:
         """What the words before a pronoun name: the landmark named last, "" for a thing the world does not know
         ("the printer"), None when they name nothing (then "it" is what the task named last)."""
@@ -295,7 +314,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             "use_task": lambda: self._use(reading.name, text),
             "query_task": lambda: self._query(reading.name or clean_name(strip(text))),
             "repeat": lambda: self._repeat(reading.count or 1),
-            "help": lambda: Reply(self._abilities()),
+            "help": lambda: Reply(self._known_here(text) or self._abilities()),
             "yes": lambda: self._remind("Yes to what?" if self.task.empty else "OK.") if YES_NO.match(strip(text))
             else self._not_instruction(text, translation),
             "no": lambda: self._remind("OK, nothing changed.") if YES_NO.match(strip(text))

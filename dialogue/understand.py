@@ -96,7 +96,12 @@ DELETE = re.compile(r"^(?:(?:please )?(?:delete|deleting|remove|removing|drop|dr
                     r"don't (?:really )?need|i don't want|forget|you can skip|you can drop|you can lose|no more|"
                     r"leave off|we can do without|do without) (?P<ref>.+)$")
 REF_TAIL = re.compile(r"(?:,|\s+(?:so|as|because|since|we|it's|that's)\b).*$")
+STEP_NOUNS = (r"turn|move|wait|pause|photo|picture|snap|drive|trip|spin|rotation|greeting|message|step|backup|"
+              r"back up|reverse|visit|walk|stop")
 REPLACE = [
+    # "the turn should be left not right", "actually the turn should be 30 degrees", "the wait needs to be 5 s"
+    re.compile(r"^(?P<ref>the (?:\w+ ){0,2}?(?:" + STEP_NOUNS + r")) (?:should|needs to|has to|ought to|must|"
+               r"wants to)(?: really| actually)? (?:be|go|turn|face|last|take|head)(?: to(?: the)?)? (?P<new>.+)$"),
     re.compile(r"^(?:swap|replace|change|switch|exchange|substitute|trade|sub|swapping|replacing|changing)"
                r"(?: out)? (?P<ref>.+?) (?:out )?"
                r"(?:for|with|to|into|by|so it's|so that it's|so it is|so that it is) (?P<new>.+)$"),
@@ -241,6 +246,7 @@ def read_shape(text: str) -> tuple[str, Edit | None, str, str, int]:
                               r"\w+)$", new)
             if fixed:  # "swap step 3 for a photo, no I mean step 4"
                 ref, new = fixed.group("ref"), new[:fixed.start()]
+            new = re.sub(r",?\s+(?:and\s+)?not\s+(?:the\s+)?[\w°' ]+$", "", new) or new  # "… two metres not three"
             return "replace", Edit("replace", self_corrected(ref), new=as_instruction(new)), "", "", 0
     for i, pattern in enumerate(INSERT):
         m = pattern.match(t) if not AFTER_THAT.match(t) else None
