@@ -81,7 +81,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="the inputs I, e.g. 1,0,1 (also true/false, yes/no); a word is a result kept by "
                         "do a -> K (--input 'fruit,not here')")
     p.add_argument("--max-steps", type=run_command.count, default=10_000, metavar="N",
-                   help="stop after N steps (a goto loop never ends on its own; 0 shows the start only; "
+                   help="stop after N machine steps (a goto loop never ends on its own; 0 shows the start only; "
                         "default 10000)")
     p.set_defaults(run=_trace)
 
@@ -270,14 +270,14 @@ def _trace(args: argparse.Namespace) -> int:
         print(show(step.config))
         config = step.config
     if machine.terminated(config):
-        print(f"terminated at vertex {config.vertex} after {count} steps")
+        print(f"terminated at step {config.vertex} after {count} machine steps")
     elif machine.waiting(config):
-        print(f"waiting at vertex {config.vertex} after {count} steps: no input left for its condition")
+        print(f"waiting at step {config.vertex} after {count} machine steps: no input left for its condition")
     elif count < args.max_steps:
-        print(f"stuck at vertex {config.vertex} after {count} steps: it tests a key nothing has kept "
+        print(f"stuck at step {config.vertex} after {count} machine steps: it tests a key nothing has kept "
               "(igl check says where)")
     else:
-        print(f"stopped after {count} steps (--max-steps) at vertex {config.vertex}")
+        print(f"stopped after {count} machine steps (--max-steps) at step {config.vertex}")
     return 0
 
 

@@ -31,7 +31,7 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.add_argument("--max-time", type=seconds, default=1800.0, metavar="S",
                    help="simulated-time budget (1800 s: an errand round the building takes minutes)")
     p.add_argument("--max-steps", type=count, default=10_000, metavar="N",
-                   help="step budget: stop after N steps (10000); 0 checks the program and runs none of it")
+                   help="budget: stop after N machine steps (10000); 0 checks the program and runs none of it")
     p.add_argument("--tell", action="append", default=[], metavar="T:WORDS",
                    help="say WORDS to the robot at simulated time T s (for Told conditions); repeatable")
     p.add_argument("--answers", default="", metavar="yes,no,...",
@@ -126,12 +126,12 @@ def run(args: argparse.Namespace) -> int:
         if isinstance(choices, tuple):
             who = str(condition.args[0]) or "whoever is here"
             with signals.waiting():  # Ctrl-C while the robot waits for the answer: the run stops
-                reply = _ask(f"vertex {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the "
+                reply = _ask(f"step {vertex}: {who} was asked \"{condition.args[1]}\" and I don't know the "
                              f"answer ({' / '.join(choices)}): ")
             return next((c for c in choices if reply is not None and c.lower() == reply.lower()), None)
         question = str(condition.args[0]) if condition.args else condition.name
         with signals.waiting():
-            reply = _ask(f"vertex {vertex} asks: {question} [y/n] ")
+            reply = _ask(f"step {vertex} asks: {question} [y/n] ")
         return None if reply is None else reply.lower().startswith("y")
 
     def live(event: Event) -> None:

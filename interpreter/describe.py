@@ -112,11 +112,11 @@ def vertex_label(vertex: Vertex) -> str:
 
 
 def event_line(event: object) -> str | None:
-    """One line for a live log of a run ("  3.25 s  vertex 2  start: Turn 90° right"), or None to skip."""
+    """One line for a live log of a run ("  3.25 s  step 2: Turn 90° right"), or None to skip."""
     from .executor import ActionFinished, ActionStarted, ConditionChanged, Kept, RunFinished, VertexEntered, Waiting
 
     if isinstance(event, VertexEntered):
-        return f"{event.time:8.2f} s  vertex {event.vertex}: {content_label(event.content)}"
+        return f"{event.time:8.2f} s  step {event.vertex}: {content_label(event.content)}"
     if isinstance(event, ActionStarted):
         return f"{event.time:8.2f} s    start {action_label(event.action)}"
     if isinstance(event, ActionFinished):

@@ -157,14 +157,18 @@ class Graph:
         return dist
 
     def join(self, branch: int) -> int | None:
-        """Where an `if`'s two branches meet again (the nearest vertex both reach), or None."""
+        """Where an `if`'s two branches meet again (the nearest vertex both reach), or None.
+
+        A tie goes to the vertex the then-branch reaches first (breadth-first, then-edges before
+        else-edges), never to the smaller id: the graph's shape decides, so a program renumbered
+        (the chat's read-back order, a saved task opened again) is read back the same way."""
         content = self.vertices[branch]
         assert isinstance(content, If)
         a, b = self.distances(content.then), self.distances(content.orelse)
-        common = [k for k in a if k in b and k != branch]
+        common = [k for k in a if k in b and k != branch]  # in the then-branch's breadth-first order
         if not common:
             return None
-        return min(common, key=lambda k: (max(a[k], b[k]), a[k] + b[k], k))
+        return min(common, key=lambda k: (max(a[k], b[k]), a[k] + b[k]))
 
     def loops_back(self, vertex: int) -> bool:
         """Whether `vertex` can be reached again from one of its successors (it heads a loop)."""

@@ -153,14 +153,16 @@ class RunResult:
     reason: str = ""
     memory: dict[str, str] = field(default_factory=dict)  # what was kept, in the order it was first kept
 
-    def summary(self) -> str:
+    def summary(self, place: Callable[[int], str] | None = None) -> str:
+        """How it ended, at "step N" (the vertex's id); `place` names the vertex otherwise ("the end")."""
+        at = place(self.vertex) if place is not None else f"step {self.vertex}"
         if self.status == "terminated":
-            return f"terminated at vertex {self.vertex}"
+            return f"terminated at {at}"
         if self.status == "budget":
-            return f"stopped by a budget at vertex {self.vertex}: {self.reason}"
+            return f"stopped by a budget at {at}: {self.reason}"
         if self.status == "action_failed":
-            return f"an action failed at vertex {self.vertex}: {self.reason}"
-        return f"interrupted at vertex {self.vertex}: {self.reason}"
+            return f"an action failed at {at}: {self.reason}"
+        return f"interrupted at {at}: {self.reason}"
 
 
 class _BudgetExceeded(Exception):

@@ -5,7 +5,10 @@ otherwise …; 3. go to the hallway"), not vertex by vertex in id order.  `outli
 that order from the graph: an `if` is followed by its then-branch, its else-branch, and
 then the vertex where they rejoin; an `if` whose branch leads back to it is a loop; an
 edge back to a step already read is a jump ("go back to step 1").  The steps are numbered
-in that reading order, which is the numbering a teacher refers to ("delete step 3").
+in that reading order, which is the numbering a teacher refers to ("delete step 3"), and, with
+`printer.renumbering_from`, the ids of the program the chat runs, saves and records: one numbering.
+The reading follows the graph's shape (where two branches meet is found by the then-branch's order,
+not by ids), so a program so renumbered reads back with the same numbers.
 """
 
 from __future__ import annotations

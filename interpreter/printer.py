@@ -1,4 +1,4 @@
-"""Canonical program text, and canonical renumbering.
+"""Canonical program text, and renumbering: canonical (depth-first, `igl fmt --canonical`) or in a given order.
 
 The canonical form is the paper's layout: the start vertex on the first line
 inside `P(`, the second vertex on the next line, every later one on its own
@@ -8,6 +8,7 @@ line after `::`, and `::nil)` last.  Numbers print as the shortest decimal that 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 from .ast import Argument, Call, Do, DoUntil, End, GoTo, If, Program, Vertex
@@ -107,6 +108,21 @@ def renumbering(program: Program) -> dict[int, int]:
         if v.id not in seen:
             seen.add(v.id)
             order.append(v.id)
+    return {old: i for i, old in enumerate(order, start=1)}
+
+
+def renumbering_from(program: Program, numbers: Mapping[int, int]) -> dict[int, int]:
+    """Old id → new id where the vertices `numbers` numbers come first, in the order of their numbers,
+    and every other vertex after them in `renumbering`'s order; the ids are 1..n.
+
+    The chat numbers a task's steps in reading order (`interpreter.outline`); with those numbers, the
+    program's ids are its steps' numbers and what is no step of its own (the task's end) follows them,
+    so the program run, saved, recorded and shown says "step 5" where the read-back says "5.".
+    A number for a vertex the program does not hold is ignored.
+    """
+    rest = renumbering(program)
+    ids = [v.id for v in program.vertices]
+    order = sorted(ids, key=lambda k: (0, numbers[k]) if k in numbers else (1, rest[k]))
     return {old: i for i, old in enumerate(order, start=1)}
 
 

@@ -71,7 +71,7 @@ class RunReport:
         lines = [
             f"Run in {self.world}: {self.summary}",
             f"  simulated time {self.sim_time_s:.2f} s, wall time {self.wall_time_s:.2f} s "
-            f"({self.sim_time_s / max(self.wall_time_s, 1e-9):.0f}x real time), {self.steps} steps",
+            f"({self.sim_time_s / max(self.wall_time_s, 1e-9):.0f}x real time), {self.steps} machine steps",
             f"  drove {self.distance_m:.2f} m, ended at x={self.pose['x']:.2f} y={self.pose['y']:.2f} "
             f"heading {math.degrees(self.pose['heading']):.0f}°",
             f"  said: {', '.join(repr(s) for s in self.said) if self.said else 'nothing'}",

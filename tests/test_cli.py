@@ -71,7 +71,7 @@ def test_graph_formats(capsys: pytest.CaptureFixture[str]) -> None:
 def test_trace_getcoffee_ends_terminated_at_vertex_8(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = igl(capsys, "trace", COFFEE, "--input", "1,1,1")
     lines = out.splitlines()
-    assert code == 0 and lines[-1] == "terminated at vertex 8 after 6 steps"
+    assert code == 0 and lines[-1] == "terminated at step 8 after 6 machine steps"
     assert lines[0].startswith("(1, I=[111], O=[])")
     rules = [line.strip() for line in lines if line.strip().startswith("--")]
     assert rules == ["--until-true-->", "--until-true-->", "--do-->", "--do-->", "--if-true-->", "--do-->"]
@@ -79,7 +79,7 @@ def test_trace_getcoffee_ends_terminated_at_vertex_8(capsys: pytest.CaptureFixtu
 
 def test_trace_waits_when_inputs_run_out(capsys: pytest.CaptureFixture[str]) -> None:
     _, out, _ = igl(capsys, "trace", COFFEE, "--input", "0,1")
-    assert out.splitlines()[-1] == "waiting at vertex 2 after 2 steps: no input left for its condition"
+    assert out.splitlines()[-1] == "waiting at step 2 after 2 machine steps: no input left for its condition"
     assert "--until-false-->" in out
 
 
@@ -110,6 +110,6 @@ def test_the_installed_command_reads_stdin() -> None:
     assert done.returncode == 0 and "<stdin>: ok (8 vertices)" in done.stdout
     done = subprocess.run([str(igl_bin), "trace", "-", "--input", "1,1,1"], input=text,
                           capture_output=True, text=True, check=False)
-    assert done.stdout.splitlines()[-1] == "terminated at vertex 8 after 6 steps"
+    assert done.stdout.splitlines()[-1] == "terminated at step 8 after 6 machine steps"
     done = subprocess.run([str(igl_bin), "check", "-"], input=b"\xff\xfe garbage", capture_output=True, check=False)
     assert done.returncode == 1 and b"not UTF-8" in done.stderr and b"Traceback" not in done.stderr

@@ -120,7 +120,7 @@ def test_never_true_until_ends_at_the_budget_naming_the_vertex() -> None:
            '::V(3, end)::nil)'
     result = Executor(parse(text), robot, budget=Budget(max_sim_time=20)).run()
     assert result.status == "budget" and result.vertex == 2
-    assert result.summary().startswith("stopped by a budget at vertex 2")
+    assert result.summary().startswith("stopped by a budget at step 2")
     assert robot.log[-1][0] == "halt" and not robot.moving
 
 

@@ -201,9 +201,9 @@ def test_a_double_ctrl_c_still_leaves_a_report_and_a_recording(tmp_path: Path) -
     rrd = tmp_path / "long.rrd"
     for gap in (0.005, 0.02):
         out, err = _interrupt(["run", str(program), "--world", "coffee", "--realtime", "--rrd", str(rrd)],
-                              presses=2, gap=gap, cwd=tmp_path, wait_for="vertex 1")
+                              presses=2, gap=gap, cwd=tmp_path, wait_for="step 1")
         assert "Traceback" not in err
-        assert "interrupted at vertex 1" in out and rrd.stat().st_size > 0
+        assert "interrupted at step 1" in out and rrd.stat().st_size > 0
 
 
 # -- 13: budgets ----------------------------------------------------------------------------------------------

@@ -228,7 +228,7 @@ def test_the_text_log_has_actions_conditions_and_speech(short: Run) -> None:
     lines = short.data["/log"].values("TextLog:text")
     assert lines[0] == "→ 1: Move 2 m until within 0.1 m of landmark[1]"
     assert "robot says: “hello”" in lines and "2: see crate? yes" in lines
-    assert lines[-1].startswith("run terminated at vertex 4")
+    assert lines[-1].startswith("run terminated at step 4")
     assert len(lines) == len(set(lines))  # each once: no "start" beside the vertex line, no "stopped" for an until
 
 

@@ -29,8 +29,8 @@ def test_run_prints_a_live_log_and_a_report(tmp_path: Path) -> None:
     done = igl("run", COFFEE, "--world", "coffee", "--rrd", str(tmp_path / "coffee.rrd"), cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     out = done.stdout
-    assert "vertex 5: if see landmark[3]" in out and "see landmark[3]? yes" in out
-    assert "Run in coffee: terminated at vertex 8" in out
+    assert "step 5: if see landmark[3]" in out and "see landmark[3]? yes" in out
+    assert "Run in coffee: terminated at step 8" in out
     assert "said: 'Can I get a coffee please?'" in out
     assert f"recording: {tmp_path / 'coffee.rrd'}" in out and "rerun " in out
     assert (tmp_path / "coffee.rrd").stat().st_size > 1000
@@ -45,7 +45,7 @@ def test_run_json_is_one_object_on_stdout(tmp_path: Path) -> None:
     assert report["said"] == ["Can I get a coffee please?"]
     assert Path(report["recording"]).exists()  # $IGL_HOME/runs/<stamp>-getcoffee/run.rrd by default
     assert Path(report["recording"]).is_relative_to(tmp_path / "home" / "runs")
-    assert "vertex 8: end" in done.stderr  # the live log moves to stderr
+    assert "step 8: end" in done.stderr  # the live log moves to stderr
 
 
 def test_run_rejects_an_unknown_landmark_before_moving(tmp_path: Path) -> None:
@@ -73,7 +73,7 @@ def test_a_budget_ends_a_run_with_exit_3(tmp_path: Path) -> None:
     prog.write_text('P(V(1, do Move(0, 0, 0.5, 0.5, 0.5) until Stop(0.1, "landmark[3]") then 2), V(2, end)::nil)\n')
     done = igl("run", str(prog), "--world", "coffee", "--max-time", "10", cwd=tmp_path)
     assert done.returncode == 3
-    assert "stopped by a budget at vertex 1: 10 s of simulated time" in done.stdout
+    assert "stopped by a budget at step 1: 10 s of simulated time" in done.stdout
 
 
 def test_ctrl_c_stops_the_robot_and_still_writes_report_and_recording(tmp_path: Path) -> None:
@@ -86,12 +86,12 @@ def test_ctrl_c_stops_the_robot_and_still_writes_report_and_recording(tmp_path: 
     deadline = time.monotonic() + 60
     assert child.stdout is not None
     line = child.stdout.readline()  # the first live line: the run has started
-    assert "vertex 1" in line
+    assert "step 1" in line
     while not rrd.exists():  # the recording has begun: the press lands in the run, whatever the machine's load
         assert time.monotonic() < deadline and child.poll() is None, "the run never started its recording"
         time.sleep(0.05)
     child.send_signal(signal.SIGINT)
     out, err = child.communicate(timeout=60)
-    assert "interrupted at vertex 1" in out, err
+    assert "interrupted at step 1" in out, err
     assert "recording:" in out and rrd.stat().st_size > 0
     assert "Traceback" not in err

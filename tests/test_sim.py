@@ -147,7 +147,7 @@ def test_a_never_true_until_ends_at_the_budget_naming_the_vertex() -> None:
     report = go(program("do Move(0, 0, 0.5, 0.5, 0.5) until Stop(0.1, \"corner\") then 2", "end"),
                 budget=Budget(max_sim_time=20))
     assert report.status == "budget" and report.vertex == 1 and "time budget" in report.reason
-    assert report.summary.startswith("stopped by a budget at vertex 1")
+    assert report.summary.startswith("stopped by a budget at step 1")
 
 
 def test_told_stops_a_task_when_the_person_says_so() -> None:
