@@ -188,10 +188,11 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
         def changed(vertex: int, words: str) -> Any:
             result = on_stop(vertex, words)
             if result is not None:  # the task changed during the run: journalled, so a resume changes it too
-                _journal(journal, {"change": {"vertex": vertex, "words": words}})
+                _journal(journal, {"change": {"vertex": vertex, "words": words, "ids": "steps"}})
             return result
 
-        report = _run_program(program_text, world, spawn, console, lines, list(interjections), changed, runs_root)
+        report = _run_program(program_text, world, spawn, console, lines, list(interjections), changed, runs_root,
+                              place=getattr(talk.session, "place_of", None))
         interjections.clear()
         talk.runs.append(report)
         return report
@@ -608,8 +609,11 @@ def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console:
                     now = session.translation()
                     view.show(now.partial if now is not None else None, entry["user"], reply)
             elif "change" in entry:  # a step changed during a run ("stop, turn right instead")
+                change = entry["change"]
                 with contextlib.suppress(Exception):
-                    session.replace_running_step(entry["change"]["vertex"], entry["change"]["words"])
+                    vertex = change["vertex"] if change.get("ids") == "steps" else \
+                        session.from_depth_first(change["vertex"])  # written when ids were depth-first
+                    session.replace_running_step(vertex, change["words"])
     finally:
         session.runner = runner
         session.replaying = False
@@ -630,8 +634,13 @@ def _saved_after(entries: list[dict[str, Any]], turn: int) -> bool:
 
 
 def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines: Iterator[str],
-                 interjections: list[tuple[float, str]], on_stop: Any, runs: Path) -> dict[str, Any]:
+                 interjections: list[tuple[float, str]], on_stop: Any, runs: Path,
+                 place: Callable[[int], str] | None = None) -> dict[str, Any]:
     """Run the task on the simulated robot, saying what happens; the teacher may stop it and change a step.
+
+    The program's ids are the plan's step numbers (`Task.canonical`), so the progress lines and the
+    report say "step N" with the id itself; `place` names where the run ended ("the end": the task's
+    end, which the plan does not number).
 
     A stop comes from Ctrl-C (then the next line says what to do instead) or, in a script, from a line
     `@SECONDS words` said at that simulated time ("@12 stop, turn right instead").  Words said during
@@ -732,7 +741,7 @@ def _run_program(program_text: str, world: Any, spawn: bool, console: Any, lines
             robot.tick_listeners.remove(hear)
             if recorder is not None and recorder.problem is not None:
                 unrecorded = problem(recorder.problem)
-            reports.append(result.summary())
+            reports.append(result.summary(place))
             if result.status != "interrupted":
                 break
             if not stop_words:  # Ctrl-C: ask what to do instead

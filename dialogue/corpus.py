@@ -111,7 +111,8 @@ class DialogueCase(_Strict):
     world: str = "office"
     turns: list[str] = Field(min_length=1, description="the teacher's turns; '@T words' is said T s into the next run")
     replies: list[ExpectedReply] = []
-    program: str | None = Field(default=None, description="the final canonical program; null: none is complete")
+    program: str | None = Field(default=None, description="the final program, its ids the read-back's step numbers "
+                                "(the end after the last step); null: none is complete")
     tasks: list[str] | None = Field(default=None, description="names of the saved tasks after the dialogue")
     run: ExpectedRun | None = Field(default=None, description="the outcome of the last run (a turn 'go')")
 

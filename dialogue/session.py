@@ -20,6 +20,7 @@ from graphbuilder.errands import is_background
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Do, DoUntil, GoTo, Program
 from interpreter.edit import Fragment
+from interpreter.printer import renumbering
 from interpreter.signature import turtlebot
 from interpreter.statics import check
 
@@ -102,6 +103,17 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
 
     def partial_program(self) -> Program | None:
         return None if self.task.empty else self.task.canonical()[0]
+
+    def place_of(self, vertex: int) -> str:
+        """Where a run of the task ended, as the chat says it: "step 5" (the program's ids are the plan's
+        numbers), or "the end" (the task's own end, which follows the last step and has no number)."""
+        return f"step {vertex}" if vertex <= self.task.size else "the end"
+
+    def from_depth_first(self, vertex: int) -> int:
+        """A step's id now, from its id in the depth-first numbering a journal's run changes were written
+        in before the ids were the plan's numbers (the same for a task without an otherwise)."""
+        graph_vertex = {new: old for old, new in renumbering(self.task.program()).items()}.get(vertex)
+        return self.task.canonical()[1].get(graph_vertex, vertex) if graph_vertex is not None else vertex
 
     def where_we_are(self) -> str:
         return self._next_question(self._plan_line())
@@ -534,14 +546,10 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     def _checker_question(self, then: Callable[[], Reply] | None = None) -> Reply | None:
         """The statics' warnings, put to the teacher as questions (a loop with no way out)."""
         report = check(self.task.canonical()[0], turtlebot())
-        _, mapping = self.task.canonical()
-        back = {new: old for old, new in mapping.items()}
-        numbers = self._numbers().numbers
         for d in report.warnings:
             if d.code != "loop.never_ends" or d.message in self.task.confirmed:
                 continue
-            vertex = back.get(d.vertex or 0)
-            n = numbers.get(vertex or 0, d.vertex)
+            n = d.vertex  # the program's ids are the read-back's numbers
             message = d.message
 
             def yes(message: str = message) -> Reply:

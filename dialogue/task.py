@@ -16,8 +16,8 @@ from graphbuilder.assemble import PRIORITY
 from graphbuilder.translate import Translation
 from interpreter.ast import Call, Content, Do, DoUntil, End, If, Program
 from interpreter.edit import Fragment, Graph
-from interpreter.outline import Outline, outline
-from interpreter.printer import print_program, renumber, renumbering
+from interpreter.outline import Outline, TooDeep, outline
+from interpreter.printer import print_program, relabel, renumbering_from
 
 
 @dataclass(frozen=True)
@@ -147,8 +147,19 @@ class Task:
         return self.graph.program()
 
     def canonical(self) -> tuple[Program, dict[int, int]]:
+        """The task as it is run, saved, recorded and shown, and the map from graph vertex to its id there.
+
+        The ids are the read-back's step numbers (`outline`: reading order, a branch's steps before the
+        steps after the if), and the task's end, which is no step, comes after the last step.  So the
+        run's "step 5", the saved file's `V(5, …)`, the recording's node 5 and the read-back's "5." are
+        one step, with nothing to translate between them."""
         program = self.program()
-        return renumber(program), renumbering(program)
+        try:
+            numbers = self.outline().numbers
+        except TooDeep:  # no read-back to agree with (the chat refuses such a task): depth-first order
+            numbers = {}
+        mapping = renumbering_from(program, numbers)
+        return relabel(program, mapping), mapping
 
     def program_text(self) -> str:
         return print_program(self.canonical()[0])

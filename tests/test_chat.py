@@ -82,7 +82,8 @@ def test_reading_back_and_showing_the_program(tmp_path: Path) -> None:
     plan = replies(data)[2]
     assert plan.splitlines() == ["1. If I see the crate:", "   2. Take a photo.", "   Otherwise:",
                                  "   3. Turn 90° left."]
-    assert replies(data)[3].startswith('P(V(1, if Visible("crate") then 2 else 4)')
+    assert replies(data)[3].startswith('P(V(1, if Visible("crate") then 2 else 3),\nV(2, do Photo() then 4)\n'
+                                       '::V(3, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)')  # step 3 is V(3, …)
 
 
 def test_named_tasks_are_saved_reused_and_survive_restarts(tmp_path: Path) -> None:
@@ -159,7 +160,7 @@ def test_stopping_a_run_and_replacing_the_step_goes_on_from_there(tmp_path: Path
     data = chat(tmp_path, "spin until you see the blue cone", "then take a picture", "that's all",
                 "@3 stop, turn right instead", "go", "show me the program")
     [run] = data["runs"]  # type: ignore[misc]
-    assert run["summary"] == "interrupted at vertex 1: the teacher said stop; then terminated at vertex 3"  # type: ignore[index]
+    assert run["summary"] == "interrupted at step 1: the teacher said stop; then terminated at the end"  # type: ignore[index]
     assert len(run["photos"]) == 1 and len(run["recordings"]) == 2  # type: ignore[index, arg-type]
     # it had turned left for 3 s, then turned right 90° from where it stopped, not from the start
     assert -1.5708 < run["pose"]["heading"] < 0  # type: ignore[index]
@@ -213,8 +214,9 @@ def test_step_numbers_follow_the_read_back_even_with_branches(tmp_path: Path) ->
     assert plan[3] == "   3. Turn 90° left." and plan[4] == '4. Say "hi".'
     assert replies(data)[3].startswith('Deleted step 4 (say "hi").')
     assert replies(data)[4].startswith("Replaced step 3: turn 90° left → turn 90° right.")
-    assert data["program"] == ('P(V(1, if Visible("crate") then 2 else 4),\nV(2, do Photo() then 3)\n'
-                               "::V(3, end)\n::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)\n::nil)\n")
+    # and the program's ids are those numbers: step 3, the right turn, is V(3, …); the end comes last
+    assert data["program"] == ('P(V(1, if Visible("crate") then 2 else 3),\nV(2, do Photo() then 4)\n'
+                               "::V(3, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)\n::V(4, end)\n::nil)\n")
 
 
 @pytest.mark.parametrize(("question", "answer", "said"), [

@@ -5,7 +5,7 @@ turns:
   - "while you're not at the charging dock, go forward one foot"
   - "done"
 program: |
-  P(V(1, if Stop(0.5, "charging dock") then 2 else 3),
-  V(2, end)
-  ::V(3, do Move(0.3048, 0, 0, 0.5, 0.5) then 1)
+  P(V(1, if Stop(0.5, "charging dock") then 3 else 2),
+  V(2, do Move(0.3048, 0, 0, 0.5, 0.5) then 1)
+  ::V(3, end)
   ::nil)

@@ -11,10 +11,10 @@ replies:
   - {turn: 4, match: 'Inserted after step 4: wait 2 s'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("crate") then 2),
-  V(2, if Visible("barista") then 3 else 6)
-  ::V(3, do Say("hi") then 4)
-  ::V(4, do Photo() then 5)
-  ::V(5, end)
-  ::V(6, do Move(0, 0, 1.5708, 0.5, 0.5) then 7)
-  ::V(7, do Wait(2) then 4)
+  V(2, if Visible("barista") then 3 else 4)
+  ::V(3, do Say("hi") then 6)
+  ::V(4, do Move(0, 0, 1.5708, 0.5, 0.5) then 5)
+  ::V(5, do Wait(2) then 6)
+  ::V(6, do Photo() then 7)
+  ::V(7, end)
   ::nil)

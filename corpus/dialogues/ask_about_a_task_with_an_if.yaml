@@ -18,9 +18,9 @@ replies:
   - {turn: 6, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Navigate("storeroom") then 2),
-  V(2, if Visible("crate") then 3 else 5)
-  ::V(3, do Say("crate") then 4)
-  ::V(4, end)
-  ::V(5, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)
+  V(2, if Visible("crate") then 3 else 4)
+  ::V(3, do Say("crate") then 5)
+  ::V(4, do Move(0, 0, 1.5708, 0.5, 0.5) then 5)
+  ::V(5, end)
   ::nil)
 tasks: [crate check]

@@ -12,8 +12,8 @@ run:
   status: terminated
   said: ["it's open"]
 program: |
-  P(V(1, if Asked("is the door open?") then 2 else 4),
-  V(2, do Say("it's open") then 3)
-  ::V(3, end)
-  ::V(4, do Say("it's shut") then 3)
+  P(V(1, if Asked("is the door open?") then 2 else 3),
+  V(2, do Say("it's open") then 4)
+  ::V(3, do Say("it's shut") then 4)
+  ::V(4, end)
   ::nil)

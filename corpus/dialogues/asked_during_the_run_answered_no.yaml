@@ -8,15 +8,15 @@ turns:
   - "go"
   - "no"
 program: |
-  P(V(1, if Asked("is the coffee ready?") then 2 else 4),
-  V(2, do Navigate("kitchen") then 3)
-  ::V(3, end)
-  ::V(4, do Say("I will wait") then 3)
+  P(V(1, if Asked("is the coffee ready?") then 2 else 3),
+  V(2, do Navigate("kitchen") then 4)
+  ::V(3, do Say("I will wait") then 4)
+  ::V(4, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 3
+  vertex: 4
   said: ["I will wait"]
   photos: 0
   near: {point: [1.5, 5.25], within: 0.1}

@@ -11,10 +11,10 @@ replies:
   - {turn: 4, match: 'Inserted before step 3: wait 2 s'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
-  V(2, if Visible("barista") then 3 else 7)
+  V(2, if Visible("barista") then 3 else 5)
   ::V(3, do Wait(2) then 4)
-  ::V(4, do Say("hello") then 5)
-  ::V(5, do Navigate("office") then 6)
-  ::V(6, end)
-  ::V(7, do Say("nobody is here") then 5)
+  ::V(4, do Say("hello") then 6)
+  ::V(5, do Say("nobody is here") then 6)
+  ::V(6, do Navigate("office") then 7)
+  ::V(7, end)
   ::nil)

@@ -6,8 +6,8 @@ turns:
   - "done"
 program: |
   P(V(1, do Move(0, 0, -0.7854, 0.5, 0.5) then 2),
-  V(2, if Visible("blue cone") then 3 else 5)
-  ::V(3, do Navigate("blue cone") then 4)
-  ::V(4, end)
-  ::V(5, goto 1)
+  V(2, if Visible("blue cone") then 4 else 3)
+  ::V(3, goto 1)
+  ::V(4, do Navigate("blue cone") then 5)
+  ::V(5, end)
   ::nil)

@@ -11,8 +11,8 @@ replies:
   - {turn: 3, match: '^(?![\s\S]*(Deleted|Replaced|Inserted|Moved|Changed|Added))[\s\S]*(?i:no step 5|there is no|there.?s no|only (have |has )?4 steps|there are only|does not exist|doesn.?t exist|can.?t find|cannot find|not a step|only goes up to)'}
   - {turn: 4, match: 'Deleted step 4 \(take a photo\)'}
 program: |
-  P(V(1, if Visible("crate") then 2 else 4),
-  V(2, do Say("crate") then 3)
-  ::V(3, end)
-  ::V(4, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
+  P(V(1, if Visible("crate") then 2 else 3),
+  V(2, do Say("crate") then 4)
+  ::V(3, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)
+  ::V(4, end)
   ::nil)

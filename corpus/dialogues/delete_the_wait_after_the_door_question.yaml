@@ -10,9 +10,9 @@ turns:
 replies:
   - {turn: 4, match: 'Deleted step 4 \(wait 3 s\)'}
 program: |
-  P(V(1, if Asked("is the door open?") then 2 else 5),
-  V(2, do Navigate("kitchen") then 3)
-  ::V(3, do Say("over") then 4)
-  ::V(4, end)
-  ::V(5, do Say("the door is closed") then 3)
+  P(V(1, if Asked("is the door open?") then 2 else 3),
+  V(2, do Navigate("kitchen") then 4)
+  ::V(3, do Say("the door is closed") then 4)
+  ::V(4, do Say("over") then 5)
+  ::V(5, end)
   ::nil)

@@ -14,8 +14,8 @@ replies:
   - {turn: 4, match: '^Deleted step 4 \(say "hi"\)\.'}
   - {turn: 5, match: '^Replaced step 3: turn 90° left → turn 90° right\.'}
 program: |
-  P(V(1, if Visible("crate") then 2 else 4),
-  V(2, do Photo() then 3)
-  ::V(3, end)
-  ::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)
+  P(V(1, if Visible("crate") then 2 else 3),
+  V(2, do Photo() then 4)
+  ::V(3, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)
+  ::V(4, end)
   ::nil)

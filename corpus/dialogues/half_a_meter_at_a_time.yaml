@@ -6,14 +6,14 @@ turns:
   - "done"
   - "go"
 program: |
-  P(V(1, if Obstacle(0.5) then 2 else 3),
-  V(2, end)
-  ::V(3, do Move(0.5, 0, 0, 0.5, 0.5) then 1)
+  P(V(1, if Obstacle(0.5) then 3 else 2),
+  V(2, do Move(0.5, 0, 0, 0.5, 0.5) then 1)
+  ::V(3, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 2
+  vertex: 3
   said: []
   photos: 0
   near: {point: [9.9, 5.25], within: 0.4}

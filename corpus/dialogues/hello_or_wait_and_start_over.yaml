@@ -5,9 +5,9 @@ turns:
   - "if you see the barista, say hello. if not, wait ten seconds and start over."
   - "done"
 program: |
-  P(V(1, if Visible("barista") then 2 else 4),
-  V(2, do Say("hello") then 3)
-  ::V(3, end)
-  ::V(4, do Wait(10) then 5)
-  ::V(5, goto 1)
+  P(V(1, if Visible("barista") then 4 else 2),
+  V(2, do Wait(10) then 3)
+  ::V(3, goto 1)
+  ::V(4, do Say("hello") then 5)
+  ::V(5, end)
   ::nil)

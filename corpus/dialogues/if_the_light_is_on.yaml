@@ -11,14 +11,14 @@ turns:
 replies:
   - {turn: 1, match: 'What should I do if the answer to ''is the light on\?'' is no\?'}
 program: |
-  P(V(1, if Asked("is the light on?") then 2 else 4),
-  V(2, do Photo() then 3)
-  ::V(3, end)
-  ::V(4, do Say("it's too dark") then 3)
+  P(V(1, if Asked("is the light on?") then 2 else 3),
+  V(2, do Photo() then 4)
+  ::V(3, do Say("it's too dark") then 4)
+  ::V(4, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 3
+  vertex: 4
   said: ["it's too dark"]
   photos: 0

@@ -11,9 +11,9 @@ replies:
   - {turn: 4, match: 'Replaced step 4: take a photo → say "nobody here"'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
-  V(2, if Visible("barista") then 3 else 6)
-  ::V(3, do Say("good morning") then 4)
-  ::V(4, do Navigate("office") then 5)
-  ::V(5, end)
-  ::V(6, do Say("nobody here") then 4)
+  V(2, if Visible("barista") then 3 else 4)
+  ::V(3, do Say("good morning") then 5)
+  ::V(4, do Say("nobody here") then 5)
+  ::V(5, do Navigate("office") then 6)
+  ::V(6, end)
   ::nil)

@@ -8,7 +8,7 @@ turns:
   - "@3 stop"
   - "go"
 replies:
-  - {turn: 4, match: 'interrupted at vertex 1: the teacher said stop'}
+  - {turn: 4, match: 'interrupted at step 1: the teacher said stop'}
 program: |
   P(V(1, do Move(5, 0, 0, 0.5, 0.5) then 2),
   V(2, end)

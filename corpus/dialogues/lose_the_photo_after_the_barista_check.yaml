@@ -12,9 +12,9 @@ replies:
   - {turn: 5, match: 'Deleted step 5 \(take a photo\)'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
-  V(2, if Visible("barista") then 3 else 6)
-  ::V(3, do Say("hello") then 4)
-  ::V(4, do Navigate("hallway") then 5)
-  ::V(5, end)
-  ::V(6, do Say("nobody is here") then 4)
+  V(2, if Visible("barista") then 3 else 4)
+  ::V(3, do Say("hello") then 5)
+  ::V(4, do Say("nobody is here") then 5)
+  ::V(5, do Navigate("hallway") then 6)
+  ::V(6, end)
   ::nil)

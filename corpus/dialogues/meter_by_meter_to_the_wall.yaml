@@ -8,12 +8,12 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 3, match: 'an action failed at vertex 1: Move failed: blocked'}
+  - {turn: 3, match: 'an action failed at step 1: Move failed: blocked'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) then 2),
-  V(2, if Obstacle(0.5) then 3 else 4)
-  ::V(3, end)
-  ::V(4, goto 1)
+  V(2, if Obstacle(0.5) then 4 else 3)
+  ::V(3, goto 1)
+  ::V(4, end)
   ::nil)
 run:
   world: office

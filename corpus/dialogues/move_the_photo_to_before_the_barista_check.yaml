@@ -12,8 +12,8 @@ replies:
 program: |
   P(V(1, do Navigate("kitchen") then 2),
   V(2, do Photo() then 3)
-  ::V(3, if Visible("barista") then 4 else 6)
-  ::V(4, do Say("hello") then 5)
-  ::V(5, end)
-  ::V(6, do Say("nobody is here") then 5)
+  ::V(3, if Visible("barista") then 4 else 5)
+  ::V(4, do Say("hello") then 6)
+  ::V(5, do Say("nobody is here") then 6)
+  ::V(6, end)
   ::nil)

@@ -10,8 +10,8 @@ replies:
   - {turn: 3, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Navigate("office door") then 2),
-  V(2, if Asked("is the door open?") then 3 else 5)
-  ::V(3, do Navigate("office") then 4)
-  ::V(4, end)
-  ::V(5, do Say("the door is shut") then 4)
+  V(2, if Asked("is the door open?") then 3 else 4)
+  ::V(3, do Navigate("office") then 5)
+  ::V(4, do Say("the door is shut") then 5)
+  ::V(5, end)
   ::nil)

@@ -6,14 +6,14 @@ turns:
   - "done"
   - "go"
 program: |
-  P(V(1, if Visible("red cone") then 2 else 4),
-  V(2, do Photo() then 3)
-  ::V(3, end)
-  ::V(4, do Move(0, 0, 3.1416, 0.5, 0.5) then 3)
+  P(V(1, if Visible("red cone") then 2 else 3),
+  V(2, do Photo() then 4)
+  ::V(3, do Move(0, 0, 3.1416, 0.5, 0.5) then 4)
+  ::V(4, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 3
+  vertex: 4
   said: []
   photos: 1

@@ -9,10 +9,10 @@ turns:
   - "show me the program"
 replies:
   - {turn: 3, match: '1\.'}
-  - {turn: 4, match: '^P\(V\(1, if Visible\("crate"\) then 2 else 4\)'}
+  - {turn: 4, match: '^P\(V\(1, if Visible\("crate"\) then 2 else 3\)'}
 program: |
-  P(V(1, if Visible("crate") then 2 else 4),
-  V(2, do Photo() then 3)
-  ::V(3, end)
-  ::V(4, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
+  P(V(1, if Visible("crate") then 2 else 3),
+  V(2, do Photo() then 4)
+  ::V(3, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)
+  ::V(4, end)
   ::nil)

@@ -17,10 +17,10 @@ replies:
   - {turn: 5, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Navigate("lab") then 2),
-  V(2, if Visible("crate") then 3 else 6)
-  ::V(3, do Photo() then 4)
-  ::V(4, do Say("all clear") then 5)
-  ::V(5, end)
-  ::V(6, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)
+  V(2, if Visible("crate") then 3 else 4)
+  ::V(3, do Photo() then 5)
+  ::V(4, do Move(0, 0, 1.5708, 0.5, 0.5) then 5)
+  ::V(5, do Say("all clear") then 6)
+  ::V(6, end)
   ::nil)
 tasks: []

@@ -10,7 +10,7 @@ turns:
   - "done"
   - "go"
 replies:
-  - {turn: 3, match: 'terminated at vertex 2'}
+  - {turn: 3, match: 'terminated at the end'}
 program: |
   P(V(1, do Say("hello") then 2),
   V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)

@@ -6,7 +6,7 @@ turns:
   - "that's it"
   - "ok run the task"
 replies:
-  - {turn: 3, match: '^terminated at vertex 2\.'}
+  - {turn: 3, match: '^terminated at the end\.'}
 run:
   status: terminated
   said: ["hello number 2"]

@@ -6,7 +6,7 @@ turns:
   - "that's it"
   - "execute please"
 replies:
-  - {turn: 3, match: '^terminated at vertex 2\.'}
+  - {turn: 3, match: '^terminated at the end\.'}
 run:
   status: terminated
   said: ["hello number 3"]

@@ -6,7 +6,7 @@ turns:
   - "that's it"
   - "alright, do your thing"
 replies:
-  - {turn: 3, match: '^terminated at vertex 2\.'}
+  - {turn: 3, match: '^terminated at the end\.'}
 run:
   status: terminated
   said: ["hello number 5"]

@@ -15,9 +15,9 @@ replies:
 program: |
   P(V(1, do Navigate("lab") then 2),
   V(2, do Navigate("kitchen") then 3)
-  ::V(3, if Visible("water bottle") then 4 else 6)
-  ::V(4, do Photo() then 5)
-  ::V(5, end)
-  ::V(6, do Say("all clear") then 5)
+  ::V(3, if Visible("water bottle") then 4 else 5)
+  ::V(4, do Photo() then 6)
+  ::V(5, do Say("all clear") then 6)
+  ::V(6, end)
   ::nil)
 tasks: [kitchen check]

@@ -17,9 +17,9 @@ replies:
 program: |
   P(V(1, do Navigate("office") then 2),
   V(2, do Navigate("kitchen") then 3)
-  ::V(3, if Visible("barista") then 4 else 6)
-  ::V(4, do Say("one latte") then 5)
-  ::V(5, end)
-  ::V(6, do Wait(5) then 5)
+  ::V(3, if Visible("barista") then 4 else 5)
+  ::V(4, do Say("one latte") then 6)
+  ::V(5, do Wait(5) then 6)
+  ::V(6, end)
   ::nil)
 tasks: [latte check]

@@ -11,10 +11,10 @@ replies:
   - {turn: 3, match: 'Move\(0, 0, -1\.5708, 0\.5, 0\.5\)'}
   - {turn: 4, match: 'Done: that is the whole task'}
 program: |
-  P(V(1, if Visible("red cone") then 2 else 5),
-  V(2, do Say("cone") then 3)
-  ::V(3, do Photo() then 4)
-  ::V(4, end)
-  ::V(5, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)
+  P(V(1, if Visible("red cone") then 2 else 3),
+  V(2, do Say("cone") then 4)
+  ::V(3, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)
+  ::V(4, do Photo() then 5)
+  ::V(5, end)
   ::nil)
 tasks: []

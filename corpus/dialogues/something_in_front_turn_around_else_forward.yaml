@@ -6,15 +6,15 @@ turns:
   - "done"
   - "go"
 program: |
-  P(V(1, if Obstacle(0.5) then 2 else 4),
-  V(2, do Move(0, 0, 3.1416, 0.5, 0.5) then 3)
-  ::V(3, end)
-  ::V(4, do Move(2, 0, 0, 0.5, 0.5) then 3)
+  P(V(1, if Obstacle(0.5) then 2 else 3),
+  V(2, do Move(0, 0, 3.1416, 0.5, 0.5) then 4)
+  ::V(3, do Move(2, 0, 0, 0.5, 0.5) then 4)
+  ::V(4, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 3
+  vertex: 4
   said: []
   photos: 0
   near: {point: [3.5, 5.25], within: 0.2}

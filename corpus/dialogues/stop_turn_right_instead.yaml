@@ -11,7 +11,7 @@ turns:
   - "show me the program"
 replies:
   - {turn: 4, match: 'I''ll hear that 3 s into the run'}
-  - {turn: 5, match: 'interrupted at vertex 1: the teacher said stop; then terminated at vertex 3'}
+  - {turn: 5, match: 'interrupted at step 1: the teacher said stop; then terminated at the end'}
   - {turn: 6, match: '^P\(V\(1, do Move\(0, 0, -1\.5708, 0\.5, 0\.5\) then 2\)'}
 program: |
   P(V(1, do Move(0, 0, -1.5708, 0.5, 0.5) then 2),

@@ -15,9 +15,9 @@ replies:
   - {turn: 4, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Stop(0.5, "kitchen") then 2),
-  V(2, if Visible("barista") then 3 else 5)
-  ::V(3, do Say("hello") then 4)
-  ::V(4, end)
-  ::V(5, do Photo() then 4)
+  V(2, if Visible("barista") then 3 else 4)
+  ::V(3, do Say("hello") then 5)
+  ::V(4, do Photo() then 5)
+  ::V(5, end)
   ::nil)
 tasks: []

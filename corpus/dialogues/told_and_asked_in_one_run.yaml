@@ -12,14 +12,14 @@ turns:
   - "yes"
 program: |
   P(V(1, do Move(0, 0, 0.2618, 0.5, 0.5) until Told("stop") then 2),
-  V(2, if Asked("is the door open?") then 3 else 5)
-  ::V(3, do Say("it is open") then 4)
-  ::V(4, end)
-  ::V(5, do Say("closed") then 4)
+  V(2, if Asked("is the door open?") then 3 else 4)
+  ::V(3, do Say("it is open") then 5)
+  ::V(4, do Say("closed") then 5)
+  ::V(5, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 4
+  vertex: 5
   said: ["it is open"]
   photos: 0

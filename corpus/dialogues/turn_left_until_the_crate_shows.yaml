@@ -5,7 +5,7 @@ turns:
   - "while you don't see the crate, turn left twenty degrees"
   - "done"
 program: |
-  P(V(1, if Visible("crate") then 2 else 3),
-  V(2, end)
-  ::V(3, do Move(0, 0, 0.3491, 0.5, 0.5) then 1)
+  P(V(1, if Visible("crate") then 3 else 2),
+  V(2, do Move(0, 0, 0.3491, 0.5, 0.5) then 1)
+  ::V(3, end)
   ::nil)

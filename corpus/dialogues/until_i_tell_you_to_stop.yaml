@@ -10,7 +10,7 @@ turns:
 replies:
   - {turn: 1, match: 'Added step 1: move forward until you say "stop"\.'}
   - {turn: 3, match: 'I''ll hear that 4 s into the run'}
-  - {turn: 4, match: 'terminated at vertex 2'}
+  - {turn: 4, match: 'terminated at the end'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Told("stop") then 2),
   V(2, end)

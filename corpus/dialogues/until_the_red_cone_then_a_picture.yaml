@@ -9,7 +9,7 @@ turns:
   - "go"
 replies:
   - {turn: 1, match: 'Added step 1: move forward until I see the red cone\.'}
-  - {turn: 4, match: 'terminated at vertex 3'}
+  - {turn: 4, match: 'terminated at the end'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("red cone") then 2),
   V(2, do Photo() then 3)

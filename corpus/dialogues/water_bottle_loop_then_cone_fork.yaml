@@ -12,9 +12,9 @@ replies:
   - {turn: 4, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Move(1, 0, 0, 0.5, 0.5) until Visible("water bottle") then 2),
-  V(2, if Visible("red cone") then 3 else 6)
-  ::V(3, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)
-  ::V(4, do Move(1, 0, 0, 0.5, 0.5) then 5)
-  ::V(5, end)
-  ::V(6, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)
+  V(2, if Visible("red cone") then 3 else 4)
+  ::V(3, do Move(0, 0, 1.5708, 0.5, 0.5) then 5)
+  ::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 5)
+  ::V(5, do Move(1, 0, 0, 0.5, 0.5) then 6)
+  ::V(6, end)
   ::nil)

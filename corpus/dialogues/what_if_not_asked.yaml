@@ -10,14 +10,14 @@ turns:
 replies:
   - {turn: 1, match: 'What should I do if the answer to ''is the door open\?'' is no\?'}
 program: |
-  P(V(1, if Asked("is the door open?") then 2 else 4),
-  V(2, do Say("it is open") then 3)
-  ::V(3, end)
-  ::V(4, do Say("closed") then 3)
+  P(V(1, if Asked("is the door open?") then 2 else 3),
+  V(2, do Say("it is open") then 4)
+  ::V(3, do Say("closed") then 4)
+  ::V(4, end)
   ::nil)
 run:
   world: office
   status: terminated
-  vertex: 3
+  vertex: 4
   said: ["it is open"]
   photos: 0
