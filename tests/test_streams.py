@@ -174,7 +174,7 @@ def test_a_read_only_home_lets_the_chat_go_on_unrecorded(tmp_path: Path,
                stdin="say hi\nthat's all\ngo\n")
     assert done.returncode == 0
     assert f"cannot write {home}/sessions: " in done.stderr and "this session is not kept" in done.stderr
-    assert "terminated at step 2" in done.stdout and f"Not recorded: cannot write {home}/runs: " in done.stdout
+    assert "terminated at the end" in done.stdout and f"Not recorded: cannot write {home}/runs: " in done.stdout
     assert "something went wrong" not in done.stdout and "RuntimeError" not in done.stderr
     assert "session saved" not in done.stdout
 
@@ -209,7 +209,7 @@ def test_a_full_disk_at_start_up_lets_the_chat_go_on_unkept(tmp_path: Path) -> N
 # -- 28: a full disk mid-chat -------------------------------------------------------------------------------
 def test_a_disk_that_fills_during_a_chat_is_said_once_in_our_words(tmp_path: Path) -> None:
     done = igl("chat", "--script", "-", cwd=tmp_path, stdin="say hello\nthat's all\ngo\n", file_limit=60_000)
-    assert done.returncode == 0 and "terminated at step 2" in done.stdout
+    assert done.returncode == 0 and "terminated at the end" in done.stdout
     assert "The recording is incomplete: cannot write " in done.stdout and "File too large" in done.stdout
     for raw in ("ERROR", "WARN", "RuntimeWarning", ".py:", "re_log", "re_sdk"):
         assert raw not in done.stderr, done.stderr
