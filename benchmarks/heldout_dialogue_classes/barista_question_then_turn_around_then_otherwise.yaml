@@ -12,9 +12,9 @@ replies:
   - {turn: 3, match: '\(if I don''t see the barista\): say "nobody is home"'}
   - {turn: 4, match: 'Done: that is the whole task'}
 program: |
-  P(V(1, if Visible("barista") then 2 else 5),
-  V(2, do Say("hi") then 3)
-  ::V(3, do Move(0, 0, 3.1416, 0.5, 0.5) then 4)
-  ::V(4, end)
-  ::V(5, do Say("nobody is home") then 3)
+  P(V(1, if Visible("barista") then 2 else 3),
+  V(2, do Say("hi") then 4)
+  ::V(3, do Say("nobody is home") then 4)
+  ::V(4, do Move(0, 0, 3.1416, 0.5, 0.5) then 5)
+  ::V(5, end)
   ::nil)

@@ -10,8 +10,8 @@ replies:
   - {turn: 3, match: '\(if I don''t see the crate\): turn 180° left'}
 program: |
   P(V(1, do Navigate("office") then 2),
-  V(2, if Visible("crate") then 3 else 5)
-  ::V(3, do Navigate("crate") then 4)
-  ::V(4, end)
-  ::V(5, do Move(0, 0, 3.1416, 0.5, 0.5) then 4)
+  V(2, if Visible("crate") then 3 else 4)
+  ::V(3, do Navigate("crate") then 5)
+  ::V(4, do Move(0, 0, 3.1416, 0.5, 0.5) then 5)
+  ::V(5, end)
   ::nil)

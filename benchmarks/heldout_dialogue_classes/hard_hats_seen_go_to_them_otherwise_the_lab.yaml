@@ -9,8 +9,8 @@ replies:
   - {turn: 2, match: 'go to the hard hats'}
 program: |
   P(V(1, do Navigate("hallway") then 2),
-  V(2, if Visible("hard hats") then 3 else 5)
-  ::V(3, do Navigate("hard hats") then 4)
-  ::V(4, end)
-  ::V(5, do Navigate("lab") then 4)
+  V(2, if Visible("hard hats") then 3 else 4)
+  ::V(3, do Navigate("hard hats") then 5)
+  ::V(4, do Navigate("lab") then 5)
+  ::V(5, end)
   ::nil)

@@ -9,8 +9,8 @@ replies:
   - {turn: 2, match: '(Changed|Replaced) step 3: turn 90° left → turn 90° right'}
   - {turn: 2, match: '^(?![\s\S]*Added)'}
 program: |
-  P(V(1, if Visible("barista") then 2 else 4),
-  V(2, do Say("hello") then 3)
-  ::V(3, end)
-  ::V(4, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)
+  P(V(1, if Visible("barista") then 2 else 3),
+  V(2, do Say("hello") then 4)
+  ::V(3, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)
+  ::V(4, end)
   ::nil)

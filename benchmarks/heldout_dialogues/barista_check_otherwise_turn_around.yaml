@@ -14,9 +14,9 @@ replies:
   - {turn: 5, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
-  V(2, if Visible("barista") then 3 else 6)
-  ::V(3, do Say("hi") then 4)
-  ::V(4, do Navigate("lab") then 5)
-  ::V(5, end)
-  ::V(6, do Move(0, 0, 3.1416, 0.5, 0.5) then 4)
+  V(2, if Visible("barista") then 3 else 4)
+  ::V(3, do Say("hi") then 5)
+  ::V(4, do Move(0, 0, 3.1416, 0.5, 0.5) then 5)
+  ::V(5, do Navigate("lab") then 6)
+  ::V(6, end)
   ::nil)

@@ -12,9 +12,9 @@ replies:
   - {turn: 5, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Navigate("lab") then 2),
-  V(2, if Visible("hard hats") then 3 else 6)
-  ::V(3, do Photo() then 4)
-  ::V(4, do Navigate("office") then 5)
-  ::V(5, end)
-  ::V(6, do Say("hard hats missing") then 4)
+  V(2, if Visible("hard hats") then 3 else 4)
+  ::V(3, do Photo() then 5)
+  ::V(4, do Say("hard hats missing") then 5)
+  ::V(5, do Navigate("office") then 6)
+  ::V(6, end)
   ::nil)

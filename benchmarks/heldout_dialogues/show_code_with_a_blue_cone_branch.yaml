@@ -10,9 +10,9 @@ replies:
   - {turn: 3, match: 'P\(V\(1, if Visible\("blue cone"\)'}
   - {turn: 4, match: 'Done: that is the whole task'}
 program: |
-  P(V(1, if Visible("blue cone") then 2 else 5),
-  V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 3)
-  ::V(3, do Move(1, 0, 0, 0.5, 0.5) then 4)
-  ::V(4, end)
-  ::V(5, do Move(0, 0, -1.5708, 0.5, 0.5) then 3)
+  P(V(1, if Visible("blue cone") then 2 else 3),
+  V(2, do Move(0, 0, 1.5708, 0.5, 0.5) then 4)
+  ::V(3, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)
+  ::V(4, do Move(1, 0, 0, 0.5, 0.5) then 5)
+  ::V(5, end)
   ::nil)

@@ -12,8 +12,8 @@ replies:
   - {turn: 4, match: 'Done: that is the whole task'}
 program: |
   P(V(1, do Navigate("kitchen") then 2),
-  V(2, if Visible("coffee machine") then 3 else 5)
-  ::V(3, do Navigate("coffee machine") then 4)
-  ::V(4, end)
-  ::V(5, do Say("no coffee") then 4)
+  V(2, if Visible("coffee machine") then 3 else 4)
+  ::V(3, do Navigate("coffee machine") then 5)
+  ::V(4, do Say("no coffee") then 5)
+  ::V(5, end)
   ::nil)

@@ -9,8 +9,8 @@ replies:
   - {turn: 2, match: 'Changed step 3: wait 5 s → wait 10 s'}
   - {turn: 2, match: '^(?![\s\S]*Added)'}
 program: |
-  P(V(1, if Visible("crate") then 2 else 4),
-  V(2, do Say("crate") then 3)
-  ::V(3, end)
-  ::V(4, do Wait(10) then 3)
+  P(V(1, if Visible("crate") then 2 else 3),
+  V(2, do Say("crate") then 4)
+  ::V(3, do Wait(10) then 4)
+  ::V(4, end)
   ::nil)

@@ -10,8 +10,8 @@ replies:
   - {turn: 3, match: '\(if I don''t see the blue cone\): say "no cone"'}
 program: |
   P(V(1, do Navigate("lab") then 2),
-  V(2, if Visible("blue cone") then 3 else 5)
-  ::V(3, do Navigate("blue cone") then 4)
-  ::V(4, end)
-  ::V(5, do Say("no cone") then 4)
+  V(2, if Visible("blue cone") then 3 else 4)
+  ::V(3, do Navigate("blue cone") then 5)
+  ::V(4, do Say("no cone") then 5)
+  ::V(5, end)
   ::nil)

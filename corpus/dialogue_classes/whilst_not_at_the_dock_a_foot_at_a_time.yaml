@@ -7,7 +7,7 @@ turns:
 replies:
   - {turn: 2, match: 'Done: that is the whole task'}
 program: |
-  P(V(1, if Stop(0.5, "charging dock") then 2 else 3),
-  V(2, end)
-  ::V(3, do Move(0.3048, 0, 0, 0.5, 0.5) then 1)
+  P(V(1, if Stop(0.5, "charging dock") then 3 else 2),
+  V(2, do Move(0.3048, 0, 0, 0.5, 0.5) then 1)
+  ::V(3, end)
   ::nil)
