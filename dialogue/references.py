@@ -76,8 +76,8 @@ def read_reference(phrase: str) -> Reference:
     content: list[str] = []
     for i, w in enumerate(words):
         before = words[i - 1] if i else ""
-        if (w.isdecimal() or w in NUMBERS) and before in ("step", "number", "no", "#", "") and number is None and \
-                (before or len(words) <= 2):
+        if (w.isdecimal() or w in NUMBERS) and before in ("step", "steps", "number", "no", "#", "") and \
+                number is None and (before or len(words) <= 2):
             number = int(w) if w.isdecimal() else NUMBERS[w]
             continue
         if w in ORDINALS and ordinal is None:

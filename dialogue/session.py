@@ -73,6 +73,26 @@ _NOT_THINGS = {"way", "other", "same", "left", "right", "end", "start", "first",
                "center", "front", "back", "side"}
 
 
+COMMANDS = ("delete", "remove", "swap", "undo", "insert", "replace", "change", "move", "switch")
+
+
+def _command_respelled(text: str) -> str:
+    """ "delte step 2", "swpa steps 1 and 3": a command word at the start with one slip, when it is a slip of one
+    command only and not a word of its own (the reader's respelling never turns one command into another)."""
+    from graphbuilder.coverage import known_words, one_slip
+
+    m = re.match(r"^(\W*(?:(?:um+|uh+|er+m?|ok|okay|so|please|now|and|oh)[, ]+)*)([A-Za-z]+)\b", text)
+    if not m:
+        return text
+    word = m.group(2).lower()
+    if word in COMMANDS or word in known_words() or len(word) < 4:
+        return text
+    fits = [c for c in COMMANDS if one_slip(word, c)]
+    if len(fits) != 1 or not re.search(r"\bsteps?\b|\b\d+\b|\bthe\b|\bthat\b|\bit\b", text[m.end():].lower()):
+        return text
+    return text[:m.start(2)] + fits[0] + text[m.end(2):]
+
+
 def _rest_as_turn(translation: Translation) -> Translation:
     """The part of an errand the robot can do, as a chat turn of its own (its end is the way on)."""
     assert translation.rest is not None
@@ -156,6 +176,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         if "P(" in text and "V(" in text:
             return Reply("That looks like a program, not an instruction. I learn tasks from what you say; "
                          "`igl check` and `igl run` take programs.")
+        text = _command_respelled(text)
         if self.pending is not None:
             pending, self.pending = self.pending, None
             chosen = self._choose(pending, text)

@@ -333,8 +333,12 @@ class StepEdits(Teaching):
 
     def _swap(self, edit: Edit, o: Outline, steps: list[tuple[int, Any]]) -> Reply:
         by_number = {i.number: i.vertex for i in o.steps() if i.number}
-        a = resolve(read_reference(edit.ref), steps, self._specific())
-        b = resolve(read_reference(edit.ref2), steps, self._specific())
+        ref, ref2 = edit.ref, edit.ref2
+        both = re.fullmatch(r"(?:the )?steps? (?P<a>\w+)", ref.strip())
+        if both and re.fullmatch(r"(?:step )?\w+", ref2.strip()):  # "swap steps 1 and 3": "steps 1" and "3"
+            ref, ref2 = f"step {both.group('a')}", f"step {ref2.strip().removeprefix('step ')}"
+        a = resolve(read_reference(ref), steps, self._specific())
+        b = resolve(read_reference(ref2), steps, self._specific())
         if len(a) != 1 or len(b) != 1 or a == b or a[0] not in by_number or b[0] not in by_number:
             return Reply(f"Which two steps should I swap? {self._short_plan(o)}")
         va, vb = by_number[a[0]], by_number[b[0]]

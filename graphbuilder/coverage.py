@@ -137,7 +137,14 @@ def known_words() -> frozenset[str]:
     words |= set(lex.compass) | set(lex.units) | set(CONDITION_MARKERS) | SPARE | lex.reader_words | lex.manner
     for phrase in (*lex.end_phrases, *lex.filler_phrases):
         words |= set(phrase.split())
-    return frozenset(words)
+    return frozenset(words | EDIT_WORDS)
+
+
+EDIT_WORDS = frozenset({"swap", "swaps", "swapping", "swapped", "delete", "deleted", "remove", "removed", "undo",
+                        "redo", "insert", "inserted", "replace", "replaced", "rename", "switch", "switched", "change",
+                        "changed", "scrap", "cancel", "forget", "save", "reorder", "exchange", "substitute", "put",
+                        "shift", "bring", "done", "plan", "program", "task", "step", "steps"})
+"""The chat's own command words: real words, never respelled into the reader's ("swap" is not "snap")."""
 
 
 def _mentions(steps: list[Step]) -> Iterator[Action | Condition]:
