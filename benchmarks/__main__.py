@@ -217,8 +217,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         report.show(out, conversation.turns_table(times), args.markdown)
         acts = conversation.act_scores(log)
         report.show(out, conversation.acts_table(acts), args.markdown)
-        held = conversation.heldout(log)
-        report.show(out, conversation.heldout_table(held), args.markdown)
+        for folder in (conversation.HELDOUT, conversation.HELDOUT_CLASSES):
+            held = conversation.heldout(log, folder)
+            report.show(out, conversation.heldout_table(held), args.markdown)
         said = conversation.heldout_utterances(log)
         report.show(out, conversation.utterances_table(said), args.markdown)
         raw["conversation"] = {"turns": [{"steps": x.steps, "kind": x.kind, "ms": x.ms} for x in times],

@@ -22,6 +22,10 @@ from pathlib import Path
 from .report import Table
 
 HELDOUT = Path(__file__).resolve().parent / "heldout_dialogues"
+HELDOUT_CLASSES = Path(__file__).resolve().parent / "heldout_dialogue_classes"
+"""Issue 20's held-out split: its eight kinds of phrasing, one tag each (see its README)."""
+CLASSES = ("pending_question_yields", "repair_keeps_commands", "it_is_the_named_thing", "edits_change_not_add",
+           "reuse", "reading", "session", "numbering_and_replies")
 SIZES = (10, 100, 500)
 TEACHING = ["go forward two meters", "turn left", "take a picture", "say hello there", "wait three seconds",
             "go to the kitchen", "turn right 45 degrees", "face north", "back up two feet",
@@ -142,29 +146,33 @@ def acts_table(scores: ActScores) -> Table:
 @dataclass
 class Heldout:
     results: list[tuple[str, list[str], bool]]
+    folder: Path = HELDOUT
 
 
-def heldout(log: Callable[[str], None]) -> Heldout:
+def heldout(log: Callable[[str], None], folder: Path = HELDOUT) -> Heldout:
     from dialogue.corpus_runner import run_dialogue
 
     out = []
-    files = sorted(HELDOUT.glob("*.yaml"))
-    log(f"conversation: {len(files)} held-out dialogues")
+    files = sorted(folder.glob("*.yaml"))
+    log(f"conversation: {len(files)} held-out dialogues in {folder.name}")
     for path in files:
         r = run_dialogue(path)
         out.append((r.name, r.tags, r.passed))
-    return Heldout(out)
+    return Heldout(out, folder)
 
 
 def heldout_table(h: Heldout) -> Table:
     passed = sum(ok for _, _, ok in h.results)
-    t = Table(f"Held-out dialogues (`benchmarks/heldout_dialogues`, never tuned on): {passed} of {len(h.results)} "
-              f"right ({passed / max(1, len(h.results)):.0%})", ["act", "dialogues", "right", "share"],
-              right={1, 2, 3})
+    classes = h.folder == HELDOUT_CLASSES
+    t = Table(f"Held-out dialogues (`benchmarks/{h.folder.name}`, never tuned on): {passed} of {len(h.results)} "
+              f"right ({passed / max(1, len(h.results)):.0%})", ["class" if classes else "act", "dialogues",
+                                                                  "right", "share"], right={1, 2, 3})
     total: Counter[str] = Counter()
     right: Counter[str] = Counter()
     for _, tags, ok in h.results:
         for tag in tags:
+            if classes and tag not in CLASSES:
+                continue
             total[tag] += 1
             right[tag] += ok
     for tag in sorted(total):

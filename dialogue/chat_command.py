@@ -229,10 +229,11 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 interjections.append((float(timed.group(1)), timed.group(2)))
                 talk.transcript.append({"user": said, "reply": f"(I'll hear that {timed.group(1)} s into the run.)"})
                 continue
+            parting = LEAVE_AFTER.search(said)  # "right, I'm done for today, bye": the words, then the goodbye
             _journal(journal, {"user": said})  # before the reply: a kill loses nothing
             ran_before = len(talk.runs)
             try:
-                reply = talk.session.turn(said)
+                reply = talk.session.turn(said[:parting.start()] if parting else said)
                 text = reply.text
                 if reply.saved is not None:  # the save reached the library: a resume may take it as made
                     _journal(journal, {"saved": str(reply.saved)})
@@ -243,6 +244,8 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 _journal(journal, {"error": f"{type(err).__name__}: {err}"})
                 text = "Sorry, something went wrong on my side; I have noted it. Please go on."
             text = cut + text
+            if parting:
+                text += " Bye! Everything so far is kept." if journal is not None else " Bye!"
             _journal(journal, {"reply": text})
             talk.transcript.append({"user": said, "reply": text})
             talk.transcript += [{"user": a, "reply": "(the answer to my question during the run)"}
@@ -257,6 +260,8 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 if view.problem is not None:  # said once; the session goes on without its recording
                     _note(console, f"{problem(view.problem)}; going on without a recording of the teaching")
             if signals.settle() is not None:  # Ctrl-C as the run wound down: the session ends, as at the prompt
+                break
+            if parting:
                 break
     finally:
         if journal is not None:
@@ -473,6 +478,12 @@ LEAVE = re.compile(r"\W*(?:ok(?:ay)?[, ]+|right[, ]+|thanks?[, ]+|thank you[, ]+
                    r"quit|exit|see (?:you|ya)(?: later)?|cheerio|ta-?ra|i'm off)"
                    r"(?:[, ]+(?:for now|then|robot|thanks|thank you))*\W*")
 """A turn that ends the session ("bye", "quit", "ok thanks, see you"); the session is kept, as with Ctrl-D."""
+
+
+LEAVE_AFTER = re.compile(r"[,.;!]\s*(?:(?:ok(?:ay)?|thanks?|thank you|cheers)[, ]+)*(?:bye(?:[- ]bye)?|goodbye|"
+                         r"good bye|see (?:you|ya)(?: later| tomorrow| soon)?|cheerio|ta-?ra)(?:[, ]+(?:for now|then|"
+                         r"robot))*\W*$", re.IGNORECASE)
+"""A goodbye after other words: the words are the turn, then the session ends."""
 
 
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,80}$")

@@ -139,8 +139,8 @@ SESSION_WORDS = re.compile(
 STRONG_CUE = r"(?:do|run|perform|execute|repeat|go through|then|followed by|after that|afterwards)(?: do| run)?"
 WEAK_CUE = r"(?:and|also|now|next|finally|please)"
 JOIN = r"(?:and|then|after that|afterwards|before|followed by)"
-AGAIN = r"(?:again|once more|one more time|twice)"
-OWNER = r"(?:(?:the|my|your|our) )?"
+AGAIN = r"(?:again|once more|one more time|twice|thrice|(?:\d+|two|three|four|five|six|seven|eight|nine|ten) times)"
+OWNER = r"(?:(?:both |each of )?(?:the|my|your|our) )?"
 
 
 def session_word(name: str) -> bool:
@@ -427,8 +427,8 @@ class Library(Teaching):
             return Reply(f"I can't add {name!r} there: with it, {err}. " + self._next_question(""))
         where, steps = self._steps_line(added, o)
         names = list(dict.fromkeys(used))
-        tasks = " and ".join(f"your task {n!r}" for n in names)
-        said = f"Using {tasks}. Added {where}: {_end(steps)}{self._clash_note(name)}"
+        tasks = " ".join(f"Using your task {n!r}." for n in names)
+        said = f"{tasks} Added {where}: {_end(steps)}{self._clash_note(name)}"
         self._commit(said, before)
         return Reply(self._next_question(said))
 

@@ -73,6 +73,14 @@ _NOT_THINGS = {"way", "other", "same", "left", "right", "end", "start", "first",
                "center", "front", "back", "side"}
 
 
+FRESH_START = re.compile(r"^\W*(?:(?:ok(?:ay)?|right|alright|so|um+|uh+|er+m?|actually)[, ]+)*(?:(?:a |"
+                         r"let's do a )?new one|(?:the )?next one|(?:a )?new task|another (?:one|task)|"
+                         r"scrap (?:all )?(?:that|it|this)(?: all)?|forget (?:all )?(?:that|"
+                         r"it) (?:and )?start (?:again|over))\s*[,.!:;]+\s*(?P<rest>\S.*)?$", re.IGNORECASE)
+"""A new task said before its first steps ("ok new one. go to the kitchen", "scrap all that, start again")."""
+SAY_AGAIN = re.compile(r"(?:(?:and|then|now|ok|okay|so|um+|uh+|and then)[, ]+)*say (?:it|that|this|the same(?: thing)?)"
+                       r"(?: again| once more| one more time)?(?: please)?[.!]*", re.IGNORECASE)
+
 COMMANDS = ("delete", "remove", "swap", "undo", "insert", "replace", "change", "move", "switch")
 
 
@@ -155,6 +163,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         before = Plan.of(self.task)
         reply = self._turn(said)
         changes = diff(before, Plan.of(self.task))
+        if reply.text.startswith("Started"):
+            return reply  # a new task: its steps are new, whatever vertices it reuses
         if contradicted(reply.text, changes):
             reply = dataclasses.replace(reply, text=self._next_question(said_changes(changes)))
         elif reply.saved is None and (self.task.size or not before.steps) and \
@@ -177,6 +187,19 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return Reply("That looks like a program, not an instruction. I learn tasks from what you say; "
                          "`igl check` and `igl run` take programs.")
         text = _command_respelled(text)
+        fresh = FRESH_START.match(text)
+        if fresh and not self.task.empty:  # "ok new one. go to the kitchen": a new task, then its first steps
+            rest = fresh.group("rest")
+            started = self._restart("new one" if re.search(r"new|next|another", fresh.group(0), re.I) else text)
+            if not rest or re.fullmatch(r"(?:start (?:again|over)|from the top|begin again)\W*", rest, re.I):
+                return started
+            first = self._turn(rest)
+            return dataclasses.replace(first, text=started.text.replace(" What should I do first?", "") + " " +
+                                       first.text)
+        again = SAY_AGAIN.fullmatch(text.strip())
+        said_before = self._last_said() if again else None
+        if said_before is not None:  # "say it again": the words said last, said once more
+            text = f'say "{said_before}"'
         if self.pending is not None:
             pending, self.pending = self.pending, None
             chosen = self._choose(pending, text)
@@ -240,6 +263,14 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         if things:
             parts.append(f"Things I can find or look at: {', '.join(kinds['thing'])}.")
         return " ".join(parts) + " " + self._next_question("").strip()
+
+    def _last_said(self) -> str | None:
+        graph = self.task.graph
+        for vertex in sorted(graph.vertices, reverse=True):  # ids grow with time: the newest first
+            c = graph.vertices[vertex]
+            if isinstance(c, Do) and c.action.name == "Say" and c.action.args and str(c.action.args[0]).strip():
+                return str(c.action.args[0])
+        return None
 
     def _named_before(self, words: str) -> str | None:
         """What the words before a pronoun name: the landmark named last, "" for a thing the world does not know

@@ -140,7 +140,7 @@ def test_the_plan_the_run_the_report_the_saved_file_and_the_recording_number_the
     labels = _graph_labels(Path(str(run["recording"])))
     for v in program.vertices:
         label = vertex_label(v)
-        assert labels[str(v.id)] == (label if len(label) <= 30 else label[:29] + "…")
+        assert " ".join(labels[str(v.id)].split()) == " ".join(label.split())  # whole, wrapped onto lines
         assert labels[str(v.id)].startswith(f"{v.id}: ")
     assert "nobody is around" in labels["5"] and "nobody is around" in plan[5]
 
