@@ -163,8 +163,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         before = Plan.of(self.task)
         reply = self._turn(said)
         changes = diff(before, Plan.of(self.task))
-        if reply.text.startswith("Started"):
-            return reply  # a new task: its steps are new, whatever vertices it reuses
+        if reply.text.startswith(("Started", "Undone")):
+            return reply  # a new task (its steps are new, whatever vertices it reuses); an undo, said from the diff
         if contradicted(reply.text, changes):
             reply = dataclasses.replace(reply, text=self._next_question(said_changes(changes)))
         elif reply.saved is None and (self.task.size or not before.steps) and \
@@ -635,7 +635,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         self.pending = None
         made = diff(before, Plan.of(self.task))
         # said from what the plan now shows; a change outside the steps (a saved task, a name) as it was said
-        said = undone(made) if made and not change.said.startswith("started") else _lower(change.said).rstrip(".")
+        task_level = change.said.lower().startswith(("started", "saved", "forgot", "renamed"))  # said as it was
+        said = undone(made) if made and not task_level else _lower(change.said).rstrip(".")
         return Reply(self._next_question(f"Undone: {said}.{note}"))
 
     def _restart(self, text: str) -> Reply:

@@ -70,7 +70,7 @@ def test_corrections(tmp_path: Path) -> None:
                                'then 3)\n::V(3, end)\n::nil)\n')
     assert replies(data)[1].startswith("Changed step 1: turn 90° right → turn 90° left.")
     assert replies(data)[3].startswith("Changed step 2: move forward 0.91 m → move forward 3.05 m.")  # ten feet
-    assert replies(data)[5].startswith("Undone: added step 3 (take a photo).")
+    assert replies(data)[5].startswith("Undone: took out step 3 (take a photo).")
     assert replies(data)[8].startswith("Deleted step 1 (turn 90° left).")
     again = chat(tmp_path, "turn left", "start over", "wait five seconds", "done")
     assert again["program"] == 'P(V(1, do Wait(5) then 2),\nV(2, end)\n::nil)\n'
@@ -188,7 +188,7 @@ def test_the_graph_is_shown_as_it_is_taught(tmp_path: Path) -> None:
         if chunk.entity_path == "/task" and "turn" in chunk.timeline_names:
             batch = chunk.to_record_batch()
             counts += [len(ids) for ids in batch.column("GraphNodes:node_ids").to_pylist()]
-    assert counts == [2, 3, 3]  # turn + end; + photo; the same three when it is done
+    assert counts == [1, 2, 3, 3]  # "no steps yet"; turn + end; + photo; the same three when it is done
 
 
 def test_every_kind_of_hole_is_asked_and_filled(tmp_path: Path) -> None:
@@ -213,7 +213,7 @@ def test_step_numbers_follow_the_read_back_even_with_branches(tmp_path: Path) ->
     # reading order: the if, its branch, its otherwise, then what follows both
     assert plan[3] == "   3. Turn 90° left." and plan[4] == '4. Say "hi".'
     assert replies(data)[3].startswith('Deleted step 4 (say "hi").')
-    assert replies(data)[4].startswith("Replaced step 3: turn 90° left → turn 90° right.")
+    assert replies(data)[4].startswith("Changed step 3: turn 90° left → turn 90° right.")
     # and the program's ids are those numbers: step 3, the right turn, is V(3, …); the end comes last
     assert data["program"] == ('P(V(1, if Visible("crate") then 2 else 3),\nV(2, do Photo() then 4)\n'
                                "::V(3, do Move(0, 0, -1.5708, 0.5, 0.5) then 4)\n::V(4, end)\n::nil)\n")

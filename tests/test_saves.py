@@ -82,7 +82,7 @@ def test_undo_restores_the_library_while_it_holds_what_this_session_wrote(office
         a.turn(turn)
     said = a.turn("undo").text
     assert '"one"' in (library / "patrol.ig").read_text(encoding="utf-8") and "another session" not in said
-    assert a.turn("undo").text.startswith("Undone: added step 1 (say \"two\")")
+    assert a.turn("undo").text.startswith("Undone: took out step 1 (say \"two\")")
     assert a.turn("undo").text.startswith("Undone: saved 'patrol'")
     assert not (library / "patrol.ig").exists()  # the first save was of a new name: undoing it leaves none
 
@@ -138,7 +138,7 @@ def test_a_failed_save_says_cannot_write_and_keeps_the_task_through_a_resume(tmp
     assert 'So far: say "hello"' in out and replies(resumed)[-1] == '1. Say "hello".'
     assert resumed["program"] is not None and 'Say("hello")' in resumed["program"]
     undone, _ = chat(home, "undo", extra=("--resume", session_id(err)))
-    assert replies(undone)[-1].startswith('Undone: added step 1 (say "hello")')  # no hidden save to undo
+    assert replies(undone)[-1].startswith('Undone: took out step 1 (say "hello")')  # no hidden save to undo
 
 
 def test_a_full_disk_is_said_as_cannot_write_and_leaves_no_scratch_file(
@@ -312,7 +312,7 @@ def test_a_task_file_named_undo_does_not_take_over_undo(office: Any, tmp_path: P
                                      encoding="utf-8")  # saved before names were checked
     s = Session(office, library)
     s.turn("say one")
-    assert s.turn("undo").text.startswith("Undone: added step 1")
+    assert s.turn("undo").text.startswith("Undone: took out step 1")
     assert s.turn("do undo").text.startswith("Using your task 'undo'")
 
 
