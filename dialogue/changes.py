@@ -33,12 +33,25 @@ class Plan:
     steps: tuple[Step, ...]
 
     @staticmethod
-    def of(task: Task) -> Plan:
+    def of(task: Task, words: dict[int, tuple[object, str | None, str]] | None = None) -> Plan:
+        """The plan as the read-back numbers and words it; `words` keeps each step's words for as long as its
+        content is the same object and nothing is missing from it anew (a turn on a task of 500 steps words
+        only what changed)."""
         if task.empty:
             return Plan(())
         o = task.outline()
-        return Plan(tuple(Step(item.number or 0, item.vertex, wording.item_line(item, o.numbers, task.missing))
-                          for item in o.steps()))
+        steps = []
+        for item in o.steps():
+            missing = task.missing(item.vertex)
+            kept = words.get(item.vertex) if words is not None and item.kind not in ("jump", "loop", "if") else None
+            if kept is not None and kept[0] is item.content and kept[1] == missing:
+                text = kept[2]
+            else:
+                text = wording.item_line(item, o.numbers, task.missing)
+                if words is not None:
+                    words[item.vertex] = (item.content, missing, text)
+            steps.append(Step(item.number or 0, item.vertex, text))
+        return Plan(tuple(steps))
 
     def by_vertex(self) -> dict[int, Step]:
         return {s.vertex: s for s in self.steps}
@@ -107,15 +120,35 @@ def _renumbered_only(a: str, b: str) -> bool:
 
 
 def _kept_in_order(numbers: list[int]) -> set[int]:
-    """The longest increasing run of old numbers: the steps that stayed while others moved around them."""
-    if not numbers:
-        return set()
-    best: list[list[int]] = []
-    for n in numbers:
-        options = [run for run in best if run[-1] < n]
-        longest: list[int] = max(options, key=len) if options else []
-        best.append([*longest, n])
-    return set(max(best, key=lambda run: len(run)))
+    """The longest increasing run of old numbers: the steps that stayed while others moved around them.
+
+    Patience sorting, O(n log n): a turn on a task of 500 steps must not pay for it quadratically."""
+    tails: list[int] = []  # tails[k]: index in `numbers` of the smallest tail of an increasing run of length k+1
+    before: list[int] = [-1] * len(numbers)
+    for i, n in enumerate(numbers):
+        k = _bisect(numbers, tails, n)
+        before[i] = tails[k - 1] if k else -1
+        if k == len(tails):
+            tails.append(i)
+        else:
+            tails[k] = i
+    out: set[int] = set()
+    i = tails[-1] if tails else -1
+    while i >= 0:
+        out.add(numbers[i])
+        i = before[i]
+    return out
+
+
+def _bisect(numbers: list[int], tails: list[int], n: int) -> int:
+    lo, hi = 0, len(tails)
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if numbers[tails[mid]] < n:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
 
 
 def said(changes: list[Change]) -> str:

@@ -130,6 +130,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     written: dict[Path, str] = field(default_factory=dict)  # task files as this session last wrote them
     ordinary_names: dict[str, str | None] = field(default_factory=dict)  # what a task's name means besides
     background: list[str] = field(default_factory=list)  # what the teacher told that is not a step (errands)
+    _plan_kept: tuple[Any, Plan] | None = field(default=None, repr=False)  # the plan and what it was read of
+    _words_kept: dict[int, tuple[object, str | None, str]] = field(default_factory=dict, repr=False)
 
     # -- the task, for the chat, the corpus and runs ------------------------------------------
     def final_program_text(self) -> str | None:
@@ -160,9 +162,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         """One turn; what it says it changed is checked against what the plan shows changed (issue 20), and
         a claim the plan does not hold ("Changed step 9" when step 9 is as it was) is said again from the
         plan's own difference."""
-        before = Plan.of(self.task)
+        before = self._plan_now()
         reply = self._turn(said)
-        changes = diff(before, Plan.of(self.task))
+        changes = diff(before, self._plan_now())
         if reply.text.startswith(("Started", "Undone")):
             return reply  # a new task (its steps are new, whatever vertices it reuses); an undo, said from the diff
         if contradicted(reply.text, changes):
@@ -171,6 +173,13 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
                 0 < len(missed := unsaid(reply.text, changes)) <= 3:  # a saved, new or restored task is said as such
             reply = dataclasses.replace(reply, text=f"{said_changes(missed)} {reply.text}")
         return reply
+
+    def _plan_now(self) -> Plan:
+        """The plan now, kept while the task, its graph and its open questions are as they were."""
+        key = (id(self.task), self.task.graph.stamp, tuple((h.vertex, h.kind, h.parameter) for h in self.task.holes))
+        if self._plan_kept is None or self._plan_kept[0] != key:
+            self._plan_kept = (key, Plan.of(self.task, self._words_kept))
+        return self._plan_kept[1]
 
     def _turn(self, said: str) -> Reply:
         self.turns += 1

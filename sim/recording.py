@@ -942,14 +942,17 @@ def _landmark(lm: Body | Marker | Place) -> rr.Boxes3D | rr.Cylinders3D | rr.Ell
                            colors=colour, fill_mode=solid, labels=[lm.name], show_labels=True)
 
 
-__all__ = ["EMPTY_TASK", "FULL_GRAPH_NODES", "MARK_BLOCK", "TEACHING_FULL_VERTICES", "TIMELINE", "GraphLayout",
-           "Recorder", "TeachingView", "target_landmark"]
+__all__ = ["EMPTY_TASK", "FULL_GRAPH_NODES", "MARK_BLOCK", "TEACHING_FULL_VERTICES", "TEACHING_LAYERED_NODES",
+           "TIMELINE", "GraphLayout", "Recorder", "TeachingView", "target_landmark"]
 
 
 EMPTY_TASK = "No steps yet: say what to do first."
 """The teaching graph of a task with no steps (before the first turn; after a save it also says what happened)."""
 
 TEACHING_FULL_VERTICES = 200
+TEACHING_LAYERED_NODES = 60
+"""The teaching view draws a task of up to this many graph nodes in layers (about 9 ms), a larger one breadth-first
+(linear): it draws every turn up to `TEACHING_FULL_VERTICES`, so a turn's cost stays bounded at any task length."""
 """A taught task of up to this many vertices is drawn anew at every chat turn; a larger one every
 ceil(vertices / TEACHING_FULL_VERTICES) turns (and whenever it runs), so drawing it costs a turn about the same,
 amortised, at 10 steps and at 10,000."""
@@ -1051,7 +1054,7 @@ class TeachingView:
         if program is None or not program.vertices:
             self._log_empty(self._empty_note())
             return
-        g = GraphLayout(program)
+        g = GraphLayout(program, layered_nodes=TEACHING_LAYERED_NODES)
         colours, radii = g.highlight(vertex, colour)
         labels = list(g.labels)
         if vertex is not None and vertex in g.index:
