@@ -65,7 +65,7 @@ screenshots: $(STAMP) screenshot-driver
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/mypy
-	$(BIN)/python -m pytest -q -n 2 --dist loadgroup
+	$(BIN)/python -m pytest -q -n 2 --dist loadgroup --durations=12
 
 # Retrain the dialogue-act classifier after changing its data (graphbuilder/dialogue_acts/train.yaml, the
 # lexicon) or its trainer; the model is shipped in graphbuilder/dialogue_acts/model, so commit what this writes.

@@ -615,7 +615,7 @@ class Recorder:
                 result = event.result
                 level = {"terminated": "INFO", "budget": "WARN", "interrupted": "WARN"}.get(result.status, "ERROR")
                 self._text("log", f"run {result.summary()} after {result.sim_time:.2f} s "
-                                  f"({result.steps} steps)", level)
+                                  f"({result.steps} vertices entered)", level)
                 if self._vertex is not None:
                     self._visit(self._vertex)
                 if result.status != "terminated":

@@ -668,7 +668,7 @@ def test_a_chat_turn_builds_the_whole_task_only_when_the_teaching_graph_is_drawn
                                                                                monkeypatch: pytest.MonkeyPatch) -> None:
     # issue 19 item 17: 10,000 turns grew quadratically, each turn building the whole task twice (for the
     # errand reader, in a world with nobody to ask it of, and for the teaching view, which draws a long task
-    # only every few turns).  Counted, not timed: a turn at 800 steps builds it no more often than a draw.
+    # only every few turns).  Counted, not timed: a turn at 600 steps builds it no more often than a draw.
     import io
 
     from rich.console import Console
@@ -685,12 +685,12 @@ def test_a_chat_turn_builds_the_whole_task_only_when_the_teaching_graph_is_drawn
         return program(self)
 
     teach = ["go forward two meters", "turn left", "take a picture", "say hello there"]
-    turns = 800 + 40
+    turns = 600 + 40
     counts: list[int] = []
 
     def lines() -> Iterator[str]:
         for i in range(turns):
-            if i == 800:
+            if i == 600:
                 monkeypatch.setattr(Task, "program", counting)
             counts.append(built[0])
             yield teach[i % len(teach)]
@@ -698,7 +698,7 @@ def test_a_chat_turn_builds_the_whole_task_only_when_the_teaching_graph_is_drawn
     view = TeachingView(tmp_path / "teach.rrd", spawn=False)
     converse(load_world("office"), tmp_path / "tasks", lines(), Console(file=io.StringIO()), view=view, show=False)
     view.close()
-    every = math.ceil(800 / 200)  # TEACHING_FULL_VERTICES: a task of 800 steps is drawn every 4 turns
+    every = math.ceil(600 / 200)  # TEACHING_FULL_VERTICES: a task of 600 steps is drawn every 3 turns
     assert 0 < built[0] <= 40 // every + 1, built[0]  # before: two builds a turn, 80
 
 
