@@ -103,6 +103,18 @@ def diff(before: Plan, after: Plan) -> list[Change]:
             out.append(Change("changed", s.number, s.words, old[s.vertex].words))
         elif old[s.vertex].number not in stay:
             out.append(Change("moved", s.number, s.words, str(old[s.vertex].number)))
+    return _swaps(out)
+
+
+def _swaps(changes: list[Change]) -> list[Change]:
+    """Two steps whose words changed places ("swap steps 1 and 3" edits them in place): moved, not changed."""
+    out = list(changes)
+    for i, a in enumerate(out):
+        for j in range(i + 1, len(out)):
+            b = out[j]
+            if a.kind == b.kind == "changed" and a.words == b.was and b.words == a.was:
+                out[i] = Change("moved", a.number, a.words, str(b.number))
+                out[j] = Change("moved", b.number, b.words, str(a.number))
     return out
 
 
@@ -229,6 +241,10 @@ def undone(changes: list[Change]) -> str:
     Said from the diff, so that undoing a deletion never reads as deleting again ("Undone: deleted step 11").
     """
     parts: list[str] = []
+    if len(changes) == 2 and all(c.kind == "moved" for c in changes) and \
+            {changes[0].was, changes[1].was} == {str(changes[0].number), str(changes[1].number)}:
+        a, b = sorted(c.number for c in changes)
+        return f"swapped steps {a} and {b} back ({changes[0].words}; {changes[1].words})"
     for kind, run in _runs(changes):
         numbers = _span([c.number for c in run])
         words = "; ".join(c.words for c in run)

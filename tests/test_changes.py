@@ -110,3 +110,13 @@ def test_every_claim_of_a_reply_holds_in_the_diff_and_every_change_is_said(
         assert contradicted(reply.text, changes) == [], (text, reply.text)
         if reply.saved is None and Plan.of(s.task).steps:
             assert unsaid(reply.text, changes) == [], (text, reply.text)
+
+
+def test_a_swap_is_two_moves_and_its_undo_says_it_swapped_back() -> None:
+    s = session(*TAUGHT)
+    before = Plan.of(s.task)
+    s.turn("swap steps 1 and 3")
+    assert sorted((c.kind, c.number, c.was) for c in diff(before, Plan.of(s.task))) == \
+        [("moved", 1, "3"), ("moved", 3, "1")]
+    assert s.turn("undo").text.startswith("Undone: swapped steps 1 and 3 back (")
+    assert lines(s) == lines(session(*TAUGHT))
