@@ -82,7 +82,8 @@ def _instead_of_answer(hole: Open, text: str, translation: Translation) -> bool:
         return bool(SEQUENCING.match(bare)) and _reads_as_steps(translation) and _has_verb(text)
     if gives is None or gives.search(bare.split(" then ")[0] if hole.parameter != "direction" else bare):
         return False
-    return _reads_as_steps(translation) and _has_verb(text) and not any(
+    verb = _has_verb(text) or _has_verb(translation.normalised)  # "tke a photo": the reader's respelling
+    return _reads_as_steps(translation) and verb and not any(
         h.kind == "unknown_verb" for h in translation.holes)
 
 

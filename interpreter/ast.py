@@ -44,6 +44,8 @@ def key_problem(key: str) -> str | None:
         return "a key does not start or end with a space"
     if key.split()[0] in ("count", "which", "each") and len(key.split()) > 1:
         return f"a key does not start with {key.split()[0]!r} and a space (that reads as a count)"
+    if any("\ud800" <= ch <= "\udfff" for ch in key):
+        return "a key is text a file can hold (no lone surrogate code points)"  # else it can't be saved or sent
     return None
 
 

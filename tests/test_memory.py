@@ -134,6 +134,13 @@ def test_print_then_parse_is_the_identity_with_memory(p: Program) -> None:
     assert Program.from_json(p.to_json()) == p
 
 
+def test_a_key_that_no_file_can_hold_is_refused() -> None:
+    # hypothesis found it on a fresh clone: a lone surrogate kept as a key could not be written as JSON
+    with pytest.raises(ValueError, match="surrogate"):
+        Do(action=Call(name="A"), then=0, keep="\ud800")
+    assert Do(action=Call(name="A"), then=0, keep="kit/küche").keep == "kit/küche"
+
+
 def test_every_key_the_ast_admits_reads_back() -> None:
     """BUG: `Do(keep="\\x1ckit")` is a valid AST (and `Program.from_json` takes it), but its printed text is
     refused: "'\\x1ckit' cannot be a memory key".  KEY_PATTERN's `\\s` means Unicode White_Space to pydantic
