@@ -515,8 +515,16 @@ def load_world_file(path: str | Path) -> World:
                 problems += [f"  {loc}: {msg}" for loc, msg in cause.problems]
                 continue
             loc = _location(data, e["loc"])
-            problems.append(f"  {loc}: {e['msg'].removeprefix('Value error, ')}")
+            problems.append(f"  {_cut(loc)}: {_cut(e['msg'].removeprefix('Value error, '))}")
         raise WorldError(f"{path}: not a valid world:\n" + "\n".join(problems)) from None
+
+
+MAX_PROBLEM = 300
+"""The longest a line of a world file's problems gets: a pasted 10,000-character colour is named, not echoed."""
+
+
+def _cut(text: str) -> str:
+    return text if len(text) <= MAX_PROBLEM else f"{text[:MAX_PROBLEM - 60]}… ({len(text):,} characters in all)"
 
 
 def _location(data: object, loc: tuple[int | str, ...]) -> str:

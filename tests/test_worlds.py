@@ -365,6 +365,21 @@ _DAMAGE = st.one_of(st.sampled_from([math.nan, math.inf, -math.inf, 1e308, -1e30
                     st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=20))
 
 
+def test_a_pasted_ten_thousand_character_value_is_named_not_echoed(tmp_path: Path) -> None:
+    # the fuzz below found it on a fresh clone: a colour of 10,000 characters came back whole in the message
+    data = yaml.safe_load((Path(__file__).resolve().parent.parent / "sim" / "worlds" / "office.yaml")
+                          .read_text(encoding="utf-8"))
+    body = next(lm for lm in data["landmarks"] if lm.get("kind") == "body")
+    body["colour"] = "a" * 10_000
+    path = tmp_path / "pasted.yaml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    with pytest.raises(WorldError) as err:
+        load_world_file(path)
+    message = str(err.value)
+    assert "unknown colour" in message and "characters in all)" in message
+    assert len(message) < 1000 and body["name"] in message
+
+
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture],
           phases=(Phase.explicit, Phase.reuse, Phase.generate))  # a failure is shown as found: shrinking a world
 @given(world=st.sampled_from(sorted(world_names())), picks=st.lists(st.tuples(st.integers(0, 10**6), _DAMAGE),
