@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from graphbuilder.numbers import ONES, TENS
 from graphbuilder.translate import Translation
 from interpreter.ast import End, GoTo, If, Program, Vertex
 
@@ -61,9 +62,9 @@ LEAVE_OUT = re.compile(r"^(?:y|yes|yeah|yep|yup|ya|sure|ok|okay|fine|right|corre
 
 SEQUENCING = re.compile(r"^(?:(?:oh|ok|okay|right|and|cheers|thanks|so|um+|uh+|er+m?)[, ]+)*(?:and then|then|next|"
                         r"after that|afterwards|after this|and after that)\b")
-_NUMBER_WORDS = (r"\d|\ban? (?:metre|meter|foot|yard|bit|little|second|minute|moment|tad|step|inch|hour)|"
-                 r"\b(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|thirty|"
-                 r"forty|fifty|sixty|ninety|hundred|half|quarter|couple|few)\b")
+_NUMBER_WORDS = (r"\d|\ban? (?:metre|meter|foot|yard|bit|little|second|minute|moment|tad|step|inch|hour)|\b(?:" +
+                 "|".join(sorted((set(ONES) | set(TENS)) - {"oh"})) +  # the reader's numbers; "oh" is a filler here
+                 r"|hundred|half|quarter|couple|few)\b")
 _GIVES = {
     "distance": re.compile(_NUMBER_WORDS + r"|\b(?:until|till|til|unless|as far as|all the way|up to)\b"),
     "seconds": re.compile(_NUMBER_WORDS),
