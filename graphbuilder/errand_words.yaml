@@ -33,6 +33,14 @@ slips:
   first aid: first-aid
   thankyou: thank you
   chek: check
+  ther: there
+  tmrw: tomorrow
+  thurs: Thursday
+  thur: Thursday
+  tues: Tuesday
+  weds: Wednesday
+  '1-to-1': one-to-one
+  '1:1': one-to-one
   comming: coming
   tommorow: tomorrow
   tomorow: tomorrow

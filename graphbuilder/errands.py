@@ -122,6 +122,7 @@ def prepare(text: str) -> str:
     text = re.sub(r"\b(\d{1,2})\s*(o'clock|oclock)\b", r"\1 o'clock", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\s+o'clock\b",
                   lambda m: f"{_HOURS.index(m.group(1).lower()) + 1} o'clock", text, flags=re.IGNORECASE)
+    text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
     text = re.sub(r"\s+[-–—]\s+", ": ", text)  # "Aisha - lunch today, yes or no?": a dash introduces, like a colon
     return " ".join(text.split())
 
@@ -328,6 +329,7 @@ _EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|
                     r"please|of|looking|if|whether|,))", re.IGNORECASE)
 _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?tell me|report back(?: to me)?|"
                      r"let me know|tell me|get back to me|back to me with everything|report to me|give me|"
+                     r"(?:come )?back to me with|"
                      r"come back and report)\b(.*)$", re.IGNORECASE)
 _COME_BACK = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:come (?:straight )?back(?: here| to me)?(?: again)?|"
                         r"return(?: to me)?|"
@@ -427,7 +429,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", when.group(0))))
         prepared = prepared[when.end():]
     read_sentences: list[str] = []
-    for sentence in _sentences(prepared):
+    for sentence in _vocatives_joined(_sentences(prepared), gaz):
         teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) for c in re.split(r"[:,]\s*", sentence))
         ctx.mentioned = gaz.place(sentence.split(":")[0]) if ":" in sentence and gaz.place(sentence.split(":")[0]) \
             else ctx.mentioned
@@ -475,7 +477,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         if _is_context(sentence, gaz) and not _FOR_EACH_WHO.match(_strip_lead(sentence)):
             ctx.background.append(sentence.strip().rstrip("."))
             ctx.mentioned = gaz.place(sentence) or ctx.mentioned
-            for noun in re.findall(r"\bthe ([a-z][a-z -]*?)(?=\s+(?:for|got|is|are|has|was|in|at|and|,|'s)\b|[,.]|"
+            for noun in re.findall(r"\b(?:the|an?|my|our|his|her|their) ([a-z][a-z -]*?)"
+                                   r"(?=\s+(?:for|got|is|are|has|was|in|at|and|,|'s)\b|[,.]|"
                                    r"'s|$)", sentence.lower()):
                 kind = gaz.kind(noun)
                 if kind is not None and kind not in _ROOM_KINDS:
@@ -729,7 +732,21 @@ def _reason(why: str, room: str) -> str:
 
 
 _CORRECTION = re.compile(r"(?:,\s*|\.\s+|\s+)(?:(?:er+|um+|uh+)[,\s]+)?(?:no,?\s+sorry|sorry|actually,?\s+no|actually|"
-                         r"no wait|wait|i mean|no,? i mean|or rather|make that|scratch that)[,\s]+", re.IGNORECASE)
+                         r"no wait|wait|i mean|no,? i mean|or rather|make that|scratch that)[,\s]+|"
+                         r"[:,]\s+no,\s+", re.IGNORECASE)  # "ask Lena - no, Hannah - whether …" (a dash reads as a colon)
+_ONE_IN = re.compile(r"^(?:i meant?\s+|it's\s+|it is\s+)?the one (?P<prep>in|at|by|on|from|near) (?P<place>.+?)[.!?]*$",
+                     re.IGNORECASE)
+_PLACE_AT_END = re.compile(r"\b(?P<prep>in|at|by|on|from|near) (?P<place>(?:the )?[\w' -]+?)\s*$", re.IGNORECASE)
+
+
+def _place_corrected(before: str, after: str, gaz: Gazetteer) -> str | None:
+    """ "Take a photo of the plant in meeting room 2, sorry, I mean the one in the boardroom": the thing's place
+    said again, so the first place gives way to the second; None when the words are not such a correction."""
+    new = _ONE_IN.match(after.strip())
+    old = _PLACE_AT_END.search(before.rstrip(" ,.:"))
+    if not new or not old or gaz.place(new.group("place")) is None or gaz.place(old.group("place")) is None:
+        return None
+    return before.rstrip(" ,.:")[:old.start()] + f"{new.group('prep')} {new.group('place')}"
 
 
 def _corrected(text: str, gaz: Gazetteer) -> str:
@@ -741,6 +758,10 @@ def _corrected(text: str, gaz: Gazetteer) -> str:
         if not m:
             return text
         before, after = text[:m.start()], text[m.end():]
+        placed = _place_corrected(before, after, gaz)
+        if placed is not None:
+            text = " ".join(placed.split())
+            continue
         new = re.match(r"^(?:not\s+[A-Z][a-z]+[,\s]+)?(?:i meant\s+|i mean\s+|it's\s+|it is\s+|make that\s+|"
                        r"make it\s+)?"
                        r"(?:ask\s+|tell\s+|go to\s+)?(" +
@@ -757,6 +778,8 @@ def _corrected(text: str, gaz: Gazetteer) -> str:
         old = olds[-1]
         person = gaz.person(new.group(1))
         rest = new.group(2).strip()
+        if rest.startswith(":") or re.match(r"^,\s*(?:whether|if|to|about)\b", rest):
+            rest = rest[1:].strip()  # "ask Lena - no, Hannah - whether …": the name said between dashes or commas
         if rest.startswith(","):  # "make that Daniel, Sofia's already told me": the reason is the teacher's
             rest = ""
         if not rest or re.fullmatch(r"(?:instead|then)?[.!?]*", rest):  # "Actually no, ask Maya.": the same words
@@ -782,7 +805,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     if re.search(r"\b(?:until|when|once) you(?:'ve| have)? (?:find|found|spot|spotted|come across|track down)\b", low) \
             and len(gaz.places_in(text)) > 1:
         return True  # "meeting room 2, then 1, until you find a plant" (one place is a teaching "until")
-    if re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b", low):
+    if re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b|"
+                 r"\bcheck\b.*(?:\bhas|'s got)\b|\b(?:check|see)\b.*\b(?:still )?there\b", low):
         return True
     for place in gaz.places_in(text):  # the locked server room: said when taught, never driven to
         if gaz.unreachable(place):
@@ -923,8 +947,9 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         if not rest:
             raise _Unread()
         return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
-    if _COME_BACK.match(low):
-        return _go("home", ctx)
+    if _COME_BACK.match(low):  # a question the teacher stated ("Wei: lunch, yes or no?") is put first
+        asked = _ask_told(list(ctx.people), gaz, ctx) if ctx.told_question and ctx.people else []
+        return [*asked, *_go("home", ctx)]
     m = re.match(r"^(?:then\s+)?(tell|remind|ask|get) me to\s+(.+)$", clause, re.IGNORECASE)
     if m:  # "if she said no, tell me to cancel the room": a note for the teacher, said when the robot is back
         lead = "Remember to" if m.group(1).lower() == "remind" else "Please"
@@ -1391,6 +1416,21 @@ _CUT_OFF = re.compile(r"\b(?:um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|y
                       r"are|can|could|would|will|have)\s*$", re.IGNORECASE)  # "ask Wei whether he": cut off
 
 
+def _vocatives_joined(sentences: list[str], gaz: Gazetteer) -> list[str]:
+    """ "Wei. Lunch, yes or no?": a name said alone before a question is who it is for ("Wei: lunch, …?"); a
+    "y/n" after a question belongs to it."""
+    out: list[str] = []
+    for sentence in sentences:
+        if out and sentence.endswith("?") and re.fullmatch(r"[A-Za-z][a-z]+[.!]?", out[-1]) and \
+                gaz.person(out[-1].rstrip(".!")) is not None:
+            out[-1] = f"{out[-1].rstrip('.!')}: {sentence}"
+        elif out and out[-1].endswith("?") and re.fullmatch(r"(?:y/n|yes or no|yes/no)[?.!]*", sentence, re.IGNORECASE):
+            out[-1] = f"{out[-1].rstrip('?')}, yes or no?"  # "ok to move your 1-to-1? y/n": the answers it wants
+        else:
+            out.append(sentence)
+    return out
+
+
 def _stated_question(sentence: str, gaz: Gazetteer) -> tuple[list[Any], str] | None:
     """ "Which day suits Hannah for her appraisal, Monday, Wednesday or Friday?", "I need a quick answer from
     Aisha: can she do the tour?": the teacher's own question about one person, to be put to them."""
@@ -1398,11 +1438,16 @@ def _stated_question(sentence: str, gaz: Gazetteer) -> tuple[list[Any], str] | N
     if not sentence.strip().endswith("?") or _REQUEST.search(s) or _LEADING_VERB.match(s):
         return None
     head, colon, tail = s.partition(":")
-    question = tail.strip() if colon and re.match(r"^(?:i need|i want|i'd like|quick question|question)\b", head,
-                                                  re.IGNORECASE) else s
-    people = gaz.people_named(sentence)
-    if len(people) != 1 or not re.match(r"^(?:which|what|when|where|how|who|would|will|could|can|does|did|is|are|"
-                                        r"has|do)\b", question, re.IGNORECASE):
+    vocative = bool(colon) and gaz.person(head.strip()) is not None and \
+        re.fullmatch(r"[A-Za-z][a-z]+", head.strip()) is not None  # "hannah - is the report going out today?"
+    question = tail.strip() if colon and (vocative or re.match(r"^(?:i need|i want|i'd like|quick question|question)\b",
+                                                                head, re.IGNORECASE)) else s
+    people = [gaz.person(head.strip())] if vocative else gaz.people_named(sentence)
+    terse = vocative and (re.search(r"\bor\b", question) is not None or
+                          re.search(r",?\s*(?:yes or no|y/n)\s*\??$", question, re.IGNORECASE) is not None)
+    if len(people) != 1 or not (terse or re.match(r"^(?:which|what|when|where|how|who|would|will|could|can|does|"
+                                                  r"did|is|are|has|do|have|was|were|ok|okay)\b", question,
+                                                  re.IGNORECASE)):
         return None
     if re.match(r"^(?:is|are)\s+(?:anyone|anybody|someone|there|" + re.escape(people[0].name) + r"\s+(?:in|at|there|"
                 r"around))\b", question, re.IGNORECASE):
@@ -1416,6 +1461,8 @@ def _ask_told(people: list[Any], gaz: Gazetteer, ctx: _Context) -> list[Step]:
     ctx.told_question = None
     if ctx.told_direct:
         name = people[0].name if len(people) == 1 else None
+        q = re.sub(r",?\s*(?:yes or no|y/n)\s*\??$", "", q.strip(), flags=re.IGNORECASE).strip(" ,?")
+        q = re.sub(r"^(?:ok|okay|alright|all right)\s+(?=to\b|if\b)", "is it OK ", q, flags=re.IGNORECASE)  # "ok to …?"
         question = _sentence(to_listener(q, name)).rstrip("?") + "?"
         question = re.sub(r"\byou(?=,| for| on| at|\?)", "you", question)
         choices = _choices(q) or _YESNO
@@ -1869,13 +1916,19 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     if every_kind is not None and every_kind[0] not in ("office", "meeting room", "lab", "store cupboard",
                                                        "corridor", "kitchen") and not m_for and not someone:
         return None  # "every plant": things, not rooms (a photo of each, below)
+    m_has = re.search(r"\b(?:check|see|whether|if|that)\s+(?:the\s+)?[a-z][a-z0-9 -]*?\s*(?:'s got|has got|has)\s+"
+                      r"(?:(?:an?|any|some|the|its|their)\s+)?([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:in|and|then|still|left)\b)",
+                      low)  # "see if the kitchen's got a first-aid kit", "check the lobby has a plant"
     if m_for and not re.search(r"\b(ask|tell)\b", low[:m_for.start()]):
         thing = m_for.group(1)
     elif m_there:
         thing = m_there.group(1)
     elif m_is:
         thing = m_is.group(1)
-    m_it = re.search(r"(?:^|:\s*)(?:and )?(?:is|are) (?:it|they) (?:still )?(?:in|at|there)\b", low)
+    elif m_has and gaz.kind(m_has.group(1)) is not None:
+        thing = m_has.group(1)
+    m_it = re.search(r"(?:^|:\s*)(?:and )?(?:is|are) (?:it|they) (?:still )?(?:in|at|there)\b|"
+                     r"\b(?:it's|it is|they're|they are) (?:still )?(?:in|at|there)\b", low)
     if (m_it or thing in ("it", "them", "they", "one", "ones")) and ctx.mentioned_thing:
         thing = ctx.mentioned_thing  # "Someone's borrowed the spare chairs … check each room for them"
     if someone and (thing is None or _SOMEONE.search(thing or "")):
@@ -1912,6 +1965,9 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
                      hasattr(gaz.find(room), "min") and room != r][:1]
         if not rooms and len(ctx.recent_visits) > 1 and re.search(r"\b(each|every|them|there|in it)\b", low):
             rooms = _take_visits(ctx)
+        if not rooms and m_it and ctx.background and thing == ctx.mentioned_thing:
+            rooms = [r for r in gaz.places_in(ctx.background[-1]) if hasattr(gaz.find(r), "min")][:1]
+            # "There's a step ladder in store cupboard 2. Check it's still there.": the room it was said to be in
         if not rooms:
             if ctx.every:
                 rooms = list(ctx.every)
@@ -2253,7 +2309,8 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     what = what.strip(" ,.!?").lower()
     ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", what)), set())
     what = re.sub(r"^(?:know|back)\s*", "", what)
-    what = re.sub(r"\s*(?:when you're back|when you get back|please|thanks|at the end|either way|afterwards)$", "",
+    what = re.sub(r"\s*(?:when you're back|when your back|when you are back|when you get back|please|thanks|at the end|"
+                  r"either way|afterwards)$", "",
                   what).strip()
     steps: list[Step] = []
     if ctx.told_question and ctx.people:  # "I need a quick answer from Aisha: …? Let me know what she says."
@@ -2374,10 +2431,11 @@ def _report_one(a: AskStep, indirect: str) -> str:
             return f"{who} would like {{{a.key}}}"
         return f"{who} said {{{a.key}}} to “{a.question}”"
     if a.choices != _YESNO:
-        at = min((m.start() for c in a.choices for m in [re.search(rf"\b{re.escape(c)}\b", said, re.IGNORECASE)]
-                  if m), default=None)
-        if at is not None:
-            return said[:at].rstrip(" ,") + f" {{{a.key}}}"
+        spans = [m.span() for c in a.choices for m in [re.search(rf"\b{re.escape(c)}\b", said, re.IGNORECASE)] if m]
+        if spans:  # "Marco wants the Monday or the Friday off" → "Marco wants the {day/Marco} off"
+            at, end = min(s for s, _ in spans), max(e for _, e in spans)
+            head = re.sub(rf"^{re.escape(who)} (?:wants|would rather|prefers)\b", f"{who} would like", said[:at])
+            return (head.rstrip(" ,") + f" {{{a.key}}} " + said[end:].strip(" ,.")).strip()  # one way to say a choice
         return f"{said}: {{{a.key}}}"
     return f"{said}: {{{a.key}}}"
 

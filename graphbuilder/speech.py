@@ -69,7 +69,7 @@ _FUNCTION_WORDS = {"a", "an", "the", "to", "if", "whether", "and", "or", "but", 
 
 
 def _words(text: str) -> list[str]:
-    return re.findall(r"[\w'’-]+|[^\w\s]", text.replace("’", "'"))
+    return re.findall(r"\d+(?:[:.]\d+)+|[\w'’-]+|[^\w\s]", text.replace("’", "'"))  # "3:30", "1:1", "2.5" whole
 
 
 def _join(words: list[str]) -> str:
@@ -96,7 +96,15 @@ def to_listener(text: str, name: str | None = None, group: bool = True) -> str:
         if out[i - 1].lower() == "you" and words[i - 1].lower() in ("he", "she", "they", (name or "").lower()) \
                 and out[i - 1] != words[i - 1]:
             out[i] = _agree(out[i])
+        if out[i].lower() == "you" and words[i].lower() in ("he", "she", (name or "").lower()) and \
+                out[i] != words[i] and out[i - 1].lower() in _INVERTED:  # "is she free" → "are you free"
+            agreed = _agree(out[i - 1])
+            out[i - 1] = agreed.capitalize() if out[i - 1][:1].isupper() else agreed
     return _join(out)
+
+
+_INVERTED = frozenset(("is", "was", "has", "does", "isn't", "wasn't", "hasn't", "doesn't"))
+"""Auxiliaries put before a subject ("is she", "has he") that agree with it when it becomes "you"."""
 
 
 def _agree(verb: str) -> str:
@@ -173,8 +181,9 @@ def direct_question(clause: str, name: str | None = None) -> str:
         return _sentence(to_listener(clause, name)).rstrip(".") + "?"
     first = rest[0]
     you = addressed
-    subj_words = ["you"] if you else [_listener_word(w, None) if w.lower() in ("his", "her", "their") else w
-                                      for w in subject]
+    subj_words = ["you"] if you else [_listener_word(w, subject[j + 1] if j + 1 < len(subject) else None)
+                                      if w.lower() in ("his", "her", "their") else w
+                                      for j, w in enumerate(subject)]  # "his 1:1" → "your 1:1", alone "yours"
     tail = [_listener_word(w, rest[j + 2] if j + 2 < len(rest) else None) for j, w in enumerate(rest[1:])]
     if name:
         tail = ["you" if w.lower() == name.lower() else w for w in tail]

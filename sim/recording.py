@@ -33,7 +33,7 @@ Entity layout (names in angle brackets are escaped entity-path parts):
     world/robot/body              Cylinders3D (shell and deck), static
     world/robot/heading           Arrows3D, static
     world/robot/camera            Transform3D + Pinhole, static
-    world/robot/camera/image      Image, `camera_hz` per simulated second
+    world/robot/camera/image      Image, `camera_hz` per simulated second (`own_camera_hz` while it senses nothing)
     world/robot/camera/segmentation  SegmentationImage (+ AnnotationContext), likewise
     world/trajectory              LineStrips3D: one two-point segment per pose
     graph                         GraphNodes (static ids and positions; labels, colours and radii
@@ -325,16 +325,21 @@ class Recorder:
     def _logged_motion_at(self) -> float:
         return self._next_pose - 1.0 / self.pose_hz
 
-    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 2.0, pose_hz: float = 10.0,
-                 spawn: bool = False, name: str = "igl run", full_graph_nodes: int = FULL_GRAPH_NODES) -> None:
+    def __init__(self, path: Path, world: World, program: Program, *, camera_hz: float = 2.0,
+                 own_camera_hz: float = 1.0, pose_hz: float = 10.0, spawn: bool = False, name: str = "igl run",
+                 full_graph_nodes: int = FULL_GRAPH_NODES) -> None:
         # camera_hz: the camera view at 2 frames a simulated second follows the robot well enough to read
-        # (a frame every 10 ticks); each frame the robot does not render anyway costs a software render.
-        if camera_hz < 0:
-            raise ValueError("camera_hz must be at least 0 (0 records no camera images)")
+        # (a frame every 10 ticks) while it looks for something, from the frames the robot renders anyway.
+        # own_camera_hz: while the robot's camera is idle each frame is a software render of the recorder's own
+        # (as much as the physics of 20 ticks); one a simulated second shows where it looks, and keeps a
+        # recorded run at 50x real time (issue 16).
+        if camera_hz < 0 or own_camera_hz < 0:
+            raise ValueError("camera_hz and own_camera_hz must be at least 0 (0 records no camera images)")
         self.path = Path(path).absolute()  # a report that names it stays true from any directory
         self.world = world
         self.program = program
         self.camera_hz = camera_hz
+        self.own_camera_hz = min(own_camera_hz, camera_hz)
         self.graph = GraphLayout(program)
         self._lock = threading.Lock()
         self._closed = False
@@ -866,13 +871,14 @@ class Recorder:
         rows.add(at, distance_to(self.world, item, x, y))
 
     def _log_camera(self, robot: SimRobot, *, now: bool = False) -> None:
-        """A camera frame at `camera_hz`, reusing the robot's own when it senses anyway.
+        """A camera frame at `camera_hz` from the robot's own when it senses anyway, else at `own_camera_hz`.
 
         A frame is due every period.  A frame the robot rendered for its own sensing since half a period
         before it was due is taken as it is, logged at the time it was taken (the view never claims a
         picture newer than it is).  Otherwise the recorder waits up to `FRAME_WAIT` of a period for the
-        robot to render one, then renders its own, not through robot.frame(), which would cache a frame
-        and change what the robot senses.  `now` (attaching) renders at once so the view is never blank.
+        robot to render one, then renders its own (if the last frame logged is at least a period of
+        `own_camera_hz` old), not through robot.frame(), which would cache a frame and change what the robot
+        senses.  `now` (attaching) renders at once so the view is never blank.
         """
         if self.camera_hz <= 0 or robot.time + 1e-9 < self._next_frame:
             return
@@ -883,6 +889,9 @@ class Recorder:
         if frame is None or not fresh:
             if not now and robot.time + 1e-9 < self._next_frame + FRAME_WAIT * period:
                 return  # the robot may render one in the next ticks
+            if not now and (self.own_camera_hz <= 0
+                            or robot.time + 1e-9 < self._last_frame_at + 1.0 / self.own_camera_hz):
+                return  # the robot's camera is idle: the frame due waits for the slower pace (or the robot's)
             frame = render(robot.scene, time=robot.time)
             robot.offer_frame(frame)  # if the robot senses this very tick, it takes this picture, not a new one
         self._last_frame_at = frame.time

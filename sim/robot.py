@@ -68,6 +68,7 @@ class SimRobot:
         self.signature = signature or turtlebot()
         self.scene: Scene = build_scene(world, dims=self.dims, gui=gui, physics_hz=physics_hz)
         self.substeps = max(1, round(physics_hz / control_hz))
+        self._step = self.scene.client.stepSimulation  # bound once: bullet_client makes a partial per lookup
         self.dt = self.substeps / physics_hz
         self.camera_period = 1.0 / camera_hz
         self.photo_dir = photo_dir
@@ -148,9 +149,9 @@ class SimRobot:
 
     def tick(self) -> None:
         self._apply_command()
-        client = self.scene.client
+        step = self._step
         for _ in range(self.substeps):
-            client.stepSimulation()
+            step()
         self.ticks += 1
         self.time = round(self.ticks * self.dt, 9)
         x, y, yaw = self.pose()

@@ -150,13 +150,17 @@ class TurtleBotBody:
         # The shell and deck slide along walls rather than climbing them.
         p.changeDynamics(self.id, -1, lateralFriction=0.2)
         p.changeDynamics(self.id, 4, lateralFriction=0.2)
+        # The calls made every tick, bound once: bullet_client's __getattr__ builds a partial on every call,
+        # a tenth of a bare run's time when pose is read several times a tick.
+        self._base_pose = client.getBasePositionAndOrientation
+        self._motors = client.setJointMotorControlArray
+        self._velocity_control = client.VELOCITY_CONTROL
         self.set_wheel_speeds(0.0, 0.0)
 
     def set_wheel_speeds(self, left: float, right: float, max_force: float = 5.0) -> None:
         """Wheel angular velocities, rad/s, under pybullet's velocity control."""
-        p = self.client
-        p.setJointMotorControlArray(self.id, [self.LEFT, self.RIGHT], p.VELOCITY_CONTROL,
-                                    targetVelocities=[left, right], forces=[max_force, max_force])
+        self._motors(self.id, [self.LEFT, self.RIGHT], self._velocity_control,
+                     targetVelocities=[left, right], forces=[max_force, max_force])
 
     def drive(self, v: float, w: float) -> None:
         """The unicycle command (m/s, rad/s) as wheel speeds of the differential drive."""
@@ -164,8 +168,8 @@ class TurtleBotBody:
         self.set_wheel_speeds((v - w * half) / r, (v + w * half) / r)
 
     def pose(self) -> tuple[float, float, float]:
-        (x, y, _), q = self.client.getBasePositionAndOrientation(self.id)
-        yaw = self.client.getEulerFromQuaternion(q)[2]
+        (x, y, _), (qx, qy, qz, qw) = self._base_pose(self.id)
+        yaw = math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))  # the quaternion's yaw
         return x, y, yaw
 
     def velocity(self) -> tuple[float, float]:

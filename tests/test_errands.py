@@ -49,6 +49,114 @@ def test_an_indirect_question_is_asked_directly_with_every_word_kept(indirect: s
     assert direct_question(indirect) == direct
 
 
+@pytest.mark.parametrize(("said", "to_them"), [
+    ("is she free at 3", "are you free at 3"),
+    ("Is Priya free at 3", "Are you free at 3"),
+    ("has he got a pen", "have you got a pen"),
+    ("does she want tea", "do you want tea"),
+    ("was he there", "were you there"),
+    ("is it raining", "is it raining"),  # "it" is not the listener
+])
+def test_a_question_put_to_its_subject_agrees_with_you(said: str, to_them: str) -> None:
+    from graphbuilder.speech import to_listener
+
+    assert to_listener(said, "Priya") == to_them
+
+
+def test_a_possessive_before_its_noun_becomes_your_not_yours() -> None:
+    assert direct_question("his 1:1 on Tuesday is still on") == "Is your 1:1 on Tuesday still on?"
+    assert direct_question("the parcel is hers") == "Is the parcel yours?"
+
+
+# -- self-corrections, terse asks, existence checks (issue 18, tuned classes) ---------------------------------
+def _only(program: object) -> list[Call]:
+    return [c for c, _ in calls(program)]
+
+
+@pytest.mark.parametrize(("text", "room", "thing"), [
+    ("Take a picture of the printer in the print room - no wait, the one in the design lab.", "design lab",
+     "printer"),
+    ("Take a photo of the plant in meeting room 2, sorry, I mean the one in the boardroom", "meeting room 4", "plant"),
+    ("photo of the plant in the kitchen please. actually the one in the lobby", "lobby", "plant"),
+])
+def test_the_one_in_another_room_moves_the_thing_said_there(text: str, room: str, thing: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert made[0] == Call(name="Navigate", args=(room,))
+    looked = BUILDING.find(str(made[1].args[0]))
+    assert made[1].name == "LookAt" and looked is not None and thing in looked.name
+    assert BUILDING.find(room) is not None and made[-1].name == "Photo"
+
+
+@pytest.mark.parametrize("text", [
+    "ask Lena - no, Hannah - whether the visitor is still coming at 2",
+    "ask Lena, no, Hannah, whether the visitor is still coming at 2",
+    "Ask Lena, sorry, I mean Hannah, whether the visitor is still coming at 2",
+])
+def test_a_person_corrected_between_dashes_or_commas_is_the_only_one_asked(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    asks = [c for c in _only(r.program) if c.name == "Ask"]
+    assert [c.args[0] for c in asks] == ["Hannah"]
+    assert asks[0].args[1] == "Is the visitor still coming at 2?"
+
+
+@pytest.mark.parametrize(("text", "person", "question", "reported"), [
+    ("hannah - is the quarterly report going out today? ask her and tell me", "Hannah",
+     "Is the quarterly report going out today?", True),
+    ("Wei. Lunch, yes or no? Come back and tell me.", "Wei", "Lunch?", True),
+    ("daniel: ok to move ur 1-to-1 to thurs? y/n", "Daniel", "Is it OK to move your one-to-one to Thursday?", False),
+    ("Priya: is she free at 3? tell me", "Priya", "Are you free at 3?", True),
+])
+def test_a_name_then_a_question_is_that_question_put_to_them(text: str, person: str, question: str,
+                                                            reported: bool) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    asks = [c for c in made if c.name == "Ask"]
+    assert [(c.args[0], c.args[1]) for c in asks] == [(person, question)]
+    assert made.index(asks[0]) > 0 and made[made.index(asks[0]) - 1].name == "Navigate"  # gone to them first
+    assert (made[-1].name == "Say" and made[-2] == Call(name="Navigate", args=("home",))) is reported
+
+
+def test_choices_said_to_a_person_by_name_are_offered() -> None:
+    r = translate("lena - tea, coffee or hot chocolate? back to me with the answer", BUILDING)
+    assert r.program is not None, r.questions
+    ask = next(c for c in _only(r.program) if c.name == "Ask")
+    assert ask.args[0] == "Lena" and ask.args[2] == ("tea", "coffee", "hot chocolate")
+    assert _only(r.program)[-2:][0] == Call(name="Navigate", args=("home",))
+
+
+@pytest.mark.parametrize(("text", "room", "kind"), [
+    ("see if the kitchen's got a first aid kit and tell me", "kitchen", "first-aid kit"),
+    ("check the kitchen has a first aid kit", "kitchen", "first-aid kit"),
+    ("There's a step ladder in store cupboard 2. Can you check it's still there and let me know?",
+     "store cupboard 2", "ladder"),
+])
+def test_a_check_that_something_is_there_looks_for_it_in_that_room(text: str, room: str, kind: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert made[:2] == [Call(name="Navigate", args=(room,)), Call(name="LookFor", args=(kind,))]
+
+
+def test_a_thing_nobody_can_recognise_is_asked_about_not_guessed() -> None:
+    r = translate("I've left my laptop charger in store cupboard 3 - can you check it's still there?", BUILDING)
+    assert r.program is None and r.questions
+
+
+def test_an_n_typed_for_and_joins_two_errands_and_both_are_told() -> None:
+    r = translate("ask ben if hes got a spare monitor cable n then see if the kitchen's got a first aid kit. "
+                  "tell me both when ur back", BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert made[1] == Call(name="Ask", args=("Ben", "Have you got a spare monitor cable?", ("yes", "no")))
+    assert made[3] == Call(name="LookFor", args=("first-aid kit",))
+    said = str(made[-1].args[0])
+    assert made[-1].name == "Say" and "Ben" in said and "first-aid kit" in said.lower()
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"
@@ -192,8 +300,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 215, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 24, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 227, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------

@@ -103,10 +103,13 @@ class Run:
     data: dict[str, Entity]
 
 
-def record(path: Path, text: str, world: World = ROOM, *, seconds: float = 60.0, camera_hz: float = 4.0) -> Run:
+def record(path: Path, text: str, world: World = ROOM, *, seconds: float = 60.0, camera_hz: float = 4.0,
+           own_camera_hz: float | None = None) -> Run:
+    """A recorded run; the recorder renders its own frames at `camera_hz` too unless told otherwise."""
     program = parse(text)
     robot = SimRobot(world)
-    recorder = Recorder(path, world, program, camera_hz=camera_hz)
+    recorder = Recorder(path, world, program, camera_hz=camera_hz,
+                        own_camera_hz=camera_hz if own_camera_hz is None else own_camera_hz)
     recorder.attach(robot)
     result = Executor(program, robot, listeners=[recorder.on_event], budget=Budget(max_sim_time=seconds)).run()
     recorder.close()
@@ -662,6 +665,20 @@ def test_the_recorder_logs_the_robots_own_frames_while_it_looks_and_renders_only
     assert not robot & recorder  # never the same picture twice
     reused = set(times) & robot
     assert reused and len(recorder) == len(times) - len(reused) < len(times)
+
+    # the recorder's defaults: the robot's frames at 2 a second while it looks, its own at one a second
+    rendered["robot"].clear(), rendered["recorder"].clear()
+    run = record(tmp_path / "paced.rrd", 'P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), '
+                 'V(2, end)::nil)', load_world("office"), seconds=20.0, camera_hz=2.0, own_camera_hz=1.0)
+    times = run.data["/world/robot/camera/image"].times("Image:buffer")
+    robot, recorder = set(rendered["robot"]), set(rendered["recorder"])
+    assert set(times) <= robot | recorder and not robot & recorder
+    assert len(times) < math.floor(run.result.sim_time * 2) + 1  # fewer than 2 a second...
+    before = dict(itertools.pairwise(times))
+    own = sorted(recorder)
+    assert own and all(t - prev >= 1.0 - 1e-6 for prev, t in ((p, q) for p, q in before.items() if q in recorder))
+    assert max(b - a for a, b in itertools.pairwise(times)) <= 1.0 + 0.05 + 1e-6  # ...never a gap
+    assert any(b - a <= 0.5 + 1e-6 for a, b in itertools.pairwise(sorted(set(times) & robot)))  # 2 a second looking
 
 
 def test_a_chat_turn_builds_the_whole_task_only_when_the_teaching_graph_is_drawn(tmp_path: Path,
