@@ -733,7 +733,7 @@ def _reason(why: str, room: str) -> str:
 
 _CORRECTION = re.compile(r"(?:,\s*|\.\s+|\s+)(?:(?:er+|um+|uh+)[,\s]+)?(?:no,?\s+sorry|sorry|actually,?\s+no|actually|"
                          r"no wait|wait|i mean|no,? i mean|or rather|make that|scratch that)[,\s]+|"
-                         r"[:,]\s+no,\s+", re.IGNORECASE)  # "ask Lena - no, Hannah - whether …" (a dash reads as a colon)
+                         r"[:,]\s+no,\s+", re.IGNORECASE)  # "ask Lena - no, Hannah - whether …" (a dash is a colon)
 _ONE_IN = re.compile(r"^(?:i meant?\s+|it's\s+|it is\s+)?the one (?P<prep>in|at|by|on|from|near) (?P<place>.+?)[.!?]*$",
                      re.IGNORECASE)
 _PLACE_AT_END = re.compile(r"\b(?P<prep>in|at|by|on|from|near) (?P<place>(?:the )?[\w' -]+?)\s*$", re.IGNORECASE)
@@ -1917,8 +1917,8 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
                                                        "corridor", "kitchen") and not m_for and not someone:
         return None  # "every plant": things, not rooms (a photo of each, below)
     m_has = re.search(r"\b(?:check|see|whether|if|that)\s+(?:the\s+)?[a-z][a-z0-9 -]*?\s*(?:'s got|has got|has)\s+"
-                      r"(?:(?:an?|any|some|the|its|their)\s+)?([a-z][a-z -]*?)(?=$|[,.?!]|\s+(?:in|and|then|still|left)\b)",
-                      low)  # "see if the kitchen's got a first-aid kit", "check the lobby has a plant"
+                      r"(?:(?:an?|any|some|the|its|their)\s+)?([a-z][a-z -]*?)"
+                      r"(?=$|[,.?!]|\s+(?:in|and|then|still|left)\b)", low)  # "see if the kitchen's got a first-aid kit", "check the lobby has a plant"
     if m_for and not re.search(r"\b(ask|tell)\b", low[:m_for.start()]):
         thing = m_for.group(1)
     elif m_there:
