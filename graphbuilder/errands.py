@@ -1916,9 +1916,10 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     if every_kind is not None and every_kind[0] not in ("office", "meeting room", "lab", "store cupboard",
                                                        "corridor", "kitchen") and not m_for and not someone:
         return None  # "every plant": things, not rooms (a photo of each, below)
+    # "see if the kitchen's got a first-aid kit", "check the lobby has a plant"
     m_has = re.search(r"\b(?:check|see|whether|if|that)\s+(?:the\s+)?[a-z][a-z0-9 -]*?\s*(?:'s got|has got|has)\s+"
                       r"(?:(?:an?|any|some|the|its|their)\s+)?([a-z][a-z -]*?)"
-                      r"(?=$|[,.?!]|\s+(?:in|and|then|still|left)\b)", low)  # "see if the kitchen's got a first-aid kit", "check the lobby has a plant"
+                      r"(?=$|[,.?!]|\s+(?:in|and|then|still|left)\b)", low)
     if m_for and not re.search(r"\b(ask|tell)\b", low[:m_for.start()]):
         thing = m_for.group(1)
     elif m_there:
