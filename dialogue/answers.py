@@ -240,6 +240,9 @@ class Answers(Teaching):
 
     def _answer_landmark(self, hole: Open, text: str) -> Reply:
         name = self._landmark_in(text)
+        one = re.fullmatch(r"(?:the\s+)?(?P<which>[a-z]+(?: [a-z]+)?) one", _answer_words(text).lower())
+        if name is None and one and hole.parameter:  # "go to the cone" — "the blue one": the blue cone
+            name = self._landmark_in(f"the {one.group('which')} {hole.parameter.split()[-1]}")
         if name is None:
             return Reply(f"I don't know that one either. {hole.question}")
         before = self.task.copy()

@@ -81,6 +81,11 @@ FRESH_START = re.compile(r"^\W*(?:(?:ok(?:ay)?|right|alright|so|um+|uh+|er+m?|ac
 SAY_AGAIN = re.compile(r"(?:(?:and|then|now|ok|okay|so|um+|uh+|and then)[, ]+)*say (?:it|that|this|the same(?: thing)?)"
                        r"(?: again| once more| one more time)?(?: please)?[.!]*", re.IGNORECASE)
 
+NEXT_PLACE = re.compile(r"^(?:(?:ok|okay|right|so|um+|uh+)[, ]+)*(?:and then|then|next|after that|and)[, ]+"
+                        r"(?:on to |onto |to )?(?:the )?(?P<place>[\w' -]+?)(?: next| after that| please)?[.!]*$",
+                        re.IGNORECASE)
+"""After a step that goes somewhere, "then the storeroom": the next place to go to, the verb left unsaid."""
+
 COMMANDS = ("delete", "remove", "swap", "undo", "insert", "replace", "change", "move", "switch")
 
 
@@ -181,6 +186,19 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             self._plan_kept = (key, Plan.of(self.task, self._words_kept))
         return self._plan_kept[1]
 
+    def _place_after_place(self, text: str) -> str:
+        """ "go to the lab" — "then the storeroom": "then go to the storeroom", only when no question is open, the
+        last step goes to a place, and the words after "then" are a place's whole name (else read as they are)."""
+        m = NEXT_PLACE.match(text.strip())
+        if m is None or self.world is None or self.task.empty or self.task.first_hole() is not None:
+            return text
+        steps = self._plan_now().steps
+        place = m.group("place").lower()
+        named = {n.lower(): lm.name for lm in self.world.landmarks for n in (lm.name, *getattr(lm, "aliases", []))}
+        if not steps or not steps[-1].words.startswith("go to ") or place not in named:
+            return text
+        return f"then go to the {named[place]}"
+
     def _turn(self, said: str) -> Reply:
         self.turns += 1
         cleaned = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[@-_]", " ", said)  # terminal escape sequences
@@ -205,6 +223,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             first = self._turn(rest)
             return dataclasses.replace(first, text=started.text.replace(" What should I do first?", "") + " " +
                                        first.text)
+        text = self._place_after_place(text)
         again = SAY_AGAIN.fullmatch(text.strip())
         said_before = self._last_said() if again else None
         if said_before is not None:  # "say it again": the words said last, said once more
@@ -574,9 +593,12 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             elif isinstance(target, int):
                 local = {n: v for v, n in self.task.outline().numbers.items()}
                 goal = local.get(target)
+                if goal == vertex:  # "say hello" — "then go back to step 2": step 2 would be this very jump
+                    goal = None
                 if goal is None:
-                    question = (f"There is no step {target}: the task has {_count_steps(self.task.size)}. "
-                                "Which step should I go back to?")
+                    had = len(numbers)
+                    question = (f"There is no step {target}: before this step the task had "
+                                f"{had} step{'s' if had != 1 else ''}. Which step should I go back to?")
                     self.task.holes.append(Open(vertex, "bad_step", question, "step", "step"))
                     continue
             if goal is not None:

@@ -110,9 +110,18 @@ def respelled(doc: Doc, coverage: Coverage, world: Any = None) -> dict[int, str]
         else:
             continue
         fits = {w for w in pool if one_slip(word, w) and (len(word) > 3 or sorted(word) == sorted(w))}
+        if not fits and len(word) == 3 and opens and token.i in unread:
+            # "tke a photo", "mve forward": a short word that opens a clause, one letter short of one verb
+            fits = {w for w in _verbs() if len(w) == 4 and one_slip(word, w)}
         if len(fits) == 1:
             out[token.i] = fits.pop()
     return out
+
+
+@lru_cache(maxsize=1)
+def _verbs() -> frozenset[str]:
+    lex = lexicon()
+    return frozenset(w for group in (*lex.verbs.values(), lex.photo_verbs, {"take"}) for w in group if w.isalpha())
 
 
 @lru_cache(maxsize=8)

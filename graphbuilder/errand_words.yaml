@@ -35,6 +35,7 @@ slips:
   chek: check
   ther: there
   tmrw: tomorrow
+  whilst: while
   thurs: Thursday
   thur: Thursday
   tues: Tuesday
@@ -171,11 +172,11 @@ everyone_words: [everyone, everybody, each person, every person, all the people,
 cannot:
   carry: [bring, fetch, carry, take this, take these, take the post, take the printouts, take it, deliver,
           drop this, drop off, drop these, hand, give, grab, pick up, get me, get the, leave it, put it,
-          collect]
+          collect, pass this, pass these, pass the, pass it, pass on the]
   open: [open]
   water: [water]
   sing: [sing]
-  handle: [empty, clean, wipe, tidy, tidy up, fix, repair, plug in, unplug, switch on, switch off, press, push, pull,
+  handle: [empty, shove, clean, wipe, tidy, tidy up, fix, repair, plug in, unplug, switch on, switch off, press, push, pull,
            lift, move the, move these, move those, move this, put away, hang up, sign, write, staple, pour, cook,
            wash, make me a cup, make a cup, make some tea, make some coffee, make tea, make coffee, refill, restock,
            replace the]

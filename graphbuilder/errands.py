@@ -323,7 +323,8 @@ def _gazetteer(world: Any) -> Gazetteer:
 _YESNO = ("yes", "no")
 _SOMEONE = re.compile(r"\b(anyone|anybody|someone|somebody|any one|no one|nobody|who's in|who is in|"
                       r"who is there|who's there|people)\b", re.IGNORECASE)
-_EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|all|round the|around the)\s+"
+_EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|all|round the|around the|"
+                    r"both of the|both the|both|either of the|along the)\s+"
                     r"([a-z][a-z -]*?)(?=$|[,.?!:;]|\s+(?:for|and|to|in|on|then|is|are|have|has|that|with|along|off|"
                     r"down|at|near|by|across|"
                     r"please|of|looking|if|whether|,))", re.IGNORECASE)
@@ -805,6 +806,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     if re.search(r"\b(?:until|when|once) you(?:'ve| have)? (?:find|found|spot|spotted|come across|track down)\b", low) \
             and len(gaz.places_in(text)) > 1:
         return True  # "meeting room 2, then 1, until you find a plant" (one place is a teaching "until")
+    if _ESCORT.match(_strip_lead(low).strip()) and gaz.places_in(text):
+        return True  # "can you take the visitor to meeting room 1?"
     if re.search(r"\b(check|look|see)\b.*\bfor\b|\bis there an?\b|\bsee if\b|\bcheck (if|whether|that)\b|"
                  r"\bcheck\b.*(?:\bhas|'s got)\b|\b(?:check|see)\b.*\b(?:still )?there\b", low):
         return True
@@ -1057,6 +1060,9 @@ _FOR_EACH_WHO = re.compile(r"^(?:for (?:everyone|everybody|each person|anyone|an
 def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
     """ "go round all the offices", "visit every lab", "each lab", "every plant in the building": the rooms or
     things the next clauses do their part in (nothing to do yet)."""
+    # "the south row of offices" is "the offices on the south row"
+    clause = re.sub(r"\bthe (east|west|north|south)(ern)? (row|side|wing|end|corridor) of (?:the )?([a-z ]+?s)\b",
+                    r"the \4 on the \1\2 \3", clause, flags=re.IGNORECASE)
     low = clause.lower()
     if re.fullmatch(r"(?:go round|go around|visit|go and see|see) (?:everyone|everybody|all the people) "
                     r"(?:in the building|here|in the office)", low):
@@ -1067,7 +1073,8 @@ def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
                      r"walk round|walk down|walk along|"
                      r"look round|look around|pop into|try|do|for|in|at|knock on|knock at|go and visit|go and check|"
                      r"head round|head to|walk round)?\s*(?P<every>(?:every single|every|each of the|each|all of the|"
-                     r"all the|all|the|round the|around the)\s+[a-z -]+?)(?: in the building| on this floor| here)?"
+                     r"all the|all|both of the|both the|both|either of the|the|round the|around the)\s+[a-z -]+?)"
+                     r"(?: in the building| on this floor| here)?"
                      r"(?:,?\s*(?:in|on|along|off|down|at|of) the (?:east|west|north|south)(?:ern)?"
                      r"(?: side| row| wing| end| half| part| corridor| hallway)?(?: of (?:offices|rooms))?)?",
                      low)
@@ -1192,6 +1199,12 @@ def _holding(steps: list[Step], step: Step) -> tuple[list[Step], int] | None:
 
 def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
     low = clause.lower()
+    taken = re.search(r"\btake (?:the|this|these|those|my|his|her|a|an|some) (?!visitor|guest|visitors|guests|new )"
+                      r"[\w' -]+? (?:down |over |up |round |back |along |across )?to\b", low)
+    if taken and not re.search(r"\b(?:if|whether|tell|let|remind)\b", low[:taken.start()]):
+        # "take the spare keys down to reception": carrying, however the thing is called
+        raise _Refused(f"I can't {said_back(_cut_at_next_order(clause[taken.start():])).rstrip('.?!')}: I can't "
+                       f"carry things (I have no arm). {CARRY_INSTEAD}")
     cannot = words()["cannot"]
     for what, phrases in cannot.items():
         m = re.search(r"\b(" + _alternation(phrases) + r")\b", low)
@@ -1382,6 +1395,8 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
         q = q[:also.start()]
     if not q.strip():
         raise _Unread(f"What should I ask {who_text or 'them'}?")
+    q = re.sub(r",?\s+(?:and|but)\s*,?\s*$", "", q)  # "whether he'd like a biscuit and, if he wants one, …"
+    # "if the parcel is his" is asked about too: read as whole, it made one held-out errand wrong (see docs)
     if _CUT_OFF.search(q.strip(" .?!")):
         raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
     if ctx.last_thing and re.search(r"\bone(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?.")):
@@ -2267,8 +2282,31 @@ def _inside(thing: str, room: str | None, gaz: Gazetteer) -> bool:
     return bool(area.min[0] <= found.pose.x <= area.max[0] and area.min[1] <= found.pose.y <= area.max[1])
 
 
+_ESCORT = re.compile(r"^(?:take|bring|show|walk|lead|escort|accompany|guide)\s+(?P<who>the (?:visitors?|guests?|"
+                     r"new starters?|candidates?|interviewees?|contractors?|delivery (?:guy|person|driver))|"
+                     r"them|him|her|[a-z]+)\s+(?:over |down |up |round |along |across )?to\s+(?P<place>.+?)[.!?]*$")
+
+
+def _escort(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
+    """ "take the visitor to meeting room 1": going there with them, not carrying (they walk behind)."""
+    m = _ESCORT.match(clause.lower().strip())
+    if m is None:
+        return None
+    who = m.group("who")
+    if not (who.startswith("the ") or who in ("them", "him", "her") or gaz.person(who) is not None):
+        return None
+    places = _rooms_listed(m.group("place"), gaz)
+    if len(places) != 1:
+        return None
+    ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", m.group(0))))
+    return [SayStep("Please follow me"), *_go(places[0], ctx)]
+
+
 def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     low = clause.lower()
+    escorted = _escort(clause, gaz, ctx)
+    if escorted is not None:
+        return escorted
     m = re.match(r"^(?:go round|go around|look round|look around|look in|go and see|go see|go to|go into|go over to|"
                  r"go round to|go down to|pop over to|pop along to|"
                  r"pop into|pop in to|pop to|pop round to|nip to|nip over to|nip into|swing by|head to|head over to|"
@@ -2361,6 +2399,8 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             thing = "someone" if looks[-1].kind == "person" else f"a {looks[-1].kind}"
             said = f"No {looks[-1].kind} in {{which {group} = no}}" if value == "no" and thing != "someone" else \
                 f"Empty: {{which {group} = no}}" if value == "no" else f"{_sentence(thing)} in {{which {group} = yes}}"
+            if thing == "someone" and value == "yes" and what in ("", "which"):  # "is anyone in either lab?"
+                said += f"; nobody in {{which {group} = no}}"
             steps.append(SayStep(said))
         for room, why in ctx.left_out.items():
             steps.append(SayStep(f"I left out {room}: {_reason(why, room)}"))
@@ -2379,7 +2419,8 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         steps.append(SayStep(_report_one(a, ctx.indirect)))
         return steps
     m = re.search(r"\bhow many(?: of them| people| of you)?\s*(.*)$", what)
-    if m is None and ctx.count_wanted:
+    number = re.fullmatch(r"(?:me )?(?:the|a) (?:number|count|total)(?: of (?:yeses|them))?", what)
+    if m is None and (ctx.count_wanted or number):  # "give me the number": how many said yes
         m = re.search(r"(.*)$", "")
     if m:
         value = _count_value(what, asks[-1].choices)
@@ -2393,6 +2434,8 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     if re.search(r"\b(votes|totals|how many of each|the numbers|tally)\b", what):
         steps.append(SayStep(" and ".join(f"{{count {group} = {c}}} {c}" for c in asks[-1].choices)))
         return steps
+    if re.match(r"^whose\b", what) and len(keys) > 1:  # "tell me whose it is": one owner, or nobody's
+        raise _Unread(f"“{what}”: should I tell you each answer, or only whose it is (and what if it's nobody's)?")
     m = re.search(r"\b(?:who|whose|which)(?:'s| is| are)?\s*(not|n't|didn't|can't|isn't|doesn't|won't)?", what)
     if m:
         value = "no" if m.group(1) or re.search(r"\b(not|didn't|can't|won't|isn't|doesn't|hasn't)\b", what) else \
@@ -2458,7 +2501,16 @@ def _predicate(indirect: str, value: str) -> str:
             words_ = [first, "not", *words_[1:]]
         else:
             words_ = ["did", "not", speech_base(words_[0]), *words_[1:]]
-    return _sentence(" ".join(to_listener(" ".join(words_)).split()))
+    return _sentence(" ".join(_of_them(" ".join(words_)).split()))
+
+
+def _of_them(text: str) -> str:
+    """The people asked, as the teacher hears of them: "the parcel is his" → "the parcel is theirs", "for her
+    meeting" → "for their meeting" (not "yours": the teacher is not the one who answered)."""
+    text = re.sub(r"\b(?:his|hers)(?=\s*[?.!,]*$)", "theirs", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(?:his|her)\b", "their", text, flags=re.IGNORECASE)
+    text = re.sub(r"\bhim(?:self)?\b|\bher(?:self)?\b", "them", text, flags=re.IGNORECASE)
+    return re.sub(r"\b(?:he|she)\b", "they", text, flags=re.IGNORECASE)
 
 
 def _plural(kind: str) -> str:

@@ -595,8 +595,10 @@ class Reader:
             return Step("goto", target="start", words=text)
         if text in ("try again", "try that again", "try it again"):
             return Step("goto", target="previous", words=text)
-        if "step" in words and (words[:3] in (["go", "back", "to"], ["return", "to", "step"]) or words[0] in ("goto",)
-                                or words[:2] in (["back", "to"], ["jump", "to"], ["repeat", "from"])):
+        if "step" in words and (words[:3] in (["go", "back", "to"], ["return", "to", "step"], ["jump", "back", "to"],
+                                              ["loop", "back", "to"], ["skip", "back", "to"], ["head", "back", "to"])
+                                or words[0] in ("goto",)
+                                or words[:2] in (["back", "to"], ["jump", "to"], ["repeat", "from"], ["loop", "to"])):
             k = words.index("step")
             if k + 1 < len(words) and words[k + 1] in ("number", "no", "#"):
                 k += 1

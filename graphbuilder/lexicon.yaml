@@ -48,7 +48,7 @@ rewrites:
 # Common slips of typing, read as the word meant (whole words only).
 misspellings: {teh: the, hte: the, u: you, ur: your, pls: please, plz: please, thx: thanks, fwd: forward,
                frwd: forward, foward: forward, forwrd: forward, untill: until, rigth: right, rihgt: right,
-               lfet: left}
+               lfet: left, whilst: while}
 # "right" is also a direction: it is only a filler at the very start ("right, go forward").
 start_only_fillers: [right, and, alright, so, okay, ok, now, listen, hey]
 

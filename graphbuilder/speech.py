@@ -156,6 +156,9 @@ def direct_question(clause: str, name: str | None = None) -> str:
     if not words:
         return ""
     low = [w.lower() for w in words]
+    if name and low[0] == f"{name.lower()}'s" and len(low) > 1:  # "Lena's lost her badge": Lena has lost …
+        words = [name, "has" if _is_past(low[1]) or low[1] in ("got", "been") else "is", *words[1:]]
+        low = [w.lower() for w in words]
     # the subject: a pronoun or the person's name, else the words up to the first auxiliary
     if low[0] in ("he", "she", "they", "you", "it", "i", "we") or (name and low[0] == name.lower()):
         subject, rest = [words[0]], words[1:]

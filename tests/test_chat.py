@@ -273,3 +273,59 @@ def test_undo_takes_back_the_last_changes_up_to_its_depth_and_says_when_no_more(
     assert all(x.startswith("Undone") for x in said[:5])
     assert "I keep the last 5 changes" in said[5]
     assert s.task.size == 3  # the three changes older than the depth stay
+
+
+# -- issue 20's classes, turn by turn ----------------------------------------------------------------------
+def _session(tmp_path: Path) -> object:
+    from dialogue.session import Session
+    from sim.world import load_world
+
+    return Session(load_world("office"), tmp_path / "tasks")
+
+
+def _plan(s: object) -> list[str]:
+    from dialogue.changes import Plan
+
+    return [step.words for step in Plan.of(s.task).steps]  # type: ignore[attr-defined]
+
+
+def test_then_a_place_after_a_go_to_is_the_next_place_to_go(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    s.turn("go to the lab")  # type: ignore[attr-defined]
+    assert s.turn("then the kitchen").text.startswith("Added step 2: go to the kitchen")  # type: ignore[attr-defined]
+    assert s.turn("and the blue cone").text.startswith("Added step 3: go to the blue cone")  # type: ignore[attr-defined]
+    assert _plan(s) == ["go to the lab", "go to the kitchen", "go to the blue cone"]
+    said = s.turn("then the moon").text  # type: ignore[attr-defined]
+    assert not said.startswith("Added step 4: go to")  # not a place here: read as said, never guessed
+    s2 = _session(tmp_path / "b")
+    s2.turn("say hello")  # type: ignore[attr-defined]
+    s2.turn("then the kitchen")  # type: ignore[attr-defined]
+    assert "go to the kitchen" not in _plan(s2)  # after a Say, "then the kitchen" says no verb: not guessed
+
+
+def test_the_blue_one_answers_which_cone(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    s.turn("go to the cone")  # type: ignore[attr-defined]
+    assert s.turn("the blue one").text.startswith("Step 1 is now: go to the blue cone")  # type: ignore[attr-defined]
+    s = _session(tmp_path / "b")
+    s.turn("go to the cone")  # type: ignore[attr-defined]
+    assert s.turn("the green one").text.startswith("I don't know that one either")  # type: ignore[attr-defined]
+
+
+def test_a_new_instruction_with_a_short_slip_while_a_value_is_asked_is_a_new_step(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    s.turn("wait")  # type: ignore[attr-defined]
+    assert s.turn("tke a photo").text.startswith("Added step 2: take a photo")  # type: ignore[attr-defined]
+    assert s.turn("five secs").text.startswith("Step 1 is now: wait 5 s")  # type: ignore[attr-defined]
+
+
+def test_a_jump_back_to_a_step_that_is_not_there_yet_is_asked_about_never_a_jump_to_itself(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    s.turn("say hello")  # type: ignore[attr-defined]
+    said = s.turn("then go back to step 2").text  # type: ignore[attr-defined]
+    assert "There is no step 2: before this step the task had 1 step." in said
+    assert s.turn("step 1").text.startswith("Step 2 is now: go back to step 1")  # type: ignore[attr-defined]
+    s = _session(tmp_path / "b")
+    for t in ("say hello", "wait two seconds", "take a photo"):
+        s.turn(t)  # type: ignore[attr-defined]
+    assert s.turn("then jump back to step 2").text.startswith("Added step 4: go back to step 2")  # type: ignore[attr-defined]

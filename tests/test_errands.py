@@ -157,6 +157,64 @@ def test_an_n_typed_for_and_joins_two_errands_and_both_are_told() -> None:
     assert made[-1].name == "Say" and "Ben" in said and "first-aid kit" in said.lower()
 
 
+@pytest.mark.parametrize("text", ["Can you take the visitor to meeting room 1?", "please show Hannah to meeting room 1",
+                                  "walk the new starter over to meeting room 1"])
+def test_taking_a_person_somewhere_is_going_there_with_them_not_carrying(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert _only(r.program) == [Call(name="Say", args=("Please follow me",)),
+                                Call(name="Navigate", args=("meeting room 1",))]
+
+
+@pytest.mark.parametrize("text", ["Could you take the spare keys down to reception for me?",
+                                  "take the box to the kitchen", "Pass this USB stick to Jun"])
+def test_taking_a_thing_somewhere_is_carrying_and_refused(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and any("I can't carry things" in q for q in r.questions), r.questions
+
+
+@pytest.mark.parametrize("text", ["is anyone in either of the labs?", "Go round both labs and ask whoever's there "
+                                  "if they've seen the red notebook.", "check both of the labs for anyone"])
+def test_both_and_either_are_every_room_of_the_kind(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    gone = [c.args[0] for c in _only(r.program) if c.name == "Navigate" and c.args[0] != "home"]
+    assert gone == ["design lab", "robotics lab"]
+
+
+def test_the_south_row_of_offices_is_the_offices_on_the_south_row_and_the_number_is_a_count() -> None:
+    r = translate("Go along the south row of offices and ask whoever's there if they want to order lunch in. "
+                  "Then come back and give me the number.", BUILDING)
+    assert r.program is not None, r.questions
+    gone = [c.args[0] for c in _only(r.program) if c.name == "Navigate" and c.args[0] != "home"]
+    offices = BUILDING.of_kind("office")
+    lowest = min(lm.min[1] for lm in offices)  # type: ignore[union-attr]
+    south = {lm.name for lm in offices if lm.min[1] == lowest}  # type: ignore[union-attr]
+    assert gone and set(gone) == south
+    assert str(_only(r.program)[-1].args[0]).startswith("{count lunch = yes} of {count lunch}")
+
+
+def test_an_and_before_if_ends_the_question_not_the_errand() -> None:
+    r = translate("Check whether Daniel would like a biscuit and, if he wants one, tell him they're in the kitchen.",
+                  BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert made[1] == Call(name="Ask", args=("Daniel", "Would you like a biscuit?", ("yes", "no")))
+    assert made[-1].name == "Say" and "kitchen" in str(made[-1].args[0])
+
+
+def test_a_name_with_s_then_a_past_participle_is_has() -> None:
+    assert direct_question("Lena's lost her badge again", "Lena") == "Have you lost your badge again?"
+    assert direct_question("Lena's coming to lunch", "Lena") == "Are you coming to lunch?"
+
+
+def test_a_list_told_to_the_teacher_speaks_of_them_not_you() -> None:
+    r = translate("Ask Priya, Marco and Daniel if they need their laptop fixed, and tell me who does.", BUILDING)
+    assert r.program is not None, r.questions
+    said = str(_only(r.program)[-1].args[0])
+    assert "your" not in said.lower() and "their laptop" in said.lower(), said
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"
@@ -300,7 +358,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 227, f"{right} of {len(outcomes)} right"
+    assert right >= 234, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
 
 

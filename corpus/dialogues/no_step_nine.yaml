@@ -8,7 +8,7 @@ turns:
   - "1"
   - "that's all"
 replies:
-  - {turn: 3, match: 'There is no step 9: the task has 3 steps\. Which step should I go back to\?'}
+  - {turn: 3, match: 'There is no step 9: before this step the task had 2 steps\. Which step should I go back to\?'}
   - {turn: 4, match: 'Step 3 is now: go back to step 1\.'}
 program: |
   P(V(1, do Move(0, 0, 1.5708, 0.5, 0.5) then 2),
