@@ -269,6 +269,8 @@ class Answers(Teaching):
         assert isinstance(content, If)
         holds = hole.edge == "then"
         said = f"All right: if {wording.condition(content.condition, holds)}, I'll just go on."
+        if getattr(content, hole.edge or "orelse") == hole.vertex:  # an emptied loop: it waits, checking
+            said = f"All right: as long as {wording.condition(content.condition, holds)}, I'll wait there."
         if finish:
             self.task.finished = True
             said = f"All right: nothing otherwise, and that is the whole task ({_count_steps(self.task.size)})."

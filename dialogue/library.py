@@ -227,6 +227,12 @@ class Library(Teaching):
         return checked if isinstance(checked, str) else None
 
     def _mentioned_task(self, bare: str, saved: dict[str, SavedTask]) -> str | None:
+        names = [n for n in sorted(saved, key=len, reverse=True) if re.search(r"\w", n)]
+        if names:  # "greet and snap": a turn of nothing but saved names uses them, ordinary words or not
+            one = r"(?:the\s+)?(?:" + "|".join(re.escape(n) for n in names) + r")"
+            joined = rf"(?:\s*(?:,\s*)?(?:and then|then|and|,)\s*{one})+"
+            if re.fullmatch(rf"(?:(?:do|run|then|and then)\s+)?(?:both\s+)?{one}{joined}", bare):
+                return min(names, key=lambda n: bare.find(n) if bare.find(n) >= 0 else len(bare))
         for name in sorted(saved, key=len, reverse=True):
             if re.search(r"\w", name) and task_mention(bare, name, self._ordinary(name) is not None):
                 return name

@@ -556,6 +556,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         self.task.finished = False
         self.pending = None
         local = ends_last and not cannot and not translation.gotos and before.open_end_reachable()
+        left_out = [note for note in translation.assumptions if note.startswith("I didn't understand")]
+        if left_out:  # words the reader left out are said, never dropped in silence
+            cannot += " " + " ".join(left_out) + " If it matters, say that part another way."
         return self._said_added(added, before, said_prefix, cannot=cannot,
                                 entry=ids.get(fragment.entry) if local else None)
 

@@ -139,8 +139,24 @@ class StepEdits(Teaching):
         extra = f", with the {len(gone) - 1} steps inside it" if len(gone) > 2 else \
             (", with the step inside it" if len(gone) == 2 and isinstance(before.graph.vertices[vertex], If) else "")
         said = f"Deleted step {n} ({description}{extra})."
+        self._ask_for_emptied_loops(before)
         self._commit(said, before)
         return Reply(self._next_question(said))
+
+    def _ask_for_emptied_loops(self, before: Any) -> None:
+        """A loop whose body was deleted repeats nothing: its body is asked for, and the task is not complete
+        until it is answered ("nothing" leaves it waiting there)."""
+        for v, content in self.task.graph.vertices.items():
+            if not isinstance(content, If):
+                continue
+            for edge in ("then", "orelse"):
+                was = before.graph.vertices.get(v)
+                if getattr(content, edge) == v and not (isinstance(was, If) and getattr(was, edge) == v):
+                    n = self._numbers().numbers.get(v, "?")
+                    holds = wording.condition(content.condition, edge == "then")
+                    question = (f"Step {n} has nothing left to repeat: what should I do as long as {holds}? "
+                                "(or say \"nothing\" to just wait there)")
+                    self.task.holes.append(Open(v, "missing_else", question, "instruction", "else", edge))
 
     def _replace_step(self, vertex: int, new: str, o: Outline) -> Reply:
         content = self.task.graph.vertices[vertex]

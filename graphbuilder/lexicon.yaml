@@ -31,6 +31,7 @@ filler_phrases:
   - i think
   - all right
   - now i want you to
+  - you know
 # Spoken idioms said another way before parsing (regular expression: replacement), so the reader meets one
 # phrasing of each: "make your way to the lab" is "go to the lab".
 rewrites:
@@ -41,6 +42,8 @@ rewrites:
   "\\btake a look (?:around|round|about)\\b": "look around"
   "\\bdo a (?:360|three sixty|full circle|full turn|full spin)\\b": "spin around"
   "\\bso long as\\b": "as long as"
+  # "until you reach the dock, go forward": the until said first belongs after what it ends
+  "(?:^|(?<=[.!?] ))(?:(?:and|then|so|ok|okay|now)[, ]+)*(until|till|til|'til)\\s+([^,.;]+?),\\s*(?:then\\s+)?([^.;!?]+)": "\\3 \\1 \\2"
   "\\b(?:keep|carry|go) on (?=\\w+ing\\b)": "keep "
   "\\b(?:is|are) nowhere to be (?:seen|found)\\b": "is not in view"
   "\\b(?:so )?what (?:you do|you're gonna do|you are going to do|i want you to do|you'll do) is(?: that)?(?: you)?\\b": ""

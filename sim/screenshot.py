@@ -38,6 +38,9 @@ PROG = "python -m sim.screenshot"
 ICD_FOLDERS = ("/usr/share/vulkan/icd.d", "/etc/vulkan/icd.d", "/usr/local/share/vulkan/icd.d")
 INSTALL = "apt-get install mesa-vulkan-drivers (Debian/Ubuntu; `make screenshots` does it)"
 PNG = b"\x89PNG\r\n\x1a\n"
+SHOT_TRIES = 5
+"""Screenshots asked for before giving up when the viewer says it did not answer in time (a busy machine:
+software rendering under `stress --cpu 4` missed the viewer's own deadline once in a whole suite)."""
 START_UP = 120.0  # seconds for the viewer to load the recording: minutes of software rendering on a busy machine
 
 
@@ -217,14 +220,28 @@ def take(shot: Shot) -> None:
         # Frames, not seconds: the views are drawn and their images uploaded over the first frames after a
         # change, however slow the machine is.
         remote.tool("wait_for", min_steps=shot.frames, timeout_secs=int(START_UP))
-        partial = shot.out.with_name(f".{shot.out.name}.partial.png")
-        try:
-            remote.tool("rerun_save_screenshot", file_path=str(partial), max_size=0)
-            if not partial.is_file() or partial.read_bytes()[:8] != PNG:
-                raise ShotError("the viewer said it saved the screenshot, but wrote no PNG")
-            partial.replace(shot.out)  # a failed shot never replaces a good one
-        finally:
-            partial.unlink(missing_ok=True)
+        save(remote, shot)
+
+
+def save(remote: Any, shot: Shot) -> None:
+    """The viewer's screenshot saved as `shot.out`, asked again (after more frames) when the viewer says it
+    missed its own deadline; a failed shot never replaces a good one."""
+    partial = shot.out.with_name(f".{shot.out.name}.partial.png")
+    try:
+        for attempt in range(SHOT_TRIES):
+            try:
+                remote.tool("rerun_save_screenshot", file_path=str(partial), max_size=0)
+                break
+            except ConnectionError as e:
+                late = "did not answer in time" in str(e) or "Deadline expired" in str(e)
+                if not late or attempt == SHOT_TRIES - 1:
+                    raise
+                remote.tool("wait_for", min_steps=shot.frames, timeout_secs=int(START_UP))
+        if not partial.is_file() or partial.read_bytes()[:8] != PNG:
+            raise ShotError("the viewer said it saved the screenshot, but wrote no PNG")
+        partial.replace(shot.out)
+    finally:
+        partial.unlink(missing_ok=True)
 
 
 def _seconds(text: str) -> float | None:
@@ -286,6 +303,9 @@ def main(argv: list[str] | None = None) -> int:
         take(Shot(recording, out, args.at, args.size, args.frames))
     except ShotError as err:
         print(f"{PROG}: {err}", file=sys.stderr)
+        return 1
+    except ConnectionError as err:  # the viewer said no (or went away): what it said, not a traceback
+        print(f"{PROG}: the viewer failed: {err}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)

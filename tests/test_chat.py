@@ -329,3 +329,35 @@ def test_a_jump_back_to_a_step_that_is_not_there_yet_is_asked_about_never_a_jump
     for t in ("say hello", "wait two seconds", "take a photo"):
         s.turn(t)  # type: ignore[attr-defined]
     assert s.turn("then jump back to step 2").text.startswith("Added step 4: go back to step 2")  # type: ignore[attr-defined]
+
+
+def test_an_until_said_first_ends_what_comes_after_it(tmp_path: Path) -> None:
+    from graphbuilder.translate import translate
+    from interpreter.ast import Call, DoUntil
+    from sim.world import load_world
+
+    office = load_world("office")
+    for text in ("until you reach the charging dock, go forward",
+                 "Until you're at the charging dock, go forward a foot"):
+        r = translate(text, office)
+        assert r.program is not None and not r.assumptions, (text, r.questions, r.assumptions)
+        first = r.program.vertices[0].content
+        assert isinstance(first, DoUntil) and first.until == Call(name="Stop", args=(0.5, "charging dock"))
+
+
+def test_words_the_reader_left_out_are_said_in_the_reply(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import graphbuilder.translate as translate_module
+    from dialogue import session as session_module
+
+    real = translate_module.read_turn
+
+    def leaving_out(*args: object, **kwargs: object) -> object:
+        translation, cats = real(*args, **kwargs)  # type: ignore[arg-type]
+        note = "I didn't understand “flurb”, so I left it out."
+        return translation.model_copy(update={"assumptions": (*translation.assumptions, note)}), cats
+
+    monkeypatch.setattr(session_module, "read_turn", leaving_out)
+    s = _session(tmp_path)
+    said = s.turn("go forward one metre").text  # type: ignore[attr-defined]
+    assert said.startswith("Added step 1: move forward 1 m")
+    assert "I didn't understand “flurb”, so I left it out." in said and said.endswith("What should I do next?")

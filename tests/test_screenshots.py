@@ -77,3 +77,37 @@ def test_a_screenshot_is_rerun_s_viewer_showing_the_run(tmp_path: Path) -> None:
         colours = image.convert("RGB").resize((80, 50)).getcolors(maxcolors=4000)
     assert colours is None or len(colours) > 20, "the shot is blank"  # the map, the graph, the camera, text
     assert not list(tmp_path.glob(".*.partial.png"))
+
+
+def test_a_screenshot_the_viewer_was_too_busy_for_is_asked_again_and_other_failures_are_not(tmp_path: Path) -> None:
+    # issue 19 item 31: under `stress --cpu 4` the viewer once missed its own deadline for a screenshot
+    import pytest
+
+    from sim.screenshot import PNG, SHOT_TRIES, Shot, save
+
+    class Busy:
+        def __init__(self, late: int, error: str = "viewer did not answer in time") -> None:
+            self.late, self.error, self.calls = late, error, []  # type: list[str]
+
+        def tool(self, name: str, **arguments: object) -> str:
+            self.calls.append(name)
+            if name == "rerun_save_screenshot":
+                if self.late > 0:
+                    self.late -= 1
+                    raise ConnectionError(f"rerun_save_screenshot: save_screenshot failed: {self.error}")
+                Path(str(arguments["file_path"])).write_bytes(PNG + b"rest")
+            return ""
+
+    shot = Shot(tmp_path / "r.rrd", tmp_path / "out.png", None, "800x600", 4)
+    busy = Busy(late=2)
+    save(busy, shot)
+    assert shot.out.read_bytes().startswith(PNG)
+    assert busy.calls == ["rerun_save_screenshot", "wait_for"] * 2 + ["rerun_save_screenshot"]
+    never = Busy(late=SHOT_TRIES)
+    with pytest.raises(ConnectionError):
+        save(never, Shot(tmp_path / "r.rrd", tmp_path / "never.png", None, "800x600", 4))
+    assert not (tmp_path / "never.png").exists() and never.calls.count("rerun_save_screenshot") == SHOT_TRIES
+    other = Busy(late=1, error="no such store")
+    with pytest.raises(ConnectionError):
+        save(other, Shot(tmp_path / "r.rrd", tmp_path / "other.png", None, "800x600", 4))
+    assert other.calls == ["rerun_save_screenshot"]  # only lateness is asked again
