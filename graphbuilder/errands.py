@@ -156,6 +156,8 @@ def _clauses(sentence: str) -> list[str]:
     out = [c.strip(" ,.;:!") for c in _SPLIT.split(sentence)]
     merged: list[str] = []
     lead = re.compile(r"^(?:(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r")(?![\w'])|"
+                      r"if (?:he|she|they) (?:does not|doesn't|do not|don't) know|if not sure|"
+                      r"if (?:he|she|they)(?:'s| is|'re| are) not sure|if (?:he|she|they) (?:isn't|aren't) sure|"
                       r"if (?:he|she|they) (?:wants?|"
                       r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
                       r"(?:for\s+)?(?:everyone|everybody|each person|each one|every one|all those|the ones|"
@@ -431,6 +433,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         prepared = prepared[when.end():]
     read_sentences: list[str] = []
     for sentence in _vocatives_joined(_sentences(prepared), gaz):
+        if _only_these(sentence, gaz, ctx, reading):
+            read_sentences.append(sentence)
+            continue
         teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) for c in re.split(r"[:,]\s*", sentence))
         ctx.mentioned = gaz.place(sentence.split(":")[0]) if ":" in sentence and gaz.place(sentence.split(":")[0]) \
             else ctx.mentioned
@@ -884,6 +889,18 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     w = words()
     low = clause.lower()
     _refuse_if_cannot(clause, gaz)
+    unsure = re.match(r"^(if (?:he|she|they|you|[a-z]+) (?:doesn't|don't|does not|do not) know|if not sure|"
+                      r"if (?:he|she|they)(?:'s| is|'re| are) (?:not sure|unsure)|"
+                      r"if (?:he|she|they) (?:isn't|aren't) sure|if (?:he|she|they) (?:has|have) no idea)"
+                      r"(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
+    if unsure and len(ctx.last_asks) == 1 and ctx.last_asks[-1].choices == _YESNO:
+        # "if he doesn't know, ask Hannah": "don't know" is an answer of its own, not "no"
+        asked = ctx.last_asks[-1]
+        asked.choices = (*_YESNO, "don't know")
+        if ctx.question is not None and ctx.question[0] == asked.question:  # "… ask Hannah": the same three
+            ctx.question = (asked.question, asked.choices, ctx.question[2])
+        rest = re.sub(r"^then\s+", "", clause[len(unsure.group(1)):].strip(" ,"), flags=re.IGNORECASE)
+        return _branch_on(asked.key, "don't know", rest, gaz, ctx, reading)
     # "if so, tell her …" / "otherwise …": a branch on the question just asked
     m = re.match(r"^(" + _alternation(w["if_yes"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
     n = re.match(r"^(" + _alternation(w["if_no"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
@@ -951,8 +968,8 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
             raise _Unread()
         return _branch_on(ctx.last_asks[-1].key, value, rest, gaz, ctx, reading)
     if _COME_BACK.match(low):  # a question the teacher stated ("Wei: lunch, yes or no?") is put first
-        asked = _ask_told(list(ctx.people), gaz, ctx) if ctx.told_question and ctx.people else []
-        return [*asked, *_go("home", ctx)]
+        told = _ask_told(list(ctx.people), gaz, ctx) if ctx.told_question and ctx.people else []
+        return [*told, *_go("home", ctx)]
     m = re.match(r"^(?:then\s+)?(tell|remind|ask|get) me to\s+(.+)$", clause, re.IGNORECASE)
     if m:  # "if she said no, tell me to cancel the room": a note for the teacher, said when the robot is back
         lead = "Remember to" if m.group(1).lower() == "remind" else "Please"
@@ -1429,6 +1446,39 @@ def _not_someone_else(who: str, after: str) -> None:
 
 _CUT_OFF = re.compile(r"\b(?:um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your|he|she|they|we|i|his|their|is|"
                       r"are|can|could|would|will|have)\s*$", re.IGNORECASE)  # "ask Wei whether he": cut off
+
+
+_ONLY = re.compile(r"^(?:(?:oh|and|but)[, ]+)?(?:just|only)\s+(?:the ones|those|the rooms|the offices)\s+"
+                   r"(?:on|in|along|off|down|at)\s+the\s+(?:east|west|north|south)(?:ern)?\s+"
+                   r"(?:row|side|wing|end|corridor|hallway)(?:\s+please)?[.!]*$", re.IGNORECASE)
+
+
+def _only_these(sentence: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> bool:
+    """ "Go round the offices and ask … Just the ones on the south row.": the rooms already gone round, cut
+    to those; True when the sentence said that (and was done)."""
+    if not _ONLY.match(sentence.strip()):
+        return False
+    visited = [st.place for st in reading.steps if isinstance(st, Visit) and st.place != "home"]
+    kinds = {getattr(gaz.find(r), "category", None) for r in visited}
+    if len(visited) < 2 or len(kinds) != 1:
+        raise _Unread(f"“{sentence.strip()}”: the ones of which rooms? Say the rooms, or put it with them.")
+    keep = set(_subset(visited, sentence, gaz, ctx))
+    if any(not isinstance(st, Visit | AskStep | LookStep) for st in reading.steps):
+        raise _Unread(f"“{sentence.strip()}”: which part of the errand does that cut? Say it with the rooms.")
+
+    def kept(st: Step) -> bool:
+        if isinstance(st, Visit):
+            return st.place == "home" or st.place in keep
+        room = st.key.rsplit("/", 1)[-1] if isinstance(st, AskStep | LookStep) else ""
+        return room not in visited or room in keep
+
+    gone = {st.key for st in reading.steps if isinstance(st, AskStep | LookStep) and not kept(st)}
+    reading.steps = [st for st in reading.steps if kept(st)]
+    ctx.groups = {g: [k for k in keys if k not in gone] for g, keys in ctx.groups.items()}
+    ctx.last_asks = [a for a in ctx.last_asks if a.key not in gone]
+    ctx.last_looks = [(r, lk) for r, lk in ctx.last_looks if lk.key not in gone]
+    ctx.every = [r for r in ctx.every if r in keep]
+    return True
 
 
 def _vocatives_joined(sentences: list[str], gaz: Gazetteer) -> list[str]:

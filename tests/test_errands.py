@@ -215,6 +215,34 @@ def test_a_list_told_to_the_teacher_speaks_of_them_not_you() -> None:
     assert "your" not in said.lower() and "their laptop" in said.lower(), said
 
 
+@pytest.mark.parametrize("text", ["ask Ben whether the 3 o'clock is still on. if he doesn't know, ask Hannah",
+                                  "Ask Ben if the 3 o'clock is still on, and if he does not know, ask Hannah.",
+                                  "ask Ben whether the 3 o'clock is still on. if he's not sure, ask Hannah"])
+def test_not_knowing_is_an_answer_of_its_own_not_no(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    asks = [c for c in _only(r.program) if c.name == "Ask"]
+    assert [a.args[2] for a in asks] == [("yes", "no", "don't know")] * 2
+    branch = next(v.content for v in r.program.vertices if v.content.kind == "if")
+    assert branch.condition.args[1] == "don't know"  # type: ignore[union-attr]
+
+
+def test_just_the_ones_on_a_row_cuts_the_rooms_gone_round_to_that_row() -> None:
+    everyone = translate("Could you go round the offices and ask people whether they want to join the running "
+                         "club?", BUILDING)
+    south = translate("Could you go round the offices and ask people whether they want to join the running club? "
+                      "Just the ones on the south row.", BUILDING)
+    assert everyone.program is not None and south.program is not None, south.questions
+    rooms = [c.args[0] for c in _only(south.program) if c.name == "Navigate"]
+    offices = BUILDING.of_kind("office")
+    lowest = min(lm.min[1] for lm in offices)  # type: ignore[union-attr]
+    assert set(rooms) == {lm.name for lm in offices if lm.min[1] == lowest}  # type: ignore[union-attr]
+    assert rooms == [c.args[0] for c in _only(everyone.program) if c.name == "Navigate" and c.args[0] in rooms]
+    assert len([c for c in _only(south.program) if c.name == "Ask"]) == len(rooms)
+    alone = translate("Just the ones on the south row.", BUILDING)
+    assert alone.program is None
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"
@@ -358,8 +386,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 234, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 236, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
