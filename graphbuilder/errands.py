@@ -504,6 +504,13 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", sentence)))
                 continue  # where to look, one room after the other: used when "once you've found it" comes
             reading.assumptions.append(f"I took “{sentence.strip()}” as background, not as something to do.")
+            bought = re.search(r"\b(?:ordering|getting|buying|bringing in|having|doing)\s+(?:some\s+)?([a-z]+s)\b"
+                               r"(?!\s+of\b)", sentence.lower())
+            if bought and bought.group(1) not in ("drinks", "things", "lots", "loads"):
+                noun = bought.group(1)  # "we're ordering bagels for everybody": a later "one" is a bagel
+                singular = noun[:-3] + "y" if noun.endswith("ies") else noun[:-2] if noun.endswith(("ches", "shes")) \
+                    else noun[:-1]
+                ctx.last_thing = f"{'an' if singular[:1] in 'aeiou' else 'a'} {singular}"
             continue
         read_sentences.append(_PURPOSE.sub("", sentence))  # the teacher's reason is theirs, not a step
         for clause in _clauses(sentence):
@@ -1738,7 +1745,8 @@ def _choices(q: str) -> tuple[str, ...]:
                      r"would|'d|rather|choose|pick|for|to|whether|if|in|on|between|be|is|are)\b", items[0])[-1]
     first = _item(first)
     size = len(re.sub(r"^(?:with|without|on|in|at|by|for)\s+", "", last).split())
-    if len(first.split()) > size and not _KNOWN_MULTIWORD.search(first):
+    one = last.split()[-1:] == ["one"] and size == 2  # "the front car park or the back one": the first whole
+    if len(first.split()) > size and not _KNOWN_MULTIWORD.search(first) and not one:
         first = " ".join(first.split()[-size:])  # "to present first or second": first; "sit at table 1": table 1
     said = items[0].split()
     if len(last.split()) == 2 and len(first.split()) == 1 and len(said) >= 2 and said[-1] == first and \

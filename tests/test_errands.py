@@ -243,6 +243,19 @@ def test_just_the_ones_on_a_row_cuts_the_rooms_gone_round_to_that_row() -> None:
     assert alone.program is None
 
 
+def test_one_after_a_background_sentence_is_the_thing_it_named() -> None:
+    r = translate("So we're ordering pastries for the team. Could you see if Priya wants one?", BUILDING)
+    assert r.program is not None, r.questions
+    assert next(c for c in _only(r.program) if c.name == "Ask").args[1] == "Do you want a pastry?"
+
+
+def test_the_other_one_of_two_choices_keeps_the_first_whole() -> None:
+    r = translate("Please find out from Sofia whether she wants her parking permit for the front car park or the "
+                  "back one.", BUILDING)
+    assert r.program is not None, r.questions
+    assert next(c for c in _only(r.program) if c.name == "Ask").args[2] == ("front car park", "back one")
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"
@@ -386,8 +399,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 236, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 238, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
