@@ -531,6 +531,20 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(f"I'm not sure what you corrected in “{shown}”. "
                                          "Could you say that part again the way you mean it?")
                 continue
+            way_back = re.match(r"^(?:oh,?\s+)?(?:and\s+)?on (?:your|the) way (?:back|home)(?: here)?[,\s]+"
+                                r"(?P<rest>\S.*)$", clause.strip(), re.IGNORECASE)
+            homes = [i for i, st in enumerate(reading.steps) if isinstance(st, Visit) and st.place == "home"]
+            home_at = homes[-1] if homes else None
+            if way_back and home_at is not None:  # "… and tell me. Oh and on your way back ask Marco …": before home
+                try:
+                    got = _read_clause(way_back.group("rest"), gaz, ctx, reading)
+                except _Unread as unread:
+                    reading.questions.append(str(unread) or f"I'm not sure what “{bare}” asks me to do in this "
+                                             "errand. Could you say that part another way?")
+                    continue
+                ctx.consumed.update(*(_forms(w) for w in ("on", "your", "the", "way", "back", "home")))
+                reading.steps[home_at:home_at] = got
+                continue
             try:
                 before = len(ctx.recent_visits)
                 got = _read_clause(bare, gaz, ctx, reading)

@@ -256,6 +256,15 @@ def test_the_other_one_of_two_choices_keeps_the_first_whole() -> None:
     assert next(c for c in _only(r.program) if c.name == "Ask").args[2] == ("front car park", "back one")
 
 
+def test_on_the_way_back_comes_before_going_home_and_the_report() -> None:
+    r = translate("Check the kitchen for a plant and tell me. Oh and on your way back ask Marco if he wants a coffee.",
+                  BUILDING)
+    assert r.program is not None, r.questions
+    names = [c.name for c in _only(r.program)]
+    assert names == ["Navigate", "LookFor", "Navigate", "Ask", "Navigate", "Say"]
+    assert _only(r.program)[4] == Call(name="Navigate", args=("home",))
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"
@@ -399,8 +408,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 238, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 239, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 18, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
