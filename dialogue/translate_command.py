@@ -13,6 +13,7 @@ import argparse
 import json
 import sys
 from collections.abc import Callable
+from typing import Any
 
 EXAMPLE = ('igl translate "go forward until you see the crate then take a picture"\n'
            '  igl translate --world office --json "go to the kitchen and say good morning"\n'
@@ -31,8 +32,31 @@ def register(command: Callable[[str, str], argparse.ArgumentParser]) -> None:
     p.set_defaults(run=run)
 
 
+def in_plan_order(result: Any) -> Any:
+    """The translation with its program's ids the chat's step numbers (one numbering, issue 20): a branch's
+    steps before the steps after its if, as the chat reads them back, not depth-first."""
+    from interpreter.edit import Graph
+    from interpreter.outline import TooDeep, outline
+    from interpreter.printer import relabel, renumbering_from
+
+    program = result.program
+    if program is None:
+        return result
+    ends = [v.id for v in program.vertices if v.content.kind == "end"]
+    try:
+        numbers = outline(Graph.of(program), ends[0] if len(ends) == 1 else None).numbers
+    except TooDeep:
+        return result
+    return result.model_copy(update={"program": relabel(program, renumbering_from(program, numbers))})
+
+
+def translate(text: str, world: Any) -> Any:
+    from graphbuilder.translate import translate as read
+
+    return in_plan_order(read(text, world))
+
+
 def run(args: argparse.Namespace) -> int:
-    from graphbuilder.translate import translate
 
     world = None
     if args.world:
@@ -76,7 +100,6 @@ def _stdin_utterance() -> str:
 
 
 def _jsonl(path: str, world: object) -> int:
-    from graphbuilder.translate import translate
     from interpreter.files import stdin_text
 
     # Undecodable bytes become U+FFFD rather than ending the run: a corpus is data, not always clean text.

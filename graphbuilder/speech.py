@@ -213,9 +213,25 @@ def _sentence(text: str) -> str:
     return text[:1].upper() + text[1:] if text else text
 
 
+_PARTICIPLES = {"send": "sent", "give": "given", "bring": "brought", "tell": "told", "show": "shown", "get": "got",
+                "leave": "left", "take": "taken", "lend": "lent", "buy": "bought", "find": "found", "pay": "paid",
+                "put": "put", "let": "let", "keep": "kept", "teach": "taught", "write": "written", "sell": "sold"}
+
+
+def _participle(verb: str) -> str:
+    low = verb.lower()
+    if low in _PARTICIPLES:
+        return _PARTICIPLES[low]
+    return low + "d" if low.endswith("e") else low[:-1] + "ied" if re.search(r"[^aeiou]y$", low) else low + "ed"
+
+
 def statement(text: str, name: str | None = None, group: bool = False) -> str:
     """A message passed on: "her 2 o'clock has moved" → "Your 2 o'clock has moved"; "they" is the listeners
-    only when the message goes to several people."""
+    only when the message goes to several people.  The teacher's promise to the listener is said without an
+    "I" the robot would be making it in: "I'll send him the notes" → "You'll be sent the notes"."""
     said = _sentence(to_listener(text.strip().rstrip(".!"), name, group))
     said = re.sub(r"(?<=\w)'s (?=been|got|gone|moved|finished|arrived|changed|started|left)", " has ", said)
+    promise = re.match(r"^(?:I'll|I will|I'm going to|I am going to)\s+([a-z]+)\s+you\s+(\S.*)$", said)
+    if promise and promise.group(1) not in ("be", "have", "see", "meet", "ring", "join", "miss", "owe"):
+        said = f"You'll be {_participle(promise.group(1))} {promise.group(2)}"
     return said

@@ -265,6 +265,15 @@ def test_on_the_way_back_comes_before_going_home_and_the_report() -> None:
     assert _only(r.program)[4] == Call(name="Navigate", args=("home",))
 
 
+@pytest.mark.parametrize(("said", "relayed"), [
+    ("i'll send him the notes", "You'll be sent the notes"),
+    ("I will email him the slides", "You'll be emailed the slides"),
+    ("I'll give him a lift to the station", "You'll be given a lift to the station"),
+])
+def test_the_teachers_promise_is_not_said_as_the_robots_own(said: str, relayed: str) -> None:
+    assert statement(said, "Ben") == relayed
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"

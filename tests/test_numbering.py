@@ -183,3 +183,24 @@ def test_the_program_a_task_runs_and_saves_has_the_read_backs_numbers_as_ids(
     # the program read back as a graph (a saved task opened again) numbers its steps by their ids
     reread = outline(Graph.of(again), mapping.get(end))
     assert reread.numbers == {k: k for k in reread.numbers}
+
+
+def test_igl_translate_numbers_its_program_as_the_chat_numbers_the_same_words(tmp_path: Path) -> None:
+    # `igl translate` numbered depth-first (an else branch's turn was step 5, the steps after the if 3 and 4)
+    import json
+    import subprocess
+    import sys
+
+    from sim.world import load_world
+
+    words = "if you see the barista say hi, otherwise turn left, then go to the lab"
+    session = Session(load_world("office"), tmp_path / "tasks")
+    session.turn(words)
+    chat = session.task.canonical()[0]
+    done = subprocess.run([sys.executable, "-m", "dialogue.cli", "translate", "--world", "office", "--json", words],
+                          capture_output=True, text=True, check=True, timeout=120)
+    printed = json.loads(done.stdout)["program"]
+    from interpreter.syntax import parse
+
+    assert parse(printed) == chat
+    assert [v.id for v in chat.vertices] == [1, 2, 3, 4, 5]
