@@ -1318,6 +1318,8 @@ def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: Erran
         raise _Unread(f"Which answer should “if …, {rest}” depend on? I asked more than one question before it.")
     if ctx.pending is not None and ctx.pending[0] == key:
         ctx.pending = None  # "is anyone there? if yes, ask them …": the errand uses the answer itself
+    if ctx.pending_which and ctx.last_looks and key == ctx.last_looks[-1][1].key:
+        ctx.pending_which = False  # "every meeting room: anyone in? if there is, ask them …": likewise
     looks_here = [(room, lk) for room, lk in ctx.last_looks if any(st is lk for st in reading.steps)]
     if not otherwise and len(looks_here) > 1 and key == ctx.last_looks[-1][1].key:
         # "each store cupboard: is the ladder in there? photo if it is": a branch after each room's look
@@ -1636,6 +1638,9 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
             len(ctx.recent_visits) > 1 and not gaz.place(low):
         rooms = _take_visits(ctx)
         return [], rooms
+    if low in ("them", "they", "him", "her", "") and ctx.branch_look is not None and ctx.branch_look[1] == "person" \
+            and not ctx.people and not ctx.sought:
+        return [], ctx.branch_look[0]  # "every meeting room: anyone in? if so, ask them …": whoever is in this one
     if low in ("them", "they", "him", "her", "") and not ctx.people and ctx.last_looks and \
             ctx.last_looks[-1][1].kind == "person":
         return [], ctx.last_looks[-1][0]  # "is anyone there? if yes, ask them …": whoever is in that room

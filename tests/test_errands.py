@@ -274,6 +274,22 @@ def test_the_teachers_promise_is_not_said_as_the_robots_own(said: str, relayed: 
     assert statement(said, "Ben") == relayed
 
 
+def test_whoever_is_found_in_each_room_is_asked_there_and_nothing_is_told_unasked() -> None:
+    r = translate("Every meeting room: is anyone in there? If there is, ask them if they'll be finished by 4.",
+                  BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert not any(c.name == "Say" for c in made) and Call(name="Navigate", args=("home",)) not in made
+    visited = [c.args[0] for c in made if c.name == "Navigate"]
+    assert sorted(visited) == sorted(lm.name for lm in BUILDING.of_kind("meeting room"))  # each once, no detour
+    by_vertex = {v.id: v.content for v in r.program.vertices}
+    for v in r.program.vertices:
+        if v.content.kind == "do" and v.content.action.name == "Ask":  # type: ignore[union-attr]
+            room = str(v.content.keep).split("/")[-1]  # type: ignore[union-attr]
+            ifs = [c for c in by_vertex.values() if c.kind == "if" and v.id in (c.then, c.orelse)]  # type: ignore[union-attr]
+            assert ifs and ifs[0].condition.args[0] == f"person/{room}"  # type: ignore[union-attr]
+
+
 def test_a_message_is_turned_to_its_listener() -> None:
     assert statement("her 2 o'clock has been moved to half past three") == \
         "Your 2 o'clock has been moved to half past three"
@@ -417,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 239, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 18, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 240, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
