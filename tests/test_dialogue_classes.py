@@ -37,7 +37,7 @@ def test_the_tuned_class_dialogues_hold_their_floor() -> None:
     results = [run_dialogue(p) for p in sorted(CLASSES.glob("*.yaml"))]
     right = sum(r.passed for r in results)
     assert len(results) == 120
-    assert right >= 115, f"{right} of {len(results)}: " + ", ".join(r.name for r in results if not r.passed)
+    assert right >= 117, f"{right} of {len(results)}: " + ", ".join(r.name for r in results if not r.passed)
 
 
 @pytest.mark.parametrize(("asked", "said"), [("move forward", "take a photo"), ("wait", "say hello"),
