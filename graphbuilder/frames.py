@@ -440,6 +440,8 @@ class Reader:
                     (lex.verb_kind(clause[i + 1].lemma_.lower()) or lex.verb_kind(words[i + 1][:-3])
                      or clause[i + 1].lemma_.lower() in lex.photo_verbs):
                 return i  # "as long as there's a crate ahead keep going": the body begins at "keep"
+            if w == "look" and words[i + 1:i + 2] == ["at"]:
+                return i  # "if you see the barista look at her and take a picture": the body begins at "look"
             acting = lex.verb_kind(w) is not None and w not in ("get", "come", "keep", "hold", "stay", "stop", "look",
                                                                "check", "find", "see", "reach")
             photo = w in lex.photo_verbs and any(x in lex.photo_nouns for x in words[i:i + 4])

@@ -196,3 +196,15 @@ def test_and_again_is_once_more_each_time(text: str, copies: int) -> None:
 def test_and_again_past_the_repeat_limit_is_refused_not_cut_to_one_step() -> None:
     r = translate("turn left" + " and again" * 150, None)
     assert r.program is None and any("151 times" in h.question for h in r.holes), r.holes
+
+
+@pytest.mark.parametrize("text", ["if you see the barista look at the barista and take a picture",
+                                  "if you see the barista look at her and take a picture"])
+def test_a_look_at_after_a_seen_condition_is_a_step_of_the_branch_not_part_of_the_condition(text: str) -> None:
+    # it was swallowed into the condition: "look at the barista" made no step, and nothing said so
+    r = translate(text, load_world("office"))
+    assert r.program is not None, r.questions
+    branch = [v.content for v in r.program.vertices]
+    assert branch[0].kind == "if" and branch[0].condition.name == "Visible"  # type: ignore[union-attr]
+    names = [c.action.name for c in branch if c.kind in ("do", "do_until")]  # type: ignore[union-attr]
+    assert names == ["Move", "Photo"]  # turning to the barista, then the photo
