@@ -83,7 +83,9 @@ def runs_table(pairs: list[RunPair]) -> Table:
               "yes" if met else "NO")
     t.note = ("The runs of the simulator benchmark (`--only sim`), best wall time of the repeats each: wall s is "
               "the whole run_program call; recording adds is recording wall / bare wall - 1; recorder s is the "
-              "time in the recorder's listeners (its camera renders and rerun logging).")
+              "time in the recorder's listeners (its camera renders and rerun logging). The targets are issue 16's, "
+              "set for get-coffee and the office turn; the building turn is here so that the robot's own renders "
+              "are still measured (the office turn's crate is known hidden by a wall without one).")
     return t
 
 

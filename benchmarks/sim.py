@@ -3,16 +3,19 @@
 Three parts, each checked so that a fast wrong answer is never reported:
 
 * **Runs** (`run_program`): the get-coffee program in the `coffee` world (it must end at vertex 8
-  having asked for coffee) and a turn in place in the `office` world, `do Move(0, 0, 20, 0.3, 0.3)
-  until Visible("crate")`, stopped by `Budget(max_sim_time=...)` (60 s; 20 s with `--quick`).  The
-  crate is within the camera's range but behind the wall `office_north`, so `Visible` is sensed on
-  every tick and never holds, and the camera renders `camera_hz` (10) times a simulated second.
-  Each run goes once without a recording (`RunOptions(record=False)`) and once recording to a
+  having asked for coffee) and two turns in place, `do Move(0, 0, 20, 0.3, 0.3) until Visible(X)`,
+  stopped by `Budget(max_sim_time=...)` (60 s; 20 s with `--quick`).  In the `office` world X is the
+  crate, within the camera's range but behind the wall `office_north`: `Visible` is sensed on every
+  tick and never holds, and since one wall hides the crate whole it is answered without a render.
+  In the `building` world X is the lobby's first-aid kit, hidden by the reception desk (a body, not
+  a wall): while it is in the field of view the camera renders `camera_hz` (10) times a simulated
+  second, so this turn measures the sensing renders.  Each run goes once without a recording
+  (`RunOptions(record=False)`) and once recording to a
   rerun file in a temporary directory.  Wall time is the whole `run_program` call (checking,
   building the scene, the recorder's set-up and close); "loop" is the executor's run alone.
   Renders are counted, and render and recorder time measured, by wrapping `sim.robot.render`,
   `sim.recording.render` and the run's listeners for the duration of a run.
-* **Sensing** at the office world's start pose: a camera render at the camera's 160x120 and at
+* **Sensing** at the office world's start pose: a camera render at the camera's size (96x72), half that, and at
   photo size 320x240, counting a landmark's pixels (`pixels_of`), a whole `Visible` sense on a
   cached frame, the Obstacle ray fan (`obstacle_within`) and a physics tick (`SimRobot.tick`)
   standing still and turning; the median of many calls.
@@ -56,6 +59,7 @@ BUDGET_MS = 1000.0 / TARGET_REAL_TIME
 
 COFFEE = Path(__file__).resolve().parent.parent / "corpus" / "programs" / "getcoffee.ig"
 TURN = 'P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2),\nV(2, end)\n::nil)'
+TURN_RENDERING = TURN.replace("crate", "first-aid kit 4")
 """20 rad at 0.3 rad/s takes 67 s, longer than the budget: the run always ends on the time budget."""
 HIDDEN = "crate"
 PLAN_TARGETS = ("blue cone", "water bottle", "barista", "door", "charging dock")
@@ -162,6 +166,8 @@ def run_cases(drive_s: float) -> list[RunCase]:
         RunCase("get-coffee", "coffee", coffee, RunOptions().budget, True, _coffee_ok),
         RunCase(turn, "office", TURN, turn_budget, False, _turn_ok(drive_s)),
         RunCase(turn, "office", TURN, turn_budget, True, _turn_ok(drive_s)),
+        RunCase(f"turn {drive_s:g} s, building", "building", TURN_RENDERING, turn_budget, False, _turn_ok(drive_s)),
+        RunCase(f"turn {drive_s:g} s, building", "building", TURN_RENDERING, turn_budget, True, _turn_ok(drive_s)),
     ]
 
 
@@ -192,7 +198,7 @@ def run_once(case: RunCase, world: World, scratch: Path) -> RunResult:
 
 def _warm_up() -> None:
     """Load pybullet's and rerun's libraries and the worlds before anything is timed."""
-    for name in ("coffee", "office"):
+    for name in ("coffee", "office", "building"):
         robot = SimRobot(load_world(name))
         robot.tick()
         robot.frame()
@@ -362,7 +368,9 @@ def runs_table(results: list[RunResult]) -> Table:
               "recording a rerun .rrd to a temporary directory. turn is "
               f"`do Move(0, 0, 20, 0.3, 0.3) until Visible(\"{HIDDEN}\")` in the office world under "
               "Budget(max_sim_time=...): the crate is in range but behind a wall, so Visible is sensed every tick, "
-              "never holds, and the run ends on the time budget. "
+              "never holds, and the run ends on the time budget; one wall hides the crate whole, so Visible answers "
+              "without rendering. The building turn looks for the lobby's first-aid kit, hidden by the reception "
+              "desk (a body, not a wall): the robot renders while the kit is in its field of view. "
               "Best (least wall time) of the repeats. Wall s is the whole run_program call (checking, building "
               "the pybullet scene, the recorder's set-up and close), loop s the executor's run alone; x real "
               "time is sim s / wall s, and the target is judged on it. A tick is one 20 Hz control period of "

@@ -25,8 +25,8 @@ from interpreter.signature import Signature, turtlebot
 
 from . import behaviours
 from .geometry import distance_to, wrap
-from .scene import Scene, build_scene
-from .sensing import Frame, in_line_of_sight, obstacle_within, pixels_of, render
+from .scene import MARKER_HEIGHT, Scene, build_scene
+from .sensing import HIDDEN_MARGIN, Frame, behind_one_wall, in_line_of_sight, obstacle_within, pixels_of, render
 from .turtlebot import RobotDims, turtlebot2
 from .world import Body, Doorway, Marker, Place, World
 
@@ -95,6 +95,7 @@ class SimRobot:
         self._scheduled: list[tuple[float, str]] = []
         self._frame: Frame | None = None
         self._offered: Frame | None = None  # a frame someone else rendered at this tick (`offer_frame`)
+        self._corner_cache: dict[str, list[list[float]]] = {}
         self.tick_listeners: list[TickListener] = []
         self.progress_time = 0.0
         self._anchor = (x, y, yaw)
@@ -241,6 +242,8 @@ class SimRobot:
         if isinstance(item, Body | Marker):
             if distance_to(self.world, item, x, y) > cam.visible_max_range or not self._in_view(item, x, y, yaw):
                 return False  # no need to render what the camera cannot have in its field of view
+            if behind_one_wall(self.scene, self._corners(item)):
+                return False  # nor what a wall hides whole (the render's answer, without the render)
             body = self.scene.landmark_ids[item.name]
             return pixels_of(self.frame(), body) >= cam.visible_min_pixels
         if isinstance(item, Place):
@@ -251,6 +254,24 @@ class SimRobot:
             return (abs(bearing) <= cam.horizontal_fov / 2 and math.hypot(cx - x, cy - y) <= cam.visible_max_range
                     and in_line_of_sight(self.scene, (cx, cy, 0.5)))
         return False
+
+    def _corners(self, item: Body | Marker) -> list[list[float]]:
+        """The eight corners of the box around a landmark's shape, grown by `HIDDEN_MARGIN` (landmarks
+        do not move, so each is computed once)."""
+        corners = self._corner_cache.get(item.name)
+        if corners is None:
+            m = HIDDEN_MARGIN
+            if isinstance(item, Marker):
+                sx, sy, top = item.size[0], item.size[1], MARKER_HEIGHT
+            else:
+                sx, sy, top = item.size[0], item.size[1], item.size[0] if item.shape == "sphere" else item.size[2]
+            hx, hy = sx / 2 + m, sy / 2 + m
+            c, s = math.cos(item.pose.heading), math.sin(item.pose.heading)
+            # 1 mm above the floor: a ray to the floor's plane would hit the floor
+            corners = [[item.pose.x + c * dx - s * dy, item.pose.y + s * dx + c * dy, z]
+                       for dx in (-hx, hx) for dy in (-hy, hy) for z in (0.001, top + m)]
+            self._corner_cache[item.name] = corners
+        return corners
 
     def _in_view(self, item: Body | Marker, x: float, y: float, yaw: float) -> bool:
         """Whether any part of the item's footprint is within the camera's horizontal field of view."""

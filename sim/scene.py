@@ -35,6 +35,11 @@ class Scene:
             self.client.disconnect()
 
 
+STATIC = True
+"""Floor, walls and landmarks are built as plain static rigid bodies (`useMaximalCoordinates`), not as
+one-link multibodies: bullet steps every multibody each physics step, fixed or not, which cost the
+building world's 120 bodies 90 us a step (half its physics); a static rigid body costs nothing a step."""
+
 SOLVER_ITERATIONS = 20
 """Constraint-solver iterations per physics step."""
 
@@ -57,7 +62,8 @@ def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = Fals
     (x0, y0), (x1, y1) = world.floor.min, world.floor.max
     floor_vis = client.createVisualShape(p.GEOM_BOX, halfExtents=[(x1 - x0) / 2, (y1 - y0) / 2, 0.0005],
                                          rgbaColor=[0.82, 0.8, 0.76, 1])
-    floor = client.createMultiBody(0, floor_col, floor_vis, basePosition=[(x0 + x1) / 2, (y0 + y1) / 2, -0.0005])
+    floor = client.createMultiBody(0, floor_col, floor_vis, basePosition=[(x0 + x1) / 2, (y0 + y1) / 2, -0.0005],
+                                   useMaximalCoordinates=STATIC)
     client.changeDynamics(floor, -1, lateralFriction=1.0)
     robot = TurtleBotBody(client, dims or turtlebot2(), world.start.x, world.start.y, world.start.heading)
     scene = Scene(world, client, robot, 1.0 / physics_hz, names={floor: "the floor"})
@@ -67,7 +73,8 @@ def build_scene(world: World, *, dims: RobotDims | None = None, gui: bool = Fals
         col = client.createCollisionShape(p.GEOM_BOX, halfExtents=half)
         vis = client.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.93, 0.92, 0.88, 1])
         wid = client.createMultiBody(0, col, vis, basePosition=[*piece.centre, wall.height / 2],
-                                     baseOrientation=client.getQuaternionFromEuler([0, 0, piece.heading]))
+                                     baseOrientation=client.getQuaternionFromEuler([0, 0, piece.heading]),
+                                     useMaximalCoordinates=STATIC)
         scene.names[wid] = f"the wall {wall.name!r}"
         scene.wall_ids.add(wid)
     for lm in world.landmarks:
@@ -92,7 +99,7 @@ def _landmark_body(client: Any, lm: Body | Marker) -> int:
             vis = client.createVisualShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, MARKER_HEIGHT / 2],
                                            rgbaColor=rgba)
         return int(client.createMultiBody(0, -1, vis, basePosition=[lm.pose.x, lm.pose.y, MARKER_HEIGHT / 2],
-                                          baseOrientation=orientation))
+                                          baseOrientation=orientation, useMaximalCoordinates=STATIC))
     sx, sy, sz = lm.size
     if lm.shape == "box":
         col = client.createCollisionShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, sz / 2])
@@ -107,4 +114,4 @@ def _landmark_body(client: Any, lm: Body | Marker) -> int:
         vis = client.createVisualShape(p.GEOM_SPHERE, radius=sx / 2, rgbaColor=rgba)
         z = sx / 2
     return int(client.createMultiBody(0, col, vis, basePosition=[lm.pose.x, lm.pose.y, z],
-                                      baseOrientation=orientation))
+                                      baseOrientation=orientation, useMaximalCoordinates=STATIC))

@@ -25,13 +25,19 @@ class Frame:
     segmentation: NDArray[np.int32]  # (h, w): body id per pixel, -1 for background
 
 
+def camera_eye(scene: Scene) -> tuple[list[float], float]:
+    """Where the robot's camera is (x, y, z) and which way it faces (yaw), at the robot's current pose."""
+    cam = scene.robot.dims.camera
+    x, y, yaw = scene.robot.pose()
+    return [x + math.cos(yaw) * cam.mount_forward, y + math.sin(yaw) * cam.mount_forward, cam.mount_height], yaw
+
+
 def render(scene: Scene, width: int | None = None, height: int | None = None, time: float = 0.0) -> Frame:
     """The robot's forward camera at its current pose."""
     cam = scene.robot.dims.camera
     w, h = width or cam.width, height or cam.height
-    x, y, yaw = scene.robot.pose()
+    eye, yaw = camera_eye(scene)
     c, s = math.cos(yaw), math.sin(yaw)
-    eye = [x + c * cam.mount_forward, y + s * cam.mount_forward, cam.mount_height]
     tilt = math.radians(cam.tilt)
     target = [eye[0] + c * math.cos(tilt), eye[1] + s * math.cos(tilt), eye[2] + math.sin(tilt)]
     client = scene.client
@@ -82,8 +88,40 @@ def obstacle_within(scene: Scene, distance: float, backwards: bool = False) -> s
 
 def in_line_of_sight(scene: Scene, point: tuple[float, float, float]) -> bool:
     """Nothing solid between the camera and `point` (for doorways, which have no body to see)."""
-    cam = scene.robot.dims.camera
-    x, y, yaw = scene.robot.pose()
-    eye = [x + math.cos(yaw) * cam.mount_forward, y + math.sin(yaw) * cam.mount_forward, cam.mount_height]
+    eye, _ = camera_eye(scene)
     hit = scene.client.rayTest(eye, list(point))[0]
     return bool(hit[0] < 0 or hit[0] in scene.marker_ids)
+
+
+HIDDEN_MARGIN = 0.02
+"""Metres the landmark's box is grown by before asking whether a wall hides it, so that a landmark the camera
+would show by a sliver at a wall's edge is never called hidden."""
+
+
+def behind_one_wall(scene: Scene, corners: list[list[float]]) -> bool:
+    """Whether one wall piece stands between the camera and every corner of a box, so the box is hidden.
+
+    A wall piece is a convex box, and the shadow a convex box casts from a point (the camera) is convex: if
+    all eight corners of a box are in one wall's shadow, so is all of the box, and its segmentation pixels
+    would all be the wall's.  So `Visible` can answer "no" without rendering, the same answer the render
+    gives.  Corners behind different walls prove nothing (the gap between the walls may show it); then
+    this says no, and the caller renders.
+
+    The camera does not draw what is nearer than its near plane: with its nose at a wall it sees through
+    it.  So each hit must also be deeper than the near plane (by `HIDDEN_MARGIN`), on the part of the wall
+    the camera draws, which is convex too.
+    """
+    eye, yaw = camera_eye(scene)
+    cam = scene.robot.dims.camera
+    tilt = math.radians(cam.tilt)
+    ahead = (math.cos(yaw) * math.cos(tilt), math.sin(yaw) * math.cos(tilt), math.sin(tilt))
+    nearest = cam.near + HIDDEN_MARGIN
+    hits = scene.client.rayTestBatch([eye] * len(corners), corners)
+    first = hits[0][0]
+    if first not in scene.wall_ids:
+        return False
+    for body, _, fraction, at, _ in hits:
+        depth = sum((a - e) * d for a, e, d in zip(at, eye, ahead, strict=True))
+        if body != first or fraction >= 1.0 or depth <= nearest:
+            return False
+    return True

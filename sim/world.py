@@ -11,7 +11,7 @@ or a place (a room) with an area instead of a body.
 from __future__ import annotations
 
 import math
-from functools import cache
+from functools import cache, cached_property
 from pathlib import Path
 from typing import Annotated, Any, Literal, NamedTuple
 
@@ -432,14 +432,21 @@ class World(_Model):
 
     def find(self, name: str) -> Body | Marker | Place | Doorway | None:
         """A landmark or doorway by its name or an alias, ignoring case."""
-        def norm(text: str) -> str:
-            return " ".join(text.lower().split())
+        landmarks, doorways, index = self._by_name
+        if landmarks is not self.landmarks or doorways is not self.doorways:  # a model_copy(update=...) of them
+            del self.__dict__["_by_name"]
+            index = self._by_name[2]
+        return index.get(_name_key(name))
 
-        key = norm(name)
+    @cached_property
+    def _by_name(self) -> tuple[tuple[Landmark, ...], tuple[Doorway, ...], dict[str, Body | Marker | Place | Doorway]]:
+        """Every name and alias → its item, the first item in the file winning, with the tuples it was built
+        from.  A world is frozen, so this is built once: `Visible` looks its landmark up on every tick."""
+        index: dict[str, Body | Marker | Place | Doorway] = {}
         for item in (*self.landmarks, *self.doorways):
-            if key == norm(item.name) or key in (norm(a) for a in item.aliases):
-                return item
-        return None
+            for text in (item.name, *item.aliases):
+                index.setdefault(_name_key(text), item)
+        return self.landmarks, self.doorways, index
 
     def wall_segments(self) -> list[tuple[Wall, Vec2, Vec2]]:
         """Every wall split at its doorways: the pieces that are built."""
@@ -496,6 +503,10 @@ class WallPiece(NamedTuple):
     @property
     def heading(self) -> float:
         return math.atan2(self.end[1] - self.start[1], self.end[0] - self.start[0])
+
+
+def _name_key(text: str) -> str:
+    return " ".join(text.lower().split())
 
 
 class WorldError(Exception):

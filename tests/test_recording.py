@@ -573,13 +573,27 @@ def test_a_small_graph_is_still_logged_whole_at_each_step(short: Run) -> None:
     assert not any(p.startswith("/graph/") for p in short.data)  # no overlays: the tests above describe it
 
 
+LOOK = 'P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), V(2, end)::nil)'
+"""A turn on the spot looking for a crate behind a screen (`SCREENED`): the crate is in the field of view at
+the start and again near the end of 20 s, never seen, so the robot renders its camera then.  (A crate behind
+a wall would not do: `Visible` knows a wall hides it without rendering.)"""
+SCREENED = World.model_validate({
+    "name": "screened", "floor": {"max": [10, 6]},
+    "landmarks": [
+        {"kind": "body", "name": "screen", "colour": "grey", "size": [0.2, 2.0, 1.5], "pose": {"x": 3, "y": 3}},
+        {"kind": "body", "name": "crate", "colour": "brown", "size": [0.5, 0.5, 0.5], "pose": {"x": 5, "y": 3}},
+    ],
+    "start": {"x": 1, "y": 3},
+})
+
+
 def test_recording_shares_camera_frames_without_changing_what_the_robot_senses(monkeypatch: pytest.MonkeyPatch,
                                                                               tmp_path: Path) -> None:
     from interpreter.executor import Listener
     from sim.sensing import render
 
-    office = load_world("office")
-    program = parse('P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), V(2, end)::nil)')
+    office = SCREENED
+    program = parse(LOOK)
     renders: list[float] = []
 
     def counted(*args: Any, **kwargs: Any) -> Any:
@@ -654,10 +668,9 @@ def test_the_recorder_logs_the_robots_own_frames_while_it_looks_and_renders_only
             rendered[_who].append(frame.time)
             return frame
         monkeypatch.setattr(module, "render", counted)
-    # turning on the spot while looking for a crate behind a wall: the robot senses only while the crate's
+    # turning on the spot while looking for a crate it never sees: the robot renders only while the crate's
     # bearing is in its field of view, so the recorder's view comes from both
-    run = record(tmp_path / "look.rrd", 'P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), '
-                 'V(2, end)::nil)', load_world("office"), seconds=20.0)
+    run = record(tmp_path / "look.rrd", LOOK, SCREENED, seconds=20.0)
     times = run.data["/world/robot/camera/image"].times("Image:buffer")
     robot, recorder = set(rendered["robot"]), set(rendered["recorder"])
     assert len(times) == math.floor(run.result.sim_time * 4) + 1
@@ -668,8 +681,7 @@ def test_the_recorder_logs_the_robots_own_frames_while_it_looks_and_renders_only
 
     # the recorder's defaults: the robot's frames at 2 a second while it looks, its own at one a second
     rendered["robot"].clear(), rendered["recorder"].clear()
-    run = record(tmp_path / "paced.rrd", 'P(V(1, do Move(0, 0, 20, 0.3, 0.3) until Visible("crate") then 2), '
-                 'V(2, end)::nil)', load_world("office"), seconds=20.0, camera_hz=2.0, own_camera_hz=1.0)
+    run = record(tmp_path / "paced.rrd", LOOK, SCREENED, seconds=20.0, camera_hz=2.0, own_camera_hz=1.0)
     times = run.data["/world/robot/camera/image"].times("Image:buffer")
     robot, recorder = set(rendered["robot"]), set(rendered["recorder"])
     assert set(times) <= robot | recorder and not robot & recorder

@@ -260,3 +260,52 @@ def test_a_picture_of_the_barista_is_a_picture_of_the_barista(tmp_path: Path) ->
     assert photo.startswith("barista (") and "% of the frame)" in photo  # the barista fills the most of it
     share = float(photo.split("barista (")[1].split("%")[0])
     assert share >= 5  # the barista fills a good part of the frame, not a corner of it
+
+
+@pytest.mark.parametrize(("name", "hidden_at_least"), [("office", 20), ("building", 20), ("coffee", 0)])
+def test_visible_hidden_behind_one_wall_is_what_the_render_says(name: str, hidden_at_least: int) -> None:
+    """`Visible` answers "no" without rendering when one wall hides a landmark's whole box.  From random
+    poses clear of the walls (where a robot can be), every landmark so judged hidden has no pixel in the
+    full render, and `Visible` then agrees with the render's own count, for every landmark in view."""
+    import random
+
+    from sim.sensing import behind_one_wall, pixels_of, render
+    from sim.world import Body, Marker
+
+    world = load_world(name)
+    robot = SimRobot(world)
+    client, body = robot.scene.client, robot.scene.robot.id
+    rng = random.Random(16)
+    (x0, y0), (x1, y1) = world.floor.min, world.floor.max
+    items = [lm for lm in world.landmarks if isinstance(lm, Body | Marker)]
+    judged = 0
+    try:
+        poses = 0
+        while poses < 120:
+            x, y, yaw = rng.uniform(x0, x1), rng.uniform(y0, y1), rng.uniform(-math.pi, math.pi)
+            client.resetBasePositionAndOrientation(body, [x, y, 0.0], client.getQuaternionFromEuler([0, 0, yaw]))
+            client.performCollisionDetection()
+            if robot.contacts():
+                continue  # inside a wall or a landmark: no robot stands there
+            poses += 1
+            robot._frame = None  # a fresh render at this pose
+            frame = render(robot.scene)
+            for item in items:
+                seen = pixels_of(frame, robot.scene.landmark_ids[item.name])
+                if behind_one_wall(robot.scene, robot._corners(item)):
+                    judged += 1
+                    assert seen == 0, f"{item.name} called hidden from ({x:.2f}, {y:.2f}, {yaw:.2f}) with {seen} px"
+                robot._frame = None
+                assert robot.visible(item.name) == (seen >= robot.dims.camera.visible_min_pixels
+                                                    and robot.world.find(item.name) is not None
+                                                    and _within_range(robot, item)), item.name
+    finally:
+        robot.close()
+    assert judged >= hidden_at_least  # the shortcut is taken where walls divide rooms (the coffee world's don't)
+
+
+def _within_range(robot: SimRobot, item: object) -> bool:
+    from sim.geometry import distance_to
+
+    x, y, _ = robot.pose()
+    return distance_to(robot.world, item, x, y) <= robot.dims.camera.visible_max_range  # type: ignore[arg-type]
