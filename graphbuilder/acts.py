@@ -14,11 +14,15 @@ longer matches its training data or code, and says how to retrain it (`make acts
 from __future__ import annotations
 
 from functools import cache
+from typing import Any
 
+import spacy
 from spacy.language import Language
+from spacy.tokenizer import Tokenizer
 from spacy.tokens import Doc
+from spacy.util import registry
 
-from .train_acts import MODEL, RETRAIN, Ensemble, featurise
+from .train_acts import MODEL, RETRAIN, Ensemble, _widen, featurise
 
 SCORES = "igl_act_scores"
 
@@ -29,10 +33,37 @@ class ModelMissing(RuntimeError):
 
 @cache
 def classifier() -> Ensemble:
-    """The trained textcat ensemble, as shipped: read, never trained here."""
+    """The trained textcat ensemble, as shipped: read, never trained here.
+
+    Its tokenizer is English's own, as in training, but made from the chat pipeline's compiled rules:
+    building English's tokenizer again from its defaults (compiling its affix patterns, adding its
+    special cases) was 0.25-0.45 s of every chat's first turn.  The tokenizer keeps the classifier's own
+    vocabulary, whose word norms are the ones it was trained on (the English model's differ).
+    """
+    from .pipeline import load_pipeline
+
     if not (MODEL / "meta.json").is_file():
         raise ModelMissing(f"the dialogue-act model is missing from {MODEL}; train it with: {RETRAIN}")
-    return Ensemble.from_disk(MODEL)
+    nlp = spacy.load(MODEL, exclude=["tokenizer"], config={"nlp": {"tokenizer": {"@tokenizers": _PLACEHOLDER}}})
+    nlp.tokenizer = tokenizer_like(load_pipeline().tokenizer, nlp.vocab)
+    return Ensemble(_widen(nlp))
+
+
+_PLACEHOLDER = "igl.tokenizer_replaced_on_load.v1"
+
+
+def _placeholder_tokenizer() -> Any:
+    """A tokenizer with no rules, cheap to build, replaced as soon as the pipeline is loaded."""
+    return lambda nlp: Tokenizer(nlp.vocab)
+
+
+registry.tokenizers.register(_PLACEHOLDER, func=_placeholder_tokenizer)
+
+
+def tokenizer_like(model: Tokenizer, vocab: Any) -> Tokenizer:
+    """A tokenizer with `model`'s rules and compiled patterns, on another vocabulary."""
+    return Tokenizer(vocab, rules=model.rules, prefix_search=model.prefix_search, suffix_search=model.suffix_search,
+                     infix_finditer=model.infix_finditer, token_match=model.token_match, url_match=model.url_match)
 
 
 class DialogueActs:

@@ -60,3 +60,35 @@ def test_a_missing_act_model_says_how_to_train_it(monkeypatch: pytest.MonkeyPatc
             acts.classifier()
     finally:
         acts.classifier.cache_clear()
+
+
+def test_the_classifier_reads_with_the_tokens_and_scores_it_was_trained_on() -> None:
+    # the shipped classifier borrows the chat pipeline's compiled tokenizer rules instead of building
+    # English's again; its tokens, word norms and so its scores must be what a plain load gives
+    import spacy
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from graphbuilder.act_data import load_turns
+    from graphbuilder.acts import classifier
+    from graphbuilder.train_acts import MODEL, Ensemble, featurise
+
+    shared, plain = classifier(), Ensemble.from_disk(MODEL)
+    english = spacy.blank("en")
+
+    def same(text: str) -> None:
+        words = featurise(text)
+        got = shared.nlp.make_doc(words)
+        assert [(t.text, t.norm_) for t in got] == [(t.text, t.norm_) for t in english.make_doc(words)]
+        a, b = shared.scores(words), plain.scores(words)
+        assert a.keys() == b.keys() and all(abs(a[k] - b[k]) < 1e-9 for k in a), text
+
+    for text in [t.text for t in load_turns("train")[::5]] + ["colour it in, don't gonna", "cos I realise it"]:
+        same(text)
+
+    @settings(max_examples=60, deadline=None)
+    @given(st.text(alphabet=st.characters(codec="utf-8", exclude_categories=["Cs"]), max_size=40))
+    def any_text(text: str) -> None:
+        same(text)
+
+    any_text()
