@@ -67,7 +67,9 @@ openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, 
           also, then, first, firstly, next, after that, afterwards, finally, lastly, now, actually, oh and also,
           and also, hi robot, hey robot, hiya, morning, alright, all right, on your way back, on the way back,
           while you're there, when you're there, while you're at it, and while you're there, at the end,
-          in the end, when you're done, once you're done, when you've finished, once you've finished]
+          in the end, when you're done, once you're done, when you've finished, once you've finished,
+          either way, whatever he says, whatever she says, whatever they say, whatever the answer, whatever the answer is,
+          whatever answer you get, regardless, in any case, in either case, both ways, whichever it is]
 politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
@@ -200,4 +202,4 @@ shape_words: [ask, asking, asks, tell, telling, told, let, know, check, checking
               result, everything, which, where, people, person, room, rooms, building, floor, here, now, later,
               soon, straight, away, quick, bit, thing, things, things, kindly, also, plus, instead, actually, sorry,
               mean, wait, skip, except, leave, apart, those, them, myself, yourself, everyone's, hang, take, photo,
-              photos, picture, pictures, pic, snap, photograph, both]
+              photos, picture, pictures, pic, snap, photograph, both, walk, walking, wander, announce, aloud, loud]

@@ -147,9 +147,18 @@ _CLAUSE_LEAD = (r"(?:ask|tell|come|go|check|look|take|report|let|see|find|visit|
                 r"count|if|otherwise|when|whoever|for everyone|for each|then(?!\s+\d)|anyone who|anybody who|"
                 r"everyone who|everybody who|those who|once you|as soon as you|after that|and then|remind|knock|"
                 r"try|on your way|return|get back|back to|skip|and tell|and let|bring|fetch|carry|grab|hand|give|"
-                r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all)")
+                r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all|either way|"
+                r"whatever (?:he|she|they) says?|whatever the answer|regardless|in any case|in either case|say|"
+                r"announce|shout|call out|read out|just say)")
 _SPLIT = re.compile(r",?\s+(?:and then|and after that|then(?!\s+\d)|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
                     r",\s+(?=" + _CLAUSE_LEAD + r"\b)|:\s+(?=" + _CLAUSE_LEAD + r"\b)", re.IGNORECASE)
+
+
+_CHOSE = (r"(?:(?:he|she|they) (?:wants?|picks?|chooses?|says?|prefers?|would like|'d like|would rather|'d rather|"
+          r"goes for|go for|opts for|opt for|went for|picked|chose|said)|"
+          r"(?:it's|it is|it was|that's|the answer is|the answer's|(?:his|her|their) answer is|(?:he|she)'s|"
+          r"they're) (?:going for |for )?)")
+"""How "if" names one of the choices just asked: "if she picks the morning", "if it's grey", "if he goes for tea"."""
 
 
 def _clauses(sentence: str) -> list[str]:
@@ -158,8 +167,7 @@ def _clauses(sentence: str) -> list[str]:
     lead = re.compile(r"^(?:(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r")(?![\w'])|"
                       r"if (?:he|she|they) (?:does not|doesn't|do not|don't) know|if not sure|"
                       r"if (?:he|she|they)(?:'s| is|'re| are) not sure|if (?:he|she|they) (?:isn't|aren't) sure|"
-                      r"if (?:he|she|they) (?:wants?|"
-                      r"picks?|chooses?|says?|prefers?) [\w' -]+|when you find (?:it|one|him|her|them)|"
+                      r"if " + _CHOSE + r" ?[\w' -]+|when you find (?:it|one|him|her|them)|"
                       r"(?:for\s+)?(?:everyone|everybody|each person|each one|every one|all those|the ones|"
                       r"each of them|anyone|anybody|those|whoever)(?:\s+(?:who|that))?\s+[\w' -]+|"
                       r"if (?:the )?[a-z0-9 ]+ one (?:is missing|isn't there|is not there|has gone|is gone|is there|"
@@ -213,6 +221,11 @@ def _strip_lead(clause: str) -> str:
 
 
 # -- the world --------------------------------------------------------------------------------------
+def _verb_words(group: str) -> list[str]:
+    """The last word of each phrase of a group of errand words ("check with" → "with")."""
+    return [str(phrase).split()[-1] for phrase in words()[group]]
+
+
 class Gazetteer:
     """The names the errand reader looks up in a world: people, places, kinds."""
 
@@ -238,6 +251,7 @@ class Gazetteer:
         self._places_re = re.compile(r"\b(" + _alternation(list(places)) + r")\b", re.IGNORECASE)
         self.kinds = {k.lower(): k for k in world.categories()} if hasattr(world, "categories") else {}
         self._found: dict[str, Any] = {}
+        self._name_words: dict[str, str] | None = None
 
     def person(self, name: str) -> Any:
         return self.person_names.get(name.lower())
@@ -247,6 +261,55 @@ class Gazetteer:
         if name not in self._found:
             self._found[name] = self.world.find(name)
         return self._found[name]
+
+    @property
+    def name_words(self) -> dict[str, str]:
+        """Each word of a person's or a place's name or of a kind (lower case) → the word as the world spells it."""
+        if self._name_words is None:
+            w = words()
+            spelt: dict[str, str] = {}
+            for name in (*[p.name for p in self.people], *[a for p in self.people for a in p.aliases]):
+                for part in name.split():
+                    spelt.setdefault(part.lower(), part)
+            for name in (*self.places, *self.kinds, *w["plural_kinds"], *w["kind_synonyms"]):
+                for part in name.split():
+                    spelt.setdefault(part.lower(), part.lower())
+            self._name_words = {k: v for k, v in spelt.items() if len(k) > 3 and k.isalpha()}
+        return self._name_words
+
+    def mended(self, text: str) -> tuple[str, list[tuple[str, str]]]:
+        """`text` with a name typed one slip away mended ("ask sofai", "the robotcs lab"), and what was mended.
+
+        A word is mended only when it is no English word spaCy's model knows, nor a name already, and one
+        slip (a letter swapped with its neighbour, replaced, left out or doubled, the first letter kept) from
+        exactly one word of a name here.  The reading then says what it took the word as.
+        """
+        from .coverage import one_slip
+        from .pipeline import load_pipeline
+
+        known = load_pipeline().vocab.strings
+        names = self.name_words
+        mended: list[tuple[str, str]] = []
+
+        people = {w for w in names if names[w][:1].isupper()}
+        asking = set(_verb_words("ask_verbs") + _verb_words("tell_verbs")) | {"with", "to", "and"}
+
+        def mend(m: re.Match[str]) -> str:
+            typed = m.group(0)
+            low = typed.lower()
+            if len(low) < 3 or low in names or low in known or typed in known:
+                return typed
+            fits = [w for w in names if one_slip(low, w) and (len(low) > 3 or sorted(low) == sorted(w))]
+            before = re.findall(r"[A-Za-z]+", text[:m.start()].lower())[-1:]
+            if len(fits) > 1 and before and before[0] in asking and len(set(fits) & people) == 1:
+                fits = list(set(fits) & people)  # "ask sofai": a person, not the sofa
+            if len(fits) != 1:
+                return typed
+            meant = names[fits[0]]
+            mended.append((typed, meant))
+            return meant
+
+        return re.sub(r"(?<![\w'-])[A-Za-z]+(?![\w'-])", mend, text), mended
 
     def without_people(self, text: str) -> str:
         return self._people_re.sub(" ", text) if self._people_re is not None else text
@@ -378,6 +441,7 @@ class _Context:
     search_plan: list[str] = field(default_factory=list)  # "usually in the print room but it might be in …"
     sought: str | None = None  # "look for Ben": the person to find, before where
     thing_said: dict[str, str] = field(default_factory=dict)  # kind -> the teacher's word ("step ladder")
+    text: str = ""  # the whole errand, as prepared: what a clause says later ("… and tell me which one's empty")
     unknown_thing: str | None = None  # a thing to find that the world has no kind for ("the projector")
     found: str | None = None  # while reading "when you find him, ask him …": he is where he was found
 
@@ -410,7 +474,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
     if not _is_errand(prepared, gaz) and not (asked_before and _ANSWER_WORDS.search(prepared)):
         return None  # after a question, "if he does, tell him …" is the errand's, not a new yes/no question
     reading = ErrandReading(steps=[])
-    ctx = _Context(here=None)
+    ctx = _Context(here=None, text=prepared)
     if so_far is not None:
         _seed(ctx, so_far, gaz)
         if _CHANGES_EARLIER.search(prepared) and (ctx.asks_all or ctx.last_looks_all):
@@ -424,6 +488,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             return reading
     ctx.background = [b.strip().rstrip(".") for b in background or []]  # said in earlier turns of a chat
     prepared = _corrected(prepared, gaz)
+    prepared, mended = gaz.mended(prepared)
+    reading.assumptions += [f"I took “{typed}” as {meant}." for typed, meant in mended]
     when = re.match(r"^(?:before|by|after|at) (?:the )?[\w' ]{2,30}?(?: starts| begins| finishes| ends)?,\s*", prepared,
                     re.IGNORECASE)
     if when:  # "Before the 3 o'clock starts, find out …": the robot goes now; it can't watch the clock
@@ -433,6 +499,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         prepared = prepared[when.end():]
     read_sentences: list[str] = []
     for sentence in _vocatives_joined(_sentences(prepared), gaz):
+        sentence = re.sub(r"^(?P<who>(?:and )?whoever(?:'s| is)(?: (?:in|at|sitting in|working in))? [^:,]+?)[:,]\s*"
+                          r"(?:(?:could|can|would) you |please )?(?P<verb>ask|tell) (?:them|him|her)\b",
+                          r"\g<verb> \g<who>", sentence, flags=re.IGNORECASE)  # "Whoever's in X - ask them …"
         if _only_these(sentence, gaz, ctx, reading):
             read_sentences.append(sentence)
             continue
@@ -486,9 +555,13 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             for noun in re.findall(r"\b(?:the|an?|my|our|his|her|their) ([a-z][a-z -]*?)"
                                    r"(?=\s+(?:for|got|is|are|has|was|in|at|and|,|'s)\b|[,.]|"
                                    r"'s|$)", sentence.lower()):
-                kind = gaz.kind(noun)
+                said = noun.split()
+                # "I need a printer up on the north side": the longest run of first words that is a kind
+                n = next((n for n in range(min(len(said), 4), 0, -1) if gaz.kind(" ".join(said[:n])) is not None), 0)
+                kind = gaz.kind(" ".join(said[:n])) if n else None
                 if kind is not None and kind not in _ROOM_KINDS:
                     ctx.mentioned_thing = kind
+                    ctx.thing_said.setdefault(kind, " ".join(said[:n]))  # "the step ladder", as the teacher said it
             named = gaz.people_named(sentence)
             if named:
                 ctx.people = named
@@ -901,7 +974,9 @@ _REQUEST = re.compile(r"\b(?:could you|can you|would you|will you|please|i need 
                       r"i'd like you to|would you mind|mind)\b", re.IGNORECASE)
 _LEADING_VERB = re.compile(r"^(?:ask|tell|go|check|look|take|come|report|let|see|find|visit|photograph|photo|count|"
                            r"pop|nip|swing|head|knock|try|bring|fetch|carry|give|grab|get|pick|drop|water|open|"
-                           r"sing|put|leave|walk|search|skip|remind|inform|return|snap|have a look|make sure)\b",
+                           r"sing|put|leave|walk|search|skip|remind|inform|return|snap|have a look|make sure|pass|"
+                           r"hand|deliver|collect|post|send|announce|say|shout|escort|show|lead|greet|welcome|"
+                           r"invite|book|order|print|sign|fix|clean|empty|lift|move|wander|stop|drop by|call)\b",
                            re.IGNORECASE)
 
 
@@ -977,13 +1052,14 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         if look is not None and m.group("rest"):
             value = "yes" if m.group("how") in ("is there", "is still there") else "no"
             return _branch_on(look.key, value, clause[m.start("rest"):], gaz, ctx, reading)
-    m = re.match(r"^if (?:he|she|they) (?:wants?|picks?|chooses?|says?|prefers?|would like) (.+)$", low)
+    m = re.match(r"^if (?P<how>" + _CHOSE + r") ?(.+)$", low)
     if m and ctx.last_asks and ctx.last_asks[-1].choices != _YESNO:
-        chosen = _choice_named(m.group(1), ctx.last_asks[-1].choices)
+        chosen = _choice_named(m.group(2), ctx.last_asks[-1].choices)
         if chosen is None:
             raise _Unread()
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", m.group("how"))))  # "picks", "goes for"
         value = chosen
-        rest = re.sub(r"^.*?(?:,\s*|\s+then\s+)", "", clause[m.start(1):], count=1) if "," in clause[m.start(1):] \
+        rest = re.sub(r"^.*?(?:,\s*|\s+then\s+)", "", clause[m.start(2):], count=1) if "," in clause[m.start(2):] \
             else ""
         if not rest:
             raise _Unread()
@@ -1031,6 +1107,11 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return _for_each_who(m.group("cond"), m.group("rest"), gaz, ctx, reading)
     report = _REPORT.search(clause)
     if (report and report.start() == 0) or (report and re.match(r"^(?:come back|come|go back|and)\b", low)):
+        if ctx.search and len(ctx.search) > 1 and re.search(r"\b(?:where|which (?:one|room|lab|office|cupboard))\b",
+                                                             report.group(2), re.IGNORECASE):
+            # "check the robotics lab first, then the design lab, and tell me where there is one": where it was found
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
+            return _when_found("come back and tell me where it is", gaz, ctx, reading)
         return _report(report.group(2) if report else "", gaz, ctx)
     for verb in ("ask", "check with", "find out from", "see with"):
         if low.startswith(verb + " ") or low == verb:
@@ -1051,6 +1132,9 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         if re.match(rf"^{re.escape(person.name)}\b", rest, re.IGNORECASE) and not re.search(
                 r"\b(is in|is at his desk|is at her desk|is there|is around)\b", rest, re.IGNORECASE):
             return _ask(f"{person.name} whether {rest}", gaz, ctx, subject_named=True)
+    announced = _announce(clause, gaz, ctx)
+    if announced is not None:
+        return announced
     if re.match(r"^(?:tell|remind|inform|let)\b", low) and not low.startswith("let me"):
         return _tell(clause, gaz, ctx)
     looked = _look(clause, gaz, ctx)
@@ -1235,13 +1319,19 @@ def _holding(steps: list[Step], step: Step) -> tuple[list[Step], int] | None:
     return None
 
 
+def _verb_first(text: str) -> str:
+    """ "Pass this USB stick …" → "pass this USB stick …": a verb said inside a sentence of the robot's."""
+    return text[:1].lower() + text[1:] if _LEADING_VERB.match(text) else text
+
+
 def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
     low = clause.lower()
     taken = re.search(r"\btake (?:the|this|these|those|my|his|her|a|an|some) (?!visitor|guest|visitors|guests|new )"
                       r"[\w' -]+? (?:down |over |up |round |back |along |across )?to\b", low)
     if taken and not re.search(r"\b(?:if|whether|tell|let|remind)\b", low[:taken.start()]):
         # "take the spare keys down to reception": carrying, however the thing is called
-        raise _Refused(f"I can't {said_back(_cut_at_next_order(clause[taken.start():])).rstrip('.?!')}: I can't "
+        carried = _verb_first(said_back(_cut_at_next_order(clause[taken.start():]))).rstrip('.?!')
+        raise _Refused(f"I can't {carried}: I can't "
                        f"carry things (I have no arm). {CARRY_INSTEAD}")
     cannot = words()["cannot"]
     for what, phrases in cannot.items():
@@ -1260,7 +1350,8 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
             if re.match(r"(?:give|get|grab) (?:me )?(?:a |the )?(?:photo|picture|snap|number|answer|total|count|list)",
                         low[m.start():]):
                 continue  # "get me a photo of …", "give me the number": a photo, a report
-            raise _Refused(f"I can't {said_back(_cut_at_next_order(clause[m.start():])).rstrip('.')}: I can't carry "
+            carried = _verb_first(said_back(_cut_at_next_order(clause[m.start():]))).rstrip('.')
+            raise _Refused(f"I can't {carried}: I can't carry "
                            f"things (I have no arm). {CARRY_INSTEAD}")
         if what == "open":
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't open doors.")
@@ -1439,7 +1530,9 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     # "if the parcel is his" is asked about too: read as whole, it made one held-out errand wrong (see docs)
     if _CUT_OFF.search(q.strip(" .?!")):
         raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
-    if ctx.last_thing and re.search(r"\bone(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?.")):
+    if ctx.last_thing and re.search(r"\bone(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?.")) and \
+            not re.search(r"\b(?:a|an|the|this|that|another|other)\s+(?:[a-z-]+\s+)?one"
+                          r"(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?."), re.IGNORECASE):  # "a normal one"
         q = re.sub(r"\bone((?:\s+(?:too|as well|then))?\s*[?.]?\s*)$", ctx.last_thing + r"\1", q.strip())  # "wants one"
     question, choices, group = _question(q, direct, people)
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
@@ -1757,7 +1850,8 @@ def _choices(q: str) -> tuple[str, ...]:
     if m is None:
         return ()
     last = _item(re.split(r"\s+(?:when|because|so|if|before|after|at|this|next|today|tomorrow|tonight|instead|"
-                          r"please|from|on|off|for (?:the|a|her|his|their|lunch|dinner))\b", m.group("last"))[0])
+                          r"please|from|on|off|for (?:the|a|her|his|their|lunch|dinner)|"
+                          r"with (?:the|a|an|his|her|their|your|our))\b", m.group("last"))[0])
     items = [x for x in re.split(r",\s+", m.group("list"))]
     # the words before the list are not choices: "she wants her permit for the front car park" → front car park
     first = re.split(r"\b(?:she|he|they|you|wants?|like|prefers?|fancy|fancies|takes?|have|has|her|his|their|"
@@ -1767,6 +1861,9 @@ def _choices(q: str) -> tuple[str, ...]:
     one = last.split()[-1:] == ["one"] and size == 2  # "the front car park or the back one": the first whole
     if len(first.split()) > size and not _KNOWN_MULTIWORD.search(first) and not one:
         first = " ".join(first.split()[-size:])  # "to present first or second": first; "sit at table 1": table 1
+    if len(first.split()) == 1 and len(items) == 1 and len(last.split()) == 2 and \
+            last.split()[1].lower() in _SHARED_HEADS:
+        last = last.split()[0]  # "the morning or afternoon slot": morning, afternoon (the slot is both's)
     said = items[0].split()
     if len(last.split()) == 2 and len(first.split()) == 1 and len(said) >= 2 and said[-1] == first and \
             re.fullmatch(r"in|on|over|by|at", said[-2], re.IGNORECASE):
@@ -1780,6 +1877,11 @@ def _choices(q: str) -> tuple[str, ...]:
     return tuple(dict.fromkeys(x if re.match(r"^[A-Z][a-z]+day$", x) else x.lower() for x in out)) \
         if len(out) >= 2 else ()
 
+
+_SHARED_HEADS = frozenset({"slot", "slots", "session", "sessions", "shift", "shifts", "option", "time",
+                           "meeting", "class", "appointment", "booking", "train", "bus", "start", "finish", "sitting",
+                           "version", "copy", "edition", "size", "desk"})
+"""Nouns two choices share when only the last says them: "the morning or afternoon slot"."""
 
 _KNOWN_MULTIWORD = re.compile(r"\b(meeting room \d+|office \d+|store cupboard \d+|design lab|robotics lab|"
                               r"print room|carrot cake|chocolate cake|with milk|just water)$", re.IGNORECASE)
@@ -1859,7 +1961,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     names = _alternation(list(gaz.person_names)) or "(?!)"
     run = rf"(?:{names}|him|her|them|each of them|all of them|everyone|everybody)"
     m = re.match(rf"^(?:tell|inform|remind|let)\s+(?P<who>{run}(?:\s*(?:,|and|,\s*and)\s*{run})*)"
-                 r"(?:\s+know)?(?:\s+that|\s+about|\s*,|\s*:)?\s*(?P<what>.*)$", clause, re.IGNORECASE)
+                 r"(?:\s+know)?(?:\s+that(?!')|\s+about|\s*,|\s*:)?\s*(?P<what>.*)$", clause, re.IGNORECASE)
     if not m:
         raise _Unread()
     _not_someone_else(m.group("who"), m.group("what"))
@@ -1925,6 +2027,47 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         steps.append(SayStep(message))
     ctx.people = people
     return steps
+
+
+_ANNOUNCE = re.compile(
+    r"^(?:(?:just|and|then|also)\s+)*(?P<verb>say|announce|shout|call out|read out|let (?:everyone|everybody|people|"
+    r"them|whoever's there|whoever is there) know|tell (?:everyone|everybody|people|them|the room|whoever's there|"
+    r"whoever is there|whoever's in there|anyone there))"
+    r"(?:\s+(?:out loud|aloud|to (?:everyone|everybody|the room|them|whoever's there)))?(?:\s+that\b|\s*:)?\s*"
+    r"(?P<what>.*?)(?P<where>(?:\s+(?:in each(?: one)?|in every one|in each of them|in them all|in there|there|"
+    r"out loud|aloud|to everyone|to everybody))*)$", re.IGNORECASE)
+
+
+def _announce(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
+    """ "Pop into each meeting room and announce that the fire alarm test is at 11": said aloud in each room
+    (or where the robot is), to whoever hears it.  A message to named people is `_tell`'s."""
+    m = _ANNOUNCE.match(clause.strip(" .!"))
+    if m is None:
+        return None
+    asked = bool(ctx.asks_all or ctx.last_looks_all)
+    if m.group("verb").lower().startswith(("tell", "let")) and (asked or ctx.people or not (ctx.here or ctx.every)):
+        return None  # "anyone who says no, tell them …", "tell them …" after asking people: a message to them
+    # after a question or a look, what is said is said where the robot is (a branch's step), not in every room again
+    rooms = list(ctx.every) if ctx.every and ctx.every_kind in _ROOM_KINDS and not asked else []
+    what = m.group("what").strip(" ,:")
+    if re.fullmatch(r"(?:it|that|this|so|the same|it again)", what.lower()) or not what:
+        if ctx.told is not None:  # "… - just say it out loud in each one": the announcement already made
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
+            return []
+        raise _Unread("What should I say?")
+    message = _sentence(_resolve_it(statement(what, None, group=True).rstrip("."), ctx))
+    if not message:
+        raise _Unread("What should I say?")
+    ctx.told = message
+    ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", m.group("verb") + " " + m.group("where"))))
+    if rooms:
+        steps: list[Step] = []
+        for room in rooms:
+            steps += [*_go(room, ctx), SayStep(message)]
+        return steps
+    if ctx.here is None:
+        raise _Unread(f"Where should I say “{message}”?")
+    return [SayStep(message)]
 
 
 # -- looking --------------------------------------------------------------------------------------------
@@ -2026,6 +2169,14 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         thing = ctx.mentioned_thing  # "Someone's borrowed the spare chairs … check each room for them"
     if someone and (thing is None or _SOMEONE.search(thing or "")):
         thing = "person"
+    if thing is None:
+        thing = _look_implied(clause, gaz, ctx)
+        bare = _BARE_LOOK.match(clause.strip())
+        if thing is not None and bare is not None and re.search(r"\bfirst\b", low):
+            first = _rooms_listed(bare.group("rooms"), gaz)
+            if len(first) == 1:  # "check the robotics lab first, then the design lab": until one has it
+                ctx.consumed.update(_forms("first"))
+                return _search(first, thing, gaz, ctx)
     if thing is None:
         return None
     if thing != "person":
@@ -2197,6 +2348,41 @@ def _look_in(rooms: list[str], thing: str, gaz: Gazetteer, ctx: _Context, keep_e
     if len(looks) > 1:
         ctx.every = [room for room, _ in looks]
     return steps
+
+
+_BARE_LOOK = re.compile(r"^(?:go and |just |then )?(?:have a (?:quick )?(?:look|peek)|take a (?:quick )?look|look|"
+                        r"check|peek|pop your head|stick your head)(?: in(?:to)?| inside| round| around)?"
+                        r"\s+(?P<rooms>.+?)(?:\s+first)?$", re.IGNORECASE)
+_EMPTY_WORDS = re.compile(r"\b(?:empty|free|occupied|in use|anyone|anybody|someone|somebody|nobody|no one|who's in|"
+                          r"who is in|who's there|people|busy)\b", re.IGNORECASE)
+
+
+def _look_implied(clause: str, gaz: Gazetteer, ctx: _Context) -> str | None:
+    """What a look with no thing named is for: "have a look in meeting rooms 3 and 4 and tell me which one's
+    empty" (a person), "I need a printer … check the robotics lab first, then the design lab" (a printer).
+    Only for a look at rooms alone; a look at rooms the errand never says the purpose of is asked about."""
+    m = _BARE_LOOK.match(clause.strip())
+    if m is None:
+        return None
+    rooms = _rooms_listed(m.group("rooms"), gaz)
+    if not rooms or not all(hasattr(gaz.find(r), "min") for r in rooms):
+        return None
+    named = re.sub(r"\b(?:and|then|,|first|the|too|as well)\b", " ", m.group("rooms").lower())
+    for room in rooms:
+        named = re.sub(r"\b" + re.escape(room.lower()) + r"\b", " ", named)
+    if re.search(r"[a-z]{3,}", re.sub(r"\b(?:meeting rooms?|offices?|store cupboards?|\d+)\b", " ", named)):
+        return None  # words besides the rooms: not a bare look
+    at = ctx.text.find(clause)
+    after = ctx.text[at + len(clause):] if at >= 0 else ""
+    if _EMPTY_WORDS.search(after):
+        return "person"
+    if ctx.mentioned_thing is not None:
+        return ctx.mentioned_thing
+    later = next((gaz.kind(t) for t in re.findall(r"\b(?:an?|any|the) ([a-z][a-z -]*?)(?=$|[,.?!]|\s)", after.lower())
+                  if gaz.kind(t) is not None and gaz.kind(t) not in _ROOM_KINDS), None)
+    if later is not None:
+        return later
+    raise _Unread(f"What should I look for in {' and '.join(ctx.the(r) for r in rooms)}?")
 
 
 def _rooms_listed(clause: str, gaz: Gazetteer) -> list[str]:

@@ -122,9 +122,17 @@ def _agree(verb: str) -> str:
     return verb
 
 
+_ENDS_IN_ED = frozenset({"need", "feed", "bleed", "breed", "speed", "proceed", "succeed", "exceed", "heed", "seed",
+                         "shed", "shred", "embed", "plead", "spread", "bed", "wed", "lead", "read", "head",
+                         "dread", "tread", "weed", "deed", "reed", "steed", "greed"})
+"""Words ending in "ed" that are no past tense ("do they need it" is not "did they ne it")."""
+
+
 def _base(verb: str) -> str:
     """A finite verb's base form: "wants" → "want", "heard" → "hear"."""
     low = verb.lower()
+    if low in _ENDS_IN_ED:
+        return low
     if low in _IRREGULAR_PAST:
         return _IRREGULAR_PAST[low]
     if low.endswith("ied"):
@@ -141,7 +149,7 @@ def _base(verb: str) -> str:
 
 def _is_past(verb: str) -> bool:
     low = verb.lower()
-    return low in _IRREGULAR_PAST or (low.endswith("ed") and len(low) > 3)
+    return low in _IRREGULAR_PAST or (low.endswith("ed") and len(low) > 3 and low not in _ENDS_IN_ED)
 
 
 def _is_present_s(verb: str) -> bool:

@@ -16,7 +16,7 @@ from benchmarks.errand_reading import TUNED, judge, load
 from graphbuilder.errands import read_errand
 from graphbuilder.speech import direct_question, statement
 from graphbuilder.translate import read_turn, translate
-from interpreter.ast import Call, Do
+from interpreter.ast import Call, Do, If
 from interpreter.signature import turtlebot
 from interpreter.statics import check
 from sim.world import load_world
@@ -433,7 +433,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 240, f"{right} of {len(outcomes)} right"
+    assert right >= 251, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -686,3 +686,98 @@ def test_a_branch_on_a_kept_answer_is_said_as_what_was_seen_or_answered(key: str
     from dialogue.wording import condition
 
     assert condition(Call(name="Is", args=(key, value)), holds) == said
+
+
+# -- session of 2026-12-23 (late): names typed a slip away, choices named, messages to every room -----------------
+@pytest.mark.parametrize(("text", "person", "typed"), [
+    ("could you ask sofai whether she can do the late shift", "Sofia", "sofai"),
+    ("pop over to Hanah and ask if the report is ready", "Hannah", "Hanah"),
+    ("ask Danile if he has a spare charger", "Daniel", "Danile"),
+])
+def test_a_name_typed_one_slip_away_is_mended_and_said(text: str, person: str, typed: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    asks = [c for c in _only(r.program) if c.name == "Ask"]
+    assert [c.args[0] for c in asks] == [person]
+    assert f"I took “{typed}” as {person}." in r.assumptions
+
+
+@pytest.mark.parametrize("text", [
+    "ask sofa if she can do the late shift",  # a word of English, not a slip: never changed
+    "ask Zorro if he can do the late shift",  # nobody near it
+])
+def test_a_word_no_name_is_one_slip_from_is_not_mended(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert not any(a.startswith("I took “") and " as " in a for a in r.assumptions)
+    assert r.program is None or not any(c.name == "Ask" and c.args[0] == "Sofia" for c in _only(r.program))
+
+
+@pytest.mark.parametrize(("text", "value"), [
+    ("Ask Hannah if she wants the blue folder or the red one. If it's the red one, tell her it's in the print room.",
+     "red one"),
+    ("ask Jun whether he'd like tea or coffee; if he goes for coffee, tell him the machine is fixed", "coffee"),
+    ("Ask Wei if he prefers the early or late train. If he picks the late one, tell him to leave at 6.", "late"),
+])
+def test_if_naming_one_of_the_choices_branches_on_it(text: str, value: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    branches = [v.content for v in r.program.vertices if isinstance(v.content, If)]
+    assert len(branches) == 1 and branches[0].condition.name == "Is"
+    assert branches[0].condition.args[1] == value
+
+
+def test_tell_her_that_will_keeps_the_word_that() -> None:
+    r = translate("Ask Priya whether she's free at 2. If she is, tell her that'll be the interview slot.", BUILDING)
+    assert r.program is not None, r.questions
+    said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
+    assert said == ["That'll be the interview slot"]
+
+
+@pytest.mark.parametrize("text", [
+    "Go round each lab and announce that the fire doors are being tested at noon.",
+    "pop into every lab and say the fire doors are being tested at noon",
+    "Visit both labs and tell everyone the fire doors are being tested at noon - just say it out loud.",
+])
+def test_a_message_for_every_room_is_said_in_each(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert [c.args[0] for c in made if c.name == "Navigate"] == ["design lab", "robotics lab"] or \
+        [c.args[0] for c in made if c.name == "Navigate"] == ["robotics lab", "design lab"]
+    assert [c.args[0] for c in made if c.name == "Say"] == ["The fire doors are being tested at noon"] * 2
+
+
+def test_tell_them_after_asking_in_every_room_is_the_answers_branch_not_a_message_everywhere() -> None:
+    r = translate("Go to each lab, ask whoever's there if they've seen my umbrella, and anyone who says yes, "
+                  "tell them I'll come by.", BUILDING)
+    assert r.program is None or sum(c.name == "Say" for c in _only(r.program)) <= 2
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Can you have a look in meeting room 1 and meeting room 2 and tell me which one is free?", "person"),
+    ("We're short of a whiteboard. Take a look in meeting room 1, then meeting room 2, and tell me which one has it.",
+     "whiteboard"),
+])
+def test_a_look_with_nothing_named_looks_for_what_the_errand_is_about(text: str, kind: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    looks = [c for c in _only(r.program) if c.name == "LookFor"]
+    assert looks and all(c.args[0] == kind for c in looks)
+
+
+def test_a_look_with_nothing_named_and_no_purpose_is_asked_about() -> None:
+    r = translate("check meeting room 1 and meeting room 2 and tell me", BUILDING)
+    assert r.program is None and any("What should I look for" in q for q in r.questions)
+
+
+def test_first_this_room_then_that_one_stops_where_it_is_found() -> None:
+    r = translate("The step ladder's gone walkabout. Check store cupboard 1 first, then store cupboard 2, and tell "
+                  "me where it is.", BUILDING)
+    assert r.program is not None, r.questions
+    looks = [(c, keep) for c, keep in calls(r.program) if c.name == "LookFor"]
+    assert [c.args[0] for c, _ in looks] == ["ladder", "ladder"]  # the kind the building calls it
+    assert [c.args[0] for c in _only(r.program) if c.name == "Navigate"][:2] == ["store cupboard 1", "store cupboard 2"]
+    first = next(v.content for v in r.program.vertices if isinstance(v.content, If)).condition
+    assert first.args == (looks[0][1], "no")  # the second cupboard only when the first has none
+    said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
+    assert any("store cupboard 2" in s for s in said) and any("store cupboard 1" in s for s in said)
