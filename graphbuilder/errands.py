@@ -130,6 +130,38 @@ def prepare(text: str) -> str:
 _HOURS = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
 
 
+_COUNT_PEOPLE = re.compile(r"^(?:(?:can|could|would) you |please )?(?:go and |just )?(?:count|find out|tell me|check) "
+                           r"how many (?:of the )?(?:people |folk |of them )?(?:in|at) (?:the )?(?P<room>[a-z0-9 ]+?) "
+                           r"(?P<rest>(?:want|wants|would like|are|have|has|need|can|will|fancy|like|'d like)\b.*?)"
+                           r"[?.!]*$", re.IGNORECASE)
+_COUNT_ROOMS = re.compile(r"^(?:(?:can|could|would) you (?:count |find out |tell me |check )?|please )?how many "
+                          r"(?:of )?(?:the )?(?P<rooms>[a-z ]+?) (?:have|has|have got|'ve got|contain) "
+                          r"(?P<thing>(?:a|an|any) [a-z -]+?)(?: in (?:them|it))?[?.!]*$", re.IGNORECASE)
+
+
+def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
+    """ "Can you count how many people in the design lab want lunch?" → ask everyone there, and tell the count;
+    "How many of the meeting rooms have a plant in them? Go and count." → a look in each, and the count."""
+    out: list[str] = []
+    counted = False
+    for sentence in sentences:
+        if counted and re.fullmatch(r"(?:and |then |please )?(?:go and |go )?count(?: them| them up| up)?"
+                                    r"(?: for me| please)?[.!]*", sentence.strip(), re.IGNORECASE):
+            continue  # the counting the rewritten sentence already says
+        counted = False
+        m = _COUNT_PEOPLE.match(sentence.strip())
+        if m and gaz.place(m.group("room")) is not None:
+            sentence = f"ask everyone in the {m.group('room')} if they {m.group('rest')} and tell me how many do"
+            counted = True
+        m = _COUNT_ROOMS.match(sentence.strip())
+        kind = gaz.kind(m.group("rooms")) if m else None
+        if m and kind in _ROOM_KINDS and gaz.kind(re.sub(r"^(?:a|an|any) ", "", m.group("thing"))) is not None:
+            sentence = f"check each {kind} for {m.group('thing')} and tell me how many have one"
+            counted = True
+        out.append(sentence)
+    return out
+
+
 def _sentences(text: str) -> list[str]:
     text = re.sub(r",\s+so\s+(?=(?:could|can|would|will|please|go|ask|check|tell|pop)\b)", ". ", text,
                   flags=re.IGNORECASE)  # "It's Priya's birthday, so could you ask her …": the reason, then the errand
@@ -392,7 +424,7 @@ _EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|
                     r"both of the|both the|both|either of the|along the)\s+"
                     r"([a-z][a-z -]*?)(?=$|[,.?!:;]|\s+(?:for|and|to|in|on|then|is|are|have|has|that|with|along|off|"
                     r"down|at|near|by|across|"
-                    r"please|of|looking|if|whether|,))", re.IGNORECASE)
+                    r"please|of|looking|if|whether|,|(?:east|west|north|south) of))", re.IGNORECASE)
 _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?tell me|report back(?: to me)?|"
                      r"let me know|tell me|get back to me|back to me with everything|report to me|give me|"
                      r"(?:come )?back to me with|"
@@ -498,7 +530,13 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", when.group(0))))
         prepared = prepared[when.end():]
     read_sentences: list[str] = []
-    for sentence in _vocatives_joined(_sentences(prepared), gaz):
+    for sentence in _how_many_rewritten(_vocatives_joined(_sentences(prepared), gaz), gaz):
+        if re.fullmatch(r"(?:i need|i'd like|i want|give me|get me|just)? ?(?:a|the) (?:count|number|total|tally)"
+                        r"(?: please| of them| of yeses)?[.!]*", sentence.strip().lower()):
+            ctx.count_wanted = True  # "… ask whoever's there if they'd like a mouse mat. I need a count."
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", sentence)))
+            read_sentences.append(sentence)
+            continue
         sentence = re.sub(r"^(?P<who>(?:and )?whoever(?:'s| is)(?: (?:in|at|sitting in|working in))? [^:,]+?)[:,]\s*"
                           r"(?:(?:could|can|would) you |please )?(?P<verb>ask|tell) (?:them|him|her)\b",
                           r"\g<verb> \g<who>", sentence, flags=re.IGNORECASE)  # "Whoever's in X - ask them …"
@@ -1198,7 +1236,9 @@ def _ranging(clause: str, gaz: Gazetteer, ctx: _Context) -> bool:
                      r"all the|all|both of the|both the|both|either of the|the|round the|around the)\s+[a-z -]+?)"
                      r"(?: in the building| on this floor| here)?"
                      r"(?:,?\s*(?:in|on|along|off|down|at|of) the (?:east|west|north|south)(?:ern)?"
-                     r"(?: side| row| wing| end| half| part| corridor| hallway)?(?: of (?:offices|rooms))?)?",
+                     r"(?: side| row| wing| end| half| part| corridor| hallway)?(?: of (?:offices|rooms))?|"
+                     r"\s+(?:east|west|north|south) of (?:the )?(?!for\b|and\b)[a-z0-9]+"
+                     r"(?: (?!for\b|and\b|to\b|then\b)[a-z0-9]+){0,2})?",
                      low)
     if not m:
         return False
@@ -2196,6 +2236,8 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         rest = clause[every_kind[1].end():]
         if area:  # "the offices along the north corridor": the corridor says which offices; it isn't one of them
             rest = re.sub(re.escape(area.group(0)), " ", rest, flags=re.IGNORECASE)
+        rest = re.sub(r"\b(?:east|west|north|south) of (?:the )?[a-z0-9]+(?: \d+)?", " ", rest,
+                      flags=re.IGNORECASE)  # "every office west of the lobby": the lobby says which; not one of them
         rooms += [r for r in gaz.places_in(rest) if r not in rooms
                   and getattr(gaz.find(r), "category", None) != thing]
     elif len(ctx.recent_visits) > 1 and re.search(r"\b(?:in )?each(?: one| of them)?\b", low):
@@ -2402,6 +2444,19 @@ def _rooms_listed(clause: str, gaz: Gazetteer) -> list[str]:
 
 def _subset(order: list[str], clause: str, gaz: Gazetteer, ctx: _Context | None = None) -> list[str]:
     low = clause.lower()
+    beyond = re.search(r"\b(east|west|north|south) of (?:the )?(?P<place>[a-z0-9 ]+?)"
+                       r"(?=$|[,.?!]|\s+(?:and|then|for|to)\b)", low)
+    mark = gaz.find(gaz.place(beyond.group("place")) or "") if beyond else None
+    if beyond and mark is not None and hasattr(mark, "min"):  # "every office east of the lobby"
+        axis, sign = {"east": (0, 1), "west": (0, -1), "north": (1, 1), "south": (1, -1)}[beyond.group(1)]
+        edge = (mark.max if sign > 0 else mark.min)[axis]
+        order = [r for r in order if hasattr(gaz.find(r), "min") and
+                 ((gaz.find(r).min[axis] + gaz.find(r).max[axis]) / 2 - edge) * sign > 0]
+        if ctx is not None:
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", beyond.group(0))))
+        if not order:
+            raise _Unread(f"Which rooms are those? None of them is {beyond.group(1)} of {beyond.group('place')}.")
+        return order
     corridor = re.search(r"\b(east|west|north|south)(?:ern)? (?:corridor|hallway|hall)\b", low)
     side = re.search(r"\b(east|west|north|south)(?:ern)?(?:\s+(?:side|row|wing|end|half|part))?\b", low)
     if corridor or side:  # "the offices off the east corridor", "just the ones on the south row"

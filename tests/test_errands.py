@@ -433,7 +433,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 251, f"{right} of {len(outcomes)} right"
+    assert right >= 254, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -781,3 +781,43 @@ def test_first_this_room_then_that_one_stops_where_it_is_found() -> None:
     assert first.args == (looks[0][1], "no")  # the second cupboard only when the first has none
     said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
     assert any("store cupboard 2" in s for s in said) and any("store cupboard 1" in s for s in said)
+
+
+@pytest.mark.parametrize("text", [
+    "Could you count how many people in the design lab would like pizza on friday?",
+    "find out how many people in the design lab want pizza on friday",
+])
+def test_count_how_many_people_in_a_room_asks_each_and_tells_the_count(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    asked = [c.args[0] for c in made if c.name == "Ask"]
+    assert asked and set(asked) == {p.name for p in BUILDING.people if p.room == "design lab"}
+    said = [str(c.args[0]) for c in made if c.name == "Say"]
+    assert len(said) == 1 and "{count" in said[0] and made[-2] == Call(name="Navigate", args=("home",))
+
+
+def test_how_many_rooms_have_a_thing_is_a_look_in_each_and_the_count() -> None:
+    r = translate("How many of the labs have a first aid kit in them? Go and count for me.", BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert [c.args[0] for c in made if c.name == "LookFor"] == ["first-aid kit", "first-aid kit"]
+    assert "{count" in str(made[-1].args[0])
+
+
+def test_i_need_a_count_makes_the_report_a_count() -> None:
+    r = translate("Ask everyone in the design lab if they're coming to the quiz. I need a count.", BUILDING)
+    assert r.program is not None, r.questions
+    assert "{count" in str(_only(r.program)[-1].args[0])
+
+
+def test_rooms_east_of_a_place_are_the_ones_past_its_edge() -> None:
+    r = translate("Check every office west of the lobby for anyone in, and tell me which are empty.", BUILDING)
+    assert r.program is not None, r.questions
+    lobby = BUILDING.find("lobby")
+    visited = [str(c.args[0]) for c in _only(r.program) if c.name == "Navigate" and c.args[0] != "home"]
+    assert visited and all((BUILDING.find(v).min[0] + BUILDING.find(v).max[0]) / 2 < lobby.min[0]  # type: ignore[union-attr]
+                           for v in visited)
+    offices = [lm.name for lm in BUILDING.landmarks if getattr(lm, "category", None) == "office"
+               and (lm.min[0] + lm.max[0]) / 2 < lobby.min[0]]  # type: ignore[union-attr]
+    assert sorted(visited) == sorted(offices)
