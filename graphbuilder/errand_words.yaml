@@ -109,7 +109,9 @@ if_yes: [if so, if yes, if they do, if he does, if she does, if they are, if he 
          if they could, if he says he can, if she says she can, if they say they can, if it's there,
          if it is there, if he's there, if she's there, if they're there, if it's still there,
          if somebody is, if someone is, if anybody is, if anybody's there, if somebody's there,
-         if there is someone, if there's somebody, if it's busy, if it's occupied]
+         if there is someone, if there's somebody, if it's busy, if it's occupied, wherever there is one,
+         wherever there's one, where there is one, where there's one, wherever you find one, wherever there is,
+         wherever there are some, if you find one, if you find it, if you see one, if you spot one]
 if_no: [if not, if no, if they don't, if he doesn't, if she doesn't, if they aren't, if he isn't, if she isn't,
         if they can't, if he can't, if she can't, if it isn't, if there isn't, if there isn't one,
         if there aren't any, if it doesn't, if he hasn't, if she hasn't, if they haven't, if they won't,

@@ -181,7 +181,7 @@ _CLAUSE_LEAD = (r"(?:ask|tell|come|go|check|look|take|report|let|see|find|visit|
                 r"try|on your way|return|get back|back to|skip|and tell|and let|bring|fetch|carry|grab|hand|give|"
                 r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all|either way|"
                 r"whatever (?:he|she|they) says?|whatever the answer|regardless|in any case|in either case|say|"
-                r"announce|shout|call out|read out|just say)")
+                r"announce|shout|call out|read out|just say|wherever)")
 _SPLIT = re.compile(r",?\s+(?:and then|and after that|then(?!\s+\d)|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
                     r",\s+(?=" + _CLAUSE_LEAD + r"\b)|:\s+(?=" + _CLAUSE_LEAD + r"\b)", re.IGNORECASE)
 
@@ -697,6 +697,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         for room, why in ctx.left_out.items():
             reading.assumptions.append(f"I left out {room}: {_reason(why, room)}.")
     if reading.steps:
+        reading.steps = _complements_joined(reading.steps)
         reading.program = compile_steps(reading.steps)
         if reading.complete:
             left = _unaccounted(read_sentences, reading.program, gaz, ctx.consumed)
@@ -705,6 +706,22 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(f"I didn't follow “{phrase}” in “{sentence}”: what should I do with "
                                          "it? Say that part another way, or say the errand without it.")
     return reading
+
+
+def _complements_joined(steps: list[Step]) -> list[Step]:
+    """ "If there is one, take a photo; if not, tell Marco": two sentences, one choice.  A branch on an answer
+    with nothing otherwise, followed by a branch on the other yes/no answer of the same key, is one branch."""
+    out: list[Step] = []
+    for step in steps:
+        if isinstance(step, Branch):
+            step.then, step.orelse = _complements_joined(step.then), _complements_joined(step.orelse)
+            before = out[-1] if out else None
+            if isinstance(before, Branch) and before.key == step.key and not before.orelse and not step.orelse and \
+                    {before.value, step.value} == set(_YESNO):
+                before.orelse = step.then
+                continue
+        out.append(step)
+    return out
 
 
 def _stem(word: str) -> str:
@@ -1510,8 +1527,15 @@ def _read_branch_body(rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandR
 
 
 def _choice_named(text: str, choices: tuple[str, ...]) -> str | None:
+    """The choice `text` names: said whole ("the red one"), or by a word that only one choice has ("standing"
+    for "standing desk")."""
     low = text.lower()
-    return next((c for c in choices if re.search(rf"\b{re.escape(c.lower())}\b", low)), None)
+    whole = next((c for c in choices if re.search(rf"\b{re.escape(c.lower())}\b", low)), None)
+    if whole is not None:
+        return whole
+    said = {w for w in re.findall(r"[a-z0-9£$']+", low) if len(w) > 2 and w not in _STOPWORDS | _FUNCTION}
+    fits = [c for c in choices if said & {w for w in c.lower().split() if w not in ("one", "ones")}]
+    return fits[0] if len(fits) == 1 else None
 
 
 # -- asking --------------------------------------------------------------------------------------------
@@ -2039,8 +2063,8 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         if first:
             raise _Unread(f"I don't know anyone called {first.group(1)} here. Who do you mean?")
         raise _Unread()
-    if re.match(r"^(?:to\s+)?(?:come|meet|go|call|sign|bring|join|be)\b", what, re.IGNORECASE) and \
-            what.lower().startswith("to "):
+    if re.match(r"^to\s+(?!the\b|a\b|an\b|my\b|his\b|her\b|their\b|your\b|our\b|\d)[a-z]+\b", what,
+                re.IGNORECASE):  # "tell them to fill in the form": a request to them
         message = "Please " + to_listener(what[3:], named[0].name if len(named) == 1 else None)
     else:
         message = statement(what, named[0].name if len(named) == 1 else None,
@@ -2470,6 +2494,8 @@ def _subset(order: list[str], clause: str, gaz: Gazetteer, ctx: _Context | None 
     skip = re.search(r"\b(?:but |except |apart from |not )?skip(?:ping)?\s+(.+)$|\bexcept\s+(.+)$", low)
     if skip:
         nums = re.findall(r"\d+", skip.group(1) or skip.group(2) or "")
+        if ctx is not None and nums:  # "but skip 13 and 14, nobody works there": the reason is the teacher's
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", skip.group(0))))
         return [o for o in order if o.split()[-1] not in nums]
     return order
 

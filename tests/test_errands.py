@@ -433,7 +433,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 254, f"{right} of {len(outcomes)} right"
+    assert right >= 257, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -821,3 +821,39 @@ def test_rooms_east_of_a_place_are_the_ones_past_its_edge() -> None:
     offices = [lm.name for lm in BUILDING.landmarks if getattr(lm, "category", None) == "office"
                and (lm.min[0] + lm.max[0]) / 2 < lobby.min[0]]  # type: ignore[union-attr]
     assert sorted(visited) == sorted(offices)
+
+
+def test_wherever_there_is_one_is_the_look_s_yes_in_each_room() -> None:
+    r = translate("Look in both labs for a printer and wherever there's one, take a photo of it.", BUILDING)
+    assert r.program is not None, r.questions
+    branches = [v.content for v in r.program.vertices if isinstance(v.content, If)]
+    assert len(branches) == 2 and all(b.condition.args[1] == "yes" for b in branches)
+
+
+def test_an_if_not_in_the_next_sentence_is_the_other_side_of_the_same_branch() -> None:
+    r = translate("Check the lobby for a first aid kit. If there is one, take a photo. If not, come back and tell me.",
+                  BUILDING)
+    assert r.program is not None, r.questions
+    branches = [v.content for v in r.program.vertices if isinstance(v.content, If)]
+    assert len(branches) == 1  # one choice, its two sides: not a second test of the same answer
+
+
+def test_a_choice_named_by_its_one_word_of_its_own_is_that_choice() -> None:
+    r = translate("Ask Ben whether he'd like a window seat or an aisle seat, and if he says window, tell him it's "
+                  "booked.", BUILDING)
+    assert r.program is not None, r.questions
+    branch = next(v.content for v in r.program.vertices if isinstance(v.content, If))
+    assert branch.condition.args[1] == "window seat"
+
+
+def test_tell_them_to_do_something_is_a_request_to_them() -> None:
+    r = translate("ask Lena if she's going to the offsite; if she is, tell her to book a taxi", BUILDING)
+    assert r.program is not None, r.questions
+    assert [str(c.args[0]) for c in _only(r.program) if c.name == "Say"] == ["Please book a taxi"]
+
+
+def test_a_reason_after_the_rooms_skipped_is_the_teacher_s() -> None:
+    r = translate("Check every office for anyone in, but skip 5 and 6, they're being painted.", BUILDING)
+    assert r.program is not None, r.questions
+    visited = {str(c.args[0]) for c in _only(r.program) if c.name == "Navigate"}
+    assert "office 5" not in visited and "office 6" not in visited and "office 7" in visited
