@@ -1795,6 +1795,17 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
             len(ctx.recent_visits) > 1 and not gaz.place(low):
         rooms = _take_visits(ctx)
         return [], rooms
+    if re.search(r"\b(whoever|the people|people|everyone|everybody|anyone|anybody)\b", low):
+        listed = [r for r in _rooms_listed(low, gaz) if hasattr(gaz.find(r), "min")]
+        if len(listed) > 1:
+            return [], listed  # "the people in offices 10, 11 and 12": whoever is in each
+        every = next(((k, m) for m in _EVERY.finditer(low) if (k := gaz.kind(m.group(2))) in _ROOM_KINDS), None)
+        if every is not None:  # "whoever's in each office on the south row": whoever is in each, nearest first
+            order, left = gaz.visiting_order(every[0])
+            rooms = _subset(order, low[every[1].start():], gaz, ctx)
+            ctx.left_out.update(left)
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", low)))
+            return [], rooms
     if low in ("them", "they", "him", "her", "") and ctx.branch_look is not None and ctx.branch_look[1] == "person" \
             and not ctx.people and not ctx.sought:
         return [], ctx.branch_look[0]  # "every meeting room: anyone in? if so, ask them …": whoever is in this one
@@ -1933,6 +1944,9 @@ def _choices(q: str) -> tuple[str, ...]:
             re.fullmatch(r"in|on|over|by|at", said[-2], re.IGNORECASE):
         first = f"{said[-2]} {first}"  # "in person or over Teams": the two ways, each with its own word
     out = [first, *(_item(x) for x in items[1:]), last]
+    if len(items) >= 2 and re.search(r"\b(?:a|an|some|any)\s+[\w'-]+$", items[0], re.IGNORECASE) and \
+            not any(re.match(r"(?:a|an|some|the)\s", x.strip(), re.IGNORECASE) for x in items[1:]):
+        out = out[1:]  # "a snack, fruit, crisps or chocolate": what the choices are of, then the choices
     out = [x for x in out if x and x.lower() not in _NOT_CHOICE]
     if sum(x.lower() in _DAYS for x in out) >= 2:  # "for her appraisal, Monday, Wednesday or Friday": the days
         out = [x for x in out if x.lower() in _DAYS]
@@ -2761,6 +2775,9 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     if len(keys) == 1:
         a = asks[-1]
         steps.append(SayStep(_report_one(a, ctx.indirect)))
+        return steps
+    if re.search(r"\b(votes|totals|how many of each|the numbers|tally)\b", what) and asks[-1].choices != _YESNO:
+        steps.append(SayStep(" and ".join(f"{{count {group} = {c}}} {c}" for c in asks[-1].choices)))
         return steps
     m = re.search(r"\bhow many(?: of them| people| of you)?\s*(.*)$", what)
     number = re.fullmatch(r"(?:me )?(?:the|a) (?:number|count|total)(?: of (?:yeses|them))?", what)

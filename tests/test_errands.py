@@ -433,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 257, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 283, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 26, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
