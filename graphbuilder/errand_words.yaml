@@ -41,7 +41,6 @@ slips:
   tues: Tuesday
   weds: Wednesday
   '1-to-1': one-to-one
-  '1:1': one-to-one
   comming: coming
   tommorow: tomorrow
   tomorow: tomorrow
@@ -56,6 +55,14 @@ slips:
   corriders: corridors
   stationary cupboard: store cupboard
   pls: please
+  cna: can
+  offce: office
+  ofice: office
+  lmk: let me know
+  whats: what's
+  theres: there's
+  thats: that's
+  ya: you
 
 # whole sentences or leading words that are politeness, greeting or filler: never a step
 greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afternoon, hi robot, hey robot,
@@ -68,18 +75,21 @@ openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, 
           and also, hi robot, hey robot, hiya, morning, alright, all right, on your way back, on the way back,
           while you're there, when you're there, while you're at it, and while you're there, at the end,
           in the end, when you're done, once you're done, when you've finished, once you've finished,
+          anyway, quick one, quick question, fyi, by the way, btw, oh by the way, one more thing, also,
           either way, whatever he says, whatever she says, whatever they say, whatever the answer, whatever the answer is,
           whatever answer you get, regardless, in any case, in either case, both ways, whichever it is]
 politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
-             do you mind, if you could, if you can, go ahead and, be a dear and, kindly, please, just, quickly]
+             do you mind, if you could, if you can, go ahead and, be a dear and, kindly, please, just, quickly,
+             would you be a love and, be a love and, would you be a dear and, be an angel and, would you be an angel and]
 
 # words that go to a person or a place first ("pop over to Aisha and ask"), read as a visit
 visit_verbs: [go and see, go see, go to, go and, go into, go round to, go over to, go down to, pop over to,
               pop along to, pop into, pop in to, pop to, pop round to, nip to, nip over to, nip into, swing by,
               head to, head over to, visit, drop by, drop in on, stop by, call in on, pop in on, pop along,
-              wander over to, run over to, go find, find, look for]
+              wander over to, run over to, go find, find, look for, nip up to, nip down to, pop up to, pop down to,
+              run up to, head up to, head down to, go up to, nip along to, pop across to, nip across to]
 
 # leading a question put to a person: "ask Priya if", "check with Priya whether", "find out from Priya if"
 ask_verbs: [ask, check with, find out from, see with, enquire with, inquire with, poll, quiz]
@@ -204,4 +214,5 @@ shape_words: [ask, asking, asks, tell, telling, told, let, know, check, checking
               result, everything, which, where, people, person, room, rooms, building, floor, here, now, later,
               soon, straight, away, quick, bit, thing, things, things, kindly, also, plus, instead, actually, sorry,
               mean, wait, skip, except, leave, apart, those, them, myself, yourself, everyone's, hang, take, photo,
-              photos, picture, pictures, pic, snap, photograph, both, walk, walking, wander, announce, aloud, loud]
+              photos, picture, pictures, pic, snap, photograph, both, walk, walking, wander, announce, aloud, loud,
+              remind, inform, warn, currently, nip, pop]

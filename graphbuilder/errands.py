@@ -194,6 +194,8 @@ _CHOSE = (r"(?:(?:he|she|they) (?:wants?|picks?|chooses?|says?|prefers?|would li
 
 
 def _clauses(sentence: str) -> list[str]:
+    sentence = re.sub(r"\b(?:would you |could you |can you )?be (?:a love|a dear|an angel|a star|a gem|a sweetheart) "
+                      r"and\s+", "", sentence, flags=re.IGNORECASE)  # politeness, not a step (nor a clause of its own)
     out = [c.strip(" ,.;:!") for c in _SPLIT.split(sentence)]
     merged: list[str] = []
     lead = re.compile(r"^(?:(?:" + _alternation(words()["if_yes"] + words()["if_no"]) + r")(?![\w'])|"
@@ -239,7 +241,7 @@ def _strip_lead(clause: str) -> str:
     before = None
     while before != clause:
         before = clause
-        clause = lead.sub("", clause).strip(" ,")
+        clause = lead.sub("", clause).strip(" ,:;-")
     clause = _PURPOSE.sub("", clause)
     clause = re.sub(r"^(?:go|come|run|pop|nip)\s+(?:and\s+)?(?=(?:ask|tell|check|see|find|look|take|count)\b)", "",
                     clause, flags=re.IGNORECASE)  # "go ask Ben": the asking is the errand
@@ -1950,8 +1952,13 @@ def _choices(q: str) -> tuple[str, ...]:
     out = [x for x in out if x and x.lower() not in _NOT_CHOICE]
     if sum(x.lower() in _DAYS for x in out) >= 2:  # "for her appraisal, Monday, Wednesday or Friday": the days
         out = [x for x in out if x.lower() in _DAYS]
+    if len(out) >= 3 and {"yes", "no"} <= {x.lower() for x in out}:
+        return tuple(x.lower() for x in out)  # "yes, no or maybe": the answers the teacher allows
     if any(x.lower() in ("yes", "no", "not") for x in out):
         return ()
+    numbered = re.match(r"^(.*\D)\s*\d+$", out[0])
+    if numbered and all(re.fullmatch(r"\d+", x) for x in out[1:]):  # "meeting room 1, 2 or 3": each a meeting room
+        out = [out[0], *(f"{numbered.group(1).strip()} {x}" for x in out[1:])]
     return tuple(dict.fromkeys(x if re.match(r"^[A-Z][a-z]+day$", x) else x.lower() for x in out)) \
         if len(out) >= 2 else ()
 
@@ -2245,6 +2252,10 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
                      r"\b(?:it's|it is|they're|they are) (?:still )?(?:in|at|there)\b", low)
     if (m_it or thing in ("it", "them", "they", "one", "ones")) and ctx.mentioned_thing:
         thing = ctx.mentioned_thing  # "Someone's borrowed the spare chairs … check each room for them"
+    if thing is not None and re.search(r"\b(?:guy|girl|person|man|woman|lady|bloke|chap|starter|intern|visitor|"
+                                       r"contractor|courier|candidate|interviewee|cleaner|engineer|hire|temp)s?\b",
+                                       thing):
+        thing, someone = "person", True  # "see if the new guy is there yet": someone we have no name for
     if someone and (thing is None or _SOMEONE.search(thing or "")):
         thing = "person"
     if thing is None:
@@ -2665,12 +2676,10 @@ def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     escorted = _escort(clause, gaz, ctx)
     if escorted is not None:
         return escorted
-    m = re.match(r"^(?:go round|go around|look round|look around|look in|go and see|go see|go to|go into|go over to|"
-                 r"go round to|go down to|pop over to|pop along to|"
-                 r"pop into|pop in to|pop to|pop round to|nip to|nip over to|nip into|swing by|head to|head over to|"
-                 r"visit|drop by|stop by|call in on|pop in on|go|first|then|first the|start with|start at|"
-                 r"wander over to|run over to|on your way back,? (?:go to|stop at)?|then the|after that the)\s*(.*)$",
-                 low)
+    verbs = [v for v in words()["visit_verbs"] if v not in ("find", "look for", "go find")]
+    verbs += ["go round", "go around", "look round", "look around", "look in", "go", "first", "then", "first the",
+              "start with", "start at", "then the", "after that the"]
+    m = re.match(r"^(?:" + _alternation(verbs) + r"|on your way back,? (?:go to|stop at)?)\s*(.*)$", low)
     target = m.group(1) if m else low
     people = gaz.people_named(clause)
     if people and len(people) == 1 and re.fullmatch(r"(?:to\s+)?(?:see\s+)?" + re.escape(people[0].name.lower())

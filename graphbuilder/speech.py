@@ -190,6 +190,18 @@ def direct_question(clause: str, name: str | None = None) -> str:
         addressed = False
     if not rest:
         return _sentence(to_listener(clause, name)).rstrip(".") + "?"
+    adverbs: list[str] = []
+    main_have = False
+    while len(rest) > 1 and rest[0].lower() in _ADVERBS:
+        if rest[1].lower() in AUX:
+            if rest[1].lower() in ("has", "have", "had") and not (len(rest) > 2 and _is_participle(rest[2])):
+                adverbs.append(rest[0])  # "he still has the key" → "do you still have the key"
+                rest, main_have = rest[1:], True
+            else:
+                rest = [rest[1], rest[0], *rest[2:]]  # "she really is free" → "are you really free"
+            break
+        adverbs.append(rest[0])  # "she still wants" → "do you still want"
+        rest = rest[1:]
     first = rest[0]
     you = addressed
     subj_words = ["you"] if you else [_listener_word(w, subject[j + 1] if j + 1 < len(subject) else None)
@@ -198,22 +210,38 @@ def direct_question(clause: str, name: str | None = None) -> str:
     tail = [_listener_word(w, rest[j + 2] if j + 2 < len(rest) else None) for j, w in enumerate(rest[1:])]
     if name:
         tail = ["you" if w.lower() == name.lower() else w for w in tail]
-    if first.lower() in AUX:
+    if first.lower() in AUX and not main_have:
         aux = _CONTRACTED.get(first.lower(), first.lower())
         if (aux == "would" and tail and tail[0].lower() in ("been", "got", "had")) or \
-                (first.lower() == "'s" and tail and tail[0].lower() in ("got", "been")):
-            aux = "had" if first.lower() == "'d" else "has"
+                (first.lower() == "'s" and tail and _is_participle(tail[0]) and
+                 (tail[0].lower() in ("been", "got") or
+                  not (len(tail) == 1 or tail[1].lower() in ("in", "at", "on", "by", "for", "to", "with", "from")))):
+            aux = "had" if first.lower() == "'d" else "has"  # "he's signed off the budget": has he signed
         if you:
             aux = _agree(aux) if aux in ("is", "was", "has", "does", "isn't", "wasn't", "hasn't", "doesn't") else aux
-        out = [aux.capitalize(), *subj_words, *tail]
+        out = [aux.capitalize(), *subj_words, *adverbs, *tail]
     else:
         verb = first
         if _is_past(verb):
-            out = ["Did", *subj_words, _base(verb), *tail]
+            out = ["Did", *subj_words, *adverbs, _base(verb), *tail]
         else:
             does = "Do" if you or not _is_present_s(verb) else "Does"
-            out = [does, *subj_words, _base(verb), *tail]
+            out = [does, *subj_words, *adverbs, _base(verb), *tail]
     return _join(out) + "?"
+
+
+def _is_participle(word: str) -> bool:
+    """A past participle after "'s" makes it "has": "he's signed off the budget", "she's got a minute"."""
+    low = word.lower()
+    return low in ("got", "been", "done", "seen", "gone", "had", "made", "taken", "given", "written", "heard",
+                   "read", "sent", "told", "left", "found", "paid") or \
+        (low.endswith("ed") and len(low) > 3 and low not in _ENDS_IN_ED)
+
+
+_ADVERBS = frozenset(("still", "really", "actually", "definitely", "already", "also", "just", "ever", "even",
+                      "probably", "usually", "normally", "maybe", "honestly", "genuinely", "seriously", "always",
+                      "never", "mostly"))
+"""Words between a subject and its verb that stay beside the subject when the question is turned round."""
 
 
 def _sentence(text: str) -> str:

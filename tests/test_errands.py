@@ -433,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 283, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 26, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 289, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 24, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -857,3 +857,48 @@ def test_a_reason_after_the_rooms_skipped_is_the_teacher_s() -> None:
     assert r.program is not None, r.questions
     visited = {str(c.args[0]) for c in _only(r.program) if c.name == "Navigate"}
     assert "office 5" not in visited and "office 6" not in visited and "office 7" in visited
+
+
+@pytest.mark.parametrize(("indirect", "direct"), [
+    ("she still wants to do the 1:1 at 11", "Do you still want to do the 1:1 at 11?"),
+    ("he really is free at 4", "Are you really free at 4?"),
+    ("he still has the spare key", "Do you still have the spare key?"),
+    ("she's signed off the budget", "Have you signed off the budget?"),
+    ("he's needed in reception", "Are you needed in reception?"),
+    ("she's been to the dentist", "Have you been to the dentist?"),
+    ("they need it after 3", "Do you need it after 3?"),
+])
+def test_a_question_turned_round_keeps_its_adverb_and_its_tense(indirect: str, direct: str) -> None:
+    from graphbuilder.speech import direct_question
+
+    assert direct_question(indirect) == direct
+
+
+@pytest.mark.parametrize(("text", "choices"), [
+    ("ask Ben whether he wants meeting room 1, 2 or 3 for the interview", ("meeting room 1", "meeting room 2",
+                                                                          "meeting room 3")),
+    ("ask Aisha if she can make the social - yes, no or maybe", ("yes", "no", "maybe")),
+])
+def test_choices_said_short_are_offered_whole(text: str, choices: tuple[str, ...]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    asks = [c for c in _only(r.program) if c.name == "Ask"]
+    assert tuple(asks[0].args[2]) == choices  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("text", [
+    "cna you ask Wei if the demo is still on, lmk",
+    "Would you be a love and nip up to Wei's office and ask him if the demo is still on? Report back.",
+    "quick one - anyway, ask Wei if the demo is still on and tell me",
+])
+def test_slips_politeness_and_openers_are_no_steps(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert made[0] == Call(name="Navigate", args=("office 5",))
+    assert [c.args[1] for c in made if c.name == "Ask"] == ["Is the demo still on?"]
+
+
+def test_someone_without_a_name_is_looked_for_as_a_person() -> None:
+    r = translate("can you check if the new starter is in office 13 yet and let me know", BUILDING)
+    assert r.program is None or [c.args[0] for c in _only(r.program) if c.name == "LookFor"] == ["person"]
