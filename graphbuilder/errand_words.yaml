@@ -190,7 +190,8 @@ cannot:
   open: [open]
   water: [water]
   sing: [sing]
-  handle: [empty, shove, clean, wipe, tidy, tidy up, fix, repair, plug in, unplug, switch on, switch off, press, push, pull,
+  handle: [empty the, empty a, empty my, empty his, empty her, empty all, empty out, empty it, empty them,
+           empty those, empty these, shove, clean, wipe, tidy, tidy up, fix, repair, plug in, unplug, switch on, switch off, press, push, pull,
            lift, move the, move these, move those, move this, put away, hang up, sign, write, staple, pour, cook,
            wash, make me a cup, make a cup, make some tea, make some coffee, make tea, make coffee, refill, restock,
            replace the]

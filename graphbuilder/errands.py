@@ -475,6 +475,7 @@ class _Context:
     search_plan: list[str] = field(default_factory=list)  # "usually in the print room but it might be in …"
     sought: str | None = None  # "look for Ben": the person to find, before where
     thing_said: dict[str, str] = field(default_factory=dict)  # kind -> the teacher's word ("step ladder")
+    free_word: str = "free"  # how the teacher asked whether a room is free ("is it empty?")
     text: str = ""  # the whole errand, as prepared: what a clause says later ("… and tell me which one's empty")
     unknown_thing: str | None = None  # a thing to find that the world has no kind for ("the projector")
     found: str | None = None  # while reading "when you find him, ask him …": he is where he was found
@@ -682,7 +683,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             ctx.pending_which = True
         if teacher_asks and ctx.last_looks and len(ctx.last_looks) == 1 and sentence.rstrip().endswith("?"):
             room, look = ctx.last_looks[-1]
-            ctx.pending = (look.key, room, look.kind, bool(re.search(r"\bfree\b", sentence, re.IGNORECASE)))
+            free = re.search(r"\b(?:free|empty|available)\b", sentence, re.IGNORECASE)
+            ctx.free_word = free.group(0).lower() if free else "free"  # "is the kitchen empty?": told as asked
+            ctx.pending = (look.key, room, look.kind, free is not None)
     if ctx.told_question and ctx.people:  # the teacher's question, never asked by a later clause: ask it now
         reading.steps += _ask_told(list(ctx.people), gaz, ctx)
     if ctx.count_wanted and ctx.here != "home" and reading.steps and not reading.questions:
@@ -809,8 +812,9 @@ _FUNCTION = {"the", "a", "an", "to", "of", "and", "or", "is", "are", "be", "you"
 
 _TEACHER_ASKS = re.compile(r"^(?:(?:is|are)\s+(?:there\s+)?)?(?:anyone|anybody|someone|somebody)(?:'s)?\s+(?:in|at|"
                            r"there)\b|"
-                           r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|the [a-z0-9' ]+ free|"
-                           r"[a-z0-9' ]+ free|[A-Z][a-z]+ (?:in|at (?:his|her) desk|around))\b", re.IGNORECASE)
+                           r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|"
+                           r"(?:the )?[a-z0-9' ]+ (?:free|empty|in use|occupied|busy|available|taken)|"
+                           r"[A-Z][a-z]+ (?:in|at (?:his|her) desk|around))\b", re.IGNORECASE)
 
 
 def _answer_teacher(ctx: _Context) -> Branch:
@@ -820,7 +824,7 @@ def _answer_teacher(ctx: _Context) -> Branch:
     ctx.pending = None
     the = ctx.the(room)
     if kind == "person" and free:
-        return Branch(key, "no", [SayStep(f"{_sentence(the)} is free")], [SayStep(f"Someone is in {the}")])
+        return Branch(key, "no", [SayStep(f"{_sentence(the)} is {ctx.free_word}")], [SayStep(f"Someone is in {the}")])
     if kind == "person":
         return Branch(key, "yes", [SayStep(f"Someone is in {the}")], [SayStep(f"Nobody is in {the}")])
     return Branch(key, "yes", [SayStep(f"There is a {kind} in {the}")], [SayStep(f"There is no {kind} in {the}")])
@@ -906,16 +910,28 @@ def _place_corrected(before: str, after: str, gaz: Gazetteer) -> str | None:
     return before.rstrip(" ,.:")[:old.start()] + f"{new.group('prep')} {new.group('place')}"
 
 
+def _place_swapped(before: str, after: str, gaz: Gazetteer) -> str | None:
+    """ "Check meeting room 2, no wait, meeting room 3 for the kit": a place said, then another in its stead."""
+    head = before.rstrip(" ,.:")
+    olds = [m for m in gaz._places_re.finditer(head) if m.end() == len(head)]
+    new = re.match(r"^(?:the\s+)?(?:" + gaz._places_re.pattern + r")", after.strip(), re.IGNORECASE)
+    if not olds or new is None:
+        return None
+    return head[:olds[-1].start()] + after.strip()
+
+
 def _corrected(text: str, gaz: Gazetteer) -> str:
     """A self-correction of a person taken as said: "Ask Tom, no sorry, ask Ben if …" → "Ask Ben if …",
     "Ask Jun if he wants tea. Actually no, ask Maya." → "Ask Maya if she wants tea."  Any other correction
     is left in, and the clause holding it is asked about."""
     while True:
-        m = _CORRECTION.search(text)
+        # "if they've actually booked it": an "actually" inside a clause is no correction
+        m = next((mm for mm in _CORRECTION.finditer(text)
+                  if not re.fullmatch(r"\s+actually\s+", mm.group(0), re.IGNORECASE)), None)
         if not m:
             return text
         before, after = text[:m.start()], text[m.end():]
-        placed = _place_corrected(before, after, gaz)
+        placed = _place_corrected(before, after, gaz) or _place_swapped(before, after, gaz)
         if placed is not None:
             text = " ".join(placed.split())
             continue
@@ -957,6 +973,10 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
         return True
     if _EVERY.search(text) and any(gaz.kind(m.group(2)) for m in _EVERY.finditer(text)):
         return True
+    free = re.match(r"^(?:is|are) (?:the )?(?P<room>[\w' ]+?)(?:'s)? (?:free|empty|in use|occupied|busy|available|"
+                    r"taken)\b", _strip_lead(text), re.IGNORECASE)
+    if free and gaz.place(free.group("room")):
+        return True  # "Is the kitchen empty?": a look, told back
     if re.search(r"\busually (?:in|at)\b.*\b(?:might|may|could|sometimes)\b", low) and len(gaz.places_in(text)) > 1:
         return True  # "it's usually in the print room but it might be in store cupboard 2": where to look, in turn
     if re.search(r"\b(?:until|when|once) you(?:'ve| have)? (?:find|found|spot|spotted|come across|track down)\b", low) \
@@ -985,6 +1005,8 @@ def _is_filler(clause: str) -> bool:
 
 
 _CONTEXT_START = re.compile(r"^(?:i've|i have|i'm|i am|i want|i need to book|it's|it is|the|he's|she's|they're|"
+                            r"doing|having|getting|"
+                            r"running|planning|organising|organizing|sorting|"
                             r"he is|she is|they are|he sits|she sits|he works|she works|they sit|hope|so the|"
                             r"nobody works|tom's|[a-z]+'s (?:supposed|usually|off|away|on leave|birthday))",
                             re.IGNORECASE)
@@ -1012,6 +1034,10 @@ def _is_context(sentence: str, gaz: Gazetteer) -> bool:
     bare = _strip_lead(s)
     if _CONTEXT_START.match(bare) and not _ORDERS.search(s):
         return True
+    if re.match(r"^(?:i|we) (?:need|have|want|'ve got|have got|'m going|am going|'re going|are going) to "
+                r"(?!know\b|find out\b|check\b|see\b|ask\b|tell\b|book\b)[a-z]+", bare, re.IGNORECASE) and \
+            not _REQUEST.search(s) and not re.search(r"\b(?:could|can|would|will) you\b", s, re.IGNORECASE):
+        return True  # "I need to take a call in there": the teacher's own plan, why the robot is sent
     if re.match(r"^(?:i|we|i've|we've|i'm|we're|i'll|we'll)\b", bare, re.IGNORECASE) and not _REQUEST.search(s) \
             and not _WANT_TO_KNOW.match(bare) and not re.search(r"\b(?:ask|tell|check|go|look|take)\b", bare,
                                                                 re.IGNORECASE):
@@ -1548,6 +1574,9 @@ _EMBED = re.compile(r"^(?P<who>.*?)\s*(?:,\s*)?(?::\s*|\b(?P<conj>if|whether|wet
 def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = False) -> list[Step]:
     """ "ask Priya if she can make it" (the words after the verb)."""
     rest = rest.strip(" ,")
+    rest = re.sub(r"^(?:them |everyone |people )?who (wants|would like|'d like|needs|fancies|is having|'s having|"
+                  r"is coming|'s coming|can)\b", r"them whether they \1", rest,
+                  flags=re.IGNORECASE)  # "ask who wants tea": whoever is there, whether they want it
     named = re.match(r"^([A-Z][a-z]+)(?='s\b)", rest)
     if named and gaz.person(named.group(1)) is not None:
         _not_someone_else(named.group(1), rest[named.end():])  # "ask Marco's boss …"
@@ -1603,6 +1632,8 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     question, choices, group = _question(q, direct, people)
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
     if room is not None and not people:  # whoever is in a room
+        # "ask anyone in there if they've booked it": the room they are in is what "it" is
+        question = re.sub(r"\b(booked|reserved|booking|reserving|book|reserve) it\b", r"\1 this room", question)
         steps: list[Step] = []
         for r in (room if isinstance(room, list) else [room]):
             steps += _ask_whoever(r, question, choices, group, ctx)
@@ -1835,7 +1866,8 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
         if not people:
             return [], place
         return people, place
-    if re.search(r"\bwhoever\b|\bthe person in\b|\bwhoever's\b|\bpeople in\b", low) or \
+    if re.search(r"\bwhoever\b|\bthe person in\b|\bwhoever's\b|\bpeople in\b|"
+                 r"^(?:anyone|anybody|someone|somebody)(?: who's| who is)?(?: in)?(?: there| here)?$", low) or \
             (low in ("them", "people") and ctx.every):
         if ctx.every and not gaz.place(low):
             return [], list(ctx.every)

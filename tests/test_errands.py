@@ -433,7 +433,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 289, f"{right} of {len(outcomes)} right"
+    assert right >= 293, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 24, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -902,3 +902,37 @@ def test_slips_politeness_and_openers_are_no_steps(text: str) -> None:
 def test_someone_without_a_name_is_looked_for_as_a_person() -> None:
     r = translate("can you check if the new starter is in office 13 yet and let me know", BUILDING)
     assert r.program is None or [c.args[0] for c in _only(r.program) if c.name == "LookFor"] == ["person"]
+
+
+def test_a_place_said_then_another_in_its_stead_is_the_second() -> None:
+    r = translate("Look in store cupboard 1, sorry, store cupboard 2 for the step ladder and tell me", BUILDING)
+    assert r.program is not None, r.questions
+    assert next(c.args[0] for c in _only(r.program) if c.name == "Navigate") == "store cupboard 2"
+
+
+def test_actually_inside_a_question_is_no_correction() -> None:
+    r = translate("ask Wei if he actually wants the spare monitor", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[1] for c in _only(r.program) if c.name == "Ask"] == ["Do you actually want the spare monitor?"]
+
+
+def test_is_a_room_empty_is_a_look_told_back_in_the_teacher_s_word() -> None:
+    r = translate("Is meeting room 2 empty? I need to make a call in there.", BUILDING)
+    assert r.program is not None, r.questions
+    said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
+    assert "Meeting room 2 is empty" in said and "Someone is in meeting room 2" in said
+    assert any("as background" in a for a in r.assumptions)  # the teacher's own plan, no step
+
+
+def test_ask_who_wants_a_choice_asks_whoever_is_in_each_room() -> None:
+    r = translate("Go round both labs and ask who wants pizza or pasta, then tell me how many of each.", BUILDING)
+    assert r.program is not None, r.questions
+    asks = [c for c in _only(r.program) if c.name == "Ask"]
+    assert asks and all(tuple(c.args[2]) == ("pizza", "pasta") for c in asks)  # type: ignore[arg-type]
+
+
+def test_checking_a_room_is_empty_is_a_look_not_emptying_it() -> None:
+    r = translate("check office 14 is empty and tell me", BUILDING)
+    assert not r.refusals if hasattr(r, "refusals") else True
+    assert r.program is not None, r.questions
+    assert [c.args[0] for c in _only(r.program) if c.name == "LookFor"] == ["person"]
