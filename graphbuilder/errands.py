@@ -27,8 +27,8 @@ from interpreter.ast import Call, Do, End, If, Program, Vertex
 
 from .assemble import CARRY_INSTEAD
 from .assemble import _to_listener as said_back
+from .speech import _agree, _sentence, direct_question, statement, to_listener
 from .speech import _base as speech_base
-from .speech import _sentence, direct_question, statement, to_listener
 
 _DATA = Path(__file__).with_name("errand_words.yaml")
 
@@ -137,6 +137,20 @@ _COUNT_PEOPLE = re.compile(r"^(?:(?:can|could|would) you |please )?(?:go and |ju
 _COUNT_ROOMS = re.compile(r"^(?:(?:can|could|would) you (?:count |find out |tell me |check )?|please )?how many "
                           r"(?:of )?(?:the )?(?P<rooms>[a-z ]+?) (?:have|has|have got|'ve got|contain) "
                           r"(?P<thing>(?:a|an|any) [a-z -]+?)(?: in (?:them|it))?[?.!]*$", re.IGNORECASE)
+
+
+def _is_heading(words_: str, gaz: Gazetteer) -> bool:
+    """A few words before "!" or ":" that name what the errand is about, not a step: "Team day planning",
+    "Christmas party poll", "Three things, in this order", "Secret Santa time"."""
+    low = words_.lower().strip()
+    said = low.split()
+    if any(gaz.kind(" ".join(said[i:j])) for i in range(len(said)) for j in range(i + 1, min(len(said), i + 3) + 1)):
+        return False  # "Every meeting room: …", "First-aid kits: …": what the errand ranges over
+    if len(low.split()) > 6 or gaz.people_named(words_) or gaz.place(low) or _LEADING_VERB.match(low) or \
+            re.search(r"\b(?:is|are|was|were|has|have|can|could|will|would|do|does|did|anyone|anybody|someone|"
+                      r"everyone|you|me|please)\b", low):
+        return False
+    return not any(low.startswith(g) and low == g for g in words()["greetings"])
 
 
 def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
@@ -428,6 +442,7 @@ _EVERY = re.compile(r"\b(every single|every|each of the|each|all of the|all the|
                     r"down|at|near|by|across|"
                     r"please|of|looking|if|whether|,|(?:east|west|north|south) of))", re.IGNORECASE)
 _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?tell me|report back(?: to me)?|"
+                     r"come back with|"
                      r"let me know|tell me|get back to me|back to me with everything|report to me|give me|"
                      r"(?:come )?back to me with|"
                      r"come back and report)\b(.*)$", re.IGNORECASE)
@@ -476,6 +491,7 @@ class _Context:
     sought: str | None = None  # "look for Ben": the person to find, before where
     thing_said: dict[str, str] = field(default_factory=dict)  # kind -> the teacher's word ("step ladder")
     free_word: str = "free"  # how the teacher asked whether a room is free ("is it empty?")
+    photo_said: str | None = None  # the thing last photographed, as the teacher said it
     text: str = ""  # the whole errand, as prepared: what a clause says later ("… and tell me which one's empty")
     unknown_thing: str | None = None  # a thing to find that the world has no kind for ("the projector")
     found: str | None = None  # while reading "when you find him, ask him …": he is where he was found
@@ -534,6 +550,20 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         prepared = prepared[when.end():]
     read_sentences: list[str] = []
     for sentence in _how_many_rewritten(_vocatives_joined(_sentences(prepared), gaz), gaz):
+        heading = re.match(r"^(?P<head>[A-Za-z][\w', ]{2,40}?)(?:!|:)\s*(?P<rest>.*)$", sentence.strip())
+        if heading and _is_heading(heading.group("head"), gaz):
+            # "Team day planning! Ask …", "Christmas party poll: ask …", "Three things, in this order: …"
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", heading.group("head"))))
+            sentence = heading.group("rest")
+            if not sentence.strip(" .!?"):
+                continue
+        office = re.fullmatch(r"(?:(?:go|pop|nip|head) (?:to|over to|along to|up to) )?(?P<who>[A-Z][a-z]+)'s "
+                              r"(?:office|desk|room)(?: please| pls| first)?[.!]*", _strip_lead(sentence.strip()))
+        if office and gaz.person(office.group("who")) is not None:
+            ctx.people = [gaz.person(office.group("who"))]  # "Marco's office pls. Ask him …": him, there
+            ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", sentence)))
+            read_sentences.append(sentence)
+            continue
         if re.fullmatch(r"(?:i need|i'd like|i want|give me|get me|just)? ?(?:a|the) (?:count|number|total|tally)"
                         r"(?: please| of them| of yeses)?[.!]*", sentence.strip().lower()):
             ctx.count_wanted = True  # "… ask whoever's there if they'd like a mouse mat. I need a count."
@@ -1629,6 +1659,8 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
             not re.search(r"\b(?:a|an|the|this|that|another|other)\s+(?:[a-z-]+\s+)?one"
                           r"(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?."), re.IGNORECASE):  # "a normal one"
         q = re.sub(r"\bone((?:\s+(?:too|as well|then))?\s*[?.]?\s*)$", ctx.last_thing + r"\1", q.strip())  # "wants one"
+    if ctx.photo_said and re.search(r"\b(?:on|of|in|about) it\b", q):
+        q = re.sub(r"\b(on|of|in|about) it\b", rf"\1 {ctx.photo_said}", q, count=1)  # the listener never saw "it"
     question, choices, group = _question(q, direct, people)
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
     if room is not None and not people:  # whoever is in a room
@@ -1909,7 +1941,8 @@ def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, 
     if direct and re.match(r"^(would|will|could|can|do|does|did|is|are|has|have)\s+(he|she|they)\b", low):
         # "ask her would she like a biscuit": already a question, about her
         aux, _pron, rest = q.split(None, 2) if len(q.split()) > 2 else ([*q.split(), "", ""])[:3]
-        question = _sentence(f"{aux.lower()} you {to_listener(rest, name)}").rstrip("?") + "?"
+        aux = _agree(aux.lower()) if aux.lower() in ("does", "is", "has", "was") else aux.lower()  # "does he": "do you"
+        question = _sentence(f"{aux} you {to_listener(rest, name)}").rstrip("?") + "?"
     elif direct and re.match(r"^(which|what|when|where|how|who)\b", low):
         question = _wh_question(q, name)
         if not choices and re.match(r"^(which|what)\b", low):
@@ -1943,7 +1976,7 @@ def _wh_question(q: str, name: str | None) -> str:
     return out.rstrip("?") + "?"
 
 
-_ITEM = r"(?:the |a |an |just |some |on |in )?[\w'-]+(?: [\w'-]+){0,4}"
+_ITEM = r"(?:the |a |an |just |some |on |in )?[£$€]?[\w'-]+(?: [£$€]?[\w'-]+){0,4}"
 _OR_LIST = re.compile(rf"(?P<list>(?:{_ITEM},\s+)*{_ITEM}),?\s+or\s+(?P<last>{_ITEM})", re.IGNORECASE)
 _NOT_CHOICE = {"wants", "want", "like", "instead", "too", "also", "either", "please", "then", "now", "today",
                "tomorrow"}
@@ -1970,6 +2003,9 @@ def _choices(q: str) -> tuple[str, ...]:
     one = last.split()[-1:] == ["one"] and size == 2  # "the front car park or the back one": the first whole
     if len(first.split()) > size and not _KNOWN_MULTIWORD.search(first) and not one:
         first = " ".join(first.split()[-size:])  # "to present first or second": first; "sit at table 1": table 1
+    if len(first.split()) == 2 and len(items) == 1 and len(last.split()) == 2 and \
+            first.split()[1].lower() == last.split()[1].lower() and last.split()[1].lower() in _SHARED_HEADS:
+        first, last = first.split()[0], last.split()[0]  # "the Italian place or the Thai place": Italian, Thai
     if len(first.split()) == 1 and len(items) == 1 and len(last.split()) == 2 and \
             last.split()[1].lower() in _SHARED_HEADS:
         last = last.split()[0]  # "the morning or afternoon slot": morning, afternoon (the slot is both's)
@@ -1991,13 +2027,16 @@ def _choices(q: str) -> tuple[str, ...]:
     numbered = re.match(r"^(.*\D)\s*\d+$", out[0])
     if numbered and all(re.fullmatch(r"\d+", x) for x in out[1:]):  # "meeting room 1, 2 or 3": each a meeting room
         out = [out[0], *(f"{numbered.group(1).strip()} {x}" for x in out[1:])]
-    return tuple(dict.fromkeys(x if re.match(r"^[A-Z][a-z]+day$", x) else x.lower() for x in out)) \
-        if len(out) >= 2 else ()
+    # "the Italian place or the Thai place": a name's capital kept; a word at the start of the question is no name
+    named = {w for w in re.findall(r"(?<=\w )[A-Z][a-z]+", text)}
+    return tuple(dict.fromkeys(x if re.match(r"^[A-Z][a-z]+day$", x) or (x[:1].isupper() and x.split()[0] in named)
+                               else x.lower() for x in out)) if len(out) >= 2 else ()
 
 
 _SHARED_HEADS = frozenset({"slot", "slots", "session", "sessions", "shift", "shifts", "option", "time",
                            "meeting", "class", "appointment", "booking", "train", "bus", "start", "finish", "sitting",
-                           "version", "copy", "edition", "size", "desk"})
+                           "version", "copy", "edition", "size", "desk", "seat", "place", "restaurant", "table",
+                           "room", "flight", "day", "week", "date"})
 """Nouns two choices share when only the last says them: "the morning or afternoon slot"."""
 
 _KNOWN_MULTIWORD = re.compile(r"\b(meeting room \d+|office \d+|store cupboard \d+|design lab|robotics lab|"
@@ -2581,6 +2620,8 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     m = re.search(r"\b(?:of|photograph)\s+(?:the|a|an|each|every|all the|each of the)?\s*(.+)$", low)
     target_words = m.group(1) if m else ""
     target_words = re.sub(r"\s+(?:so|for me|please|to|and|then)\b.*$", "", target_words)
+    if target_words and not re.match(r"^(?:it|them|each|every|one)\b", target_words):
+        ctx.photo_said = f"the {target_words}"  # "… ask Daniel if he wants what's on it kept": it is this
     if re.search(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", target_words):
         target_words = re.sub(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", "", target_words)
         low = low + " each"
@@ -2817,8 +2858,17 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         a = asks[-1]
         steps.append(SayStep(_report_one(a, ctx.indirect)))
         return steps
-    if re.search(r"\b(votes|totals|how many of each|the numbers|tally)\b", what) and asks[-1].choices != _YESNO:
-        steps.append(SayStep(" and ".join(f"{{count {group} = {c}}} {c}" for c in asks[-1].choices)))
+    if re.search(r"\b(votes|totals|how many of each|the numbers|tally|winning|winner|won|most popular|most votes|"
+                 r"split)\b", what) and asks[-1].choices != _YESNO:
+        question = asks[-1].question
+
+        def counted(c: str) -> str:  # "the Italian place or the Thai place": "… for the Italian place"
+            said = re.search(rf"\bthe {re.escape(c)}(?: (?P<head>[a-z]+))?\b", question, re.IGNORECASE)
+            heads = [h for h in re.findall(rf"\bthe {re.escape(c)} ([a-z]+)\b", question, re.IGNORECASE)]
+            if said and heads and heads[0].lower() in _SHARED_HEADS:
+                return f"{{count {group} = {c}}} for the {c} {heads[0]}"
+            return f"{{count {group} = {c}}} {c}"
+        steps.append(SayStep(" and ".join(counted(c) for c in asks[-1].choices)))
         return steps
     m = re.search(r"\bhow many(?: of them| people| of you)?\s*(.*)$", what)
     number = re.fullmatch(r"(?:me )?(?:the|a) (?:number|count|total)(?: of (?:yeses|them))?", what)
@@ -2867,6 +2917,11 @@ def _report_one(a: AskStep, indirect: str) -> str:
     "Wei would like tea"."""
     who = a.person or "They"
     said = indirect.strip(" ?")
+    inverted = re.match(r"^(does|do|would|will|can|could|is|has) (he|she|they) (\w+)\b(.*)$", said, re.IGNORECASE)
+    if inverted:  # "does he want the window or the aisle seat" → "he wants the window or the aisle seat"
+        aux, pron, verb, tail = inverted.groups()
+        said = f"{pron} {verb}{'s' if aux.lower() == 'does' and not verb.endswith('s') else ''}{tail}" \
+            if aux.lower() in ("does", "do") else f"{pron} {aux.lower()} {verb}{tail}"
     said = re.sub(r"^(?:she's|he's)(?=\s+(?:got|been)\b)", f"{who} has", said, flags=re.IGNORECASE)
     said = re.sub(r"^(?:she's|he's|they're)(?=\s)", f"{who} is", said, flags=re.IGNORECASE)
     said = re.sub(r"^(?:she'd|he'd|they'd)(?=\s)", f"{who} would", said, flags=re.IGNORECASE)
