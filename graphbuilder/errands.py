@@ -27,7 +27,7 @@ from interpreter.ast import Call, Do, End, If, Program, Vertex
 
 from .assemble import CARRY_INSTEAD
 from .assemble import _to_listener as said_back
-from .speech import _agree, _sentence, direct_question, statement, to_listener
+from .speech import _agree, _is_participle, _sentence, direct_question, statement, to_listener
 from .speech import _base as speech_base
 
 _DATA = Path(__file__).with_name("errand_words.yaml")
@@ -242,10 +242,12 @@ def _clauses(sentence: str) -> list[str]:
     return merged
 
 
-_PURPOSE = re.compile(r",?\s+(?:so (?:that )?(?:i|we) (?:can|could|know|don't)|"
+_PURPOSE = re.compile(r"(?:,?\s+(?:so (?:that )?(?:i|we) (?:can|could|know|don't)|"
                       r"and (?:then )?(?:i'll|i will|i can|we'll)\b|"
                       r"(?:as |because )?i (?:want|need|'d like) "
-                      r"to (?:check|see|know|make sure)|i forgot|i've forgotten)\b.*$", re.IGNORECASE)
+                      r"to (?:check|see|know|make sure)|i forgot|i've forgotten)|"
+                      r",\s*(?:i've|i have|we've|we have) got|,\s*(?:i'm|we're) (?:waiting|hoping|desperate|dying))"
+                      r"\b.*$", re.IGNORECASE)  # the teacher's reason: "…, I've got a massive job to print"
 
 
 def _strip_lead(clause: str) -> str:
@@ -1604,6 +1606,21 @@ _EMBED = re.compile(r"^(?P<who>.*?)\s*(?:,\s*)?(?::\s*|\b(?P<conj>if|whether|wet
 def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = False) -> list[Step]:
     """ "ask Priya if she can make it" (the words after the verb)."""
     rest = rest.strip(" ,")
+    two = re.match(r"^(?P<who>.+?)\s+(?P<conj>if|whether)\s+(?P<one>.+?),?\s+and\s+(?:whether|if)\s+(?P<two>.+)$", rest,
+                   re.IGNORECASE)
+    if two and not re.search(r"\b(?:if|whether)\b", two.group("one"), re.IGNORECASE):
+        # "ask him if he's done the holiday rota, and whether he wants me to print it": two questions to him
+        first = _ask(f"{two.group('who')} {two.group('conj')} {two.group('one')}", gaz, ctx,
+                     subject_named=subject_named)
+        topic = _topic_phrase(two.group("one"))
+        asked = [a.person for a in ctx.last_asks if a.person]
+        who = " and ".join(asked) if asked else two.group("who")
+        second = _ask(f"{who} whether {two.group('two')}", gaz, ctx)
+        for step in second if topic else []:  # "… whether he wants me to print it": it is the holiday rota
+            if isinstance(step, AskStep):
+                step.question = re.sub(r"\b(print|send|book|bring|sign|check|email|copy|file|read) it\b",
+                                       rf"\1 the {topic}", step.question)
+        return first + second
     rest = re.sub(r"^(?:them |everyone |people )?who (wants|would like|'d like|needs|fancies|is having|'s having|"
                   r"is coming|'s coming|can)\b", r"them whether they \1", rest,
                   flags=re.IGNORECASE)  # "ask who wants tea": whoever is there, whether they want it
@@ -2922,7 +2939,10 @@ def _report_one(a: AskStep, indirect: str) -> str:
         aux, pron, verb, tail = inverted.groups()
         said = f"{pron} {verb}{'s' if aux.lower() == 'does' and not verb.endswith('s') else ''}{tail}" \
             if aux.lower() in ("does", "do") else f"{pron} {aux.lower()} {verb}{tail}"
-    said = re.sub(r"^(?:she's|he's)(?=\s+(?:got|been)\b)", f"{who} has", said, flags=re.IGNORECASE)
+    perfect = re.match(r"^(?:she's|he's)\s+(\w+)(?:\s+(\w+))?", said, re.IGNORECASE)
+    if perfect and _is_participle(perfect.group(1)) and (perfect.group(1).lower() in ("got", "been") or not (
+            perfect.group(2) is None or perfect.group(2).lower() in ("in", "at", "on", "by", "for", "to", "with"))):
+        said = re.sub(r"^(?:she's|he's)", f"{who} has", said, flags=re.IGNORECASE)  # "he's done the rota": has done
     said = re.sub(r"^(?:she's|he's|they're)(?=\s)", f"{who} is", said, flags=re.IGNORECASE)
     said = re.sub(r"^(?:she'd|he'd|they'd)(?=\s)", f"{who} would", said, flags=re.IGNORECASE)
     said = re.sub(r"^(?:she'll|he'll|they'll)(?=\s)", f"{who} will", said, flags=re.IGNORECASE)

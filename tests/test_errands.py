@@ -433,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 297, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 25, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 299, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -971,3 +971,19 @@ def test_it_after_a_photo_is_the_thing_photographed() -> None:
     assert r.program is not None, r.questions
     ask = next(c for c in _only(r.program) if c.name == "Ask")
     assert "the whiteboard in meeting room 1" in str(ask.args[1])
+
+
+def test_if_this_and_whether_that_are_two_questions_to_the_same_person() -> None:
+    r = translate("Pop over to Hannah and ask her if she's read the contract, and whether she wants me to send it "
+                  "to legal. Let me know both.", BUILDING)
+    assert r.program is not None, r.questions
+    asks = [c for c in _only(r.program) if c.name == "Ask"]
+    assert [c.args[0] for c in asks] == ["Hannah", "Hannah"]
+    assert asks[0].args[1] == "Have you read the contract?"
+    assert "send the contract" in str(asks[1].args[1])
+
+
+def test_the_teacher_s_reason_after_a_comma_is_not_asked() -> None:
+    r = translate("ask whoever's in meeting room 4 if they'll be long, I've got a client arriving at 3", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[1] for c in _only(r.program) if c.name == "Ask"] == ["Will you be long?"]
