@@ -2358,6 +2358,8 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         return None
     if thing != "person":
         kind = gaz.kind(thing)
+        if kind is not None and re.search(rf"\bthe {re.escape(thing)}\b", low):
+            ctx.thing_said.setdefault(kind, thing)  # "check the kitchen for the step ladder": that one, by name
         if kind is None:
             if not re.search(r"\b(check|look|see|search|is there|there's|find)\b", low):
                 return None
@@ -2818,6 +2820,18 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             steps += looked
             what = ""
     steps += _go("home", ctx)
+    if ctx.branch_look is not None and not what:  # "… if not, come back and tell me": what was (not) there
+        room, kind, found = ctx.branch_look
+        the = ctx.the(room)
+        ctx.pending, ctx.pending_hole = None, False
+        if kind == "person":
+            steps.append(SayStep(f"Someone is in {the}" if found else f"Nobody is in {the}"))
+        elif kind in ctx.thing_said:
+            thing = ctx.thing_said.get(kind, kind)
+            steps.append(SayStep(f"The {thing} is {'' if found else 'not '}in {the}"))
+        else:
+            steps.append(SayStep(f"There is {'a' if found else 'no'} {kind} in {the}"))
+        return steps
     if ctx.pending is not None:
         steps.append(_answer_teacher(ctx))
         return steps

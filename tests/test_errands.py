@@ -987,3 +987,11 @@ def test_the_teacher_s_reason_after_a_comma_is_not_asked() -> None:
     r = translate("ask whoever's in meeting room 4 if they'll be long, I've got a client arriving at 3", BUILDING)
     assert r.program is not None, r.questions
     assert [c.args[1] for c in _only(r.program) if c.name == "Ask"] == ["Will you be long?"]
+
+
+def test_come_back_and_tell_me_in_a_look_s_branch_says_what_was_not_there() -> None:
+    r = translate("Check the kitchen for the step ladder. If it's there, take a photo. If it isn't, come back and "
+                  "tell me.", BUILDING)
+    assert r.program is not None, r.questions
+    said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
+    assert said == ["The step ladder is not in the kitchen"]
