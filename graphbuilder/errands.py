@@ -494,6 +494,7 @@ class _Context:
     thing_said: dict[str, str] = field(default_factory=dict)  # kind -> the teacher's word ("step ladder")
     free_word: str = "free"  # how the teacher asked whether a room is free ("is it empty?")
     photo_said: str | None = None  # the thing last photographed, as the teacher said it
+    branch_answer: tuple[AskStep, str] | None = None  # inside "if she did / if not": the question and its answer
     text: str = ""  # the whole errand, as prepared: what a clause says later ("… and tell me which one's empty")
     unknown_thing: str | None = None  # a thing to find that the world has no kind for ("the projector")
     found: str | None = None  # while reading "when you find him, ask him …": he is where he was found
@@ -1564,10 +1565,12 @@ def _latest_is_look(ctx: _Context) -> bool:
 def _branch_on(key: str, value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
     look = next(((room, lk) for room, lk in ctx.last_looks_all if lk.key == key), None)
     ctx.branch_look = (look[0], look[1].kind, value == "yes") if look is not None else None
+    asked = next((a for a in ctx.asks_all if a.key == key), None)
+    ctx.branch_answer = (asked, value) if asked is not None and look is None else None
     try:
         body = _read_branch_body(rest, gaz, ctx, reading)
     finally:
-        ctx.branch_look = None
+        ctx.branch_look, ctx.branch_answer = None, None
     return [Branch(key, value, body)]
 
 
@@ -2129,6 +2132,22 @@ def _resolve_it(message: str, ctx: _Context) -> str:
     return f"The {noun} {verb}{message[m.end(1):]}"
 
 
+def _someone_else(what: str, pronoun: str, ctx: _Context, listeners: list[Any]) -> str:
+    """A message about a third person said to the listener: "she's waiting" after "Daniel's visitor has
+    arrived" is "Your visitor is waiting" (to Daniel), else "She is waiting"."""
+    rest = re.sub(rf"^{pronoun}(?:'s\b| is\b)", f"{pronoun} is", what, flags=re.IGNORECASE)
+    subject = pronoun
+    for said in reversed(ctx.background):
+        m = re.match(r"^(?:(?P<owner>[A-Z][a-z]+)'s|the|a|an|my) (?P<noun>[a-z]+)\b", said.strip())
+        if m:
+            owner = m.group("owner")
+            mine = owner is not None and any(p.name == owner for p in listeners)
+            subject = f"your {m.group('noun')}" if mine else (f"{owner}'s {m.group('noun')}" if owner
+                                                              else f"the {m.group('noun')}")
+            break
+    return _sentence(re.sub(rf"^{pronoun}\b", subject, rest, count=1, flags=re.IGNORECASE).rstrip("."))
+
+
 def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     """ "tell Hannah her 2 o'clock has moved", "tell him he can collect it", "let Ben know the room changed"."""
     names = _alternation(list(gaz.person_names)) or "(?!)"
@@ -2189,6 +2208,10 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     if not message:
         raise _Unread()
     people = named or list(ctx.people)
+    other = re.match(r"^(she|he)(?:'s| is| has|'ll| will| was)?\b", what.strip(), re.IGNORECASE)
+    if other and low_who in ("him", "her") and (other.group(1).lower() == "she") == (low_who == "him"):
+        # "tell him she's waiting on the sofa": she is someone else, never "you"
+        message = _someone_else(what.strip(), other.group(1), ctx, people)
     ctx.told = message
     if not people:
         if ctx.every:
@@ -2820,6 +2843,18 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             steps += looked
             what = ""
     steps += _go("home", ctx)
+    if ctx.branch_answer is not None and not what and ctx.branch_answer[0].person and \
+            ctx.branch_answer[0].choices == _YESNO:  # "if she didn't, come and tell me": what she answered
+        a, value = ctx.branch_answer
+        indirect = ctx.indirects.get(a.key, ctx.indirect)
+        if value == "yes":  # "Ben has finished the slides"
+            said = re.sub(r":\s*\{[^}]*\}$", "", _report_one(a, indirect)).strip()
+        else:  # "Aisha did not get the email"
+            said = _predicate(indirect, value)
+            said = re.sub(r"\bcan not\b", "cannot", f"{a.person} {said[:1].lower()}{said[1:]}")
+        steps.append(SayStep(_sentence(said)))
+        ctx.pending, ctx.pending_hole = None, False
+        return steps
     if ctx.branch_look is not None and not what:  # "… if not, come back and tell me": what was (not) there
         room, kind, found = ctx.branch_look
         the = ctx.the(room)

@@ -91,7 +91,12 @@ def to_listener(text: str, name: str | None = None, group: bool = True) -> str:
         if name and w.lower() == name.lower():
             out.append("you")
             continue
-        out.append(_listener_word(w, following, group))
+        said = _listener_word(w, following, group)
+        if said.lower() == "you're" and w.lower() in ("she's", "he's") and following is not None and \
+                _is_participle(following) and (following.lower() in ("got", "been") or i + 2 >= len(words) or
+                                               words[i + 2].lower() not in ("in", "at", "on", "by", "for", "to")):
+            said = "You've" if said[:1].isupper() else "you've"  # "she's got a parcel" → "you've got a parcel"
+        out.append(said)
     for i in range(1, len(out)):  # agreement after a subject that became "you"
         if out[i - 1].lower() == "you" and words[i - 1].lower() in ("he", "she", "they", (name or "").lower()) \
                 and out[i - 1] != words[i - 1]:

@@ -433,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 299, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 301, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -995,3 +995,26 @@ def test_come_back_and_tell_me_in_a_look_s_branch_says_what_was_not_there() -> N
     assert r.program is not None, r.questions
     said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
     assert said == ["The step ladder is not in the kitchen"]
+
+
+def test_a_third_person_in_a_message_is_not_the_listener() -> None:
+    r = translate("Lena's taxi is here. Go and tell her he's waiting by the front door.", BUILDING)
+    assert r.program is not None, r.questions
+    said = [str(c.args[0]) for c in _only(r.program) if c.name == "Say"]
+    assert said == ["Your taxi is waiting by the front door"]
+
+
+def test_she_s_got_said_to_her_is_you_ve_got() -> None:
+    r = translate("tell Hannah she's got a parcel at reception", BUILDING)
+    assert r.program is not None, r.questions
+    assert [str(c.args[0]) for c in _only(r.program) if c.name == "Say"] == ["You've got a parcel at reception"]
+
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("ask Wei if he can cover reception. If he can't, come back and tell me.", "Wei cannot cover reception"),
+    ("ask Ben if he's finished the slides; if he has, come back and tell me", "Ben has finished the slides"),
+])
+def test_come_back_and_tell_me_in_an_answer_s_branch_says_that_answer(text: str, said: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert [str(c.args[0]) for c in _only(r.program) if c.name == "Say"] == [said]
