@@ -1238,7 +1238,7 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
             r"(?:his|her|their) office)\b)", m.group(1)):
         return _ask(f"{ctx.people[0].name} whether {clause[m.start(1):]}", gaz, ctx)  # "see if he wants to join"
     if m and len(ctx.people) > 1 and re.match(r"they\b(?!'re in| are in| are there)", m.group(1)):
-        question, choices, group = _question(clause[m.start(1):], False, ctx.people)
+        question, choices, group = _question(_with_event(clause[m.start(1):], ctx), False, ctx.people)
         ctx.indirect = clause[m.start(1):]
         return _ask_people(list(ctx.people), question, choices, group, gaz, ctx)  # "find out if they're coming"
     if m and gaz.people_named(clause) and not re.search(r"\b(in|there)\b\s*$", low):
@@ -1606,6 +1606,16 @@ _EMBED = re.compile(r"^(?P<who>.*?)\s*(?:,\s*)?(?::\s*|\b(?P<conj>if|whether|wet
                     re.IGNORECASE)
 
 
+def _with_event(q: str, ctx: _Context) -> str:
+    """ "Summer party RSVPs are due tomorrow … find out if they're coming": coming to the summer party."""
+    if not re.fullmatch(r"(?:he|she|they|you)(?:'s|'re| is| are) (?:still )?coming", q.strip(" ?.,"), re.IGNORECASE):
+        return q
+    event = next((m.group(1).lower() for said in reversed(ctx.background) for m in [re.match(
+        r"^(?:the |our |my )?([a-z]+(?: [a-z]+)?) (?:is|are|'s|rsvps|invites|tickets|sign-ups)\b", said,
+        re.IGNORECASE)] if m), None)
+    return f"{q.strip(' ?.,')} to the {event}" if event is not None else q
+
+
 def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = False) -> list[Step]:
     """ "ask Priya if she can make it" (the words after the verb)."""
     rest = rest.strip(" ,")
@@ -1679,6 +1689,11 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
             not re.search(r"\b(?:a|an|the|this|that|another|other)\s+(?:[a-z-]+\s+)?one"
                           r"(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?."), re.IGNORECASE):  # "a normal one"
         q = re.sub(r"\bone((?:\s+(?:too|as well|then))?\s*[?.]?\s*)$", ctx.last_thing + r"\1", q.strip())  # "wants one"
+    if re.fullmatch(r"(?:he|she|they|you)(?:'s|'re| is| are) (?:still )?(?:coming|going|up for it)",
+                    q.strip(" ?.,"), re.IGNORECASE) and not ctx.background:
+        raise _Unread(f"“{q.strip(' ?.,')}”: coming to what, or going where? Say what it is, for example “if they're "
+                      "coming to the quiz on Friday”.")
+    q = _with_event(q, ctx)
     if ctx.photo_said and re.search(r"\b(?:on|of|in|about) it\b", q):
         q = re.sub(r"\b(on|of|in|about) it\b", rf"\1 {ctx.photo_said}", q, count=1)  # the listener never saw "it"
     question, choices, group = _question(q, direct, people)

@@ -433,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 301, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 302, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 20, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -1018,3 +1018,14 @@ def test_come_back_and_tell_me_in_an_answer_s_branch_says_that_answer(text: str,
     r = translate(text, BUILDING)
     assert r.program is not None, r.questions
     assert [str(c.args[0]) for c in _only(r.program) if c.name == "Say"] == [said]
+
+
+def test_if_they_re_coming_with_nothing_to_come_to_is_asked_about() -> None:
+    r = translate("ask Lena and Jun if they're coming and tell me", BUILDING)
+    assert r.program is None and any("coming to what" in q for q in r.questions)
+
+
+def test_if_they_re_coming_after_the_news_of_an_event_is_coming_to_it() -> None:
+    r = translate("The leaving do is on Friday. Ask Lena if she's coming.", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[1] for c in _only(r.program) if c.name == "Ask"] == ["Are you coming to the leaving do?"]
