@@ -172,6 +172,13 @@ def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
         if m and kind in _ROOM_KINDS and gaz.kind(re.sub(r"^(?:a|an|any) ", "", m.group("thing"))) is not None:
             sentence = f"check each {kind} for {m.group('thing')} and tell me how many have one"
             counted = True
+        m = re.match(r"^(?:(?:can|could|would) you (?:find out |tell me |check )?|please )?how many (?:of )?(?:the )?"
+                     r"(?P<rooms>[a-z ]+?) (?:are|is) (?P<how>in use|occupied|busy|free|empty|taken)"
+                     r"(?: right now| at the moment| now| currently| today)?[?.!]*$", sentence.strip(), re.IGNORECASE)
+        kind = gaz.kind(m.group("rooms")) if m else None
+        if m and kind in _ROOM_KINDS:  # "How many of the meeting rooms are in use right now?"
+            sentence = f"check each {kind} for anyone and tell me how many are {m.group('how').lower()}"
+            counted = True
         out.append(sentence)
     return out
 
@@ -2911,8 +2918,12 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no)\b", what) else "yes"
         if re.search(r"\bhow many\b", what):
             rooms_kind = getattr(gaz.find(ctx.last_looks[-1][0]), "category", None) or "place"
-            steps.append(SayStep(f"{{count {group} = {value}}} of the {{count {group}}} {_plural(rooms_kind)} "
-                                 f"have a {looks[-1].kind}"))
+            said = re.search(r"\bhow many(?: of them| rooms| offices)? (?P<verb>are|were) (?P<how>occupied|empty|free|"
+                             r"in use|busy|taken)\b", what)
+            tail = f"{said.group('verb')} {said.group('how')}" if said else f"have a {looks[-1].kind}"
+            if said:  # "how many are occupied": the rooms with someone in, in the teacher's word
+                value = "no" if said.group("how") in ("empty", "free") else "yes"
+            steps.append(SayStep(f"{{count {group} = {value}}} of the {{count {group}}} {_plural(rooms_kind)} {tail}"))
         elif re.search(r"\bwho'?s in\b|\bwho is in\b|\bwho is there\b", what) or (not what and looks[-1].kind ==
                                                                                  "person"):
             steps.append(SayStep(f"Someone is in {{which {group} = yes}}; nobody in {{which {group} = no}}"))

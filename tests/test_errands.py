@@ -433,8 +433,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 302, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 20, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 304, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -1029,3 +1029,15 @@ def test_if_they_re_coming_after_the_news_of_an_event_is_coming_to_it() -> None:
     r = translate("The leaving do is on Friday. Ask Lena if she's coming.", BUILDING)
     assert r.program is not None, r.questions
     assert [c.args[1] for c in _only(r.program) if c.name == "Ask"] == ["Are you coming to the leaving do?"]
+
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("How many of the meeting rooms are in use at the moment?", "meeting rooms are in use"),
+    ("check every office for anyone and tell me how many are empty", "offices are empty"),
+])
+def test_how_many_rooms_are_in_use_or_empty_is_counted_in_the_teacher_s_words(text: str, said: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    last = str(_only(r.program)[-1].args[0])
+    assert "{count" in last and last.endswith(said)
+    assert ("= no}" in last) == ("empty" in said)
