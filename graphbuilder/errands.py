@@ -159,10 +159,23 @@ def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
     out: list[str] = []
     counted = False
     for sentence in sentences:
-        if counted and re.fullmatch(r"(?:and |then |please )?(?:go and |go )?count(?: them| them up| up)?"
-                                    r"(?: for me| please)?[.!]*", sentence.strip(), re.IGNORECASE):
+        if counted and re.fullmatch(r"(?:and |then |please )?(?:(?:go and |go )?count(?: them| them up| up)?|"
+                                    r"let me know|tell me|report back)(?: for me| please)?[.!]*", sentence.strip(),
+                                    re.IGNORECASE):
             continue  # the counting the rewritten sentence already says
         counted = False
+        sentence = re.sub(r"\b(?:each of |all of |every one of )?the (?P<room>[a-z0-9 ]+?) "
+                          r"(?:lot|crowd|folk|gang|people)\b",
+                          lambda m: f"everyone in the {m.group('room')}" if gaz.place(m.group("room")) else m.group(0),
+                          sentence, flags=re.IGNORECASE)  # "ask each of the design lab lot": everyone there
+        m = re.match(r"^(?:is|are) there (?:any|a|an) (?P<thing>[a-z -]+?) in (?:the |each of the |any of the )?"
+                     r"(?P<rooms>[a-z ]+?)\?$", sentence.strip(), re.IGNORECASE)
+        kind = gaz.kind(m.group("rooms")) if m else None
+        thing = gaz.kind(m.group("thing")) if m else None
+        if m and kind in _ROOM_KINDS and thing is not None and m.group("rooms").lower().endswith("s"):
+            # "Are there any first-aid kits in the store cupboards? Let me know.": a look in each, told back
+            sentence = f"check each {kind} for a {thing} and tell me which have one"
+            counted = True
         m = _COUNT_PEOPLE.match(sentence.strip())
         if m and gaz.place(m.group("room")) is not None:
             sentence = f"ask everyone in the {m.group('room')} if they {m.group('rest')} and tell me how many do"
@@ -2918,11 +2931,11 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no)\b", what) else "yes"
         if re.search(r"\bhow many\b", what):
             rooms_kind = getattr(gaz.find(ctx.last_looks[-1][0]), "category", None) or "place"
-            said = re.search(r"\bhow many(?: of them| rooms| offices)? (?P<verb>are|were) (?P<how>occupied|empty|free|"
-                             r"in use|busy|taken)\b", what)
-            tail = f"{said.group('verb')} {said.group('how')}" if said else f"have a {looks[-1].kind}"
-            if said:  # "how many are occupied": the rooms with someone in, in the teacher's word
-                value = "no" if said.group("how") in ("empty", "free") else "yes"
+            worded = re.search(r"\bhow many(?: of them| rooms| offices)? (?P<verb>are|were) (?P<how>occupied|empty|"
+                               r"free|in use|busy|taken)\b", what)
+            tail = f"{worded.group('verb')} {worded.group('how')}" if worded else f"have a {looks[-1].kind}"
+            if worded:  # "how many are occupied": the rooms with someone in, in the teacher's word
+                value = "no" if worded.group("how") in ("empty", "free") else "yes"
             steps.append(SayStep(f"{{count {group} = {value}}} of the {{count {group}}} {_plural(rooms_kind)} {tail}"))
         elif re.search(r"\bwho'?s in\b|\bwho is in\b|\bwho is there\b", what) or (not what and looks[-1].kind ==
                                                                                  "person"):

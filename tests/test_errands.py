@@ -433,7 +433,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 304, f"{right} of {len(outcomes)} right"
+    assert right >= 306, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -1041,3 +1041,18 @@ def test_how_many_rooms_are_in_use_or_empty_is_counted_in_the_teacher_s_words(te
     last = str(_only(r.program)[-1].args[0])
     assert "{count" in last and last.endswith(said)
     assert ("= no}" in last) == ("empty" in said)
+
+
+def test_are_there_any_things_in_the_rooms_is_a_look_in_each_told_back() -> None:
+    r = translate("Are there any plants in the meeting rooms? Let me know.", BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert [c.args[0] for c in made if c.name == "LookFor"] == ["plant"] * 4
+    assert "{which" in str(made[-1].args[0])
+
+
+def test_the_room_lot_is_everyone_in_that_room() -> None:
+    r = translate("ask the design lab crowd if they fancy pizza", BUILDING)
+    assert r.program is not None, r.questions
+    asked = [c.args[0] for c in _only(r.program) if c.name == "Ask"]
+    assert set(asked) == {p.name for p in BUILDING.people if p.room == "design lab"}
