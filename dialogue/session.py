@@ -79,7 +79,11 @@ FRESH_START = re.compile(r"^\W*(?:(?:ok(?:ay)?|right|alright|so|um+|uh+|er+m?|ac
                          r"it) (?:and )?start (?:again|over))\s*[,.!:;]+\s*(?P<rest>\S.*)?$", re.IGNORECASE)
 """A new task said before its first steps ("ok new one. go to the kitchen", "scrap all that, start again")."""
 SAY_AGAIN = re.compile(r"(?:(?:and|then|now|ok|okay|so|um+|uh+|and then)[, ]+)*say (?:it|that|this|the same(?: thing)?)"
-                       r"(?: again| once more| one more time)?(?: please)?[.!]*", re.IGNORECASE)
+                       r"(?: again| once more| one more time)?(?:,? please)?[.!]*", re.IGNORECASE)
+
+OTHER_ONE = re.compile(r"(?:(?:sorry|no|oh|actually|wait|hang on|i mean|not that one|nope)[,.!]?\s+)*"
+                       r"(?:the other one|the other|other one)(?: please)?[.!]*", re.IGNORECASE)
+"""A correction naming no landmark: "sorry, no, the other one"."""
 
 NEXT_PLACE = re.compile(r"^(?:(?:ok|okay|right|so|um+|uh+)[, ]+)*(?:and then|then|next|after that|and)[, ]+"
                         r"(?:on to |onto |to )?(?:the )?(?P<place>[\w' -]+?)(?: next| after that| please)?[.!]*$",
@@ -89,15 +93,22 @@ NEXT_PLACE = re.compile(r"^(?:(?:ok|okay|right|so|um+|uh+)[, ]+)*(?:and then|the
 COMMANDS = ("delete", "remove", "swap", "undo", "insert", "replace", "change", "move", "switch")
 
 
+VARIANTS = {"swop": "swap", "swopping": "swapping"}
+"""Command words spelled another way on purpose (British), not slips."""
+
+
 def _command_respelled(text: str) -> str:
     """ "delte step 2", "swpa steps 1 and 3": a command word at the start with one slip, when it is a slip of one
     command only and not a word of its own (the reader's respelling never turns one command into another)."""
     from graphbuilder.coverage import known_words, one_slip
 
-    m = re.match(r"^(\W*(?:(?:um+|uh+|er+m?|ok|okay|so|please|now|and|oh)[, ]+)*)([A-Za-z]+)\b", text)
+    m = re.match(r"^(\W*(?:(?:um+|uh+|er+m?|ok|okay|so|please|now|and|oh|(?:could|can|would|will) you(?: please)?)"
+                 r"[, ]+)*)([A-Za-z]+)\b", text, re.IGNORECASE)
     if not m:
         return text
     word = m.group(2).lower()
+    if word in VARIANTS:  # "swop steps 2 and 3": British for swap, not a slip of "stop"
+        return text[:m.start(2)] + VARIANTS[word] + text[m.end(2):]
     if word in COMMANDS or word in known_words() or len(word) < 4:
         return text
     fits = [c for c in COMMANDS if one_slip(word, c)]
@@ -199,6 +210,25 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return text
         return f"then go to the {named[place]}"
 
+    def _other_one(self, text: str) -> tuple[str, str | None]:
+        """ "head to the red cone" — "sorry, no, the other one": the other landmark of that kind, the world having
+        exactly two ("no, the blue cone").  When there is no such one, a question (never a guess, nor a fresh
+        start); when the words are not this, they as they are.  Only when no question is open."""
+        m = OTHER_ONE.fullmatch(text.strip())
+        if m is None or self.world is None or self.task.empty or self.task.first_hole() is not None:
+            return text, None
+        steps = self._plan_now().steps
+        last = steps[-1].words if steps else ""
+        names = sorted((lm.name for lm in self.world.landmarks), key=len, reverse=True)
+        said = next((n for n in names if re.search(rf"\b{re.escape(n.lower())}\b", last)), None)
+        if said is None:
+            return text, f"The other what? Step {steps[-1].number if steps else 1} names no place or thing to swap."
+        head = said.split()[-1]
+        others = [n for n in names if n != said and n.split()[-1] == head]
+        if len(others) != 1:
+            return text, f"Which one do you mean instead of the {said}? Say its name."
+        return f"no, the {others[0]}", None
+
     def _turn(self, said: str) -> Reply:
         self.turns += 1
         cleaned = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[@-_]", " ", said)  # terminal escape sequences
@@ -224,6 +254,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return dataclasses.replace(first, text=started.text.replace(" What should I do first?", "") + " " +
                                        first.text)
         text = self._place_after_place(text)
+        text, unsure = self._other_one(text)
+        if unsure is not None:
+            return self._remind(unsure)
         again = SAY_AGAIN.fullmatch(text.strip())
         said_before = self._last_said() if again else None
         if said_before is not None:  # "say it again": the words said last, said once more

@@ -361,3 +361,29 @@ def test_words_the_reader_left_out_are_said_in_the_reply(tmp_path: Path, monkeyp
     said = s.turn("go forward one metre").text  # type: ignore[attr-defined]
     assert said.startswith("Added step 1: move forward 1 m")
     assert "I didn't understand “flurb”, so I left it out." in said and said.endswith("What should I do next?")
+
+
+@pytest.mark.parametrize("said", ["sorry, no, the other one", "the other one please", "no wait, the other one"])
+def test_the_other_one_is_the_other_landmark_of_that_kind(tmp_path: Path, said: str) -> None:
+    s = _session(tmp_path)
+    s.turn("head over to the red cone")  # type: ignore[attr-defined]
+    reply = s.turn(said).text  # type: ignore[attr-defined]
+    assert reply.startswith("Changed step 1: go to the red cone → go to the blue cone"), reply
+    assert _plan(s) == ["go to the blue cone"]
+
+
+def test_the_other_one_with_no_landmark_of_two_is_not_guessed(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    s.turn("go to the kitchen")  # type: ignore[attr-defined]
+    reply = s.turn("the other one").text  # type: ignore[attr-defined]
+    assert reply.startswith("Which one do you mean instead of the kitchen?")  # a question, never a fresh start
+    assert _plan(s) == ["go to the kitchen"]  # one kitchen: nothing to swap it for
+
+
+def test_say_that_again_please_and_swop_are_read_as_meant(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    for turn in ("say good morning", "turn left", "now say that again, please"):
+        s.turn(turn)  # type: ignore[attr-defined]
+    assert _plan(s) == ['say "good morning"', "turn 90° left", 'say "good morning"']
+    reply = s.turn("could you swop steps 1 and 2").text  # type: ignore[attr-defined]
+    assert "Added" not in reply and _plan(s)[:2] == ["turn 90° left", 'say "good morning"']
