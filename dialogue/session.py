@@ -81,6 +81,11 @@ FRESH_START = re.compile(r"^\W*(?:(?:ok(?:ay)?|right|alright|so|um+|uh+|er+m?|ac
 SAY_AGAIN = re.compile(r"(?:(?:and|then|now|ok|okay|so|um+|uh+|and then)[, ]+)*say (?:it|that|this|the same(?: thing)?)"
                        r"(?: again| once more| one more time)?(?:,? please)?[.!]*", re.IGNORECASE)
 
+PLACES_ASKED = re.compile(r"\W*(?:(?:erm+|um+|uh+|er+|so|ok|okay|hey|and|oh|right)[, ]+)*(?:what|which) (?:rooms|"
+                          r"places|landmarks|locations)(?: (?:have you got|do you know(?: about)?|are there|can you go "
+                          r"to|do you have|are around|can you find|are in here))?(?: here)?\s*\??", re.IGNORECASE)
+"""A question about the world's places, said so plainly that no act classifier should be asked."""
+
 OTHER_ONE = re.compile(r"(?:(?:sorry|no|oh|actually|wait|hang on|i mean|not that one|nope)[,.!]?\s+)*"
                        r"(?:the other one|the other|other one)(?: please)?[.!]*", re.IGNORECASE)
 """A correction naming no landmark: "sorry, no, the other one"."""
@@ -254,6 +259,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return dataclasses.replace(first, text=started.text.replace(" What should I do first?", "") + " " +
                                        first.text)
         text = self._place_after_place(text)
+        if PLACES_ASKED.fullmatch(text.strip()) and self._known_here(text) is not None:
+            return Reply(self._known_here(text) or "")  # "erm, what rooms have you got?": never a read-back
         text, unsure = self._other_one(text)
         if unsure is not None:
             return self._remind(unsure)

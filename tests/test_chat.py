@@ -387,3 +387,11 @@ def test_say_that_again_please_and_swop_are_read_as_meant(tmp_path: Path) -> Non
     assert _plan(s) == ['say "good morning"', "turn 90° left", 'say "good morning"']
     reply = s.turn("could you swop steps 1 and 2").text  # type: ignore[attr-defined]
     assert "Added" not in reply and _plan(s)[:2] == ["turn 90° left", 'say "good morning"']
+
+
+@pytest.mark.parametrize("said", ["erm, what rooms have you got?", "which places do you know about?",
+                                  "so what landmarks are there"])
+def test_a_plain_question_about_places_lists_them(tmp_path: Path, said: str) -> None:
+    s = _session(tmp_path)
+    reply = s.turn(said).text  # type: ignore[attr-defined]
+    assert reply.startswith("Places I know here: ") and "kitchen" in reply and s.task.empty  # type: ignore[attr-defined]
