@@ -182,8 +182,8 @@ class _Builder:
             return Call(name="Visible", args=(c.landmark or c.mention.lower(),))
         if c.kind == "stop":
             return Call(name="Stop", args=(c.distance, c.landmark or c.mention.lower()))
-        if c.kind == "obstacle":
-            return Call(name="Obstacle", args=(0.5,))
+        if c.kind == "obstacle":  # "until you're a foot from the wall": that far; else half a metre
+            return Call(name="Obstacle", args=(c.distance if c.distance else 0.5,))
         if c.kind == "told":
             return Call(name="Told", args=(c.text,))
         return Call(name="Asked", args=(c.text,))

@@ -478,7 +478,13 @@ class Reader:
         if any(w in lex.blocked for w in words) and not any(w in lex.see for w in words[:1]) and (
                 not self._landmark_in(span)
                 or all(w in lex.blocked or w not in self._landmark_words(span) for w in words)):
-            return Condition("obstacle", negated=negated and any(w in lex.see for w in words))
+            lengths = [q for q in self.doc.spans["quantities"] if span.start <= q.start < span.end
+                       and q._.quantity[0] == "length"]
+            far = round(lengths[0]._.quantity[1], 4) if lengths and any(
+                w in ("within", "away", "from", "of", "short", "off") for w in words) else None
+            # "until you're a foot from the wall": that far from it (the default half a metre only when unsaid)
+            return Condition("obstacle", negated=negated and any(w in lex.see for w in words),
+                             distance=far if far is not None else 0.5)
         within = self._within(span)
         if within is not None:
             within.negated = negated  # "while you're not within two feet of the crate"

@@ -208,3 +208,18 @@ def test_a_look_at_after_a_seen_condition_is_a_step_of_the_branch_not_part_of_th
     assert branch[0].kind == "if" and branch[0].condition.name == "Visible"  # type: ignore[union-attr]
     names = [c.action.name for c in branch if c.kind in ("do", "do_until")]  # type: ignore[union-attr]
     assert names == ["Move", "Photo"]  # turning to the barista, then the photo
+
+
+@pytest.mark.parametrize(("text", "distance"), [
+    ("drive forward till you're a foot from the wall", 0.3048),
+    ("go forward until you are about two metres from the wall", 2.0),
+    ("move forward until you hit something", 0.5),
+])
+def test_a_distance_from_the_wall_is_the_obstacle_s_distance(text: str, distance: float) -> None:
+    from graphbuilder.translate import translate
+    from sim.world import load_world
+
+    r = translate(text, load_world("office"))
+    assert r.program is not None, r.questions
+    until = r.program.vertices[0].content.until  # type: ignore[union-attr]
+    assert until.name == "Obstacle" and until.args == (distance,)
