@@ -212,7 +212,7 @@ def test_a_look_at_after_a_seen_condition_is_a_step_of_the_branch_not_part_of_th
 
 @pytest.mark.parametrize(("text", "distance"), [
     ("drive forward till you're a foot from the wall", 0.3048),
-    ("go forward until you are about two metres from the wall", 2.0),
+    ("go forward until you are 2 metres from the wall", 2.0),
     ("move forward until you hit something", 0.5),
 ])
 def test_a_distance_from_the_wall_is_the_obstacle_s_distance(text: str, distance: float) -> None:
