@@ -79,6 +79,9 @@ def _instead_of_answer(hole: Open, text: str, translation: Translation) -> bool:
     steps of its own, starts as an instruction does, and says nothing of the kind the question asks for."""
     gives = _GIVES.get(hole.parameter or "")
     bare = strip(text)
+    foreign = _FOREIGN_UNITS.get(hole.parameter or "")
+    if foreign is not None and _has_verb(text) and _reads_as_steps(translation):
+        bare = foreign.sub(" ", bare)  # "how far?" — "and then turn right 45 degrees": 45 is no distance
     if gives is None and hole.parameter == "text":
         return bool(SEQUENCING.match(bare)) and _reads_as_steps(translation) and _has_verb(text)
     if gives is None or gives.search(bare.split(" then ")[0] if hole.parameter != "direction" else bare):
@@ -86,6 +89,14 @@ def _instead_of_answer(hole: Open, text: str, translation: Translation) -> bool:
     verb = _has_verb(text) or _has_verb(translation.normalised)  # "tke a photo": the reader's respelling
     return _reads_as_steps(translation) and verb and not any(
         h.kind == "unknown_verb" for h in translation.holes)
+
+
+_AMOUNT = r"(?:\d+(?:\.\d+)?|[a-z]+(?:[ -][a-z]+)?)\s*"
+_FOREIGN_UNITS = {
+    "distance": re.compile(_AMOUNT + r"(?:degrees?|deg|°|seconds?|secs?|minutes?|mins?)\b"),
+    "seconds": re.compile(_AMOUNT + r"(?:degrees?|deg|°|metres?|meters?|m|feet|foot|ft|yards?|inches?|cm)\b"),
+}
+"""Amounts a question does not ask for: a turn's degrees are no answer to "how far?"."""
 
 
 class Answers(Teaching):

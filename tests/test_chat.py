@@ -395,3 +395,13 @@ def test_a_plain_question_about_places_lists_them(tmp_path: Path, said: str) -> 
     s = _session(tmp_path)
     reply = s.turn(said).text  # type: ignore[attr-defined]
     assert reply.startswith("Places I know here: ") and "kitchen" in reply and s.task.empty  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize("said", ["and then turn right 45 degrees", "turn left 90 degrees", "then wait 5 seconds"])
+def test_a_new_step_with_an_amount_of_another_kind_is_no_answer_to_how_far(tmp_path: Path, said: str) -> None:
+    s = _session(tmp_path)
+    s.turn("drive forward")  # type: ignore[attr-defined]
+    reply = s.turn(said).text  # type: ignore[attr-defined]
+    assert reply.startswith("Added step 2"), reply
+    assert _plan(s)[0] == "move forward — how far?"  # the question stays open, the step asked about kept
+    assert s.turn("six feet").text.startswith("Step 1 is now: move forward 1.83 m")  # type: ignore[attr-defined]
