@@ -82,8 +82,9 @@ def _instead_of_answer(hole: Open, text: str, translation: Translation) -> bool:
     foreign = _FOREIGN_UNITS.get(hole.parameter or "")
     if foreign is not None and _has_verb(text) and _reads_as_steps(translation):
         bare = foreign.sub(" ", bare)  # "how far?" — "and then turn right 45 degrees": 45 is no distance
-    if gives is None and hole.parameter == "text":
-        return bool(SEQUENCING.match(bare)) and _reads_as_steps(translation) and _has_verb(text)
+    if gives is None and hole.parameter == "text":  # "oh and then head to the kitchen": the sequencing said
+        sequenced = SEQUENCING.match(bare) or SEQUENCING.match(" ".join(text.lower().split()))
+        return bool(sequenced) and _reads_as_steps(translation) and _has_verb(text)
     if gives is None or gives.search(bare.split(" then ")[0] if hole.parameter != "direction" else bare):
         return False
     verb = _has_verb(text) or _has_verb(translation.normalised)  # "tke a photo": the reader's respelling

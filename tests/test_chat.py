@@ -405,3 +405,10 @@ def test_a_new_step_with_an_amount_of_another_kind_is_no_answer_to_how_far(tmp_p
     assert reply.startswith("Added step 2"), reply
     assert _plan(s)[0] == "move forward — how far?"  # the question stays open, the step asked about kept
     assert s.turn("six feet").text.startswith("Step 1 is now: move forward 1.83 m")  # type: ignore[attr-defined]
+
+
+def test_oh_and_then_a_new_step_is_no_words_to_say(tmp_path: Path) -> None:
+    s = _session(tmp_path)
+    s.turn("say something")  # type: ignore[attr-defined]
+    assert s.turn("oh and then head to the kitchen").text.startswith("Added step 2: go to the kitchen")  # type: ignore[attr-defined]
+    assert _plan(s) == ["say something — what should I say?", "go to the kitchen"]
