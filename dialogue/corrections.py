@@ -71,7 +71,7 @@ class Corrections(Teaching):
 
     # -- corrections of the last step -------------------------------------------------------------
     def _correct(self, payload: str, text: str) -> Reply:
-        swapped = self._swap_landmark(text)
+        swapped = self._swap_landmark(text) or self._swap_way(text)
         if swapped is not None:
             return swapped
         last = self.task.last
@@ -133,6 +133,27 @@ class Corrections(Teaching):
             if changed is not None and changed != content:
                 return self._set_content(item.vertex, functools.partial(_renamed, old=old.name, new=new.name),
                                          verb="Changed")
+        return None
+
+    def _swap_way(self, text: str) -> Reply | None:
+        """ "face north", "go forward 2 metres" — "actually face south, not north": the newest step that says the
+        way named as wrong says the other way (read again from its own words); None when the words are not of
+        that shape or no step says that way."""
+        ways = r"north|south|east|west|left|right|forward|forwards|backward|backwards|back"
+        t = re.sub(r"^\W*(?:(?:hmm+|no+|nope|oh|oops|actually|sorry|wait|um+|uh+|er+m?|i mean|i meant)[, ]+)*", "",
+                   text.lower()).strip(" .!")
+        m = re.fullmatch(rf"(?:(?:face|turn|go|head|move)\s+)?(?P<new>{ways}),? not (?P<old>{ways})", t) or \
+            re.fullmatch(rf"not (?P<old>{ways}),? (?:but )?(?:(?:face|turn|go|head|move)\s+)?(?P<new>{ways})", t)
+        if not m or m.group("old") == m.group("new"):
+            return None
+        for item in reversed(self._numbers().steps()):
+            words = self.task.origin.get(item.vertex, "")
+            if item.vertex in self.task.graph.vertices and re.search(rf"\b{m.group('old')}\b", words.lower()):
+                new_words = re.sub(rf"\b{m.group('old')}\b", m.group("new"), words, count=1, flags=re.IGNORECASE)
+                translation = _read(new_words, self.world)
+                if translation.partial is None or len(translation.partial.vertices) != 2:
+                    return None
+                return self._replace_taught(Taught(words, [item.vertex], item.vertex), new_words, translation)
         return None
 
     def _ask_whose_value(self, last: Taught, payload: str) -> Reply:

@@ -412,3 +412,16 @@ def test_oh_and_then_a_new_step_is_no_words_to_say(tmp_path: Path) -> None:
     s.turn("say something")  # type: ignore[attr-defined]
     assert s.turn("oh and then head to the kitchen").text.startswith("Added step 2: go to the kitchen")  # type: ignore[attr-defined]
     assert _plan(s) == ["say something — what should I say?", "go to the kitchen"]
+
+
+@pytest.mark.parametrize(("turns", "said", "plan"), [
+    (["face north", "go forward 2 metres"], "actually face south, not north", ["face south", "move forward 2 m"]),
+    (["turn left", "take a picture"], "right, not left", ["turn 90° right", "take a photo"]),
+])
+def test_a_way_said_wrong_is_changed_in_the_step_that_says_it(tmp_path: Path, turns: list[str], said: str,
+                                                             plan: list[str]) -> None:
+    s = _session(tmp_path)
+    for turn in turns:
+        s.turn(turn)  # type: ignore[attr-defined]
+    assert s.turn(said).text.startswith("Changed step 1")  # type: ignore[attr-defined]
+    assert _plan(s) == plan
