@@ -124,7 +124,12 @@ class Corrections(Teaching):
             re.fullmatch(r"(?:the |a |an )?(?P<new>[\w' -]+?),? not (?:the |a |an )?(?P<old>[\w' -]+?)", t)
         if not m:
             return None
-        old, new = self.world.find(m.group("old")), self.world.find(m.group("new"))
+        old_said, new_said = m.group("old"), m.group("new")
+        if old_said.endswith(" one") and len(new_said.split()) > 1:  # "the blue cone, not the red one": red cone
+            old_said = f"{old_said[:-4]} {new_said.split()[-1]}"
+        if new_said.endswith(" one") and len(old_said.split()) > 1:  # "not the red cone, the blue one"
+            new_said = f"{new_said[:-4]} {old_said.split()[-1]}"
+        old, new = self.world.find(old_said), self.world.find(new_said)
         if old is None or new is None or old.name == new.name:
             return None
         for item in reversed(self._numbers().steps()):

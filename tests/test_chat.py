@@ -425,3 +425,10 @@ def test_a_way_said_wrong_is_changed_in_the_step_that_says_it(tmp_path: Path, tu
         s.turn(turn)  # type: ignore[attr-defined]
     assert s.turn(said).text.startswith("Changed step 1")  # type: ignore[attr-defined]
     assert _plan(s) == plan
+
+
+@pytest.mark.parametrize("said", ["sorry, I meant the blue cone, not the red one", "not the red cone, the blue one"])
+def test_the_other_coloured_one_said_as_one_is_swapped(tmp_path: Path, said: str) -> None:
+    s = _session(tmp_path)
+    s.turn("if you see the red cone take a photo, otherwise turn around")  # type: ignore[attr-defined]
+    assert s.turn(said).text.startswith("Changed step 1: if I see the red cone → if I see the blue cone")  # type: ignore[attr-defined]
