@@ -305,7 +305,7 @@ class _Problems(ValueError):
 
 
 def _label(section: str, index: int, name: str) -> str:
-    return f"{section}[{index}] ({name})"
+    return f"{section}[{index}] ({_short_name(name)})"
 
 
 class World(_Model):
@@ -332,16 +332,17 @@ class World(_Model):
         walls: dict[str, Wall] = {}
         for i, w in enumerate(self.walls):
             if w.name in walls:
-                problems.append((f"{_label('walls', i, w.name)}.name", f"another wall is also called {w.name!r}"))
+                problems.append((f"{_label('walls', i, w.name)}.name",
+                                 f"another wall is also called {_quoted(w.name)}"))
             walls.setdefault(w.name, w)
         for i, d in enumerate(self.doorways):
             where = _label("doorways", i, d.name)
             if d.wall not in walls:
                 known = ", ".join(walls) or "none"
-                problems.append((f"{where}.wall", f"there is no wall called {d.wall!r} (walls: {known})"))
+                problems.append((f"{where}.wall", f"there is no wall called {_quoted(d.wall)} (walls: {known})"))
             elif d.at - d.width / 2 < 0 or d.at + d.width / 2 > walls[d.wall].length + 1e-9:
                 problems.append((f"{where}.at", f"a {d.width:g} m doorway at {d.at:g} m does not fit in wall "
-                                                f"{d.wall!r} ({walls[d.wall].length:g} m long)"))
+                                                f"{_quoted(d.wall)} ({walls[d.wall].length:g} m long)"))
         seen: dict[str, str] = {}
         entries: list[tuple[str, int, Body | Marker | Place | Doorway]]
         entries = [("landmarks", i, item) for i, item in enumerate(self.landmarks)]
@@ -351,7 +352,7 @@ class World(_Model):
             for field, n in [("name", item.name), *(("aliases", a) for a in item.aliases)]:
                 key = " ".join(n.lower().split())
                 if key in seen and seen[key] != where:
-                    problems.append((f"{where}.{field}", f"the name {n!r} is already used by {seen[key]}"))
+                    problems.append((f"{where}.{field}", f"the name {_quoted(n)} is already used by {seen[key]}"))
                 seen.setdefault(key, where)
         x0, y0 = self.floor.min
         x1, y1 = self.floor.max
@@ -375,13 +376,13 @@ class World(_Model):
         for i, person in enumerate(self.people):
             where = _label("people", i, person.name)
             if person.name.lower() in people:
-                problems.append((f"{where}.name", f"another person is also called {person.name!r}"))
+                problems.append((f"{where}.name", f"another person is also called {_quoted(person.name)}"))
             people.add(person.name.lower())
             if person.room not in rooms:
-                problems.append((f"{where}.room", f"there is no place called {person.room!r} "
+                problems.append((f"{where}.room", f"there is no place called {_quoted(person.room)} "
                                                   f"(places: {', '.join(sorted(rooms)) or 'none'})"))
         if isinstance(self.home, str) and self.find(self.home) is None:
-            problems.append(("home", f"there is no landmark called {self.home!r}"))
+            problems.append(("home", f"there is no landmark called {_quoted(self.home)}"))
         if isinstance(self.home, Pose) and not (x0 < self.home.x < x1 and y0 < self.home.y < y1):
             problems.append(("home", "outside the floor"))
         for i, lm in enumerate(self.landmarks):
@@ -503,6 +504,16 @@ class WallPiece(NamedTuple):
     @property
     def heading(self) -> float:
         return math.atan2(self.end[1] - self.start[1], self.end[0] - self.start[0])
+
+
+def _short_name(text: object, limit: int = 60) -> str:
+    """A name in an error message, cut when it is long (a damaged file's 10,000-letter name)."""
+    said = str(text)
+    return said if len(said) <= limit else said[: limit - 1] + "…"
+
+
+def _quoted(text: object) -> str:
+    return repr(_short_name(text))
 
 
 def _name_key(text: str) -> str:

@@ -410,3 +410,19 @@ def _numbers(data: object) -> list[float]:
     if isinstance(data, list | tuple):
         return [n for v in data for n in _numbers(v)]
     return [float(data)] if isinstance(data, int | float) and not isinstance(data, bool) else []
+
+
+def test_a_damaged_name_in_a_world_file_is_named_short(tmp_path: Path) -> None:
+    # found by the world-file fuzz: a doorway's wall of 10,000 letters was echoed whole (a 10,728-character error)
+    import yaml
+
+    from sim.world import WorldError, load_world_file
+
+    data = yaml.safe_load((Path(__file__).resolve().parent.parent / "sim" / "worlds" / "building.yaml").read_text())
+    data["doorways"][4]["wall"] = "a" * 10_000
+    damaged = tmp_path / "damaged.yaml"
+    damaged.write_text(yaml.safe_dump(data), encoding="utf-8")
+    with pytest.raises(WorldError) as err:
+        load_world_file(damaged)
+    said = str(err.value)
+    assert "there is no wall called 'aaaa" in said and "…'" in said and len(said) < 2_000
