@@ -2386,6 +2386,9 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     m_has = re.search(r"\b(?:check|see|whether|if|that)\s+(?:the\s+)?[a-z][a-z0-9 -]*?\s*(?:'s got|has got|has)\s+"
                       r"(?:(?:an?|any|some|the|its|their)\s+)?([a-z][a-z -]*?)"
                       r"(?=$|[,.?!]|\s+(?:in|and|then|still|left)\b)", low)
+    if m_there and m_there.group(1).lower() in ("yet", "now", "today", "still", "already", "again", "at the moment"):
+        ctx.consumed.update(*(_forms(w) for w in m_there.group(1).split()))
+        m_there = None  # "see if the new guy is there yet": "yet" is no thing
     if m_for and not re.search(r"\b(ask|tell)\b", low[:m_for.start()]):
         thing = m_for.group(1)
     elif m_there:
@@ -2401,6 +2404,7 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     if thing is not None and re.search(r"\b(?:guy|girl|person|man|woman|lady|bloke|chap|starter|intern|visitor|"
                                        r"contractor|courier|candidate|interviewee|cleaner|engineer|hire|temp)s?\b",
                                        thing):
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", thing)))
         thing, someone = "person", True  # "see if the new guy is there yet": someone we have no name for
     if someone and (thing is None or _SOMEONE.search(thing or "")):
         thing = "person"

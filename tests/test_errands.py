@@ -433,7 +433,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 306, f"{right} of {len(outcomes)} right"
+    assert right >= 307, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -1056,3 +1056,11 @@ def test_the_room_lot_is_everyone_in_that_room() -> None:
     assert r.program is not None, r.questions
     asked = [c.args[0] for c in _only(r.program) if c.name == "Ask"]
     assert set(asked) == {p.name for p in BUILDING.people if p.room == "design lab"}
+
+
+def test_there_yet_is_no_thing_to_look_for() -> None:
+    r = translate("can you see if the new starter is in office 14 yet", BUILDING)
+    assert r.program is None or [c.args[0] for c in _only(r.program) if c.name == "LookFor"] == ["person"]
+    r = translate("go to office 13 and see if the new guy is there yet, lmk", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[0] for c in _only(r.program) if c.name == "LookFor"] == ["person"]
