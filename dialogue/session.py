@@ -259,8 +259,9 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             return dataclasses.replace(first, text=started.text.replace(" What should I do first?", "") + " " +
                                        first.text)
         text = self._place_after_place(text)
-        if PLACES_ASKED.fullmatch(text.strip()) and self._known_here(text) is not None:
-            return Reply(self._known_here(text) or "")  # "erm, what rooms have you got?": never a read-back
+        known = self._known_here(text) if PLACES_ASKED.fullmatch(text.strip()) else None
+        if known is not None:
+            return Reply(known)  # "erm, what rooms have you got?": never a read-back
         text, unsure = self._other_one(text)
         if unsure is not None:
             return self._remind(unsure)

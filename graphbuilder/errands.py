@@ -2972,10 +2972,9 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         question = asks[-1].question
 
         def counted(c: str) -> str:  # "the Italian place or the Thai place": "… for the Italian place"
-            said = re.search(rf"\bthe {re.escape(c)}(?: (?P<head>[a-z]+))?\b", question, re.IGNORECASE)
-            heads = [h for h in re.findall(rf"\bthe {re.escape(c)} ([a-z]+)\b", question, re.IGNORECASE)]
-            if said and heads and heads[0].lower() in _SHARED_HEADS:
-                return f"{{count {group} = {c}}} for the {c} {heads[0]}"
+            head = re.search(rf"\bthe {re.escape(c)} ([a-z]+)\b", question, re.IGNORECASE)
+            if head and head.group(1).lower() in _SHARED_HEADS:
+                return f"{{count {group} = {c}}} for the {c} {head.group(1)}"
             return f"{{count {group} = {c}}} {c}"
         steps.append(SayStep(" and ".join(counted(c) for c in asks[-1].choices)))
         return steps
