@@ -214,8 +214,10 @@ class _Builder:
         for article in ("the ", "a ", "an ", "my ", "your "):
             phrase = phrase.removeprefix(article)
         suggestion = did_you_mean(phrase, known)
-        question = f"I don't know a {phrase} here. " + (f"Did you mean the {suggestion}? " if suggestion else "") + \
-            f"I know: {', '.join(known)}."
+        plural = phrase.endswith("s") and not phrase.endswith(("ss", "us"))
+        article = "any" if plural else "an" if phrase[:1] in "aeiou" else "a"
+        question = f"I don't know {article} {phrase} here. " + \
+            (f"Did you mean the {suggestion}? " if suggestion else "") + _known_names(phrase, known)
         self.hole(label, "unknown_landmark", question, "landmark", parameter=phrase, choices=tuple(known))
 
     def _check_condition(self, label: int, c: Condition) -> None:
@@ -382,3 +384,16 @@ def assemble(reading: Reading, world: Any = None, whole_task: bool = True) -> As
     builder.entries = [0] * len(steps)
     entry = builder.block(steps, builder.end, top=True)
     return builder.finish(entry, steps)
+
+
+def _known_names(phrase: str, known: list[str], most: int = 24) -> str:
+    """What the robot knows, said whole in a small world; in a big one ("the tables" among 150 names) the
+    names that share a word with what was said, and how to hear the rest."""
+    if len(known) <= most:
+        return f"I know: {', '.join(known)}."
+    stems = {w.rstrip("s") for w in re.findall(r"[a-z]+", phrase.lower()) if len(w) > 2}
+    related = [k for k in known if stems & {w.rstrip("s") for w in re.findall(r"[a-z]+", k.lower())}]
+    rest = f"I know {len(known)} places and things (ask “what places do you know?” for them all)"
+    if related:
+        return f"{rest}; with that word: {', '.join(related[:12])}{', …' if len(related) > 12 else ''}."
+    return rest + "."

@@ -57,6 +57,19 @@ class Normaliser:
         self.start_only = lex.start_only_fillers
         self.misspellings = lex.misspellings
         self.rewrites = [(re.compile(p, re.IGNORECASE), r) for p, r in lex.rewrites.items()]
+        self.world: Any = None
+        self.named: list[tuple[str, ...]] = []
+
+    def use_world(self, world: Any) -> None:
+        """The world's names that hold a filler word ("the robot arm", "the like button"): those words are
+        the name's, not fillers, wherever the whole name is said."""
+        if world is self.world:
+            return
+        self.world = world
+        names = {tuple(t.lower_ for t in self.tokenizer(phrase))
+                 for item in (*world.landmarks, *world.doorways) for phrase in (item.name, *item.aliases)} \
+            if world is not None else set()
+        self.named = sorted((n for n in names if any(w in self.fillers for w in n)), key=len, reverse=True)
 
     def __call__(self, doc: Doc) -> Doc:
         original = doc.text
@@ -78,6 +91,8 @@ class Normaliser:
     def _keep(self, words: list[str]) -> list[bool]:
         lower = [w.lower() for w in words]
         keep = [True] * len(words)
+        named = {k for i in range(len(lower)) for n in self.named if tuple(lower[i:i + len(n)]) == n
+                 for k in range(i, i + len(n))}
         in_quote = False
         saying = False
         i = 0
@@ -114,7 +129,7 @@ class Normaliser:
                     keep[i] = False
                 elif at_start and opener and nxt in ("then", "so", "okay", "ok") and after == ",":
                     keep[i] = keep[i + 1] = False  # "right then, …": British for "well", not a turn
-            elif w in self.fillers or (at_start and w in self.start_only):
+            elif (w in self.fillers or (at_start and w in self.start_only)) and i not in named:
                 keep[i] = False
             elif w.endswith("-") and len(w) > 1 and i + 1 < len(lower) and lower[i + 1].startswith(w[:-1]):
                 keep[i] = False  # "tu- turn"

@@ -1044,7 +1044,9 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
         if gaz.unreachable(place):
             return True
     m = re.search(r"\b(?:photo|picture|photograph|snap)\s+(?:of\s+)?(?:the|a|an)\s+([a-z][a-z -]*?)(?=$|[,.?!]|\s+"
-                  r"(?:for|please|in|on|at|and|then|would|so)\b)", low)
+                  r"(?:for|please|in|on|at|by|near|next to|beside|and|then|would|so)\b)", low)
+    if m and gaz.place(m.group(1)) is not None:
+        return True  # "a photo of the toolbox (in the robotics lab)": the errand reader goes there first
     if m and gaz.place(m.group(1)) is None:
         kind = gaz.kind(m.group(1))
         return kind is not None and len(gaz.world.of_kind(kind)) > 1  # "a photo of the printer": which one?
@@ -1464,7 +1466,8 @@ def _verb_first(text: str) -> str:
 
 def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
     low = clause.lower()
-    taken = re.search(r"\btake (?:the|this|these|those|my|his|her|a|an|some) (?!visitor|guest|visitors|guests|new )"
+    taken = re.search(r"\btake (?:the|this|these|those|my|his|her|a|an|some) "
+                      r"(?!visitor|guest|visitors|guests|new |(?:quick )?(?:photo|picture|pic|snap|look|selfie)s?\b)"
                       r"[\w' -]+? (?:down |over |up |round |back |along |across )?to\b", low)
     if taken and not re.search(r"\b(?:if|whether|tell|let|remind)\b", low[:taken.start()]):
         # "take the spare keys down to reception": carrying, however the thing is called
@@ -2698,9 +2701,9 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     low = clause.lower()
     if not re.search(r"\b(photo|photograph|snap|picture)\b", low):
         return None
-    m = re.search(r"\b(?:of|photograph)\s+(?:the|a|an|each|every|all the|each of the)?\s*(.+)$", low)
+    m = re.search(r"\b(?:of|photograph|snap)\s+(?!of\b)(?:the|a|an|each|every|all the|each of the)?\s*(.+)$", low)
     target_words = m.group(1) if m else ""
-    target_words = re.sub(r"\s+(?:so|for me|please|to|and|then)\b.*$", "", target_words)
+    target_words = re.sub(r"\s+(?:so|for me|please|(?<!next )to|and|then)\b.*$", "", target_words)
     if target_words and not re.match(r"^(?:it|them|each|every|one)\b", target_words):
         ctx.photo_said = f"the {target_words}"  # "… ask Daniel if he wants what's on it kept": it is this
     if re.search(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", target_words):
@@ -2753,6 +2756,16 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
             steps += [*_go(room, ctx), PhotoStep(inside)]
         return steps
     place = gaz.place(target_words) if target_words else None
+    near = _LOCATED.search(target_words) if target_words else None
+    if place is not None and near is not None and near.group("how") != "in" and \
+            gaz.place(target_words[:near.start()]) == place:
+        by = gaz.place(near.group("where"))  # "the doormat by the front door": the doormat, if it is by it
+        if by is None or by == place:
+            raise _Unread(f"What is “{near.group(0).strip()}”? I know the {place}, but not that place.")
+        if not _near(place, by, gaz):
+            raise _Unread(f"The {place} I know{_where_it_is(place, gaz)} is not {near.group('how')} the {by}. "
+                          "Which do you mean?")
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", near.group(0))))
     if place is None and kind is not None:
         here = ctx.here
         seen: str | None = _thing_in(kind, here, gaz) if here else None
@@ -2766,14 +2779,38 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         if (ctx.last_looks and not target_words) or re.fullmatch(r"(?:take )?(?:a )?(?:photo|picture|snap)(?: of it)?",
                                                                low):
             return [PhotoStep(None)]
-        raise _Unread(f"What should I take a photo of? I don't know “{target_words}”.")
+        raise _Unread(f"What should I take a photo of? I don't know “{target_words}”." if target_words else
+                      "What should I take a photo of?")
     if ctx.here == place or _inside(place, ctx.here, gaz):
         return [PhotoStep(place)]
     in_room = re.search(r"\bin (?:the )?(.+)$", target_words)
     room_name = gaz.place(in_room.group(1)) if in_room else None
     if room_name is not None and _inside(place, room_name, gaz):  # "the plant in office 6": the room, then the plant
         return [*_go(room_name, ctx), PhotoStep(place)]
+    if room_name is not None and room_name != place and gaz.place(target_words[:in_room.start()]) == place:  # type: ignore[union-attr]
+        raise _Unread(f"The {place} I know{_where_it_is(place, gaz)} is not in the {room_name}. Which do you mean?")
     return [*_go(place, ctx), PhotoStep(place)]
+
+
+_LOCATED = re.compile(r"\s*\b(?P<how>in|at|by|near|next to|beside|on)\s+(?:the\s+)?(?P<where>[a-z0-9][a-z0-9' -]*)$")
+
+
+def _where_it_is(thing: str, gaz: Gazetteer) -> str:
+    """", in the lobby,": the room a thing stands in, for a question that says where it really is."""
+    found = gaz.find(thing)
+    room = gaz.world.room_of(found.pose.x, found.pose.y) if found is not None and hasattr(found, "pose") else None
+    return f", in the {room.name}," if room is not None else ""
+
+
+def _near(thing: str, other: str, gaz: Gazetteer, within: float = 3.0) -> bool:
+    """Whether `thing` stands within `within` metres of `other` (a room holds what is in it)."""
+    if _inside(thing, other, gaz):
+        return True
+    a, b = gaz.find(thing), gaz.find(other)
+    if a is None or b is None or not hasattr(a, "pose"):
+        return False
+    bx, by = (b.pose.x, b.pose.y) if hasattr(b, "pose") else b.centre
+    return bool(((a.pose.x - bx) ** 2 + (a.pose.y - by) ** 2) ** 0.5 <= within)
 
 
 _ROOM_KINDS = ("office", "meeting room", "lab", "store cupboard", "corridor", "kitchen", "lobby", "print room",

@@ -62,6 +62,7 @@ class Translation(BaseModel):
 def parse_utterance(text: str, world: Any = None, *, acts: bool = False) -> Any:
     """The Doc of `text`; with `acts`, its `doc.cats` score each dialogue act (the chat's turns)."""
     nlp = load_pipeline()
+    nlp.get_pipe("igl_normalise").use_world(world)  # type: ignore[attr-defined]
     nlp.get_pipe("igl_landmarks").use_world(world)  # type: ignore[attr-defined]
     doc = nlp(text, disable=[] if acts else ["igl_dialogue_act"])
     if acts:

@@ -89,6 +89,36 @@ def test_the_one_in_another_room_moves_the_thing_said_there(text: str, room: str
     assert BUILDING.find(room) is not None and made[-1].name == "Photo"
 
 
+@pytest.mark.parametrize(("text", "first", "thing"), [
+    ("please photograph the toolbox in the robotics lab", "robotics lab", "toolbox"),
+    ("take a photo of the robot arm in the robotics lab", "robotics lab", "robot arm"),
+    ("Take a picture of the doormat by the front door. Think someone's nicked it again.", "doormat", "doormat"),
+    ("could u snap the doormat next to the front door pls, want to see if its still there", "doormat", "doormat"),
+])
+def test_a_thing_located_where_it_is_is_photographed_there(text: str, first: str, thing: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    made = _only(r.program)
+    assert made[0] == Call(name="Navigate", args=(first,))
+    assert made[1] == Call(name="LookAt", args=(thing,)) and made[-1].name == "Photo"
+
+
+@pytest.mark.parametrize(("text", "where"), [
+    ("snap a pic of the robot arm in the kitchen", "in the robotics lab"),
+    ("take a photo of the doormat next to the kitchen", "in the lobby"),
+])
+def test_a_thing_said_to_be_where_it_is_not_is_asked_about(text: str, where: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and r.questions and where in r.questions[0], r.questions
+
+
+def test_a_landmark_whose_name_holds_a_filler_word_keeps_it() -> None:
+    r = translate("take a picture of the robot arm", BUILDING)  # "robot" is a filler ("robot, go …") elsewhere
+    assert r.program is not None and Call(name="LookAt", args=("robot arm",)) in _only(r.program), r.questions
+    said = translate("robot, go to the kitchen", BUILDING)
+    assert said.program is not None and _only(said.program) == [Call(name="Navigate", args=("kitchen",))]
+
+
 @pytest.mark.parametrize("text", [
     "ask Lena - no, Hannah - whether the visitor is still coming at 2",
     "ask Lena, no, Hannah, whether the visitor is still coming at 2",

@@ -80,6 +80,10 @@ def test_unknown_landmark_and_unknown_verb_are_holes_with_questions() -> None:
     [hole] = sofa.holes
     assert hole.kind == "unknown_landmark" and hole.expects == "landmark"
     assert hole.question.startswith("I don't know a sofa here. I know: barista, coffee machine")
+    building = load_world("building")  # 121 names: the ones with the word said, and how to hear the rest
+    tables = translate("go to the tables", building).holes[0].question
+    assert tables.startswith("I don't know any tables here. I know 121 places and things") and \
+        "with that word: meeting table 1, kitchen table" in tables and "desk 3" not in tables
     dance = translate("dance")
     assert dance.holes[0].question == ("I can't dance. I can move, turn, face a direction, go to a place, "
                                        "say something, take a picture and wait.")
