@@ -239,6 +239,9 @@ class _Builder:
             if first in lexicon().carry:  # "bring me a coffee": it has no arm; say so, and what it can do
                 self.hole(label, "unknown_verb", f"I can't {verb}: I can't carry things (I have no arm). "
                           f"{CARRY_INSTEAD}", "instruction", parameter=verb)
+            elif first in ("the", "a", "an", "my", "your", "this", "that"):  # "… and then the crate": no verb
+                self.hole(label, "unknown_verb", f"What should I do with {verb}? Say it with what to do (for example: "
+                          f"go to {verb}, take a picture of {verb}).", "instruction", parameter=verb)
             else:
                 self.hole(label, "unknown_verb", f"I can't {verb}. {ABILITIES}", "instruction", parameter=verb)
         elif a.kind in ("navigate", "look_at") and a.landmark is None and self.world is not None:

@@ -1747,8 +1747,9 @@ def _not_someone_else(who: str, after: str) -> None:
                       "who it is.")
 
 
-_CUT_OFF = re.compile(r"\b(?:um+|uh+|er+m?|to|a|an|the|and|or|if|whether|of|my|your|he|she|they|we|i|his|their|is|"
-                      r"are|can|could|would|will|have)\s*$", re.IGNORECASE)  # "ask Wei whether he": cut off
+_CUT_OFF = re.compile(r"\b(?:um+|uh+|er+m?|to|a|an|the|and|or|if|whether|(?<!rid )(?<!out )of|my|your|he|she|"
+                      r"they|we|i|his|their|is|are|can|could|would|will|have)\s*$",
+                      re.IGNORECASE)  # "ask Wei whether he": cut off ("… they want rid of" is whole)
 
 
 _ONLY = re.compile(r"^(?:(?:oh|and|but)[, ]+)?(?:just|only)\s+(?:the ones|those|the rooms|the offices)\s+"
@@ -2006,7 +2007,8 @@ def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, 
         if not choices and re.match(r"^(which|what)\b", low):
             raise _Unread(f"What answers should I offer for “{question}”? Say the choices, for example "
                           "“tea, coffee or water”.")
-    elif direct or not re.search(r"\b(he|she|they|it|there|[A-Z][a-z]+|the|this|that|his|her|their)\b", q):
+    elif direct or not re.search(r"\b(he|she|they|it|there|[A-Z][a-z]+|the|this|that|his|her|their)\b|"
+                                 r"^(?:either|any|one) of (?:them|you)\b", q):
         # "ask her tea or coffee": just the choices
         question = f"Would you like {_or_list(choices)}?" if choices else _sentence(to_listener(q, name)) + "?"
     else:
@@ -2231,7 +2233,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         raise _Unread()
     if re.match(r"^to\s+(?!the\b|a\b|an\b|my\b|his\b|her\b|their\b|your\b|our\b|\d)[a-z]+\b", what,
                 re.IGNORECASE):  # "tell them to fill in the form": a request to them
-        message = "Please " + to_listener(what[3:], named[0].name if len(named) == 1 else None)
+        message = "Please " + to_listener(what[3:], named[0].name if len(named) == 1 else None, request=True)
     else:
         message = statement(what, named[0].name if len(named) == 1 else None,
                             group=len(named) > 1 or bool(group_words and low_who != "him" and low_who != "her"))
@@ -3093,6 +3095,8 @@ def _predicate(indirect: str, value: str) -> str:
     """What the question said of each person, for a list of those who said `value`: "they heard the fire
     drill" → "Heard the fire drill" / "Did not hear the fire drill"."""
     words_ = indirect.strip(" ?").split()
+    if len(words_) > 3 and " ".join(words_[:3]).lower() in ("either of them", "any of them", "one of them"):
+        words_ = ["they", *words_[3:]]  # "if either of them can do the demo": "Can do the demo: Wei"
     if words_ and re.fullmatch(r"(?:they|he|she|you)(?:'re|'d|'ll|'ve)?", words_[0], re.IGNORECASE):
         lead = words_[0].lower()
         words_ = words_[1:]

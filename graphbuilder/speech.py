@@ -81,9 +81,11 @@ def _join(words: list[str]) -> str:
     return out
 
 
-def to_listener(text: str, name: str | None = None, group: bool = True) -> str:
+def to_listener(text: str, name: str | None = None, group: bool = True, *, request: bool = False) -> str:
     """The teacher's words about a person (by pronoun or `name`) said to that person, with the verb agreeing:
-    "her 2 o'clock has been moved" → "your 2 o'clock has been moved", "she is late" → "you are late"."""
+    "her 2 o'clock has been moved" → "your 2 o'clock has been moved", "she is late" → "you are late".
+    A `request` is said to the listener ("tell them to put them outside"): its objects are never the
+    listener (that would be "yourself"), so "put them outside" keeps them."""
     words = _words(text)
     out: list[str] = []
     for i, w in enumerate(words):
@@ -92,6 +94,8 @@ def to_listener(text: str, name: str | None = None, group: bool = True) -> str:
             out.append("you")
             continue
         said = _listener_word(w, following, group)
+        if request and said.lower() == "you" and w.lower() in ("him", "her", "them"):
+            said = w
         if said.lower() == "you're" and w.lower() in ("she's", "he's") and following is not None and \
                 _is_participle(following) and (following.lower() in ("got", "been") or i + 2 >= len(words) or
                                                words[i + 2].lower() not in ("in", "at", "on", "by", "for", "to")):
@@ -172,6 +176,8 @@ def direct_question(clause: str, name: str | None = None) -> str:
     if name and low[0] == f"{name.lower()}'s" and len(low) > 1:  # "Lena's lost her badge": Lena has lost …
         words = [name, "has" if _is_past(low[1]) or low[1] in ("got", "been") else "is", *words[1:]]
         low = [w.lower() for w in words]
+    if len(low) > 3 and low[0] in ("either", "any", "one") and low[1] == "of" and low[2] in ("them", "you"):
+        words, low = ["you", *words[3:]], ["you", *low[3:]]  # "if either of them can": each one is asked "can you"
     # the subject: a pronoun or the person's name, else the words up to the first auxiliary
     if low[0] in ("he", "she", "they", "you", "it", "i", "we") or (name and low[0] == name.lower()):
         subject, rest = [words[0]], words[1:]
@@ -215,6 +221,9 @@ def direct_question(clause: str, name: str | None = None) -> str:
     tail = [_listener_word(w, rest[j + 2] if j + 2 < len(rest) else None) for j, w in enumerate(rest[1:])]
     if name:
         tail = ["you" if w.lower() == name.lower() else w for w in tail]
+    if first.lower() in ("has", "have") and tail and not _is_participle(tail[0]) and \
+            tail[0].lower() not in ("not", "n't", "never"):
+        main_have = True  # "he has a spare charger": "do you have a spare charger", not "have you a …"
     if first.lower() in AUX and not main_have:
         aux = _CONTRACTED.get(first.lower(), first.lower())
         if (aux == "would" and tail and tail[0].lower() in ("been", "got", "had")) or \
@@ -239,7 +248,12 @@ def _is_participle(word: str) -> bool:
     """A past participle after "'s" makes it "has": "he's signed off the budget", "she's got a minute"."""
     low = word.lower()
     return low in ("got", "been", "done", "seen", "gone", "had", "made", "taken", "given", "written", "heard",
-                   "read", "sent", "told", "left", "found", "paid") or \
+                   "read", "sent", "told", "left", "found", "paid", "lost", "bought", "brought", "forgotten",
+                   "broken", "eaten", "spoken", "chosen", "put", "won", "kept", "met", "thought", "taught",
+                   "shown", "known", "grown", "drawn", "driven", "ridden", "sold", "held", "run", "come",
+                   "become", "begun", "understood", "felt", "lent", "spent", "built", "set", "cut", "hit",
+                   "let", "shut", "sat", "stood", "slept", "fallen", "forgiven", "hidden", "stolen", "woken",
+                   "worn", "torn", "thrown", "flown", "blown", "sung", "swum", "rung", "drunk") or \
         (low.endswith("ed") and len(low) > 3 and low not in _ENDS_IN_ED)
 
 

@@ -44,6 +44,10 @@ def calls(program: object) -> list[tuple[Call, str | None]]:
     ("they're coming to lunch", "Are you coming to lunch?"),
     ("the new printer works", "Does the new printer work?"),
     ("she needs the projector for her meeting", "Do you need the projector for your meeting?"),
+    ("either of them can do the robot demo", "Can you do the robot demo?"),
+    ("he has a spare charger", "Do you have a spare charger?"),
+    ("she has to leave early", "Do you have to leave early?"),
+    ("he has finished the report", "Have you finished the report?"),
 ])
 def test_an_indirect_question_is_asked_directly_with_every_word_kept(indirect: str, direct: str) -> None:
     assert direct_question(indirect) == direct
@@ -1094,3 +1098,25 @@ def test_there_yet_is_no_thing_to_look_for() -> None:
     r = translate("go to office 13 and see if the new guy is there yet, lmk", BUILDING)
     assert r.program is not None, r.questions
     assert [c.args[0] for c in _only(r.program) if c.name == "LookFor"] == ["person"]
+
+
+def test_either_of_them_is_each_one_asked_and_the_report_names_who() -> None:
+    r = translate("Ask Wei and Daniel if either of them can do the robot demo, and tell me who can.", BUILDING)
+    assert r.program is not None, r.questions
+    asked = [c.args[1] for c, _ in calls(r.program) if c.name == "Ask"]
+    assert asked == ["Can you do the robot demo?"] * 2
+    [said] = [c.args[0] for c, _ in calls(r.program) if c.name == "Say"]
+    assert str(said).startswith("Can do the robot demo: {which")
+
+
+def test_a_request_passed_on_keeps_its_objects_and_want_rid_of_is_whole() -> None:
+    r = translate("Ask Aisha and then Marco whether they've got any old monitors they want rid of. Whoever says "
+                  "yes, tell them to put them outside store cupboard 1 on Friday.", BUILDING)
+    assert r.program is not None, r.questions
+    said = {str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"}
+    assert said == {"Please put them outside store cupboard 1 on Friday"}
+    assert {str(c.args[1]) for c, _ in calls(r.program) if c.name == "Ask"} == \
+        {"Have you got any old monitors you want rid of?"}
+    own = translate("tell Hannah to ring her mum", BUILDING)
+    assert own.program is not None and [str(c.args[0]) for c, _ in calls(own.program) if c.name == "Say"] == \
+        ["Please ring your mum"]
