@@ -166,17 +166,22 @@ def _bisect(numbers: list[int], tails: list[int], n: int) -> int:
 def said(changes: list[Change]) -> str:
     """The change in words: "Step 3 is now: turn 90° left until I see the blue cone (was: …)." """
     parts: list[str] = []
-    for c in changes:
-        words = c.words[:1].upper() + c.words[1:]
-        if c.kind == "added":
-            parts.append(f"Added step {c.number}: {words}")
-        elif c.kind == "deleted":
-            parts.append(f"Deleted step {c.number}: {words}")
-        elif c.kind == "changed":
-            parts.append(f"Step {c.number} is now: {c.words} (was: {c.was})")
-        else:
-            parts.append(f"Moved “{c.words}” from step {c.was} to step {c.number}")
+    for kind, run in _runs(changes):
+        if kind == "added":  # "Added steps 3-4: go to office 4; ask Marco …": one run, said once
+            parts.append(f"Added {_span([c.number for c in run])}: {'; '.join(c.words for c in run)}")
+            continue
+        for c in run:
+            parts.append(_said_one(c))
     return "; ".join(parts) + "." if parts else "Nothing changed."
+
+
+def _said_one(c: Change) -> str:
+    words = c.words[:1].upper() + c.words[1:]
+    if c.kind == "deleted":
+        return f"Deleted step {c.number}: {words}"
+    if c.kind == "changed":
+        return f"Step {c.number} is now: {c.words} (was: {c.was})"
+    return f"Moved “{c.words}” from step {c.was} to step {c.number}"
 
 
 _NUMBERS = r"steps? (\d+)(?:\s*(?:-|–|to|and)\s*(\d+))?"

@@ -17,6 +17,10 @@ from interpreter.ast import Call, Do, If
 
 from .teaching import Reply, Teaching
 
+PLACES_TOO = re.compile(r"\W*(?P<lead>(?:(?:oh|and|also|plus|ok|okay|actually)[ ,]+)+)?(?:(?:check|do|try|look in|"
+                        r"search)\s+)?(?P<where>.+?)\s*,?\s*(?P<too>too|as well|also|while you're at it|while you are "
+                        r"at it|while you're there|while you are there)?(?:\s+please)?\W*", re.IGNORECASE)
+
 
 class ErrandEdits(Teaching):
     """The chat's corrections of errand steps (a mixin of `Session`)."""
@@ -31,6 +35,9 @@ class ErrandEdits(Teaching):
                             r"go to|try)\s+(?P<new>[A-Z][a-z]+)\b", text, re.I) or \
             re.search(r"\b(?:ask|make (?:that|it)|i meant?)\s+(?P<new>[A-Z][a-z]+)\s+instead"
                       r"(?: of (?P<old>[A-Z][a-z]+))?", text, re.I)
+        if instead and re.search(r"\b(?:if|unless|otherwise|or else|in case|when|should)\b", text[:instead.start()],
+                                 re.I):
+            return None  # "if she can't, ask Marco instead": a branch on her answer, not a change of person
         if instead:
             old_name = instead.group("old") or (next(iter(asked)) if len(asked) == 1 else None)
             old = self._person(old_name) if old_name else None
@@ -53,6 +60,34 @@ class ErrandEdits(Teaching):
             if rooms:
                 return self._leave_out_rooms(rooms)
         return None
+
+    def _places_too(self, text: str) -> str:
+        """ "and office 14 while you're at it", "the kitchen too": the task's last look, in those rooms as well
+        ("check office 14 for the first-aid kit too"), read like any other errand turn; else `text` as it was."""
+        m = PLACES_TOO.fullmatch(text.strip())
+        if m is None or not (m.group("lead") or m.group("too")):
+            return text
+        where = m.group("where")
+        names = [lm.name for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min")]
+        kinds = "|".join(sorted({re.sub(r"\s*\d+$", "", n) for n in names if re.search(r"\d$", n)}, key=len,
+                                reverse=True))
+        if kinds:  # "office 13 and 14": office 13, office 14
+            where = re.sub(rf"\b({kinds})s?\s+(\d+)((?:\s*(?:,|and|&)\s*\d+)+)",
+                           lambda mm: ", ".join(f"{mm.group(1)} {n}" for n in re.findall(r"\d+", mm.group(2) +
+                                                                                       mm.group(3))), where,
+                           flags=re.IGNORECASE)
+        rooms = [n for n in names if re.search(rf"\b{re.escape(n)}\b", where, re.IGNORECASE)]
+        rest = where
+        for n in sorted(rooms, key=len, reverse=True):
+            rest = re.sub(rf"\b(?:the\s+)?{re.escape(n)}\b", " ", rest, flags=re.IGNORECASE)
+        if not rooms or re.sub(r"\b(?:and|the|,|&)\b|[,&]", " ", rest).strip():
+            return text  # anything but rooms: not this shape
+        looks = [c for c in self.task.graph.vertices.values() if isinstance(c, Do) and c.action.name == "LookFor"]
+        if not looks:
+            return text
+        kind = str(looks[-1].action.args[0])
+        what = "anyone" if kind == "person" else f"the {kind}"
+        return f"check {', '.join(rooms)} for {what} too"
 
     # -- what the task holds -----------------------------------------------------------------------
     def _person(self, name: str) -> Any:

@@ -19,7 +19,7 @@ from typing import Any
 from graphbuilder.assemble import ABILITIES, Hole
 from graphbuilder.errands import is_background
 from graphbuilder.translate import Translation, read_turn
-from interpreter.ast import Do, DoUntil, GoTo, Program
+from interpreter.ast import Call, Do, DoUntil, End, GoTo, If, Program
 from interpreter.edit import Fragment
 from interpreter.printer import renumbering
 from interpreter.signature import turtlebot
@@ -131,6 +131,8 @@ def _rest_as_turn(translation: Translation) -> Translation:
                                           "holes": (hole,), "rest": None})
 
 
+AFTER_THE_REPORT = re.compile(r"^\W*(?:and\s+|oh\s+|ok\s+|okay\s+)?(?:then|after that|afterwards|after you've told me|"
+                              r"when you(?:'re| are) back|once you(?:'re| are) back|later|next)\b", re.IGNORECASE)
 ON_THE_WAY = re.compile(r"\bon (?:the|your) way(?: back)?\b|\bbefore (?:you )?(?:come|coming|get|getting) back\b",
                         re.IGNORECASE)
 
@@ -274,6 +276,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             chosen = self._choose(pending, text)
             if chosen is not None:
                 return chosen
+        text = self._places_too(text)  # "and office 14 while you're at it": the last look there too
         text = self._resolve_pronouns(text)
         translation, scores = read_turn(text, self.world, whole_task=False, acts=True, context=self._so_far(),
                                         background=self.background)
@@ -308,7 +311,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         name = named or self._last_landmark()
         if name is None:
             return text
-        out = re.sub(r"\b(to|at|of|towards|toward|near|by|from|past|around|facing|face) (?:it|them)\b",
+        out = re.sub(r"(?<!you're )(?<!you are )(?<!we're )\b(to|at|of|towards|toward|near|by|from|past|around|facing|"
+                     r"face) (?:it|them)\b",  # "while you're at it" is an idiom, not a place
                      rf"\1 the {name}", text, flags=re.IGNORECASE)
         out = re.sub(r"(?<!you )\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b",
                      rf"\1 to the {name}", out, flags=re.IGNORECASE)  # not "when you get there": that is a time
@@ -366,6 +370,57 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         homes = [v for v, c in graph.vertices.items() if isinstance(c, Do) and c.action.name == "Navigate"
                  and c.action.args == ("home",)]
         return max(homes) if len(homes) == 1 else None
+
+    def _before_the_report(self, program: Program, text: str) -> int | None:
+        """Where a later turn's questions go when the task ends by coming back to report ("… then come back
+        and tell me", then "and ask Marco too"): before coming back, so the answers can be told.  None when
+        the turn says it comes after ("then, once you're back, …") or comes back and reports itself."""
+        home = self._home_visit()
+        if home is None or AFTER_THE_REPORT.search(text):
+            return None
+        graph = self.task.graph
+        after = graph.reachable(home) - {home}
+        def reports(c: Any) -> bool:
+            return isinstance(c, End | If) or (isinstance(c, Do) and c.action.name == "Say")
+
+        if not after or not all(reports(graph.vertices[k]) for k in after):
+            return None  # the task goes on somewhere after coming back: a new step goes at its end
+        reported = any(isinstance(c, Do) and "{" in str(c.action.args[0]) for c in (graph.vertices[k] for k in after))
+        asks = any(isinstance(v.content, Do) and v.content.action.name in ("Ask", "LookFor") for v in program.vertices)
+        own = any(isinstance(c, Do) and (c.action.args == ("home",) or (c.action.name == "Say" and
+                                                                      "{" in str(c.action.args[0])))
+                  for c in (v.content for v in program.vertices))
+        return home if reported and asks and not own else None
+
+    def _tell_too(self, program: Program) -> list[int]:
+        """The report of questions added before coming back: said like the report already there for the
+        same question ("Priya can make the 3 o'clock: {…}" → "Marco can make …"), unless a report of the
+        whole group ("{which kit = yes}") already says them."""
+        graph = self.task.graph
+        says = [(k, str(c.action.args[0])) for k, c in graph.vertices.items() if isinstance(c, Do) and
+                c.action.name == "Say" and "{" in str(c.action.args[0])]
+        kept = {c.keep: c for c in graph.vertices.values() if isinstance(c, Do) and c.keep}
+        added: list[int] = []
+        for v in program.vertices:
+            c = v.content
+            if not (isinstance(c, Do) and c.keep and c.action.name in ("Ask", "LookFor")):
+                continue
+            group = c.keep.split("/")[0]
+            if any(re.search(r"\{(?:which|count|each) " + re.escape(group) + r"\b", words) for _, words in says):
+                continue  # "{which kit = yes}" tells every kept "kit/…" answer, this one too
+            like = next(((key, words) for _, words in says for key, other in kept.items()
+                         if key != c.keep and "{" + key + "}" in words and other.action.name == c.action.name and
+                         other.action.args[1:] == c.action.args[1:]), None)
+            if like is not None:
+                words = like[1].replace("{" + like[0] + "}", "{" + c.keep + "}")
+                old_who, new_who = like[0].split("/", 1)[-1], c.keep.split("/", 1)[-1]
+                words = re.sub(rf"\b{re.escape(old_who)}\b", new_who, words)
+            else:
+                who = c.keep.split("/", 1)[-1]
+                words = f"{who}: {{{c.keep}}}"
+            added += self.task.graph.splice_at_end(self.task.end, Fragment.single(
+                Do(action=Call(name="Say", args=(words,)), then=1), 1)).values()
+        return added
 
     def _so_far(self) -> Program | None:
         """The task taught so far, for the errand reader's context; None while empty or not yet whole, and
@@ -582,14 +637,20 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         before = self.task.copy()
         fragment, program = built
         home = self._home_visit() if translation.errand and ON_THE_WAY.search(text) else None
+        told = False
+        if home is None and translation.errand:
+            home = self._before_the_report(program, text)
+            told = home is not None
         if home is not None:  # "… and check the kitchen on the way": before coming back, not after
             ids = self.task.graph.insert_before(home, fragment)
         else:
             ids = self.task.graph.splice_at_end(self.task.end, fragment)
+        told_ids = self._tell_too(program) if told else []  # "and ask Marco too": his answer is told as well
         self.task.adopt(translation, ids, self.turns, text)
         self._resolve_gotos(translation, ids, before)
         cannot = self._drop_unable(set(ids.values()))
         added = [ids[v.id] for v in program.vertices if v.id in ids and ids[v.id] in self.task.graph.vertices]
+        added += [k for k in told_ids if k in self.task.graph.vertices]
         if not added:
             self.task = before
             return self._remind(cannot.strip() or "That is not an instruction I can follow, so I changed nothing.")

@@ -63,6 +63,31 @@ slips:
   theres: there's
   thats: that's
   ya: you
+  # text-speak: one meaning each in an errand
+  wud: would
+  cud: could
+  shud: should
+  r u: are you
+  wanna: want to
+  gonna: going to
+  2moro: tomorrow
+  2morrow: tomorrow
+  tmw: tomorrow
+  tmrrw: tomorrow
+  b4: before
+  thnx: thanks
+  tnx: thanks
+  ppl: people
+  abt: about
+  mtg: meeting
+  mtgs: meetings
+  mtg rm: meeting room
+  msg: message
+  ofc: office
+  hv: have
+  bc: because
+  cos: because
+  coz: because
 
 # whole sentences or leading words that are politeness, greeting or filler: never a step
 greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afternoon, hi robot, hey robot,
@@ -82,7 +107,12 @@ politeness: [could you please, could you possibly, could you just, could you, ca
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
              do you mind, if you could, if you can, go ahead and, be a dear and, kindly, please, just, quickly,
-             would you be a love and, be a love and, would you be a dear and, be an angel and, would you be an angel and]
+             would you be a love and, be a love and, would you be a dear and, be an angel and, would you be an angel and,
+             are you able to, could you be able to, can you be able to, is it possible to, is it possible for you to,
+             any chance you could, any chance you can, any chance of you, do you think you could, think you could,
+             would it be possible to, would it be possible for you to, mind if you, could i ask you to,
+             can i ask you to, i was wondering if you could, i wondered if you could, wonder if you could,
+             when you get a chance, when you get a sec, when you have a minute, when you've got a minute]
 
 # words that go to a person or a place first ("pop over to Aisha and ask"), read as a visit
 visit_verbs: [go and see, go see, go to, go and, go into, go round to, go over to, go down to, pop over to,

@@ -1546,6 +1546,8 @@ def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: Erran
         if offered != _YESNO:
             raise _Unread(f"“If so” after “{ctx.last_asks[-1].question}”: which answer do you mean, "
                           f"{_or_list(offered)}?")
+    elif not ctx.last_asks:
+        raise _Unread(f"Which answer should “if …, {rest}” depend on? I haven't asked anyone anything before it.")
     else:
         raise _Unread(f"Which answer should “if …, {rest}” depend on? I asked more than one question before it.")
     if ctx.pending is not None and ctx.pending[0] == key:
@@ -2036,7 +2038,8 @@ def _wh_question(q: str, name: str | None) -> str:
     return out.rstrip("?") + "?"
 
 
-_ITEM = r"(?:the |a |an |just |some |on |in )?[£$€]?[\w'-]+(?: [£$€]?[\w'-]+){0,4}"
+_WORD = r"[£$€]?(?:\d+(?:[.:]\d+)+(?:am|pm)?|[\w'-]+)"  # "9.15", "9:45", "£4.50" are one word
+_ITEM = rf"(?:the |a |an |just |some |on |in )?{_WORD}(?: {_WORD}){{0,4}}"
 _OR_LIST = re.compile(rf"(?P<list>(?:{_ITEM},\s+)*{_ITEM}),?\s+or\s+(?P<last>{_ITEM})", re.IGNORECASE)
 _NOT_CHOICE = {"wants", "want", "like", "instead", "too", "also", "either", "please", "then", "now", "today",
                "tomorrow"}
@@ -2045,7 +2048,7 @@ _DAYS = {"monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "su
 
 def _choices(q: str) -> tuple[str, ...]:
     """The choices a question offers ("tea, coffee or just water" → tea, coffee, water), or () for yes/no."""
-    text = re.sub(r"\?$", "", q.split(":")[-1].strip())
+    text = re.sub(r"\?$", "", re.split(r":(?!\d)", q)[-1].strip())  # "9:15" is a time, not a colon
     text = _TRAILING_TIME.sub("", text)
     found = list(_OR_LIST.finditer(text))
     m = found[-1] if found else None
@@ -2123,7 +2126,7 @@ _TOPIC_SKIP = {"you", "minute", "time", "today", "tomorrow", "morning", "afterno
 
 def _topic(q: str, choices: tuple[str, ...]) -> str:
     """A short word for what the question is about, used to name the kept answers ("meeting/Priya")."""
-    if choices and choices != _YESNO:
+    if choices and choices != _YESNO and choices[0][:1].isalpha():  # "the 9.15 or the 9.45 train": "train"
         return re.sub(r"[^a-z0-9-]", "", choices[0].split()[0].lower()) or "choice"
     for word in reversed(re.findall(r"[A-Za-z][A-Za-z'-]+", q)):
         low = word.lower()
@@ -2320,6 +2323,8 @@ _PRESENT = re.compile(r"(?:^|\b(?:is|if|whether)\s+)(?P<who>[A-Z][a-z]+|he|she)(
 
 def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     """ "check the kitchen for a first-aid kit", "is anyone in office 13", "check every meeting room for a plant"."""
+    clause = re.sub(r",?\s+(?:too|as well|also|while you're at it|while you are at it)(?=[\s.!?]*$)", "", clause,
+                    flags=re.IGNORECASE)  # "check office 14 for a first-aid kit too": one more look, the same
     low = clause.lower()
     until = re.search(r"\s*,?\s*\buntil you (?:find|spot|see|come across|track down)\s+(?:the |an? |some )?"
                       r"(?P<thing>[a-z][a-z -]*?)\s*$", low)

@@ -99,6 +99,15 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
     if errand is not None:  # asking people, looking in rooms, reporting back: read as a whole errand
         cats = parse_utterance(cleaned, world, acts=True).cats if acts else {}
         return _errand_translation(errand, cleaned, whole_task, context is not None), cats
+    person = _person_spoken_to(cleaned, world)
+    if person is not None:  # the errand reader could not read it: asking Ben is never "say 'Ben …'" aloud
+        cats = parse_utterance(cleaned, world, acts=True).cats if acts else {}
+        question = (f"I'm not sure what to ask or tell {person} in “{cleaned.strip()[:120]}”. Could you say it "
+                    f"another way, with the question or the message in full (for example: ask {person} whether "
+                    "they are free at 3)?")
+        return Translation(status="needs_clarification", program=None, partial=None,
+                           holes=(Hole(vertex=0, kind="unread", question=question, expects="instruction"),),
+                           normalised=cleaned, errand=True), cats
     doc = parse_utterance(cleaned, world, acts=acts)
     cats = doc.cats
     reading = read_doc(doc, world)
@@ -131,6 +140,19 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
     return Translation(status="complete", program=built.program, partial=built.program,
                        assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
                        gotos=built.gotos, unread=unread), cats
+
+
+def _person_spoken_to(text: str, world: Any) -> str | None:
+    """The person `text` asks or tells something ("ask Ben abt the mtg"), in a world with people; else None."""
+    people = [p.name for p in getattr(world, "people", None) or ()]
+    if not people:
+        return None
+    names = "|".join(re.escape(n) for n in sorted(people, key=len, reverse=True))
+    m = re.search(rf"\b(?:ask|tell|remind|check with|let)\s+(?P<who>{names}|him|her|them)\b", text, re.IGNORECASE)
+    if m is None:
+        return None
+    who = m.group("who")
+    return next((n for n in people if n.lower() == who.lower()), who.lower())
 
 
 def _errand_translation(errand: ErrandReading, text: str, whole_task: bool = True,

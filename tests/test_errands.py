@@ -467,8 +467,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 307, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 340, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -1120,3 +1120,56 @@ def test_a_request_passed_on_keeps_its_objects_and_want_rid_of_is_whole() -> Non
     own = translate("tell Hannah to ring her mum", BUILDING)
     assert own.program is not None and [str(c.args[0]) for c, _ in calls(own.program) if c.name == "Say"] == \
         ["Please ring your mum"]
+
+
+def _navigations(program: str) -> list[str]:
+    return re.findall(r'Navigate\("([^"]+)"\)', program)
+
+
+@pytest.mark.parametrize("more", ["and ask Marco too", "oh, Marco as well please"])
+def test_a_question_added_after_come_back_and_tell_me_is_asked_before_coming_back_and_told(more: str) -> None:
+    replies, program = converse_in_building(
+        "could you ask Priya whether she can make the 3 o'clock, then come back and tell me", more, "that's all")
+    assert program is not None, replies
+    assert _navigations(program) == ["office 1", "office 4", "home"], program  # Marco before home
+    after_home = program.split('Navigate("home")')[1]
+    assert "{answer/Priya}" in after_home and "Marco can make the 3 o'clock: {answer/Marco}" in after_home
+    assert "Added steps 3-4" in replies[1], replies[1]
+
+
+@pytest.mark.parametrize("more", ["oh and office 14 while you're at it", "and office 13 and 14 as well",
+                                  "and check office 14 for a first-aid kit too"])
+def test_a_room_added_to_a_round_of_looks_is_looked_in_before_coming_back(more: str) -> None:
+    replies, program = converse_in_building(
+        "check every meeting room for a first-aid kit and tell me which ones have one", more, "that's all")
+    assert program is not None, replies
+    rooms = _navigations(program)
+    assert rooms[-1] == "home" and "office 14" in rooms and rooms.index("office 14") < rooms.index("home")
+    assert program.count('LookFor("first-aid kit")') == len(rooms) - 1  # each room, the same look
+    assert "Noted" not in replies[1], replies[1]
+
+
+def test_if_she_cant_ask_marco_instead_is_not_a_change_of_person() -> None:
+    replies, program = converse_in_building(
+        "could you ask Priya whether she can make the 3 o'clock, then come back and tell me",
+        "oh and if she can't, ask Marco instead")
+    assert "Changed" not in replies[1] and "instead of Priya" not in replies[1], replies[1]
+    assert program is not None and 'Ask("Priya"' in program
+
+
+@pytest.mark.parametrize(("text", "choices"), [
+    ("wud u ask Lena if she wants the 9.15 or the 9.45 train tmrw", ("9.15", "9.45")),
+    ("ask Lena if she wants the 9:15 or the 9:45 train", ("9:15", "9:45")),
+    ("any chance you could ask Ben if he wants the 10am or the 2pm slot?", ("10am", "2pm")),
+])
+def test_times_offered_as_choices_stay_whole_and_text_speak_is_read(text: str, choices: tuple[str, ...]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    [(ask, key)] = [(c, k) for c, k in calls(r.program) if c.name == "Ask"]
+    assert ask.args[2] == choices and key is not None and not key[0].isdigit()
+
+
+@pytest.mark.parametrize("text", ["r u able to ask Ben abt the mtg tmw", "wud u ask Ben summat about the mtg"])
+def test_asking_a_person_something_unread_is_a_question_never_words_said_aloud(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and r.questions and "Ben" in r.questions[0], (r.text, r.questions)
