@@ -262,6 +262,17 @@ def _clauses(sentence: str) -> list[str]:
     return merged
 
 
+_COMMENT = re.compile(r",\s*(?:someone|somebody|apparently|people|stuff|things|it|it's|its|he|she|(?:the|my|our) "
+                      r"[a-z]+(?: [a-z]+)?) (?:said|says|reckons?|thinks?|is|are|was|'s|keeps?|wants?|needs?|looks?|"
+                      r"looking|seems?|told me|mentioned)\b[^,]*$", re.IGNORECASE)
+"""A comment after the request, with its own subject: "…, someone said it's leaking", "…, it's looking a bit
+sad", "…, the facilities team want to see what state they're in": why it is asked, not a step."""
+_PHOTO_PURPOSE = re.compile(r"\s+(?:for (?:the|our|my|an?) [a-z][a-z ]{0,30}?(?:audit|report|records?|inspection|"
+                            r"insurance|file|files|team|meeting|newsletter|website)|so (?:i|we|they|you) can "
+                            r"[a-z' ]+|before (?:the |a |an |anyone |someone )?[a-z][a-z' ]{0,30})"
+                            r"(?=(?:[\s,]+(?:ta|please|pls|thanks|thank you|cheers|thx))?[\s,.!?]*$)",
+                            re.IGNORECASE)
+"""Why a photo is wanted ("for the IT audit", "so I can see for myself", "before the cleaners wipe it")."""
 _PURPOSE = re.compile(r"(?:,?\s+(?:so (?:that )?(?:i|we) (?:can|could|know|don't)|"
                       r"and (?:then )?(?:i'll|i will|i can|we'll)\b|"
                       r"(?:as |because )?i (?:want|need|'d like) "
@@ -279,6 +290,8 @@ def _strip_lead(clause: str) -> str:
         before = clause
         clause = lead.sub("", clause).strip(" ,:;-")
     clause = _PURPOSE.sub("", clause)
+    if not re.match(r"(?:tell|let|say|remind|pass|give|warn|inform|ask)\b", clause, re.IGNORECASE):
+        clause = _without_comment(clause)  # a message keeps every word; a look or a photo keeps no comment
     clause = re.sub(r"^(?:go|come|run|pop|nip)\s+(?:and\s+)?(?=(?:ask|tell|check|see|find|look|take|count)\b)", "",
                     clause, flags=re.IGNORECASE)  # "go ask Ben": the asking is the errand
     clause = re.sub(r"^(asking|telling|checking|looking|finding out|seeing|taking|counting)\b",
@@ -287,7 +300,30 @@ def _strip_lead(clause: str) -> str:
                                "counting": "count"}[m.group(1).lower()], clause, flags=re.IGNORECASE)
     clause = re.sub(r"[\s,]*\b(?:please|thanks|thank you|ta|cheers|would you|could you|if you can|"
                     r"if you could|if you don't mind|for me)\s*[?.!]*$", "", clause, flags=re.IGNORECASE)
+    if re.search(r"\b(?:photo|picture|photograph|snap|pic)\b", clause, re.IGNORECASE):
+        clause = _PHOTO_PURPOSE.sub("", clause.strip(" ,?!."))
     return clause.strip(" ,?!.")
+
+
+def _without_comment(text: str) -> str:
+    """`text` without a trailing `_COMMENT`, when something other than an opener comes before it ("So yeah,
+    the fridge is being cleared out" is all news, not a request with a comment)."""
+    m = _COMMENT.search(text)
+    if m is None:
+        return text
+    head = re.sub(r"^(?:(?:so|yeah|ok|okay|right|um+|erm|well|anyway|hey|hi|oh|and|but)\b[\s,!.]*)+", "",
+                  text[:m.start()].strip(), flags=re.IGNORECASE)
+    return text[:m.start()] if len(head.split()) >= 2 else text
+
+
+def _strip_reasons(sentence: str) -> str:
+    """The sentence without the teacher's reasons and comments (`_PURPOSE`, `_COMMENT`, `_PHOTO_PURPOSE`)."""
+    sentence = _PURPOSE.sub("", sentence)
+    if not re.search(r"\b(?:tell|let|say|remind|pass on|warn|inform)\b", sentence, re.IGNORECASE):
+        sentence = _without_comment(sentence)
+    if re.search(r"\b(?:photo|picture|photograph|snap|pic)\b", sentence, re.IGNORECASE):
+        sentence = _PHOTO_PURPOSE.sub("", sentence)
+    return sentence
 
 
 # -- the world --------------------------------------------------------------------------------------
@@ -319,12 +355,34 @@ class Gazetteer:
                     places[n.lower()[4:]] = lm.name
         self.places = places
         self._places_re = re.compile(r"\b(" + _alternation(list(places)) + r")\b", re.IGNORECASE)
+        rooms = [n for n, name in places.items() if hasattr(world.find(name), "min")]
+        self._then_lists: list[tuple[re.Pattern[str], re.Pattern[str]]] = []
+        for group in (list(names), rooms):  # a list is of people, or of rooms: never a thing among them
+            if not group:
+                continue
+            item = r"(?:the\s+)?(?:" + _alternation(group) + r")\b"
+            self._then_lists.append((
+                re.compile(rf"(?P<first>(?<![\w'-])(?<!then )(?<!the ){item})"
+                           rf"(?P<rest>(?:,?\s+(?:and\s+)?then\s+{item}(?![\w'-])(?!\s+ones?\b))+)",
+                           re.IGNORECASE),
+                re.compile(rf",?\s+(?:and\s+)?then\s+({item})(?!\s+ones?\b)", re.IGNORECASE)))
         self.kinds = {k.lower(): k for k in world.categories()} if hasattr(world, "categories") else {}
         self._found: dict[str, Any] = {}
         self._name_words: dict[str, str] | None = None
 
     def person(self, name: str) -> Any:
         return self.person_names.get(name.lower())
+
+    def then_lists(self, text: str) -> str:
+        """ "Ask Sofia, then Wei, then Priya whether …", "the lobby, meeting room 2 and then meeting room 4": a
+        list of people or places in the order given, said as a list ("Sofia, Wei and Priya")."""
+        for whole, each in self._then_lists:
+            def listed(m: re.Match[str], each: re.Pattern[str] = each) -> str:
+                items = [m.group("first"), *each.findall(m.group("rest"))]
+                return ", ".join(items[:-1]) + " and " + items[-1]
+
+            text = whole.sub(listed, text)
+        return text
 
     def find(self, name: str) -> Any:
         """`world.find`, remembered: the errand reader asks about the same few names many times."""
@@ -563,6 +621,10 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
     ctx.background = [b.strip().rstrip(".") for b in background or []]  # said in earlier turns of a chat
     prepared = _corrected(prepared, gaz)
     prepared, mended = gaz.mended(prepared)
+    # "First Ben, then Lena:": a list of them in that order
+    prepared = re.sub(r"(?<![\w'])(?:first|start with)\s+(?=[A-Z][a-z]+,?\s+(?:and\s+)?then\b)", "", prepared,
+                      flags=re.IGNORECASE)
+    prepared = gaz.then_lists(prepared)
     reading.assumptions += [f"I took “{typed}” as {meant}." for typed, meant in mended]
     when = re.match(r"^(?:before|by|after|at) (?:the )?[\w' ]{2,30}?(?: starts| begins| finishes| ends)?,\s*", prepared,
                     re.IGNORECASE)
@@ -574,6 +636,15 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
     read_sentences: list[str] = []
     for sentence in _how_many_rewritten(_vocatives_joined(_sentences(prepared), gaz), gaz):
         heading = re.match(r"^(?P<head>[A-Za-z][\w', ]{2,40}?)(?:!|:)\s*(?P<rest>.*)$", sentence.strip())
+        listed = heading and re.fullmatch(r"(?:(?:" + _alternation(list(gaz.person_names)) + r")(?:,\s*|\s+and\s+)?)+",
+                                          heading.group("head").strip(), re.IGNORECASE)
+        if heading and listed and len(gaz.people_named(heading.group("head"))) > 1 and \
+                re.match(r"(?:ask|tell|check with)\s+(?:each|all|both)\s+of\s+them\b",
+                         _strip_lead(heading.group("rest")), re.IGNORECASE):
+            # "Ben and Lena: ask each of them whether …": them, in that order
+            sentence = re.sub(r"\b(?:each|all|both)\s+of\s+them\b", heading.group("head").strip(),
+                              heading.group("rest"), count=1, flags=re.IGNORECASE)
+            heading = None
         if heading and _is_heading(heading.group("head"), gaz):
             # "Team day planning! Ask …", "Christmas party poll: ask …", "Three things, in this order: …"
             ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", heading.group("head"))))
@@ -679,16 +750,18 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                     else noun[:-1]
                 ctx.last_thing = f"{'an' if singular[:1] in 'aeiou' else 'a'} {singular}"
             continue
-        read_sentences.append(_PURPOSE.sub("", sentence))  # the teacher's reason is theirs, not a step
+        read_sentences.append(_strip_reasons(sentence))  # the teacher's reason is theirs, not a step
         for clause in _clauses(sentence):
             bare = _strip_lead(clause)
             if not bare or _is_filler(bare):
+                ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))  # "Thanks a million"
                 continue
             thing = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", bare.lower())
             if thing:
                 ctx.last_thing = thing[-1]
             if _is_context(bare, gaz) and not re.search(r"\?$", clause) and not _FOR_EACH_WHO.match(bare) and \
-                    re.search(r"\b(?:is|are|was|were|has|have|works?|sits?|lives?)\b|'s\b|'re\b", bare):
+                    re.search(r"\b(?:is|are|was|were|has|have|works?|sits?|lives?)\b|'s\b(?! (?:office|desk|room|"
+                              r"lab|one|team|boss|door|place))|'re\b", bare):
                 # "nobody works there", "she's on leave": the reason, not a step
                 ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", bare)))
                 reading.assumptions.append(f"I took “{bare}” as background, not as something to do.")
@@ -754,6 +827,11 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
     if ctx.left_out and reading.steps:
         for room, why in ctx.left_out.items():
             reading.assumptions.append(f"I left out {room}: {_reason(why, room)}.")
+    for place in dict.fromkeys(_visited(reading.steps)):  # "photograph the server rack": it is in the locked room
+        locked = _locked_in(place, gaz)
+        if locked is not None and locked not in reading.refusals:
+            reading.refusals.append(locked)
+            reading.steps = _without_visit(reading.steps, place)  # the rest offered is what can be done there
     if reading.steps:
         reading.steps = _complements_joined(reading.steps)
         reading.program = compile_steps(reading.steps)
@@ -764,6 +842,44 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(f"I didn't follow “{phrase}” in “{sentence}”: what should I do with "
                                          "it? Say that part another way, or say the errand without it.")
     return reading
+
+
+def _visited(steps: list[Step]) -> list[str]:
+    """Every place the steps go to, in branches too."""
+    out: list[str] = []
+    for st in steps:
+        if isinstance(st, Visit):
+            out.append(st.place)
+        elif isinstance(st, Branch):
+            out += _visited(st.then) + _visited(st.orelse)
+    return out
+
+
+def _without_visit(steps: list[Step], place: str) -> list[Step]:
+    """The steps without going to `place` and what is done there (its photo, its look) until the next visit."""
+    out: list[Step] = []
+    there = False
+    for st in steps:
+        if isinstance(st, Visit):
+            there = st.place == place
+            if there:
+                continue
+        elif isinstance(st, PhotoStep | LookStep) and there:
+            continue
+        out.append(st)
+    return out
+
+
+def _locked_in(place: str, gaz: Gazetteer) -> str | None:
+    """Why the robot cannot get to `place` (it, or the room it stands in, cannot be reached), or None."""
+    why = gaz.unreachable(place)
+    if why:
+        return f"I can't get into {place}: {_reason(why, place)}."
+    found = gaz.find(place)
+    room = gaz.world.room_of(found.pose.x, found.pose.y) if found is not None and hasattr(found, "pose") else None
+    why = gaz.unreachable(room.name) if room is not None else None
+    return f"I can't get to the {place}: it is in the {room.name}, and {why}." if why and room is not None else None
+    # (the words of sim.planner.unreachable, which the chat and `igl check` say; the reader cannot import sim)
 
 
 def _complements_joined(steps: list[Step]) -> list[Step]:
@@ -1043,7 +1159,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     for place in gaz.places_in(text):  # the locked server room: said when taught, never driven to
         if gaz.unreachable(place):
             return True
-    m = re.search(r"\b(?:photo|picture|photograph|snap)\s+(?:of\s+)?(?:the|a|an)\s+([a-z][a-z -]*?)(?=$|[,.?!]|\s+"
+    m = re.search(r"\b(?:photo|picture|photograph|snap(?!\s+an?\s+(?:quick\s+)?(?:photo|picture|pic)))\s+(?:of\s+)?"
+                  r"(?:the|a|an)\s+([a-z][a-z -]*?)(?=$|[,.?!]|\s+"
                   r"(?:for|please|in|on|at|by|near|next to|beside|and|then|would|so)\b)", low)
     if m and gaz.place(m.group(1)) is not None:
         return True  # "a photo of the toolbox (in the robotics lab)": the errand reader goes there first
@@ -1055,8 +1172,15 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
 
 def _is_filler(clause: str) -> bool:
     low = clause.lower().strip(" !.,?")
-    return low in words()["greetings"] or bool(re.fullmatch(r"(thanks|thank you|cheers|ta)( so much| a lot)?"
-                                                              r"( robot)?|hope you're [a-z ]+|by the way", low))
+    if low in words()["greetings"] or re.fullmatch(r"(thanks|thank you|cheers|ta)( so much| a lot)?( robot)?|"
+                                                   r"hope you're [a-z ]+|by the way", low):
+        return True
+    # thanks and praise, with nothing asked: "Thanks a million", "Awesome job yesterday btw", "you're a star"
+    return len(low.split()) <= 8 and not _REQUEST.search(low) and not _LEADING_VERB.match(low) and bool(re.match(
+        r"(?:thanks|thank you|thx|ta|cheers|many thanks|much appreciated|appreciated|appreciate it|"
+        r"you're (?:a|an|the) (?:star|legend|gem|lifesaver|angel|best)|(?:awesome|great|nice|good|brilliant|amazing|"
+        r"fab|fantastic|excellent|lovely|top) (?:job|work|one|stuff|effort)|legend|lovely|perfect|brill|ace|"
+        r"you rock|much obliged)\b", low))
 
 
 _CONTEXT_START = re.compile(r"^(?:i've|i have|i'm|i am|i want|i need to book|it's|it is|the|he's|she's|they're|"
@@ -2055,7 +2179,7 @@ def _choices(q: str) -> tuple[str, ...]:
     if m is None:
         return ()
     last = _item(re.split(r"\s+(?:when|because|so|if|before|after|at|this|next|today|tomorrow|tonight|instead|"
-                          r"please|from|on|off|for (?:the|a|her|his|their|lunch|dinner)|"
+                          r"please|from|on|off|for(?! (?:two|one|three|four|sharing|here)\b)|"
                           r"with (?:the|a|an|his|her|their|your|our))\b", m.group("last"))[0])
     items = [x for x in re.split(r",\s+", m.group("list"))]
     # the words before the list are not choices: "she wants her permit for the front car park" → front car park
@@ -2234,8 +2358,19 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         if first:
             raise _Unread(f"I don't know anyone called {first.group(1)} here. Who do you mean?")
         raise _Unread()
-    if re.match(r"^to\s+(?!the\b|a\b|an\b|my\b|his\b|her\b|their\b|your\b|our\b|\d)[a-z]+\b", what,
-                re.IGNORECASE):  # "tell them to fill in the form": a request to them
+    if re.fullmatch(r"the same(?: question| thing)?(?: too| as well)?[\s.!?]*", what.strip(), re.IGNORECASE) and named:
+        if ctx.question is None or (ctx.last_asks == [] and "question" not in what):
+            raise _Unread(f"What should I tell {who}? “The same” as what?")
+        return _ask_people(named, *ctx.question, gaz, ctx)  # "tell Ben the same question": ask him it too
+    relayed = re.fullmatch(r"(?:whichever|whatever|what|which(?: one)?)\s+(?:she|he|they|[A-Z][a-z]+)\s+(?:says|said|"
+                           r"picks|picked|chooses|chose|decides|decided|goes for|went for|wants|answers|answered)"
+                           r"(?: on)?[\s.!?]*", what.strip(), re.IGNORECASE)
+    if relayed and ctx.last_asks and ctx.last_asks[-1].person:  # "then tell Lena whichever she says": her answer
+        asked = ctx.last_asks[-1]
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", what)))
+        message = f"{asked.person} says {{{asked.key}}}"
+    elif re.match(r"^to\s+(?!the\b|a\b|an\b|my\b|his\b|her\b|their\b|your\b|our\b|\d)[a-z]+\b", what,
+                  re.IGNORECASE):  # "tell them to fill in the form": a request to them
         message = "Please " + to_listener(what[3:], named[0].name if len(named) == 1 else None, request=True)
     else:
         message = statement(what, named[0].name if len(named) == 1 else None,
@@ -3026,6 +3161,14 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     number = re.fullmatch(r"(?:me )?(?:the|a) (?:number|count|total)(?: of (?:yeses|them))?", what)
     if m is None and (ctx.count_wanted or number):  # "give me the number": how many said yes
         m = re.search(r"(.*)$", "")
+    both = re.fullmatch(r"(?P<a>.+?)\s+and how many\s+(?P<b>.+)", m.group(1).strip()) if m else None
+    if both:  # "how many said yes and how many said no": both counts, each said as asked
+        parts = []
+        for tail in (both.group("a"), both.group("b")):
+            value = _count_value(tail, asks[-1].choices)
+            parts.append(f"{{count {group} = {value}}} {tail.strip()}")
+        steps.append(SayStep(" and ".join(parts)))
+        return steps
     if m:
         value = _count_value(what, asks[-1].choices)
         tail = m.group(1).strip()

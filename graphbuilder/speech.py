@@ -253,7 +253,7 @@ def _is_participle(word: str) -> bool:
                    "shown", "known", "grown", "drawn", "driven", "ridden", "sold", "held", "run", "come",
                    "become", "begun", "understood", "felt", "lent", "spent", "built", "set", "cut", "hit",
                    "let", "shut", "sat", "stood", "slept", "fallen", "forgiven", "hidden", "stolen", "woken",
-                   "worn", "torn", "thrown", "flown", "blown", "sung", "swum", "rung", "drunk") or \
+                   "worn", "torn", "thrown", "flown", "blown", "sung", "swum", "rung", "drunk", "gotten") or \
         (low.endswith("ed") and len(low) > 3 and low not in _ENDS_IN_ED)
 
 

@@ -467,8 +467,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 340, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 351, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 22, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -1173,3 +1173,67 @@ def test_times_offered_as_choices_stay_whole_and_text_speak_is_read(text: str, c
 def test_asking_a_person_something_unread_is_a_question_never_words_said_aloud(text: str) -> None:
     r = translate(text, BUILDING)
     assert r.program is None and r.questions and "Ben" in r.questions[0], (r.text, r.questions)
+
+
+@pytest.mark.parametrize("text", [
+    "pop into the kitchen and take a pic of the coffee machine pls, someone said its leaking",
+    "Take a pic of the plant in the boardroom, it's looking a bit sad.",
+    "Could you snap a photo of the whiteboard in meeting room 1 before the cleaners wipe it?",
+    "Could you ask Ben if he's free? Thanks a million.",
+    "Hey! Awesome job yesterday btw. Could you ask Sofia if she's gotten the updated floor plan?",
+])
+def test_a_comment_a_reason_or_thanks_around_the_request_is_not_asked_about(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert not any(c.name == "Say" for c, _ in calls(r.program))  # nothing of the comment is said aloud
+    assert all("Are you gotten" not in str(c.args) for c, _ in calls(r.program))
+
+
+def test_a_thing_in_a_locked_room_is_refused_and_not_photographed_from_outside() -> None:
+    r = translate("Photograph the server rack for the IT audit, ta.", BUILDING)
+    assert r.program is None and r.questions and "server room" in r.questions[0] and "can't" in r.questions[0]
+    rest = translate("ask Ben if he's free and take a photo of the server rack", BUILDING)
+    assert rest.rest is not None and [c.name for c, _ in calls(rest.rest)] == ["Navigate", "Ask"]
+
+
+@pytest.mark.parametrize(("text", "order"), [
+    ("Ask Sofia, then Wei, then Priya whether they're coming to the all-hands on Monday.", ["Sofia", "Wei", "Priya"]),
+    ("First Ben, then Lena: ask each of them whether they want fruit, crisps or chocolate, and come back and "
+     "tell me what each said.", ["Ben", "Lena"]),
+])
+def test_people_listed_with_then_are_asked_in_that_order(text: str, order: list[str]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[0] for c, _ in calls(r.program) if c.name == "Ask"] == order
+
+
+def test_rooms_listed_with_and_then_are_each_looked_in_and_a_thing_is_never_a_room_of_the_list() -> None:
+    r = translate("Check the lobby, meeting room 2 and then meeting room 4 for a first aid kit, and tell me which "
+                  "don't have one.", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"] == \
+        ["lobby", "meeting room 2", "meeting room 4", "home"]
+    kit = translate("check the kitchen for the first-aid kit, then the lobby, then meeting room 1, and tell me "
+                    "which ones have one", BUILDING)
+    assert kit.program is not None and sum(c.name == "LookFor" for c, _ in calls(kit.program)) == 3
+
+
+def test_whichever_she_says_is_her_answer_passed_on_and_how_many_yes_and_no_are_both_counted() -> None:
+    r = translate("Could you ask Aisha whether it's Friday the 12th or Saturday the 13th, and then tell Lena "
+                  "whichever she says?", BUILDING)
+    assert r.program is not None, r.questions
+    [said] = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+    assert said.startswith("Aisha says {") and "whichever" not in said.lower()
+    n = translate("Go round offices 10, 11 and 12 and ask whoever's there if they'll bake something for the "
+                  "charity sale. Then come back and tell me how many said yes and how many said no.", BUILDING)
+    assert n.program is not None, n.questions
+    [count] = [str(c.args[0]) for c, _ in calls(n.program) if c.name == "Say"]
+    assert "= yes}" in count and "= no}" in count and "how many" not in count
+
+
+def test_tell_someone_the_same_question_asks_it_and_the_same_with_nothing_before_is_asked_about() -> None:
+    r = translate("ask Lena would she like a biscuit with her tea, yes or no, and then tell Ben the same question",
+                  BUILDING)
+    assert r.program is not None and [c.args[0] for c, _ in calls(r.program) if c.name == "Ask"] == ["Lena", "Ben"]
+    alone = translate("tell Ben the same", BUILDING)
+    assert alone.program is None and alone.questions
