@@ -124,6 +124,13 @@ def prepare(text: str) -> str:
                   lambda m: f"{_HOURS.index(m.group(1).lower()) + 1} o'clock", text, flags=re.IGNORECASE)
     text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
     text = re.sub(r"\s+[-–—]\s+", ": ", text)  # "Aisha - lunch today, yes or no?": a dash introduces, like a colon
+    text = re.sub(r"\b(?:would you mind|do you mind|could you be so kind as|how about)\s+\w+ing\b[^.!?]*",
+                  lambda m: re.sub(r"(?<=\b(?:mind|then) )\w+ing\b|(?<=\band )\w+ing\b|(?<=\babout )\w+ing\b",
+                                   _gerund_base, m.group(0)), text, flags=re.IGNORECASE)
+    # ("would you mind nipping up to Lena's office and asking …": nip up, and ask)
+    # "is there a first aid kit in the design lab": a question to the robot, typed without its mark
+    text = re.sub(r"(^|[.!?]\s+)((?:is|are)\s+(?:there|anyone|anybody|someone|somebody)\b[^.!?]*?)\s*(?:[.!]|$)",
+                  lambda m: m.group(1) + m.group(2) + "?", text.strip(), flags=re.IGNORECASE)
     return " ".join(text.split())
 
 
@@ -314,6 +321,46 @@ def _without_comment(text: str) -> str:
     head = re.sub(r"^(?:(?:so|yeah|ok|okay|right|um+|erm|well|anyway|hey|hi|oh|and|but)\b[\s,!.]*)+", "",
                   text[:m.start()].strip(), flags=re.IGNORECASE)
     return text[:m.start()] if len(head.split()) >= 2 else text
+
+
+_ERRAND_VERBS = frozenset(("ask", "tell", "check", "look", "nip", "pop", "go", "head", "take", "have", "see", "find",
+                           "grab", "snap", "swing", "drop", "count", "let", "visit", "photograph", "come", "run",
+                           "pass", "remind", "get", "give", "send", "make", "leave", "wander", "stop", "call", "knock",
+                           "say", "pick", "bring", "fetch", "carry", "put", "report", "find out", "double-check"))
+
+
+def _gerund_base(m: re.Match[str]) -> str:
+    """ "nipping" → "nip", "asking" → "ask", "taking" → "take": an errand verb's -ing form, else the word."""
+    word = m.group(0)
+    stem = word[:-3]
+    if word.lower() in ("telling", "calling", "spelling", "selling"):  # a doubled consonant of the verb's own
+        return stem
+    for base in (stem, stem[:-1] if len(stem) > 2 and stem[-1] == stem[-2] else "", stem + "e"):
+        if base.lower() in _ERRAND_VERBS:
+            return base
+    return word
+
+
+def _same_again(sentence: str, gaz: Gazetteer) -> str:
+    """ "Go to the boardroom and photograph the whiteboard, then do the same in meeting room 3": what was said
+    before, said again with the new place in place of the old one."""
+    m = re.search(r"^(?P<before>.+?),?\s+(?:and\s+)?(?:then\s+)?(?:do|repeat)\s+(?:the same|that|it)(?:\s+thing)?"
+                  r"(?:\s+again)?\s+(?:in|at|for|with)\s+(?P<where>[^,.!?]+?)(?:\s+(?:too|as well))?"
+                  r"(?P<end>[,.!?].*)?$",
+                  sentence, re.IGNORECASE)
+    if m is None:
+        return sentence
+    new, old = gaz.places_in(m.group("where")), gaz.places_in(m.group("before"))
+    rooms = [p for p in old if hasattr(gaz.find(p), "min")]
+    if len(new) != 1 or len(rooms) != 1:
+        return sentence
+    said = re.search(r"(?:the\s+)?\b" + _alternation([n for n, p in gaz.places.items() if p == rooms[0]]) + r"\b",
+                     m.group("before"), re.IGNORECASE)
+    if said is None:
+        return sentence
+    before = m.group("before")
+    again = before[:said.start()] + m.group("where").strip() + before[said.end():]
+    return f"{before}, then {again[:1].lower() + again[1:]}{m.group('end') or ''}"
 
 
 def _strip_reasons(sentence: str) -> str:
@@ -670,7 +717,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         if _only_these(sentence, gaz, ctx, reading):
             read_sentences.append(sentence)
             continue
-        teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) for c in re.split(r"[:,]\s*", sentence))
+        teacher_asks = any(_TEACHER_ASKS.match(_strip_lead(c)) or _CHECK_FOR_ME.match(_strip_lead(c))
+                           for c in re.split(r"[:,]\s*", sentence))
         ctx.mentioned = gaz.place(sentence.split(":")[0]) if ":" in sentence and gaz.place(sentence.split(":")[0]) \
             else ctx.mentioned
         wanted = _WANT_TO_KNOW.match(_strip_lead(sentence))
@@ -750,6 +798,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                     else noun[:-1]
                 ctx.last_thing = f"{'an' if singular[:1] in 'aeiou' else 'a'} {singular}"
             continue
+        sentence = _same_again(sentence, gaz)
         read_sentences.append(_strip_reasons(sentence))  # the teacher's reason is theirs, not a step
         for clause in _clauses(sentence):
             bare = _strip_lead(clause)
@@ -807,7 +856,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                                          "Could you say that part another way?")
         if teacher_asks and len(ctx.last_looks) > 1 and sentence.rstrip().endswith("?"):
             ctx.pending_which = True
-        if teacher_asks and ctx.last_looks and len(ctx.last_looks) == 1 and sentence.rstrip().endswith("?"):
+        if teacher_asks and ctx.last_looks and len(ctx.last_looks) == 1 and sentence.rstrip().endswith("?") and \
+                not any(isinstance(st, Branch) and st.key == ctx.last_looks[-1][1].key for st in reading.steps):
+            # (a look the errand branches on is used, not told: "see if the boardroom's free, and if it is, …")
             room, look = ctx.last_looks[-1]
             free = re.search(r"\b(?:free|empty|available)\b", sentence, re.IGNORECASE)
             ctx.free_word = free.group(0).lower() if free else "free"  # "is the kitchen empty?": told as asked
@@ -979,6 +1030,12 @@ _FUNCTION = {"the", "a", "an", "to", "of", "and", "or", "is", "are", "be", "you"
              "wednesday", "thursday", "friday", "minute", "minutes", "hour", "half", "past", "quarter"}
 
 
+_CHECK_FOR_ME = re.compile(r"^(?:check|see|find out|look and see)\s+(?:if|whether)\s+(?:there(?:'s| is| are)\b|"
+                           r"(?:anyone|anybody|someone|somebody)(?:'s)?\s+(?:is\s+|are\s+)?(?:in|at|there)\b|"
+                           r"(?:the )?[a-z0-9' ]+?(?:'s| is| are) "
+                           r"(?:free|empty|in use|occupied|busy|available|taken)\b)",
+                           re.IGNORECASE)
+"""A look asked as a question to the robot ("can you check whether the kitchen's empty?"): told back."""
 _TEACHER_ASKS = re.compile(r"^(?:(?:is|are)\s+(?:there\s+)?)?(?:anyone|anybody|someone|somebody)(?:'s)?\s+(?:in|at|"
                            r"there)\b|"
                            r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|"

@@ -467,8 +467,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 351, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 22, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 355, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -1237,3 +1237,34 @@ def test_tell_someone_the_same_question_asks_it_and_the_same_with_nothing_before
     assert r.program is not None and [c.args[0] for c, _ in calls(r.program) if c.name == "Ask"] == ["Lena", "Ben"]
     alone = translate("tell Ben the same", BUILDING)
     assert alone.program is None and alone.questions
+
+
+@pytest.mark.parametrize(("text", "told"), [
+    ("is there a first aid kit in the design lab", True),  # a question typed without its mark
+    ("Can you check whether the kitchen's empty? I want to run a quick stand-up in there.", True),
+    ("Can you go and see if the boardroom's free, and if it is, take a photo of the whiteboard?", False),
+])
+def test_a_look_asked_as_a_question_is_told_back_unless_the_errand_uses_it(text: str, told: bool) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    names = [c.name for c, _ in calls(r.program)]
+    assert "LookFor" in names and (Call(name="Navigate", args=("home",)) in _only(r.program)) == told
+
+
+def test_would_you_mind_with_ing_verbs_is_the_request_and_a_participle_stays() -> None:
+    r = translate("Hiya! Would you mind nipping up to Lena's office and asking whether she's booked the boardroom "
+                  "for Thursday's client call? Cheers.", BUILDING)
+    assert r.program is not None, r.questions
+    assert [str(c.args[1]) for c, _ in calls(r.program) if c.name == "Ask"] == \
+        ["Have you booked the boardroom for Thursday's client call?"]
+    coming = translate("would you mind asking Ben if he's coming to lunch", BUILDING)
+    assert coming.program is not None and "Are you coming to lunch?" in str(coming.program)
+
+
+def test_do_the_same_in_another_room_repeats_what_was_said_there() -> None:
+    r = translate("Go to the boardroom and photograph the whiteboard, then do the same in meeting room 3.", BUILDING)
+    assert r.program is not None, r.questions
+    assert _only(r.program) == [Call(name="Navigate", args=("meeting room 4",)),
+                                Call(name="LookAt", args=("whiteboard 4",)), Call(name="Photo", args=()),
+                                Call(name="Navigate", args=("meeting room 3",)),
+                                Call(name="LookAt", args=("whiteboard 3",)), Call(name="Photo", args=())]
