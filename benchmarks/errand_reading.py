@@ -257,11 +257,12 @@ def run_dialogues(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
     from sim.world import load_world
 
     world = load_world("building")
-    path = folder / "dialogues.yaml"
-    items = yaml.safe_load(path.read_text(encoding="utf-8")) or [] if path.exists() else []
-    log(f"errand dialogues: {len(items)} in {path.relative_to(ROOT)}")
+    items: list[tuple[Path, dict[str, Any]]] = []
+    for path in sorted(folder.glob("dialogues*.yaml")):
+        items += [(path, item) for item in yaml.safe_load(path.read_text(encoding="utf-8")) or []]
+        log(f"errand dialogues: {len(items)} so far, with {path.relative_to(ROOT)}")
     out: list[Outcome] = []
-    for item in items:
+    for path, item in items:
         turns = [str(t) for t in item["turns"]]
         gold = parse(item["program"]) if item.get("program") else None
         errand = Errand(" / ".join(turns), gold, bool(item.get("asks")), bool(item.get("refuses")),

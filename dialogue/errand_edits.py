@@ -17,6 +17,9 @@ from interpreter.ast import Call, Do, If
 
 from .teaching import Reply, Teaching
 
+ROOM_INSTEAD = re.compile(r"\W*(?:(?:oh|no|sorry|wait|hang on|hold on|actually|ok|okay|erm|um)[ ,!.]+)*"
+                          r"(?:(?:make (?:it|that)|i meant?|change (?:it|that) to|go to|check|try)\s+)(?P<where>.+?)"
+                          r"(?:\s+instead)?(?:\s+please)?\W*", re.IGNORECASE)
 PLACES_TOO = re.compile(r"\W*(?P<lead>(?:(?:oh|and|also|plus|ok|okay|actually)[ ,]+)+)?(?:(?:check|do|try|look in|"
                         r"search)\s+)?(?P<where>.+?)\s*,?\s*(?P<too>too|as well|also|while you're at it|while you are "
                         r"at it|while you're there|while you are there)?(?:\s+please)?\W*", re.IGNORECASE)
@@ -60,6 +63,55 @@ class ErrandEdits(Teaching):
             if rooms:
                 return self._leave_out_rooms(rooms)
         return None
+
+    def _room_instead(self, text: str) -> Reply | None:
+        """ "actually make it meeting room 3", "no hang on, the kitchen": the one room the errand goes to becomes
+        that one, and so do its looks and what is said of them.  None unless the task goes to exactly one room
+        (besides coming back) and the words name one other room and nothing else."""
+        m = ROOM_INSTEAD.fullmatch(text.strip())
+        if m is None or self.world is None:
+            return None
+        where = m.group("where")
+        rooms = [lm for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min") and
+                 any(re.search(rf"\b{re.escape(n)}\b", where, re.IGNORECASE) for n in (lm.name, *lm.aliases))]
+        rest = m.group("where")
+        for lm in rooms:
+            for n in (lm.name, *lm.aliases):
+                rest = re.sub(rf"(?:the\s+)?\b{re.escape(n)}\b", " ", rest, flags=re.IGNORECASE)
+        if len(rooms) != 1 or rest.strip(" ,.!") or not any(isinstance(c, Do) and c.action.name == "LookFor"
+                                                              for c in self.task.graph.vertices.values()):
+            return None
+        new = rooms[0].name
+        graph = self.task.graph
+        visits = [v for v, c in graph.vertices.items() if isinstance(c, Do) and c.action.name == "Navigate" and
+                  c.action.args != ("home",)]
+        places = {self.world.find(str(graph.vertices[v].action.args[0])).name for v in visits  # type: ignore[union-attr]
+                  if self.world.find(str(graph.vertices[v].action.args[0])) is not None}  # type: ignore[union-attr]
+        if len(places) != 1 or new in places:
+            return None
+        old = next(iter(places))
+        before = self.task.copy()
+        renamed: dict[str, str] = {}
+        touched: list[int] = []
+        for v, c in list(graph.vertices.items()):
+            if not isinstance(c, Do):
+                continue
+            touched.append(v)
+            if v in visits:
+                graph.vertices[v] = c.model_copy(update={"action": Call(name="Navigate", args=(new,))})
+            elif c.keep and c.keep.endswith(f"/{old}"):
+                renamed[c.keep] = c.keep[:-len(old)] + new
+                graph.vertices[v] = c.model_copy(update={"keep": renamed[c.keep]})
+            elif c.action.name == "Say" and re.search(rf"\b{re.escape(old)}\b", str(c.action.args[0]), re.I):
+                graph.vertices[v] = c.model_copy(update={"action": Call(name="Say", args=(re.sub(
+                    rf"\b{re.escape(old)}\b", new, str(c.action.args[0]), flags=re.IGNORECASE),))})
+            else:
+                touched.pop()
+        self._rename_keys(renamed)
+        self.task.finished = False
+        said = f"Changed: I'll go to {new} instead of {old} ({self._steps_said(touched)})."
+        self._commit(said, before)
+        return Reply(self._next_question(said))
 
     def _places_too(self, text: str) -> str:
         """ "and office 14 while you're at it", "the kitchen too": the task's last look, in those rooms as well

@@ -21,7 +21,7 @@ from graphbuilder.errands import is_background
 from graphbuilder.translate import Translation, read_turn
 from interpreter.ast import Call, Do, DoUntil, End, GoTo, If, Program
 from interpreter.edit import Fragment
-from interpreter.printer import renumbering
+from interpreter.printer import print_program, renumber, renumbering
 from interpreter.signature import turtlebot
 from interpreter.statics import check
 
@@ -131,6 +131,8 @@ def _rest_as_turn(translation: Translation) -> Translation:
                                           "holes": (hole,), "rest": None})
 
 
+LEAVE_OUT = re.compile(r"\b(?:leave out|leave off|skip|miss out|miss|without|except|forget about|don't (?:do|bother "
+                       r"with|go to|check|ask))\b", re.IGNORECASE)
 AFTER_THE_REPORT = re.compile(r"^\W*(?:and\s+|oh\s+|ok\s+|okay\s+)?(?:then|after that|afterwards|after you've told me|"
                               r"when you(?:'re| are) back|once you(?:'re| are) back|later|next)\b", re.IGNORECASE)
 ON_THE_WAY = re.compile(r"\bon (?:the|your) way(?: back)?\b|\bbefore (?:you )?(?:come|coming|get|getting) back\b",
@@ -153,6 +155,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     written: dict[Path, str] = field(default_factory=dict)  # task files as this session last wrote them
     ordinary_names: dict[str, str | None] = field(default_factory=dict)  # what a task's name means besides
     background: list[str] = field(default_factory=list)  # what the teacher told that is not a step (errands)
+    errand_words: list[str] = field(default_factory=list)  # the errand turns that built the task, in order
     _plan_kept: tuple[Any, Plan] | None = field(default=None, repr=False)  # the plan and what it was read of
     _words_kept: dict[int, tuple[object, str | None, str]] = field(default_factory=dict, repr=False)
 
@@ -276,6 +279,13 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             chosen = self._choose(pending, text)
             if chosen is not None:
                 return chosen
+        if not self.task.empty and getattr(self.world, "people", None) and LEAVE_OUT.search(text):
+            changed = self._errand_change(text)  # "actually leave out meeting room 2": its visit and look go
+            if changed is not None:
+                return changed
+        moved = self._room_instead(text) if not self.task.empty and getattr(self.world, "people", None) else None
+        if moved is not None:  # "actually make it meeting room 3": the one room looked in becomes that one
+            return moved
         text = self._places_too(text)  # "and office 14 while you're at it": the last look there too
         text = self._resolve_pronouns(text)
         translation, scores = read_turn(text, self.world, whole_task=False, acts=True, context=self._so_far(),
@@ -385,7 +395,10 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
 
         if not after or not all(reports(graph.vertices[k]) for k in after):
             return None  # the task goes on somewhere after coming back: a new step goes at its end
-        reported = any(isinstance(c, Do) and "{" in str(c.action.args[0]) for c in (graph.vertices[k] for k in after))
+        kept = {c.keep for c in graph.vertices.values() if isinstance(c, Do) and c.keep}
+        reported = any((isinstance(c, Do) and "{" in str(c.action.args[0])) or
+                       (isinstance(c, If) and c.condition.args[:1] and str(c.condition.args[0]) in kept)
+                       for c in (graph.vertices[k] for k in after))  # "Someone is in office 13" / "Nobody …" too
         asks = any(isinstance(v.content, Do) and v.content.action.name in ("Ask", "LookFor") for v in program.vertices)
         own = any(isinstance(c, Do) and (c.action.args == ("home",) or (c.action.name == "Say" and
                                                                       "{" in str(c.action.args[0])))
@@ -397,15 +410,17 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         same question ("Priya can make the 3 o'clock: {…}" → "Marco can make …"), unless a report of the
         whole group ("{which kit = yes}") already says them."""
         graph = self.task.graph
+        added: list[int] = self._one_report_of_looks(program)
         says = [(k, str(c.action.args[0])) for k, c in graph.vertices.items() if isinstance(c, Do) and
                 c.action.name == "Say" and "{" in str(c.action.args[0])]
         kept = {c.keep: c for c in graph.vertices.values() if isinstance(c, Do) and c.keep}
-        added: list[int] = []
         for v in program.vertices:
             c = v.content
             if not (isinstance(c, Do) and c.keep and c.action.name in ("Ask", "LookFor")):
                 continue
             group = c.keep.split("/")[0]
+            if any("{" + c.keep + "}" in words for _, words in says):
+                continue  # told already ("Office 13: {…}; office 14: {…}")
             if any(re.search(r"\{(?:which|count|each) " + re.escape(group) + r"\b", words) for _, words in says):
                 continue  # "{which kit = yes}" tells every kept "kit/…" answer, this one too
             like = next(((key, words) for _, words in says for key, other in kept.items()
@@ -421,6 +436,53 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             added += self.task.graph.splice_at_end(self.task.end, Fragment.single(
                 Do(action=Call(name="Say", args=(words,)), then=1), 1)).values()
         return added
+
+    def _read_with_earlier(self, text: str) -> Reply | None:
+        """A turn that reads only with the errand turns before it ("look for the ladder in store cupboard 1" …
+        "when you find it take a photo"): the errand read again as one, with this turn, and the task made
+        that reading.  Only while the earlier turns alone still read as the task as it is (nothing edited
+        since), so nothing taught is lost; said back from the change."""
+        if not self.errand_words or self.task.size > 60 or self.task.first_hole() is not None:
+            return None
+        earlier = " ".join(w.strip() if re.search(r"[.!?]$", w.strip()) else w.strip() + "." for w in self.errand_words)
+        was = read_turn(earlier, self.world, background=self.background)[0]
+        if was.program is None or print_program(renumber(was.program)) != print_program(renumber(self.task.program())):
+            return None
+        now = read_turn(f"{earlier} {text}", self.world, background=self.background)[0]
+        if now.program is None or now.status != "complete":
+            return None
+        before = self.task.copy()
+        self.task = Task()
+        end = next(v.id for v in now.program.vertices if isinstance(v.content, End))
+        ids = self.task.graph.splice_at_end(self.task.end, Fragment.of(now.program, end))  # its end: the open end
+        self.task.adopt(now, ids, self.turns, f"{earlier} {text}")
+        self.errand_words = [*self.errand_words, text]
+        self._commit(f"read “{text}” with the turns before it", before)
+        return Reply(self._next_question(said_changes(diff(Plan.of(before, self._words_kept),
+                                                           Plan.of(self.task, self._words_kept)))))
+
+    def _one_report_of_looks(self, program: Program) -> list[int]:
+        """ "is anyone in office 13?" then "and office 14 while you're at it": the answer told both ways
+        ("Someone is in office 13" / "Nobody …") becomes one report of every room looked in ("Office 13:
+        {…}; office 14: {…}").  Nothing changes when the report is of something else."""
+        graph = self.task.graph
+        home = self._home_visit()
+        first = graph.vertices.get(home) if home is not None else None
+        branch = graph.vertices.get(first.then) if isinstance(first, Do) else None
+        new = [c for c in (v.content for v in program.vertices) if isinstance(c, Do) and c.action.name == "LookFor"
+               and c.keep]
+        if not (isinstance(first, Do) and isinstance(branch, If) and new):
+            return []
+        looks = {c.keep: c for c in graph.vertices.values() if isinstance(c, Do) and c.action.name == "LookFor"
+                 and c.keep}
+        key = str(branch.condition.args[0]) if branch.condition.args else ""
+        if key not in looks or looks[key].action.args != new[0].action.args:
+            return []
+        self.task.forget(graph.delete(first.then, self.task.end))
+        told = [k for k in looks if k.split("/")[0] == key.split("/")[0]]
+        words = "; ".join(f"{k.split('/', 1)[-1]}: {{{k}}}" for k in told)
+        return list(graph.splice_at_end(self.task.end, Fragment.single(
+            Do(action=Call(name="Say", args=(words[:1].upper() + words[1:],)), then=1), 1)).values())
 
     def _so_far(self) -> Program | None:
         """The task taught so far, for the errand reader's context; None while empty or not yet whole, and
@@ -622,6 +684,11 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
                 changed = self._errand_change(text)
                 if changed is not None:
                     return changed
+            whole = self._read_with_earlier(text) if translation.errand else None
+            if whole is not None:  # "when you find it, take a photo": read with the turns it belongs to
+                return whole
+            if translation.holes[0].kind == "unknown_verb":  # "take the keys to reception": a later "them"
+                self.background = [*self.background[-4:], text.strip()]
             if translation.holes[0].parameter == "rest" and translation.rest is not None:
                 rest = _rest_as_turn(translation)  # "I can't bring you a coffee … I can do the rest. Shall I?"
                 self.pending = Pending(question, [], on_yes=lambda: self._instruction(text, rest))
@@ -647,8 +714,11 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             ids = self.task.graph.splice_at_end(self.task.end, fragment)
         told_ids = self._tell_too(program) if told else []  # "and ask Marco too": his answer is told as well
         self.task.adopt(translation, ids, self.turns, text)
+        self.errand_words = [*self.errand_words[-19:], text] if translation.errand else []
         self._resolve_gotos(translation, ids, before)
         cannot = self._drop_unable(set(ids.values()))
+        if cannot and getattr(self.world, "people", None):  # "bring me a coffee": what a later "one" is
+            self.background = [*self.background[-4:], text.strip()]
         added = [ids[v.id] for v in program.vertices if v.id in ids and ids[v.id] in self.task.graph.vertices]
         added += [k for k in told_ids if k in self.task.graph.vertices]
         if not added:

@@ -575,7 +575,8 @@ _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?
                      r"come back and report)\b(.*)$", re.IGNORECASE)
 _COME_BACK = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:come (?:straight )?back(?: here| to me)?(?: again)?|"
                         r"return(?: to me)?|"
-                        r"go back|head back|get back|back here|back to me)$", re.IGNORECASE)
+                        r"(?:go|head|get|pop|nip|run|hurry|scoot|zip|whizz|come straight) back|back here|"
+                        r"back to me)$", re.IGNORECASE)
 
 
 @dataclass
@@ -650,13 +651,14 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
     prepared = prepare(text)
     asked_before = so_far is not None and any(
         isinstance(v.content, Do) and v.content.action.name in ("Ask", "LookFor") for v in so_far.vertices)
-    if not _is_errand(prepared, gaz) and not (asked_before and _ANSWER_WORDS.search(prepared)):
+    if not _is_errand(prepared, gaz) and not (asked_before and (_ANSWER_WORDS.search(prepared) or
+                                                                 _FOUND_LEAD.match(_strip_lead(prepared)))):
         return None  # after a question, "if he does, tell him …" is the errand's, not a new yes/no question
     reading = ErrandReading(steps=[])
     ctx = _Context(here=None, text=prepared)
     if so_far is not None:
         _seed(ctx, so_far, gaz)
-        if _CHANGES_EARLIER.search(prepared) and (ctx.asks_all or ctx.last_looks_all):
+        if _changes_earlier(prepared) and (ctx.asks_all or ctx.last_looks_all):
             # "sorry, not Ben", "skip 13 and 14", "for everyone who says yes": a change to steps already
             # taught, which an added step would get wrong
             reading.questions.append("That sounds like a change to what you told me before, and I can't make "
@@ -666,6 +668,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             reading.changes_earlier = True
             return reading
     ctx.background = [b.strip().rstrip(".") for b in background or []]  # said in earlier turns of a chat
+    for said in ctx.background:  # "bring me a coffee" (refused), then "just ask Sofia if she wants one": a coffee
+        things = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", said.lower())
+        ctx.last_thing = things[-1] if things else ctx.last_thing
     prepared = _corrected(prepared, gaz)
     prepared, mended = gaz.mended(prepared)
     # "First Ben, then Lena:": a list of them in that order
@@ -884,7 +889,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             reading.refusals.append(locked)
             reading.steps = _without_visit(reading.steps, place)  # the rest offered is what can be done there
     if reading.steps:
-        reading.steps = _complements_joined(reading.steps)
+        reading.steps = _complements_joined(_looks_once(reading.steps))
         reading.program = compile_steps(reading.steps)
         if reading.complete:
             left = _unaccounted(read_sentences, reading.program, gaz, ctx.consumed)
@@ -893,6 +898,33 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(f"I didn't follow “{phrase}” in “{sentence}”: what should I do with "
                                          "it? Say that part another way, or say the errand without it.")
     return reading
+
+
+def _looks_once(steps: list[Step]) -> list[Step]:
+    """ "Have a look in meeting room 2 and see if anyone's in there": one look, said twice.  A look straight
+    after the same look (nothing between) is dropped, and what used its answer uses the first one's."""
+    out: list[Step] = []
+    same: dict[str, str] = {}
+    for st in steps:
+        if isinstance(st, LookStep) and out and isinstance(out[-1], LookStep) and out[-1].kind == st.kind:
+            same[st.key] = out[-1].key
+            continue
+        out.append(st)
+    if not same:
+        return steps
+
+    def renamed(st: Step) -> Step:
+        if isinstance(st, SayStep):
+            words = st.words
+            for old, new in same.items():
+                words = words.replace("{" + old + "}", "{" + new + "}")
+            return SayStep(words)
+        if isinstance(st, Branch):
+            return Branch(same.get(st.key, st.key), st.value, [renamed(t) for t in st.then],
+                          [renamed(t) for t in st.orelse])
+        return st
+
+    return [renamed(st) for st in out]
 
 
 def _visited(steps: list[Step]) -> list[str]:
@@ -1058,6 +1090,17 @@ def _answer_teacher(ctx: _Context) -> Branch:
 
 _ANSWER_WORDS = re.compile(r"\b(?:if (?:so|yes|not|no|he|she|they|it|there)|otherwise|tell (?:him|her|them)|"
                            r"ask (?:him|her|them))\b", re.IGNORECASE)
+def _changes_earlier(text: str) -> bool:
+    """Whether a later turn's words change what was taught ("sorry, not Ben"), not add to it: a "not" inside a
+    condition ("if it's not there, try store cupboard 2") is the condition's."""
+    for m in _CHANGES_EARLIER.finditer(text):
+        if m.group(0).lower() == "not" and re.search(r"\b(?:if|when|unless|whether|once)\b[^,.;:!?]*$",
+                                                     text[:m.start()], re.IGNORECASE):
+            continue
+        return True
+    return False
+
+
 _CHANGES_EARLIER = re.compile(r"(?<!\bif )\bnot\b|"
                               r"\b(?:skip|skipping|leave out|leaving out|instead|sorry|no wait|actually|"
                               r"i meant|i mean|rather than|except|apart from|while you're at it|for everyone who|"
@@ -1192,6 +1235,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     low = text.lower()
     if gaz.people_named(text):
         return True
+    if _COME_BACK.match(_strip_lead(low.strip(" .!?")).strip(" .!?")):
+        return True  # "and then come back": to the teacher, in a building (never "move back — how far?")
     if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|tell them|"
                  r"tell him|tell her|"
                  r"come tell me|anyone|anybody|someone|somebody|nobody|no one|who's in|whoever|everyone|"
@@ -2905,6 +2950,7 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     target_words = re.sub(r"\s+(?:so|for me|please|(?<!next )to|and|then)\b.*$", "", target_words)
     if target_words and not re.match(r"^(?:it|them|each|every|one)\b", target_words):
         ctx.photo_said = f"the {target_words}"  # "… ask Daniel if he wants what's on it kept": it is this
+    kind_words = re.sub(r"\s+in\s+(?:each|every|all(?: the)?|both(?: the)?)\s+[a-z ]+$", "", target_words)
     if re.search(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", target_words):
         target_words = re.sub(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", "", target_words)
         low = low + " each"
@@ -2914,7 +2960,8 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         if k is not None:
             every_kind = k
     steps: list[Step] = []
-    kind = gaz.kind(re.sub(r"^(?:each|every|the)\s+", "", target_words)) if target_words else None
+    kind = gaz.kind(re.sub(r"^(?:each|every|the)\s+", "", kind_words)) if target_words else None
+    # ("the whiteboard in every meeting room": a whiteboard, in each of them)
     if len(ctx.recent_visits) > 1 and re.search(r"\beach\b|\bevery\b|\bin them\b", low) and kind is not None:
         rooms = _take_visits(ctx)
         for room in rooms:

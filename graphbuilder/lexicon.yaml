@@ -53,7 +53,7 @@ misspellings: {teh: the, hte: the, u: you, ur: your, pls: please, plz: please, t
                frwd: forward, foward: forward, forwrd: forward, untill: until, rigth: right, rihgt: right,
                lfet: left, whilst: while}
 # "right" is also a direction: it is only a filler at the very start ("right, go forward").
-start_only_fillers: [right, and, alright, so, okay, ok, now, listen, hey]
+start_only_fillers: [right, and, alright, so, okay, ok, now, listen, hey, hiya, hi, hello, morning, afternoon, evening, howdy, yo]
 
 # Transcript markers (regular expressions), removed.
 markers:

@@ -471,6 +471,16 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
+def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
+    from benchmarks.errand_reading import run_dialogues
+
+    outcomes = run_dialogues(TUNED, lambda _: None)
+    right = sum(o.verdict == "right" for o in outcomes)
+    wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
+    assert right >= 18, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
+
+
 # -- errands taught over several chat turns --------------------------------------------------------------
 def converse_in_building(*turns: str) -> tuple[list[str], str | None]:
     """The chat's replies to `turns` in the building world, and the task's program at the end."""
@@ -523,11 +533,21 @@ def test_news_told_in_one_turn_is_what_a_later_turn_passes_on() -> None:
     assert program is not None and 'Say("The 3 o\'clock has been moved to the boardroom")' in program
 
 
-def test_a_change_it_cannot_make_is_asked_about_and_nothing_is_added() -> None:
+def test_a_turn_that_reads_only_with_the_turns_before_it_is_read_with_them() -> None:
     said, program = converse_in_building("ask everyone in the design lab if they want lunch",
+                                         "for everyone who says yes, tell them it's in the kitchen", "that's all")
+    assert program is not None, said
+    for person in ("Jun", "Maya", "Leo"):  # after each question, the message to whoever said yes
+        after = program.split(f'Ask("{person}"')[1]
+        assert re.search(r'if Is\("lunch/' + person + r'", "yes"\) then \d+ else \d+\)', after), program
+    assert program.count('Say("It\'s in the kitchen")') == 3 and "Step" in said[1]
+
+
+def test_a_change_it_cannot_make_is_asked_about_and_nothing_is_added() -> None:
+    said, program = converse_in_building("ask everyone in the design lab if they want lunch", "go to the kitchen",
                                          "for everyone who says yes, tell them it's in the kitchen")
-    assert "change" in said[1]  # said as a change it can't make from an errand's words, with how to say it
-    assert program is None or "kitchen" not in program
+    # the turns before no longer read as the task alone (a step was taught by the teaching reader): a question
+    assert "change" in said[2] and (program is None or "It's in the kitchen" not in program), said
 
 
 def test_something_to_do_on_the_way_goes_before_coming_back() -> None:
@@ -1268,3 +1288,35 @@ def test_do_the_same_in_another_room_repeats_what_was_said_there() -> None:
                                 Call(name="LookAt", args=("whiteboard 4",)), Call(name="Photo", args=()),
                                 Call(name="Navigate", args=("meeting room 3",)),
                                 Call(name="LookAt", args=("whiteboard 3",)), Call(name="Photo", args=())]
+
+
+@pytest.mark.parametrize("back", ["then pop back and let me know what she said", "and then come back",
+                                  "nip back and tell me"])
+def test_coming_back_in_a_later_turn_is_going_home_never_a_move_backwards(back: str) -> None:
+    replies, program = converse_in_building("ask Aisha if she's coming to lunch today", back, "that's all")
+    assert program is not None and 'Navigate("home")' in program and "Move(" not in program, replies
+    assert "how far" not in " ".join(replies).lower()
+
+
+def test_one_look_said_twice_is_one_look_and_a_later_make_it_moves_it_to_that_room() -> None:
+    replies, program = converse_in_building("have a look in meeting room 2 and see if anyone's in there",
+                                            "actually make it meeting room 3", "and let me know", "that's all")
+    assert program is not None, replies
+    assert program.count("LookFor(") == 1 and _navigations(program) == ["meeting room 3", "home"]
+    assert "meeting room 2" not in program and "instead of meeting room 2" in replies[1]
+
+
+def test_when_you_find_it_in_a_later_turn_is_read_with_the_search_before_it() -> None:
+    replies, program = converse_in_building("look for the step ladder in store cupboard 1",
+                                            "if it's not there try store cupboard 2", "when you find it take a photo",
+                                            "then come back", "that's all")
+    assert program is not None and "Asked(" not in program, replies  # never "you find it?" put to the teacher
+    assert program.count("Photo()") == 2 and _navigations(program) == ["store cupboard 1", "store cupboard 2",
+                                                                         "home"]
+
+
+def test_leaving_out_a_room_named_in_a_later_turn_takes_out_its_visit_and_photo() -> None:
+    replies, program = converse_in_building("take a photo of the whiteboard in every meeting room",
+                                            "actually leave out meeting room 2", "then come back", "that's it")
+    assert program is not None, replies
+    assert "meeting room 2" not in program and program.count("Photo()") == 3 and "Do you mean" not in replies[1]
