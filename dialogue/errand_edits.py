@@ -120,19 +120,19 @@ class ErrandEdits(Teaching):
         if m is None or not (m.group("lead") or m.group("too")):
             return text
         where = m.group("where")
-        names = [lm.name for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min")]
-        kinds = "|".join(sorted({re.sub(r"\s*\d+$", "", n) for n in names if re.search(r"\d$", n)}, key=len,
-                                reverse=True))
+        rooms_by = {n.lower(): lm.name for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min")
+                    for n in (lm.name, *lm.aliases)}  # "the boardroom" is meeting room 4
+        kinds = "|".join(sorted({re.sub(r"\s*\d+$", "", n) for n in rooms_by.values() if re.search(r"\d$", n)},
+                                key=len, reverse=True))
         if kinds:  # "office 13 and 14": office 13, office 14
             where = re.sub(rf"\b({kinds})s?\s+(\d+)((?:\s*(?:,|and|&)\s*\d+)+)",
                            lambda mm: ", ".join(f"{mm.group(1)} {n}" for n in re.findall(r"\d+", mm.group(2) +
                                                                                        mm.group(3))), where,
                            flags=re.IGNORECASE)
-        rooms = [n for n in names if re.search(rf"\b{re.escape(n)}\b", where, re.IGNORECASE)]
-        rest = where
-        for n in sorted(rooms, key=len, reverse=True):
-            rest = re.sub(rf"\b(?:the\s+)?{re.escape(n)}\b", " ", rest, flags=re.IGNORECASE)
-        if not rooms or re.sub(r"\b(?:and|the|,|&)\b|[,&]", " ", rest).strip():
+        said = re.compile(r"\b(" + "|".join(re.escape(n) for n in sorted(rooms_by, key=len, reverse=True)) + r")\b",
+                          re.IGNORECASE)
+        rooms = list(dict.fromkeys(rooms_by[x.group(1).lower()] for x in said.finditer(where)))  # in the order said
+        if not rooms or re.sub(r"\b(?:and|the|then)\b|[,&]", " ", said.sub(" ", where)).strip():
             return text  # anything but rooms: not this shape
         looks = [c for c in self.task.graph.vertices.values() if isinstance(c, Do) and c.action.name == "LookFor"]
         if not looks:

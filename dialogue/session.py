@@ -321,7 +321,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         name = named or self._last_landmark()
         if name is None:
             return text
-        out = re.sub(r"(?<!you're )(?<!you are )(?<!we're )\b(to|at|of|towards|toward|near|by|from|past|around|facing|"
+        out = re.sub(r"(?<!you're )(?<!you are )(?<!we're )(?<!each )(?<!all )(?<!both )(?<!any )(?<!either )"
+                     r"(?<!one )(?<!none )\b(to|at|of|towards|toward|near|by|from|past|around|facing|"
                      r"face) (?:it|them)\b",  # "while you're at it" is an idiom, not a place
                      rf"\1 the {name}", text, flags=re.IGNORECASE)
         out = re.sub(r"(?<!you )\b(go|head|drive|move|come|walk|get|return|navigate|back) there\b",
@@ -714,7 +715,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
             ids = self.task.graph.splice_at_end(self.task.end, fragment)
         told_ids = self._tell_too(program) if told else []  # "and ask Marco too": his answer is told as well
         self.task.adopt(translation, ids, self.turns, text)
-        self.errand_words = [*self.errand_words[-19:], text] if translation.errand else []
+        self.errand_words = [*self.errand_words[-19:], text]  # the turns a later one may be read with
         self._resolve_gotos(translation, ids, before)
         cannot = self._drop_unable(set(ids.values()))
         if cannot and getattr(self.world, "people", None):  # "bring me a coffee": what a later "one" is
@@ -850,6 +851,7 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
         unsaved = not self.task.empty
         self._push("started over" if not new else "started a new task")
         self.task = Task()
+        self.errand_words = []
         self.pending = None
         said = "Started a new task." if new else "Started over; the task is empty."
         if unsaved:

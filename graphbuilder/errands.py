@@ -2180,7 +2180,11 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
         if place is None:
             if ctx.people and re.search(r"\beach of them\b|\ball of them\b", low):
                 return list(ctx.people), None
-            raise _Unread("Who is everyone here: which room should I ask in?")
+            if ctx.here and ctx.here != "home" and re.search(r"\b(?:each|all|both) of them\b|^everyone$", low) and \
+                    [p for p in gaz.people if gaz.room_of(p) == ctx.here]:
+                place = ctx.here  # "go to the design lab" then "ask each of them …": the people there
+            else:
+                raise _Unread("Who is everyone here: which room should I ask in?")
         people = [p for p in gaz.people if gaz.room_of(p) == place]
         if not people:
             return [], place

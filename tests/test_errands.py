@@ -477,8 +477,8 @@ def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
     outcomes = run_dialogues(TUNED, lambda _: None)
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 18, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 20, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 15, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -544,9 +544,9 @@ def test_a_turn_that_reads_only_with_the_turns_before_it_is_read_with_them() -> 
 
 
 def test_a_change_it_cannot_make_is_asked_about_and_nothing_is_added() -> None:
-    said, program = converse_in_building("ask everyone in the design lab if they want lunch", "go to the kitchen",
+    said, program = converse_in_building("ask everyone in the design lab if they want lunch", "delete step 3",
                                          "for everyone who says yes, tell them it's in the kitchen")
-    # the turns before no longer read as the task alone (a step was taught by the teaching reader): a question
+    # the turns before no longer read as the task (a step was deleted since): asked about, nothing guessed
     assert "change" in said[2] and (program is None or "It's in the kitchen" not in program), said
 
 
@@ -1320,3 +1320,11 @@ def test_leaving_out_a_room_named_in_a_later_turn_takes_out_its_visit_and_photo(
                                             "actually leave out meeting room 2", "then come back", "that's it")
     assert program is not None, replies
     assert "meeting room 2" not in program and program.count("Photo()") == 3 and "Do you mean" not in replies[1]
+
+
+def test_a_room_added_by_its_alias_and_each_of_them_after_going_to_a_room() -> None:
+    replies, program = converse_in_building("Pop into meeting room 3 and check there's a first-aid kit in there",
+                                            "come back and tell me", "oh, and the boardroom while you're at it")
+    assert program is not None and _navigations(program) == ["meeting room 3", "meeting room 4", "home"], replies
+    lab, program2 = converse_in_building("go to the design lab", "ask each of them whether they want tea or coffee")
+    assert program2 is not None and [m for m in re.findall(r'Ask\("(\w+)"', program2)] == ["Jun", "Maya", "Leo"], lab
