@@ -671,6 +671,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
     for said in ctx.background:  # "bring me a coffee" (refused), then "just ask Sofia if she wants one": a coffee
         things = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", said.lower())
         ctx.last_thing = things[-1] if things else ctx.last_thing
+        named = gaz.people_named(said)  # "take these printouts to Lena" (refused), then "just tell her …": Lena
+        ctx.people = named if len(named) == 1 else ctx.people
     prepared = _corrected(prepared, gaz)
     prepared, mended = gaz.mended(prepared)
     # "First Ben, then Lena:": a list of them in that order
@@ -1093,6 +1095,10 @@ _ANSWER_WORDS = re.compile(r"\b(?:if (?:so|yes|not|no|he|she|they|it|there)|othe
 def _changes_earlier(text: str) -> bool:
     """Whether a later turn's words change what was taught ("sorry, not Ben"), not add to it: a "not" inside a
     condition ("if it's not there, try store cupboard 2") is the condition's."""
+    if re.search(r"\b(?:too|as well|also)\b", text, re.IGNORECASE) and not re.search(
+            r"\b(?:not|instead|rather|skip|skipping|leave out|forget|except|apart from|miss out)\b", text,
+            re.IGNORECASE):
+        return False  # "actually ask Daniel as well": one more, not a change
     for m in _CHANGES_EARLIER.finditer(text):
         if m.group(0).lower() == "not" and re.search(r"\b(?:if|when|unless|whether|once)\b[^,.;:!?]*$",
                                                      text[:m.start()], re.IGNORECASE):
@@ -1277,6 +1283,10 @@ def _is_filler(clause: str) -> bool:
     if low in words()["greetings"] or re.fullmatch(r"(thanks|thank you|cheers|ta)( so much| a lot)?( robot)?|"
                                                    r"hope you're [a-z ]+|by the way", low):
         return True
+    if re.fullmatch(r"(?:(?:ah|oh|ahh|ooh|um|erm|hmm|right|well|yeah|yes|no|ok|okay|alright|all right|fine|sure|"
+                    r"fair enough|i see|got it|gotcha|understood|makes sense|no worries|no problem|never mind|"
+                    r"of course|oops|whoops|damn|shame|pity|bummer|typical|of course not|oh well|then)[ ,!.]*)+", low):
+        return True  # "ah ok.", "fair enough": taking in the robot's answer, not a step
     # thanks and praise, with nothing asked: "Thanks a million", "Awesome job yesterday btw", "you're a star"
     return len(low.split()) <= 8 and not _REQUEST.search(low) and not _LEADING_VERB.match(low) and bool(re.match(
         r"(?:thanks|thank you|thx|ta|cheers|many thanks|much appreciated|appreciated|appreciate it|"

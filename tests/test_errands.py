@@ -477,8 +477,8 @@ def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
     outcomes = run_dialogues(TUNED, lambda _: None)
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 20, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 15, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 22, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 13, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
@@ -1328,3 +1328,16 @@ def test_a_room_added_by_its_alias_and_each_of_them_after_going_to_a_room() -> N
     assert program is not None and _navigations(program) == ["meeting room 3", "meeting room 4", "home"], replies
     lab, program2 = converse_in_building("go to the design lab", "ask each of them whether they want tea or coffee")
     assert program2 is not None and [m for m in re.findall(r'Ask\("(\w+)"', program2)] == ["Jun", "Maya", "Leo"], lab
+
+
+def test_after_a_refusal_an_acknowledgement_is_no_step_and_her_is_the_person_named_before() -> None:
+    replies, program = converse_in_building("take these printouts to Lena please",
+                                            "ah ok. then just tell her theyre ready in the print room", "and come back")
+    assert program is not None and _navigations(program) == ["office 10", "home"], replies
+    assert "ah ok" not in " ".join(replies[1:]).lower()
+
+
+def test_actually_ask_someone_as_well_is_one_more_question_before_coming_back() -> None:
+    replies, program = converse_in_building("hey, can you ask Wei and Sofia if they wanna order pizza for lunch",
+                                            "and come back and tell me how many said yes", "actually ask Daniel as well")
+    assert program is not None and _navigations(program) == ["office 5", "office 6", "office 7", "home"], replies
