@@ -151,7 +151,11 @@ if_yes: [if so, if yes, if they do, if he does, if she does, if they are, if he 
          if somebody is, if someone is, if anybody is, if anybody's there, if somebody's there,
          if there is someone, if there's somebody, if it's busy, if it's occupied, wherever there is one,
          wherever there's one, where there is one, where there's one, wherever you find one, wherever there is,
-         wherever there are some, if you find one, if you find it, if you see one, if you spot one]
+         wherever there are some, if you find one, if you find it, if you see one, if you spot one,
+         if anyone's in there, if anyone is in there, if anyone's in, if anybody's in there, if anybody is in there,
+         if someone's in there, if someone is in there, if somebody's in there, if there's anyone in there,
+         if there is anyone in there, if there's someone in there, if anyone's in it, if it's taken,
+         if anyone's using it, if someone's using it, if it's in use]
 if_no: [if not, if no, if they don't, if he doesn't, if she doesn't, if they aren't, if he isn't, if she isn't,
         if they can't, if he can't, if she can't, if it isn't, if there isn't, if there isn't one,
         if there aren't any, if it doesn't, if he hasn't, if she hasn't, if they haven't, if they won't,

@@ -891,7 +891,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             reading.refusals.append(locked)
             reading.steps = _without_visit(reading.steps, place)  # the rest offered is what can be done there
     if reading.steps:
-        reading.steps = _complements_joined(_looks_once(reading.steps))
+        reading.steps = _reports_per_branch(_complements_joined(_looks_once(reading.steps)), ctx)
         reading.program = compile_steps(reading.steps)
         if reading.complete:
             left = _unaccounted(read_sentences, reading.program, gaz, ctx.consumed)
@@ -900,6 +900,60 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(f"I didn't follow “{phrase}” in “{sentence}”: what should I do with "
                                          "it? Say that part another way, or say the errand without it.")
     return reading
+
+
+def _keys_asked(steps: list[Step]) -> set[str]:
+    out: set[str] = set()
+    for st in steps:
+        if isinstance(st, AskStep | LookStep):
+            out.add(st.key)
+        elif isinstance(st, Branch):
+            out |= _keys_asked(st.then) | _keys_asked(st.orelse)
+    return out
+
+
+def _reports_per_branch(steps: list[Step], ctx: _Context) -> list[Step]:
+    """ "Ask Wei if he's free at 4. If not, ask whether half 4 works instead. Let me know.": the second answer
+    exists only when he said no, so each way comes back and says its own answers (one report after the branch
+    would tell an answer never asked)."""
+    home = next((i for i, st in enumerate(steps) if isinstance(st, Visit) and st.place == "home"), None)
+    if home is None or not all(isinstance(st, SayStep) for st in steps[home + 1:]) or home + 1 == len(steps):
+        return steps
+    says = [st for st in steps[home + 1:] if isinstance(st, SayStep)]
+    told = {h.strip("{}").split("=")[0].strip() for st in says for h in re.findall(r"\{[^}]+\}", st.words)}
+    top = {st.key for st in steps[:home] if isinstance(st, AskStep | LookStep)}
+    branch = next((st for st in reversed(steps[:home]) if isinstance(st, Branch)), None)
+    if branch is None or told <= top or not told:
+        return steps
+    inside, other = (branch.then, branch.orelse) if told & _keys_asked(branch.then) else (branch.orelse, branch.then)
+    if not told <= top | _keys_asked(inside) or _keys_asked(other):
+        return steps
+    outer = next((st for st in steps[:home] if isinstance(st, AskStep) and st.key == branch.key), None)
+    if outer is None:
+        return steps
+    outer_said = _report_one(outer, ctx.indirects.get(outer.key, ""))
+    known = _as_answered(outer_said, outer.key, branch.value) if outer.choices == _YESNO and \
+        outer.key not in told else None
+    inside.extend([Visit("home"), *([SayStep(known)] if known else []), *says])  # "Wei is not free at 4", then …
+    other.extend([Visit("home"), SayStep(outer_said)])
+    return steps[:home]
+
+
+def _as_answered(said: str, key: str, value: str) -> str | None:
+    """ "Wei is free at 4: {answer/Wei}" as the answer it had on this way: "Wei is not free at 4" (no), "Wei is
+    free at 4" (yes); None when the words are not of that shape."""
+    bare = said.removesuffix(f": {{{key}}}")
+    if bare == said or "{" in bare:
+        return None
+    if value == "yes":
+        return bare
+    if value != "no":
+        return None
+    aux = re.match(r"^(\S+(?: \S+)?? (?:is|are|was|were|can|could|will|would|has|have|should|had))\b(.*)$", bare)
+    if aux:
+        return f"{aux.group(1)} not{aux.group(2)}"
+    verb = re.match(r"^(\S+) (\w+s)\b(.*)$", bare)  # "Sofia wants a coffee" → "Sofia does not want a coffee"
+    return f"{verb.group(1)} does not {speech_base(verb.group(2))}{verb.group(3)}" if verb else None
 
 
 def _looks_once(steps: list[Step]) -> list[Step]:
@@ -1774,6 +1828,9 @@ def summary(steps: list[Step]) -> str:
 
 def _branch(value: str, rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading, *,
             otherwise: bool) -> list[Step]:
+    if _NOTHING_THEN.fullmatch(rest.strip()):  # "if no, never mind": no step, on any question's answer
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", rest)))
+        return []
     if ctx.last_looks and (not ctx.last_asks or _latest_is_look(ctx)):
         key = ctx.last_looks[-1][1].key
     elif ctx.last_asks and len(ctx.last_asks) == 1:
@@ -1835,9 +1892,17 @@ def _branch_on(key: str, value: str, rest: str, gaz: Gazetteer, ctx: _Context, r
     return [Branch(key, value, body)]
 
 
+_NOTHING_THEN = re.compile(r"(?:(?:then|just|oh|ok|okay|well)[ ,]+)*(?:never mind|don't bother|forget it|leave it|"
+                           r"do nothing|nothing|that's fine|that's ok|no worries|no need|no matter|fine|"
+                           r"don't worry(?: about it)?)(?:[ ,]+(?:then|thanks|ta))?[\s.!]*", re.IGNORECASE)
+
+
 def _read_branch_body(rest: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
     if not rest:
         raise _Unread("What should I do then? The errand stops after “if …”.")
+    if _NOTHING_THEN.fullmatch(rest.strip()):
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", rest)))
+        return []  # "if no, never mind": nothing to do then
     here = ctx.here
     body: list[Step] = []
     for clause in _clauses(rest):
@@ -2251,8 +2316,11 @@ def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, 
                           "“tea, coffee or water”.")
     elif direct or not re.search(r"\b(he|she|they|it|there|[A-Z][a-z]+|the|this|that|his|her|their)\b|"
                                  r"^(?:either|any|one) of (?:them|you)\b", q):
-        # "ask her tea or coffee": just the choices
-        question = f"Would you like {_or_list(choices)}?" if choices else _sentence(to_listener(q, name)) + "?"
+        # "ask her tea or coffee": just the choices; "ask whether half 4 works instead": turned round
+        turned = direct_question(q, name) if not choices and not direct else ""
+        question = f"Would you like {_or_list(choices)}?" if choices else \
+            turned if re.match(r"(?:Does|Do|Did|Is|Are|Was|Were|Has|Have|Can|Could|Will|Would) ", turned) else \
+            _sentence(to_listener(q, name)) + "?"
     else:
         question = direct_question(q, name)
     topic = _topic(q, choices)
@@ -2468,6 +2536,13 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     group_words = re.match(r"^(them|him|her|each of them|all of them|everyone|everybody)$", low_who)
     if len(named) > 1:
         ctx.people = named
+    found_there = ctx.branch_look is not None and ctx.branch_look[1] == "person" and ctx.branch_look[2]
+    if not named and low_who in ("them", "him", "her", "whoever's there", "whoever is there") and found_there:
+        # "is anyone in meeting room 2? if so, tell them the room is booked": whoever is there, there and then
+        said = statement(what, None, group=True).rstrip(".") if what.strip() else ""
+        if not said:
+            raise _Unread(f"What should I tell {who}?")
+        return [SayStep(said)]
     if not named and not group_words:
         # "tell her it's waiting" parses the pronoun as who; anything else is not a person we know
         first = re.match(r"^([A-Z][a-z]+)", who)

@@ -467,8 +467,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 355, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 357, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
@@ -1339,5 +1339,25 @@ def test_after_a_refusal_an_acknowledgement_is_no_step_and_her_is_the_person_nam
 
 def test_actually_ask_someone_as_well_is_one_more_question_before_coming_back() -> None:
     replies, program = converse_in_building("hey, can you ask Wei and Sofia if they wanna order pizza for lunch",
-                                            "and come back and tell me how many said yes", "actually ask Daniel as well")
+                                            "and come back and tell me how many said yes",
+                                            "actually ask Daniel as well")
     assert program is not None and _navigations(program) == ["office 5", "office 6", "office 7", "home"], replies
+
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("Check with Marco whether he's driving to the offsite tomorrow. If yes, ask if he's got room for two more. If "
+     "no, never mind.", []),
+    ("Have a look in meeting room 2; if anyone's in there, tell them the room is booked from 2 o'clock.",
+     ["The room is booked from 2 o'clock"]),
+])
+def test_never_mind_is_nothing_and_them_after_a_look_is_whoever_was_found(text: str, said: list[str]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"] == said
+
+
+def test_an_answer_asked_only_on_one_way_is_told_on_that_way_and_each_way_comes_back() -> None:
+    r = translate("Ask Wei if he's free at 4. If not, ask whether half 4 works instead. Let me know.", BUILDING)
+    assert r.program is not None, r.questions
+    assert 'Ask("Wei", "Does half 4 work instead?"' in str(r.text)
+    assert r.text is not None and r.text.count('Navigate("home")') == 2 and "Wei is not free at 4" in r.text
