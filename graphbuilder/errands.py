@@ -260,7 +260,7 @@ def _clauses(sentence: str) -> list[str]:
             continue
         if merged and lead.match(_strip_lead(merged[-1])):
             merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
-        elif merged and re.search(r",\s*(?:then\s+)?come(?: back| straight back)?$", merged[-1], re.IGNORECASE) and \
+        elif merged and re.search(r"(?:,\s*|\s+)(?:then\s+)?come(?: back| straight back)?$", merged[-1], re.IGNORECASE) and \
                 re.match(r"^(?:and\s+)?(?:tell|let) me\b", c, re.IGNORECASE) and \
                 re.match(r"^(?:if|otherwise|or else|else)\b", _strip_lead(merged[-1]), re.IGNORECASE):
             merged[-1] = f"{merged[-1]} and {c}"  # "if she didn't, come and tell me": the telling is the branch's
@@ -1028,6 +1028,10 @@ def _complements_joined(steps: list[Step]) -> list[Step]:
     for step in steps:
         if isinstance(step, Branch):
             step.then, step.orelse = _complements_joined(step.then), _complements_joined(step.orelse)
+            last = step.then[-1] if step.then else None
+            if isinstance(last, Branch) and last.key == step.key and not last.orelse and not step.orelse and \
+                    {last.value, step.value} == set(_YESNO):  # "if it is, take a pic of it, if not come back …"
+                step.then, step.orelse = step.then[:-1], last.then
             before = out[-1] if out else None
             if isinstance(before, Branch) and before.key == step.key and not before.orelse and not step.orelse and \
                     {before.value, step.value} == set(_YESNO):
@@ -1540,7 +1544,10 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
             # "check the robotics lab first, then the design lab, and tell me where there is one": where it was found
             ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
             return _when_found("come back and tell me where it is", gaz, ctx, reading)
-        return _report(report.group(2) if report else "", gaz, ctx)
+        said = report.group(2) if report else ""
+        if report and "everything" in report.group(1).lower() and not said.strip(" .!?"):
+            said = "everything"  # "then back to me with everything": every answer and look
+        return _report(said, gaz, ctx)
     for verb in ("ask", "check with", "find out from", "see with"):
         if low.startswith(verb + " ") or low == verb:
             return _ask(clause[len(verb):].strip(), gaz, ctx)
@@ -3236,6 +3243,10 @@ def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
 
 
 # -- reporting ------------------------------------------------------------------------------------------
+_EVERYTHING = (r"(?:me )?(?:both|both answers|everything|all of it|all that|all of that|the answers|all the answers|"
+               r"what you found|what they said|what you find|the lot|it all|all of this|all the results)")
+
+
 def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     """ "come back and tell me what she says", "… how many said no", "… which ones are empty"."""
     what = what.strip(" ,.!?").lower()
@@ -3277,6 +3288,10 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             steps.append(SayStep(f"The {thing} is {'' if found else 'not '}in {the}"))
         else:
             steps.append(SayStep(f"There is {'a' if found else 'no'} {kind} in {the}"))
+        return steps
+    if re.fullmatch(_EVERYTHING, what) and len([g for g in ctx.groups if ctx.groups[g]]) > 1:
+        ctx.pending, ctx.pending_hole = None, False  # the teacher's question ("is anyone in?") is told with the rest
+        steps.append(SayStep(". ".join(_report_group(g, ctx) for g in ctx.groups if ctx.groups[g])))
         return steps
     if ctx.pending is not None:
         steps.append(_answer_teacher(ctx))
@@ -3327,8 +3342,7 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             steps.append(SayStep(f"I left out {room}: {_reason(why, room)}"))
         ctx.left_out.clear()
         return steps
-    if re.fullmatch(r"(?:me )?(?:both|both answers|everything|all of it|all that|the answers|all the answers|"
-                    r"what you found|what they said|what you find|the lot|it all)", what) and len(ctx.groups) > 1:
+    if re.fullmatch(_EVERYTHING, what) and len(ctx.groups) > 1:
         steps.append(SayStep(". ".join(_report_group(g, ctx) for g in ctx.groups if ctx.groups[g])))
         return steps
     if not asks:

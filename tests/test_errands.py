@@ -467,8 +467,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 357, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 23, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 359, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
