@@ -260,7 +260,8 @@ def _clauses(sentence: str) -> list[str]:
             continue
         if merged and lead.match(_strip_lead(merged[-1])):
             merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
-        elif merged and re.search(r"(?:,\s*|\s+)(?:then\s+)?come(?: back| straight back)?$", merged[-1], re.IGNORECASE) and \
+        elif merged and re.search(r"(?:,\s*|\s+)(?:then\s+)?come(?: back| straight back)?$", merged[-1],
+                                  re.IGNORECASE) and \
                 re.match(r"^(?:and\s+)?(?:tell|let) me\b", c, re.IGNORECASE) and \
                 re.match(r"^(?:if|otherwise|or else|else)\b", _strip_lead(merged[-1]), re.IGNORECASE):
             merged[-1] = f"{merged[-1]} and {c}"  # "if she didn't, come and tell me": the telling is the branch's
