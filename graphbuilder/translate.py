@@ -21,7 +21,7 @@ from interpreter.statics import check
 
 from .assemble import PRIORITY, Assembly, Hole, assemble
 from .coverage import Coverage, cover, respelled
-from .errands import ErrandReading, read_errand, summary
+from .errands import ErrandReading, is_background, read_errand, summary
 from .frames import read_doc
 from .pipeline import load_pipeline
 
@@ -108,6 +108,14 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
         return Translation(status="needs_clarification", program=None, partial=None,
                            holes=(Hole(vertex=0, kind="unread", question=question, expects="instruction"),),
                            normalised=cleaned, errand=True), cats
+    noted: list[str] = []
+    said_first = re.match(r"^(?P<why>[^,.;!?]{3,80})[,;]\s+(?P<rest>\S.*)$", cleaned)
+    if said_first and getattr(world, "people", None) and is_background(said_first.group("why"), world) and \
+            not is_background(said_first.group("rest"), world) and \
+            not re.search(r"\b(?:it|its|them|they|there|one|ones|each|every|both|either)\b", said_first.group("rest"),
+                          re.IGNORECASE):  # "ur battery's looking low, go to the dock" (not "… a pic in every one")
+        noted.append(f"I took “{said_first.group('why').strip()}” as background, not as something to do.")
+        cleaned = said_first.group("rest")
     doc = parse_utterance(cleaned, world, acts=acts)
     cats = doc.cats
     reading = read_doc(doc, world)
@@ -128,7 +136,7 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
                            unread=unread), cats
     built = assemble(reading, world, whole_task)
     holes = _unread_holes(built, coverage)
-    assumptions += list(built.assumptions)
+    assumptions += noted + list(built.assumptions)
     asked = {h.parameter for h in holes}
     assumptions += [f"I didn't understand “{phrase}”, so I left it out." for phrase in unread if phrase not in asked]
     for d in check(built.program, turtlebot()).diagnostics:
@@ -137,6 +145,14 @@ def read_turn(text: str, world: Any = None, *, whole_task: bool = True, acts: bo
         return Translation(status="needs_clarification", program=None, partial=built.program,
                            holes=tuple(holes), assumptions=tuple(assumptions), normalised=normalised,
                            sources=built.sources, gotos=built.gotos, unread=unread), cats
+    left = [p for p in unread if p not in asked] if getattr(world, "people", None) and whole_task else []
+    if left:  # an errand's words left out ("the contractors want to see …"): asked about, never a program without them
+        question = (f"I didn't follow “{left[0]}” in “{cleaned.strip()[:160]}”: what should I do with it? Say that "
+                    "part another way, or say it without it.")
+        return Translation(status="needs_clarification", program=None, partial=built.program,
+                           holes=(Hole(vertex=0, kind="unread", question=question, expects="instruction"),),
+                           assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
+                           gotos=built.gotos, unread=unread), cats
     return Translation(status="complete", program=built.program, partial=built.program,
                        assumptions=tuple(assumptions), normalised=normalised, sources=built.sources,
                        gotos=built.gotos, unread=unread), cats

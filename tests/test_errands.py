@@ -468,7 +468,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
     assert right >= 359, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 21, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert len(wrong) <= 20, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
@@ -1361,3 +1361,12 @@ def test_an_answer_asked_only_on_one_way_is_told_on_that_way_and_each_way_comes_
     assert r.program is not None, r.questions
     assert 'Ask("Wei", "Does half 4 work instead?"' in str(r.text)
     assert r.text is not None and r.text.count('Navigate("home")') == 2 and "Wei is not free at 4" in r.text
+
+
+def test_in_a_building_words_the_teaching_reader_leaves_out_are_asked_about_and_a_reason_first_is_background() -> None:
+    r = translate("The contractors want to see what state the workbench is in, could you snap a photo of it? It's in "
+                  "the robotics lab.", BUILDING)
+    assert r.program is None and r.questions  # never a bare photo of wherever the robot stands
+    ok = translate("ur battery's looking low, go to the charging dock", BUILDING)
+    assert ok.program is not None and _only(ok.program) == [Call(name="Navigate", args=("charging dock",))]
+    assert any("background" in a for a in ok.assumptions)
