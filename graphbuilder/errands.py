@@ -892,7 +892,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             reading.refusals.append(locked)
             reading.steps = _without_visit(reading.steps, place)  # the rest offered is what can be done there
     if reading.steps:
-        reading.steps = _reports_per_branch(_complements_joined(_looks_once(reading.steps)), ctx)
+        reading.steps = _reports_per_branch(_complements_joined(_looks_once(_visits_merged(reading.steps))), ctx)
         reading.program = compile_steps(reading.steps)
         if reading.complete:
             left = _unaccounted(read_sentences, reading.program, gaz, ctx.consumed)
@@ -901,6 +901,38 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(f"I didn't follow “{phrase}” in “{sentence}”: what should I do with "
                                          "it? Say that part another way, or say the errand without it.")
     return reading
+
+
+def _visits_merged(steps: list[Step]) -> list[Step]:
+    """ "Tell Priya, Marco and Daniel …? And ask each of them if …": one round, each person told and asked in one
+    visit, not two rounds of the same rooms in the same order."""
+    def rounds(at: int) -> list[tuple[str, list[Step]]]:
+        out: list[tuple[str, list[Step]]] = []
+        i = at
+        while i < len(steps) and isinstance(steps[i], Visit) and steps[i].place != "home":  # type: ignore[union-attr]
+            place = steps[i].place  # type: ignore[union-attr]
+            j = i + 1
+            while j < len(steps) and isinstance(steps[j], SayStep | AskStep):
+                j += 1
+            if j == i + 1 or any(p == place for p, _ in out):
+                break
+            out.append((place, list(steps[i + 1:j])))
+            i = j
+        return out
+
+    for at in range(len(steps)):
+        first = rounds(at)
+        if len(first) < 2:
+            continue
+        size = 1 + sum(len(s) for _, s in first) + len(first) - 1
+        second = rounds(at + size)
+        if [p for p, _ in second] == [p for p, _ in first]:
+            merged: list[Step] = []
+            for (place, a), (_, b) in zip(first, second, strict=True):
+                merged += [Visit(place), *a, *b]
+            end = at + size + 1 + sum(len(s) for _, s in second) + len(second) - 1
+            return [*steps[:at], *merged, *steps[end:]]
+    return steps
 
 
 def _keys_asked(steps: list[Step]) -> set[str]:
@@ -3463,7 +3495,8 @@ def _predicate(indirect: str, value: str) -> str:
     if value == "no":
         first = words_[0].lower()
         if first in ("are", "is", "can", "will", "would", "have", "has", "could", "should", "were", "was"):
-            words_ = [first, "not", *words_[1:]]
+            rest_ = [w for w in words_[1:2] if w.lower() != "still"] + words_[2:]  # "can still make it": "can't make it"
+            words_ = ["can't", *rest_] if first == "can" else [first, "not", *rest_]
         else:
             words_ = ["did", "not", speech_base(words_[0]), *words_[1:]]
     return _sentence(" ".join(_of_them(" ".join(words_)).split()))

@@ -467,8 +467,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 359, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 20, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 360, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
@@ -1370,3 +1370,12 @@ def test_in_a_building_words_the_teaching_reader_leaves_out_are_asked_about_and_
     ok = translate("ur battery's looking low, go to the charging dock", BUILDING)
     assert ok.program is not None and _only(ok.program) == [Call(name="Navigate", args=("charging dock",))]
     assert any("background" in a for a in ok.assumptions)
+
+
+def test_telling_and_asking_the_same_people_is_one_visit_each() -> None:
+    r = translate("So the 3 o'clock has moved to the boardroom. Could you tell Priya, Marco and Daniel? And ask each "
+                  "of them if they can still make it, and let me know who can't.", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"] == \
+        ["office 1", "office 4", "office 7", "home"]
+    assert "Can't make it: {which" in str(r.text)
