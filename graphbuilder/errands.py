@@ -3495,7 +3495,7 @@ def _predicate(indirect: str, value: str) -> str:
     if value == "no":
         first = words_[0].lower()
         if first in ("are", "is", "can", "will", "would", "have", "has", "could", "should", "were", "was"):
-            rest_ = [w for w in words_[1:2] if w.lower() != "still"] + words_[2:]  # "can still make it": "can't make it"
+            rest_ = [w for w in words_[1:2] if w.lower() != "still"] + words_[2:]
             words_ = ["can't", *rest_] if first == "can" else [first, "not", *rest_]
         else:
             words_ = ["did", "not", speech_base(words_[0]), *words_[1:]]
