@@ -1065,7 +1065,7 @@ def test_she_s_got_said_to_her_is_you_ve_got() -> None:
 
 
 @pytest.mark.parametrize(("text", "said"), [
-    ("ask Wei if he can cover reception. If he can't, come back and tell me.", "Wei cannot cover reception"),
+    ("ask Wei if he can cover reception. If he can't, come back and tell me.", "Wei can't cover reception"),
     ("ask Ben if he's finished the slides; if he has, come back and tell me", "Ben has finished the slides"),
 ])
 def test_come_back_and_tell_me_in_an_answer_s_branch_says_that_answer(text: str, said: str) -> None:
