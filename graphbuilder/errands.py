@@ -171,6 +171,9 @@ def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
                                     re.IGNORECASE):
             continue  # the counting the rewritten sentence already says
         counted = False
+        if out and re.fullmatch(r"(?:and |so |then )?how many (?:of them |people )?(?:said|say|says|are|do|did|will|"
+                                r"can|want|have)\b[^?]*\?", sentence.strip(), re.IGNORECASE):
+            sentence = f"come back and tell me {sentence.strip().rstrip('?').lower()}"  # "… How many said yes?"
         sentence = re.sub(r"\b(?:each of |all of |every one of )?the (?P<room>[a-z0-9 ]+?) "
                           r"(?:lot|crowd|folk|gang|people)\b",
                           lambda m: f"everyone in the {m.group('room')}" if gaz.place(m.group("room")) else m.group(0),
@@ -807,6 +810,19 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 ctx.last_thing = f"{'an' if singular[:1] in 'aeiou' else 'a'} {singular}"
             continue
         sentence = _same_again(sentence, gaz)
+        # "if either of them hasn't, tell them …": whoever of them answered no
+        sentence = re.sub(r"\bif (?:either|any|one|none) of (?:them|you) (?P<no>hasn't|haven't|doesn't|don't|can't|"
+                          r"isn't|aren't|won't|wasn't|didn't|says no|said no)\b"
+                          r"(?:\s+(?:got|done|had)\s+(?:one|it|them))?(?=\s*,)",
+                          "for everyone who says no", sentence, flags=re.IGNORECASE)
+        sentence = re.sub(r"\bif (?:either|any|one) of (?:them|you) (?:has|have|does|do|can|is|are|will|did|says yes|"
+                          r"said yes|wants one|want one)\b(?:\s+(?:got|done|had)\s+(?:one|it|them))?(?=\s*,)",
+                          "for everyone who says yes", sentence, flags=re.IGNORECASE)
+        if len(ctx.people) == 1:  # "Is Tom in today? Have a look in his office.": Tom's office
+            sentence = re.sub(r"\b((?:have a )?look|check|pop|go|head|nip|swing)((?: (?:in|into|round|around|to|"
+                              r"over to|by))?) (?:his|her|their) (?:office|room)\b",
+                              lambda m: f"{m.group(1)}{m.group(2)} {gaz.room_of(ctx.people[0])}", sentence,
+                              flags=re.IGNORECASE)
         read_sentences.append(_strip_reasons(sentence))  # the teacher's reason is theirs, not a step
         for clause in _clauses(sentence):
             bare = _strip_lead(clause)
@@ -2607,6 +2623,9 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         message = statement(what, named[0].name if len(named) == 1 else None,
                             group=len(named) > 1 or bool(group_words and low_who != "him" and low_who != "her"))
     message = message.rstrip(".") if message else message
+    topic = _topic_phrase(ctx.indirect) if ctx.indirect and message else None
+    if topic and re.search(r"\bspares\b(?!\s+(?:of|for)\b)", message):  # "there are spares": spare fire warden vests
+        message = re.sub(r"\bspares\b", f"spare {re.sub(r'^(?:your|their|his|her|my|our) ', '', topic)}", message)
     message = re.sub(r"^So\s+", "", message)
     if re.match(r"^(?:oh|and|also|too|then|but|or|um|uh|er)\b", message, re.IGNORECASE) or \
             re.fullmatch(r"(?:" + (_alternation([p.name for p in gaz.people_named(message)]) or "(?!)") +

@@ -467,7 +467,7 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 360, f"{right} of {len(outcomes)} right"
+    assert right >= 362, f"{right} of {len(outcomes)} right"
     assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
@@ -1379,3 +1379,14 @@ def test_telling_and_asking_the_same_people_is_one_visit_each() -> None:
     assert [c.args[0] for c, _ in calls(r.program) if c.name == "Navigate"] == \
         ["office 1", "office 4", "office 7", "home"]
     assert "Can't make it: {which" in str(r.text)
+
+
+def test_if_either_of_them_hasnt_is_whoever_says_no_and_how_many_said_yes_asked_is_the_count() -> None:
+    r = translate("Can you ask Hannah and Jun whether they've got their fire warden vests? If either of them hasn't, "
+                  "tell them there are spares at reception.", BUILDING)
+    assert r.program is not None, r.questions
+    assert str(r.text).count('if Is("') == 2 and '"no") then' in str(r.text)
+    assert "There are spare fire warden vests at reception" in str(r.text)
+    n = translate("Go round offices 10, 11 and 12 and ask whoever's there if they'll bake something for the charity "
+                  "sale. How many said yes?", BUILDING)
+    assert n.program is not None and "{count" in str(n.text), n.questions
