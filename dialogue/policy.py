@@ -149,7 +149,9 @@ class Policy(Teaching):
         if shape == "save":
             return Reading("save", 1.0, scores, name=name)
         change = any(h.parameter == "change" for h in translation.holes) and not re.search(r"\bsteps?\s+\d", bare)
-        if translation.errand and (change or not (shape and edit is not None and not self.task.empty)):
+        uses = translation.errand and translation.program is None and not change and \
+            self._mentioned_task(bare, self._saved_names()) is not None  # "ask Priya …, then do kit round"
+        if translation.errand and not uses and (change or not (shape and edit is not None and not self.task.empty)):
             return Reading("instruction", 1.0, scores)  # an errand, read whole (or asked about) by the builder
         unfinished = UNFINISHED_EDIT.match(bare)
         if unfinished and not self.task.empty:  # "change step 2 to": the new step is still to come

@@ -131,6 +131,10 @@ def _rest_as_turn(translation: Translation) -> Translation:
                                           "holes": (hole,), "rest": None})
 
 
+CHAT_WORDS = re.compile(r"\W*(?:(?:ok|okay|so|right|um|erm)[, ]+)?(?:what'?s the plan|what is the plan|what'?s my task|"
+                        r"read (?:it|that|the plan|the task) back|what have you got|what do you have|show me|undo|"
+                        r"go\b|run it|try it|that'?s (?:all|it|everything)|help|bye|quit|exit|start (?:again|over)|"
+                        r"save\b|call it\b|forget\b|what places)", re.IGNORECASE)
 LEAVE_OUT = re.compile(r"\b(?:leave out|leave off|skip|miss out|miss|without|except|forget about|don't (?:do|bother "
                        r"with|go to|check|ask))\b", re.IGNORECASE)
 AFTER_THE_REPORT = re.compile(r"^\W*(?:and\s+|oh\s+|ok\s+|okay\s+)?(?:then|after that|afterwards|after you've told me|"
@@ -498,6 +502,8 @@ class Session(Policy, Answers, Corrections, StepEdits, Library, ErrandEdits, Tea
     def _errand_answer(self, errand: str, answer: str) -> Reply | None:
         """The answer to an errand's question, read with the errand: "Hannah. ask her …", then "… , Hannah";
         None when neither reads whole (the answer is then a turn of its own)."""
+        if CHAT_WORDS.match(answer):  # "what's the plan", "undo", "go": the chat's own words, never an answer
+            return None
         tries = [f"{answer.strip().rstrip('.')}. {errand}", f"{errand.rstrip('.?! ')}, {answer.strip()}"]
         if re.search(r"\bif\b[^,.]*$", errand, re.IGNORECASE):  # "… and if he is" / "tell him Priya wants a word"
             tries.reverse()

@@ -4,8 +4,9 @@ This is the dialogue's state (Meriçli et al.: the graph is the state).  A turn'
 translated on their own and the fragment is spliced in where the task is open (`end`);
 an answer or a correction re-reads only the words of the step it belongs to and replaces
 that step.  Nothing re-reads the whole task, so a turn costs the same at step 5 and at
-step 500.  A `Task` is copied whole onto the undo stack (its contents are frozen, so a copy
-is a few dictionaries).
+step 500 (one exception, bounded to tasks of 60 steps: an errand turn that reads only with the
+turns before it is read again with them, `Session._read_with_earlier`).  A `Task` is copied
+whole onto the undo stack (its contents are frozen, so a copy is a few dictionaries).
 """
 
 from __future__ import annotations

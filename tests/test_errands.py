@@ -1390,3 +1390,13 @@ def test_if_either_of_them_hasnt_is_whoever_says_no_and_how_many_said_yes_asked_
     n = translate("Go round offices 10, 11 and 12 and ask whoever's there if they'll bake something for the charity "
                   "sale. How many said yes?", BUILDING)
     assert n.program is not None and "{count" in str(n.text), n.questions
+
+
+def test_an_errand_then_a_saved_task_in_one_turn_uses_the_task_and_the_plan_is_never_an_answer() -> None:
+    replies, program = converse_in_building("check the kitchen for a first-aid kit", "that's all",
+                                            "save it as kit round", "ask Priya if she wants a tea, then do kit round",
+                                            "what's the plan")
+    assert "Using your task 'kit round'" in replies[3], replies[3]
+    assert program is not None and _navigations(program) == ["office 1", "kitchen"]
+    _, nothing = converse_in_building("ask Priya if she wants a tea, then do the kit round", "what's the plan")
+    assert nothing is None  # asked about "do the kit round"; "what's the plan" is not taken as its answer
