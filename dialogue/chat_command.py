@@ -220,6 +220,8 @@ def converse(world: Any, library: Path, lines: Iterator[str], console: Any, *, s
                 said = said[:MAX_JOURNALLED_TURN]
             if LEAVE.fullmatch(said.strip().lower()):  # "bye": the session ends here, kept for --resume
                 text = "Bye! Everything so far is kept." if journal is not None else "Bye!"
+                _journal(journal, {"user": said})  # every turn is in the journal; a resume skips this one
+                _journal(journal, {"reply": text})
                 talk.transcript.append({"user": said, "reply": text})
                 if show:
                     _show(console, text)
@@ -608,6 +610,8 @@ def _resume(path: Path, session: Any, transcript: list[dict[str, str]], console:
     failed = 0
     try:
         for number, entry in enumerate(entries):
+            if "user" in entry and LEAVE.fullmatch(str(entry["user"]).strip().lower()):
+                continue  # the "bye" that ended that run: this run goes on
             if "user" in entry:
                 session.journal_saved = not saves_journalled or _saved_after(entries, number)
                 try:

@@ -14,11 +14,11 @@ import random
 import tempfile
 from pathlib import Path
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from rich.console import Console
 
-from dialogue.chat_command import Conversation, _resume, converse, list_sessions, read_journal
+from dialogue.chat_command import LEAVE, Conversation, _resume, converse, list_sessions, read_journal
 from dialogue.session import Session
 from sim.world import load_world
 
@@ -43,6 +43,8 @@ def _quiet() -> Console:
 
 @SETTINGS
 @given(TURNS)
+@example(["QUIT"])  # found by this test: the leave word was not journalled
+@example(["go to the kitchen", "bye", "turn left"])
 def test_random_turns_never_break_the_chat_and_are_all_journalled(turns: list[str]) -> None:
     folder = Path(tempfile.mkdtemp())
     journal = folder / "s.jsonl"
@@ -52,7 +54,9 @@ def test_random_turns_never_break_the_chat_and_are_all_journalled(turns: list[st
     assert not any(r.startswith("Sorry, something went wrong") for r in replies), (turns, replies)
     entries, problems = read_journal(journal)
     assert not problems
-    assert [e["user"] for e in entries if "user" in e] == turns
+    ended = next((i for i, t in enumerate(turns) if LEAVE.fullmatch(t.strip().lower())), None)
+    said = turns if ended is None else turns[:ended + 1]  # "QUIT" ends the session: the turns after it are not read
+    assert [e["user"] for e in entries if "user" in e] == said
     assert not any("error" in e for e in entries)
 
 
