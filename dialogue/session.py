@@ -133,8 +133,9 @@ def _rest_as_turn(translation: Translation) -> Translation:
 
 CHAT_WORDS = re.compile(r"\W*(?:(?:ok|okay|so|right|um|erm)[, ]+)?(?:what'?s the plan|what is the plan|what'?s my task|"
                         r"read (?:it|that|the plan|the task) back|what have you got|what do you have|show me|undo|"
-                        r"go\b|run it|try it|that'?s (?:all|it|everything)|help|bye|quit|exit|start (?:again|over)|"
-                        r"save\b|call it\b|forget\b|what places)", re.IGNORECASE)
+                        r"go(?: now| ahead)?\W*$|run it|try it|that'?s (?:all|it|everything)|help\W*$|bye|quit|exit|"
+                        r"start (?:again|over)|save\b|call it\b|forget (?:it|that|about it)\W*$|what places)",
+                        re.IGNORECASE)
 LEAVE_OUT = re.compile(r"\b(?:leave out|leave off|skip|miss out|miss|without|except|forget about|don't (?:do|bother "
                        r"with|go to|check|ask))\b", re.IGNORECASE)
 AFTER_THE_REPORT = re.compile(r"^\W*(?:and\s+|oh\s+|ok\s+|okay\s+)?(?:then|after that|afterwards|after you've told me|"

@@ -1400,3 +1400,8 @@ def test_an_errand_then_a_saved_task_in_one_turn_uses_the_task_and_the_plan_is_n
     assert program is not None and _navigations(program) == ["office 1", "kitchen"]
     _, nothing = converse_in_building("ask Priya if she wants a tea, then do the kit round", "what's the plan")
     assert nothing is None  # asked about "do the kit round"; "what's the plan" is not taken as its answer
+
+
+def test_an_answer_that_starts_with_go_is_still_an_answer() -> None:
+    replies, program = converse_in_building("ask her if she wants tea or coffee", "go to Hannah")
+    assert program is not None and 'Ask("Hannah"' in program, replies
