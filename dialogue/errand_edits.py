@@ -71,22 +71,17 @@ class ErrandEdits(Teaching):
         m = ROOM_INSTEAD.fullmatch(text.strip())
         if m is None or self.world is None:
             return None
-        where = m.group("where")
-        rooms = [lm for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min") and
-                 any(re.search(rf"\b{re.escape(n)}\b", where, re.IGNORECASE) for n in (lm.name, *lm.aliases))]
-        rest = m.group("where")
-        for lm in rooms:
-            for n in (lm.name, *lm.aliases):
-                rest = re.sub(rf"(?:the\s+)?\b{re.escape(n)}\b", " ", rest, flags=re.IGNORECASE)
-        if len(rooms) != 1 or rest.strip(" ,.!") or not any(isinstance(c, Do) and c.action.name == "LookFor"
-                                                              for c in self.task.graph.vertices.values()):
+        rooms = self._only_rooms(m.group("where"))
+        if rooms is None or len(rooms) != 1 or not any(isinstance(c, Do) and c.action.name == "LookFor"
+                                                       for c in self.task.graph.vertices.values()):
             return None
-        new = rooms[0].name
+        new = rooms[0]
         graph = self.task.graph
         visits = [v for v, c in graph.vertices.items() if isinstance(c, Do) and c.action.name == "Navigate" and
                   c.action.args != ("home",)]
-        places = {self.world.find(str(graph.vertices[v].action.args[0])).name for v in visits  # type: ignore[union-attr]
-                  if self.world.find(str(graph.vertices[v].action.args[0])) is not None}  # type: ignore[union-attr]
+        found = [self.world.find(str(c.action.args[0])) for c in (graph.vertices[v] for v in visits)
+                 if isinstance(c, Do)]
+        places = {f.name for f in found if f is not None}
         if len(places) != 1 or new in places:
             return None
         old = next(iter(places))
@@ -119,20 +114,8 @@ class ErrandEdits(Teaching):
         m = PLACES_TOO.fullmatch(text.strip())
         if m is None or not (m.group("lead") or m.group("too")):
             return text
-        where = m.group("where")
-        rooms_by = {n.lower(): lm.name for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min")
-                    for n in (lm.name, *lm.aliases)}  # "the boardroom" is meeting room 4
-        kinds = "|".join(sorted({re.sub(r"\s*\d+$", "", n) for n in rooms_by.values() if re.search(r"\d$", n)},
-                                key=len, reverse=True))
-        if kinds:  # "office 13 and 14": office 13, office 14
-            where = re.sub(rf"\b({kinds})s?\s+(\d+)((?:\s*(?:,|and|&)\s*\d+)+)",
-                           lambda mm: ", ".join(f"{mm.group(1)} {n}" for n in re.findall(r"\d+", mm.group(2) +
-                                                                                       mm.group(3))), where,
-                           flags=re.IGNORECASE)
-        said = re.compile(r"\b(" + "|".join(re.escape(n) for n in sorted(rooms_by, key=len, reverse=True)) + r")\b",
-                          re.IGNORECASE)
-        rooms = list(dict.fromkeys(rooms_by[x.group(1).lower()] for x in said.finditer(where)))  # in the order said
-        if not rooms or re.sub(r"\b(?:and|the|then)\b|[,&]", " ", said.sub(" ", where)).strip():
+        rooms = self._only_rooms(m.group("where"))
+        if not rooms:
             return text  # anything but rooms: not this shape
         looks = [c for c in self.task.graph.vertices.values() if isinstance(c, Do) and c.action.name == "LookFor"]
         if not looks:
@@ -140,6 +123,26 @@ class ErrandEdits(Teaching):
         kind = str(looks[-1].action.args[0])
         what = "anyone" if kind == "person" else f"the {kind}"
         return f"check {', '.join(rooms)} for {what} too"
+
+    def _only_rooms(self, words: str) -> list[str] | None:
+        """The world's rooms `words` names, in the order said ("the boardroom" is meeting room 4, "office 13 and
+        14" two offices), or None when the words hold anything but rooms, "and", "then" and commas."""
+        rooms_by = {n.lower(): lm.name for lm in getattr(self.world, "landmarks", ()) if hasattr(lm, "min")
+                    for n in (lm.name, *lm.aliases)}
+        if not rooms_by:
+            return None
+        kinds = "|".join(sorted({re.sub(r"\s*\d+$", "", n) for n in rooms_by.values() if re.search(r"\d$", n)},
+                                key=len, reverse=True))
+        if kinds:  # "office 13 and 14": office 13, office 14
+            words = re.sub(rf"\b({kinds})s?\s+(\d+)((?:\s*(?:,|and|&)\s*\d+)+)",
+                           lambda mm: ", ".join(f"{mm.group(1)} {n}" for n in re.findall(r"\d+", mm.group(2) +
+                                                                                       mm.group(3))), words,
+                           flags=re.IGNORECASE)
+        said = re.compile(r"\b(" + "|".join(re.escape(n) for n in sorted(rooms_by, key=len, reverse=True)) + r")\b",
+                          re.IGNORECASE)
+        rooms = list(dict.fromkeys(rooms_by[x.group(1).lower()] for x in said.finditer(words)))
+        left = re.sub(r"\b(?:and|the|then)\b|[,&.!]", " ", said.sub(" ", words)).strip()
+        return rooms if rooms and not left else None
 
     # -- what the task holds -----------------------------------------------------------------------
     def _person(self, name: str) -> Any:

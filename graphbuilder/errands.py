@@ -330,7 +330,7 @@ def _without_comment(text: str) -> str:
 _ERRAND_VERBS = frozenset(("ask", "tell", "check", "look", "nip", "pop", "go", "head", "take", "have", "see", "find",
                            "grab", "snap", "swing", "drop", "count", "let", "visit", "photograph", "come", "run",
                            "pass", "remind", "get", "give", "send", "make", "leave", "wander", "stop", "call", "knock",
-                           "say", "pick", "bring", "fetch", "carry", "put", "report", "find out", "double-check"))
+                           "say", "pick", "bring", "fetch", "carry", "put", "report"))
 
 
 def _gerund_base(m: re.Match[str]) -> str:
