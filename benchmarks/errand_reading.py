@@ -17,6 +17,14 @@ kinds and edges, the same calls with the same landmarks, people, kinds and choic
 canonical names), memory keys equal up to a consistent renaming, and the words said or asked close
 enough (most content words shared, holes matched through the key renaming): two phrasings of one
 question are the same question.
+
+Words are the one part a rule judges poorly: "It's in the boardroom" and "The 3 o'clock meeting is in the
+boardroom" share too few words for the rule and say the same thing. So a program whose *only* differences
+from the gold are the words of its Says and Asks can be adjudged by a person who reads the errand, the
+gold's words and the program's words side by side (`python -m benchmarks.adjudication`), blind to which
+the rule accepted. Their judgments live beside the errands as data (`adjudged*.yaml`, keyed by the errand,
+the gold's words and the program's words, so a changed reading is judged again); the table says how many
+verdicts they decided, and a pair no one has judged is left to the rule.
 """
 
 from __future__ import annotations
@@ -54,18 +62,31 @@ class Errand:
     source: str = ""
 
 
+Adjudged = dict[tuple[str, str, str], bool]  # (errand, gold's words, program's words) -> the same?
+
+
 @dataclass
 class Outcome:
     errand: Errand
     verdict: str  # right, asked, wrong
     why: str
     ms: float
+    adjudged: bool = False  # a person's judgment of the words decided the verdict
+
+
+def adjudications(folder: Path) -> Adjudged:
+    """The adjudged word pairs kept in `folder` (`adjudged*.yaml`: a list of errand / gold / program / same)."""
+    out: Adjudged = {}
+    for path in sorted(folder.glob("adjudged*.yaml")):
+        for item in yaml.safe_load(path.read_text(encoding="utf-8")) or []:
+            out[(str(item["errand"]), str(item["gold"]), str(item["program"]))] = bool(item["same"])
+    return out
 
 
 def load(folder: Path) -> list[Errand]:
     out: list[Errand] = []
     for path in sorted(folder.glob("*.yaml")):
-        if path.name.startswith("dialogues"):
+        if path.name.startswith(("dialogues", "adjudged")):
             continue
         for item in yaml.safe_load(path.read_text(encoding="utf-8")) or []:
             if not isinstance(item, dict) or "text" not in item:
@@ -158,7 +179,28 @@ def _texts_close(a: str, b: str, keys: dict[str, str]) -> bool:
     return len(wa & wb) / max(1, len(wa | wb)) >= 0.5
 
 
-def _same_call(a: Call, b: Call, world: Any, keys: dict[str, str]) -> str | None:
+class Words:
+    """How word differences are settled for one errand: by a person's judgment where there is one, else by
+    the rule. Collecting (for adjudication), every differing pair is taken as the same and kept in `pairs`
+    with the rule's verdict, so a program whose only differences are words comes out whole."""
+
+    def __init__(self, errand: str = "", judged: Adjudged | None = None, *, collect: bool = False) -> None:
+        self.errand, self.judged, self.collect = errand, judged or {}, collect
+        self.pairs: list[tuple[str, str, bool]] = []  # (gold's words, program's words, the rule's verdict)
+        self.used = False
+
+    def same(self, gold: str, produced: str, rule: bool) -> bool:
+        said = self.judged.get((self.errand, gold, produced))
+        if said is not None:
+            self.used = True
+            return said
+        if self.collect:
+            self.pairs.append((gold, produced, rule))
+            return True
+        return rule
+
+
+def _same_call(a: Call, b: Call, world: Any, keys: dict[str, str], words: Words) -> str | None:
     if a.name != b.name or len(a.args) != len(b.args):
         return f"{a.name}{a.args} against {b.name}{b.args}"
     for x, y in zip(a.args, b.args, strict=True):
@@ -178,15 +220,16 @@ def _same_call(a: Call, b: Call, world: Any, keys: dict[str, str]) -> str | None
             elif world.person(x) is not None or world.person(y) is not None:
                 if world.person(x) is not world.person(y):
                     return f"{x!r} against {y!r}"
-            elif not _texts_close(x, y, keys):
+            elif x != y and not words.same(x, y, _texts_close(x, y, keys)):
                 return f"words {x!r} against {y!r}"
         elif x != y:
             return f"{x!r} against {y!r}"
     return None
 
 
-def same_errand(gold: Program, produced: Program, world: Any) -> str | None:
+def same_errand(gold: Program, produced: Program, world: Any, words: Words | None = None) -> str | None:
     """None when `produced` does what `gold` does; else the first difference, for the report."""
+    words = words or Words()
     g, p = _canonical(gold), _canonical(produced)
     if len(g) != len(p):
         return f"{len(p)} vertices, the gold has {len(g)}"
@@ -205,14 +248,14 @@ def same_errand(gold: Program, produced: Program, world: Any) -> str | None:
         calls_p = [cp.action] if isinstance(cp, Do) else [cp.action, cp.until] if isinstance(cp, DoUntil) else \
             [cp.condition] if isinstance(cp, If) else []
         for a, b in zip(calls_g, calls_p, strict=True):
-            problem = _same_call(a, b, world, keys)
+            problem = _same_call(a, b, world, keys, words)
             if problem:
                 return f"vertex {vg.id}: {problem}"
         assert isinstance(cg, Do | DoUntil | If | GoTo | End)
     return None
 
 
-def judge(errand: Errand, world: Any) -> Outcome:
+def judge(errand: Errand, world: Any, judged: Adjudged | None = None) -> Outcome:
     from graphbuilder.translate import translate
 
     t0 = time.perf_counter()
@@ -228,8 +271,9 @@ def judge(errand: Errand, world: Any) -> Outcome:
     if errand.gold is None or errand.asks or errand.refuses:
         why = "a complete program where it should have " + ("asked" if errand.asks else "said what it can't do")
         return Outcome(errand, "wrong", why, ms)
-    problem = same_errand(errand.gold, result.program, world)
-    return Outcome(errand, "wrong" if problem else "right", problem or "", ms)
+    words = Words(errand.text, judged)
+    problem = same_errand(errand.gold, result.program, world, words)
+    return Outcome(errand, "wrong" if problem else "right", problem or "", ms, adjudged=words.used)
 
 
 def run(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
@@ -241,7 +285,8 @@ def run(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
     log(f"errand reading: {len(errands)} errands in {folder.relative_to(ROOT)}")
     for e in errands:  # warm: the world's visiting orders ("every office") are worked out once per world
         translate(e.text, world)
-    return [judge(e, world) for e in errands]
+    judged = adjudications(folder)
+    return [judge(e, world, judged) for e in errands]
 
 
 def run_dialogues(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
@@ -261,6 +306,7 @@ def run_dialogues(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
     for path in sorted(folder.glob("dialogues*.yaml")):
         items += [(path, item) for item in yaml.safe_load(path.read_text(encoding="utf-8")) or []]
         log(f"errand dialogues: {len(items)} so far, with {path.relative_to(ROOT)}")
+    judged = adjudications(folder)
     out: list[Outcome] = []
     for path, item in items:
         turns = [str(t) for t in item["turns"]]
@@ -281,10 +327,11 @@ def run_dialogues(folder: Path, log: Callable[[str], None]) -> list[Outcome]:
         elif gold is None:
             out.append(Outcome(errand, "wrong", "a program where there should be none", ms))
         else:
-            problem = same_errand(gold, parse(final), world)
+            words = Words(errand.text, judged)
+            problem = same_errand(gold, parse(final), world, words)
             if problem is None and missed:
                 problem = f"did not ask after turn {missed[0]}"
-            out.append(Outcome(errand, "wrong" if problem else "right", problem or "", ms))
+            out.append(Outcome(errand, "wrong" if problem else "right", problem or "", ms, adjudged=words.used))
     return out
 
 
@@ -298,11 +345,14 @@ def table(title: str, outcomes: list[Outcome], *, examples: bool = True) -> Tabl
     times = sorted(o.ms for o in outcomes)
     p99 = times[min(len(times) - 1, int(0.99 * len(times)))] if times else 0.0
     t.add(str(n), str(right), str(asked), str(wrong), f"{right / max(1, n):.0%}", f"{p99:.1f}")
+    decided = sum(o.adjudged for o in outcomes)
+    adjudged = f" A person's judgment of the words decided {decided} of these verdicts." if decided else ""
     worst = [o for o in outcomes if o.verdict == "wrong"][:5]
     if not examples:  # a held-out set's failures are not shown: reading them would be tuning on them
-        t.note = f"{wrong} confidently wrong (not listed: held out)." if wrong else \
-            "No complete program that does something other than asked."
+        t.note = (f"{wrong} confidently wrong (not listed: held out)." if wrong else
+                  "No complete program that does something other than asked.") + adjudged
         return t
     t.note = "Confidently wrong, first few: " + "; ".join(f"“{o.errand.text[:60]}” ({o.why[:80]})" for o in worst) \
         if worst else "No complete program that does something other than asked."
+    t.note += adjudged
     return t

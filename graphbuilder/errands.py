@@ -92,6 +92,16 @@ class Branch:
 Step = Visit | AskStep | LookStep | SayStep | PhotoStep | Branch
 
 
+def _walk(steps: list[Step]) -> list[Step]:
+    """Every step, the branches' steps included, in order."""
+    out: list[Step] = []
+    for step in steps:
+        out.append(step)
+        if isinstance(step, Branch):
+            out += _walk(step.then) + _walk(step.orelse)
+    return out
+
+
 @dataclass
 class ErrandReading:
     """What the errand reader made of the words: steps when it is whole, else what to ask or refuse."""
@@ -261,7 +271,10 @@ def _clauses(sentence: str) -> list[str]:
                 re.match(r"^[A-Z][a-z]+,?\s+(?:whether|if)\b", second):
             merged[-1] = f"{merged[-1]} and {second}"  # "Ask Wei, then Daniel, whether …": one question to both
             continue
-        if merged and lead.match(_strip_lead(merged[-1])):
+        if merged and _ROOM_STATE_LEAD.fullmatch(re.sub(r",\s*(?:then |and )?go$", "", _strip_lead(merged[-1]))):
+            # "if the boardroom's empty, go and tell Priya": the condition leads what follows it
+            merged[-1] = f"{merged[-1]} and {c}" if merged[-1].endswith("go") else f"{merged[-1]}, {c}"
+        elif merged and lead.match(_strip_lead(merged[-1])):
             merged[-1] = f"{merged[-1]}, {c}"  # "if not" / "if so" leads the clause after it
         elif merged and re.search(r"(?:,\s*|\s+)(?:then\s+)?come(?: back| straight back)?$", merged[-1],
                                   re.IGNORECASE) and \
@@ -626,6 +639,7 @@ class _Context:
     photo_said: str | None = None  # the thing last photographed, as the teacher said it
     branch_answer: tuple[AskStep, str] | None = None  # inside "if she did / if not": the question and its answer
     text: str = ""  # the whole errand, as prepared: what a clause says later ("… and tell me which one's empty")
+    said: list[str] = field(default_factory=list)  # the sentences and clauses read before this one, in order
     unknown_thing: str | None = None  # a thing to find that the world has no kind for ("the projector")
     found: str | None = None  # while reading "when you find him, ask him …": he is where he was found
 
@@ -775,6 +789,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             continue
         if _is_context(sentence, gaz) and not _FOR_EACH_WHO.match(_strip_lead(sentence)):
             ctx.background.append(sentence.strip().rstrip("."))
+            ctx.said.append(sentence)
             ctx.mentioned = gaz.place(sentence) or ctx.mentioned
             for noun in re.findall(r"\b(?:the|an?|my|our|his|her|their) ([a-z][a-z -]*?)"
                                    r"(?=\s+(?:for|got|is|are|has|was|in|at|and|,|'s)\b|[,.]|"
@@ -824,7 +839,11 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                               lambda m: f"{m.group(1)}{m.group(2)} {gaz.room_of(ctx.people[0])}", sentence,
                               flags=re.IGNORECASE)
         read_sentences.append(_strip_reasons(sentence))  # the teacher's reason is theirs, not a step
+        previous: str | None = None
         for clause in _clauses(sentence):
+            if previous is not None:  # what "it" may stand for later: the clauses read so far
+                ctx.said.append(previous)
+            previous = clause
             bare = _strip_lead(clause)
             if not bare or _is_filler(bare):
                 ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))  # "Thanks a million"
@@ -878,6 +897,8 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 reading.questions.append(str(unread) or
                                          f"I'm not sure what “{bare}” asks me to do in this errand. "
                                          "Could you say that part another way?")
+        if previous is not None:
+            ctx.said.append(previous)
         if teacher_asks and len(ctx.last_looks) > 1 and sentence.rstrip().endswith("?"):
             ctx.pending_which = True
         if teacher_asks and ctx.last_looks and len(ctx.last_looks) == 1 and sentence.rstrip().endswith("?") and \
@@ -1034,13 +1055,7 @@ def _looks_once(steps: list[Step]) -> list[Step]:
 
 def _visited(steps: list[Step]) -> list[str]:
     """Every place the steps go to, in branches too."""
-    out: list[str] = []
-    for st in steps:
-        if isinstance(st, Visit):
-            out.append(st.place)
-        elif isinstance(st, Branch):
-            out += _visited(st.then) + _visited(st.orelse)
-    return out
+    return [st.place for st in _walk(steps) if isinstance(st, Visit)]
 
 
 def _without_visit(steps: list[Step], place: str) -> list[Step]:
@@ -1478,6 +1493,21 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
             ctx.question = (asked.question, asked.choices, ctx.question[2])
         rest = re.sub(r"^then\s+", "", clause[len(unsure.group(1)):].strip(" ,"), flags=re.IGNORECASE)
         return _branch_on(asked.key, "don't know", rest, gaz, ctx, reading)
+    m = _ROOM_STATE.match(clause)
+    stated = gaz.place(m.group("room")) if m else None
+    if m and stated is not None and hasattr(gaz.find(stated), "min") and gaz.person(m.group("room")) is None:
+        # "if the boardroom's empty, tell Priya she can have it": a look for someone there first, then the choice
+        first_look = _look(f"is anyone in {m.group('room')}", gaz, ctx) or []
+        ctx.free_keys.update(look.key for _, look in ctx.last_looks)
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", m.group("state").lower())))
+        value = "yes" if re.fullmatch(r"(?:in use|occupied|busy|taken|not (?:empty|free|available))",
+                                      m.group("state").lower()) else "no"
+        branched = _branch_on(ctx.latest, value, m.group("rest"), gaz, ctx, reading)
+        named = ctx.the(stated)
+        for step in _walk(branched):  # "tell Priya she can have it": the listener never heard which room "it" is
+            if isinstance(step, SayStep):
+                step.words = re.sub(r"\b(have|use|book|take|grab|borrow|use) it\b", rf"\1 {named}", step.words)
+        return [*first_look, *branched]
     # "if so, tell her …" / "otherwise …": a branch on the question just asked
     m = re.match(r"^(" + _alternation(w["if_yes"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
     n = re.match(r"^(" + _alternation(w["if_no"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
@@ -1657,6 +1687,13 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     raise _Unread()
 
 
+_ROOM_STATE = re.compile(r"^(?:and |but )?(?:if|when) (?:the )?(?P<room>[\w' ]+?)(?:'s| is)\s+(?:still\s+)?"
+                         r"(?P<state>empty|free|available|in use|occupied|busy|taken|"
+                         r"not (?:empty|free|available))"
+                         r"(?:\s+(?:now|at the moment|right now))?[\s,]+(?:then\s+)?(?P<rest>\S.*)$", re.IGNORECASE)
+_ROOM_STATE_LEAD = re.compile(r"(?:[Aa]nd |[Bb]ut )?(?:[Ii]f|[Ww]hen) (?:(?:the|The) [a-z][\w' ]*?|[a-z][\w' ]*?|"
+                              r"(?:Meeting room|Office|Store cupboard) \d+)(?:'s| is)\s+(?:still\s+)?(?:empty|free|available|in use|occupied|"
+                              r"busy|taken|not (?:empty|free|available))(?:\s+(?:now|at the moment|right now))?")
 _FOR_EACH_WHO = re.compile(r"^(?:for (?:everyone|everybody|each person|anyone|anybody|those|each one|every one|"
                            r"all those|the ones|whoever|each of them) (?:who|that)|(?:everyone|everybody|anyone|"
                            r"anybody|those) (?:who|that)|whoever)\s+(?P<cond>.+?)[,\s]+"
@@ -2078,6 +2115,7 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     q = _with_event(q, ctx)
     if ctx.photo_said and re.search(r"\b(?:on|of|in|about) it\b", q):
         q = re.sub(r"\b(on|of|in|about) it\b", rf"\1 {ctx.photo_said}", q, count=1)  # the listener never saw "it"
+    q = _referents_named(q, ctx, gaz)
     question, choices, group = _question(q, direct, people)
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
     if room is not None and not people:  # whoever is in a room
@@ -2517,6 +2555,128 @@ def _topic_phrase(indirect: str) -> str | None:
     return m.group(0).split(" ", 1)[1] if m else None
 
 
+_DETERMINERS = frozenset(("the", "my", "our", "your", "his", "her", "their", "this", "that", "these", "those", "a",
+                          "an", "each", "every"))
+_NOT_IN_NP = frozenset((*_DETERMINERS, "and", "or", "then", "so", "but", "if", "whether", "go", "ask", "tell", "let",
+                        "see", "check", "take", "you", "he", "she", "they", "it", "we", "i", "me", "him", "them", "is",
+                        "are", "was", "were", "has", "have", "had", "be", "been", "do", "does", "did", "can", "could",
+                        "will", "would", "want", "wants", "need", "needs", "says", "said", "all", "again", "still",
+                        "yet", "now", "please", "to", "for", "of", "in", "on", "at", "with", "by", "from", "there",
+                        "here", "keeps", "that", "which", "who", "today", "tomorrow", "too", "as", "well", "about"))
+
+
+def _noun_phrases(text: str) -> list[tuple[str, str]]:
+    """(determiner, the words after it) for each "the …", "my …", "each …" in `text`, up to four words, ending
+    before a function word, a verb in -ed or a possessive: "the heating's on the blink" → ("the", "heating")."""
+    tokens = re.findall(r"[A-Za-z0-9][\w'-]*|[^\sA-Za-z0-9]", text)
+    out: list[tuple[str, str]] = []
+    for i, token in enumerate(tokens):
+        if token.lower() not in _DETERMINERS:
+            continue
+        said: list[str] = []
+        for t in tokens[i + 1:i + 5]:
+            low = t.lower()
+            bare = re.sub(r"'s$", "", low)
+            if not re.fullmatch(r"[a-z][\w-]*", bare) or bare in _NOT_IN_NP or (said and bare.endswith("ed")):
+                break
+            said.append(bare)
+            if bare != low:
+                break
+        if said:
+            out.append((token.lower(), " ".join(said)))
+    return out
+
+
+_NO_REFERENT = frozenset(("morning", "afternoon", "evening", "week", "day", "minute", "moment", "time", "way", "rest",
+                          "lot", "bit", "answer", "answers", "tally", "one", "ones", "end", "same", "usual", "thing",
+                          "things", "building", "floor", "side", "row", "corridor", "window", "door", "desk", "office",
+                          "offices", "room", "rooms", "team", "boss", "people", "everyone", "person", "results",
+                          "result", "question", "news", "message", "favour", "hand", "chance", "idea", "list",
+                          "blink", "go", "mend", "loose", "spot", "dot", "house", "move", "phone",
+                          "photo", "photos", "picture", "pictures", "pic", "pics", "look", "snap", "shot"))
+_ROOM_USE = re.compile(r"\b(?:use|using|used|book|booking|booked|have|having|need|needs|needing|want|wants|reserve|"
+                       r"give|reserved|take|borrow|tidy|tidied|clean|cleaned|lock|locked) $", re.IGNORECASE)
+_DUMMY_IT = re.compile(r"\bmake it\b|\bit(?:'s|\s+is|\s+was|\s+will be|'ll be)\s+(?:ok|okay|fine|alright|all right|"
+                       r"possible|worth|too|a good|better|easier|urgent|raining|late|early|time|going to)\b|"
+                       r"\bis it (?:ok|okay|fine|alright|possible|worth)\b", re.IGNORECASE)
+
+
+def _referent(plural: bool, before: str, gaz: Gazetteer, rooms: bool = False) -> str | None:
+    """The thing "it" (or "them", with `plural`) last named before: "the heating's on the blink … ask whether
+    they want it turned up" is the heating. People and times are never "it"; a room is only with `rooms`
+    ("use it", "book it")."""
+    if rooms:
+        named = [r for r in gaz.places_in(before) if hasattr(gaz.find(r), "min")]
+        if plural or not named:
+            return None
+        low = before.lower()  # the room in the teacher's word for it: "the boardroom", not "meeting room 4"
+        said = max((a for a, canon in gaz.places.items() if canon == named[-1] and re.search(
+            rf"\b{re.escape(a)}\b", low)), key=lambda a: (low.rfind(a), len(a)), default=named[-1])
+        said = re.sub(r"^the ", "", said)
+        return said if re.match(r"^(?:office|meeting room|store cupboard) \d", said) else f"the {said}"
+    for det, np in reversed(_noun_phrases(before)):
+        head = np.split()[-1]
+        if head in _NO_REFERENT or np in _NO_REFERENT or gaz.person(np) is not None or gaz.person(head) is not None \
+                or re.search(r"\d|o'clock", np):
+            continue
+        place = gaz.place(np)
+        if place is not None and hasattr(gaz.find(place), "min"):
+            continue  # a room is "there", not "it"
+        many = head.endswith("s") and not head.endswith(("ss", "us", "is"))
+        if det in ("each", "every") and not many:  # "a photo of each whiteboard … wipe them"
+            np, many = np + ("es" if head.endswith(("sh", "ch", "x")) else "s"), True
+        if many != plural:
+            continue
+        return f"the {np}"
+    return None
+
+
+_TEACHER_WORDS = {"i'll": "we'll", "i will": "we will", "i'm": "we're", "i am": "we are", "i've": "we've",
+                  "i have": "we have", "i'd": "we'd", "i was": "we were", "i": "we", "me": "us", "mine": "ours",
+                  "myself": "ourselves"}
+
+
+def _teacher_as_us(words_: str) -> str:
+    """The teacher's "I", "me" and "my" in words the robot passes on, as the office's: said by the robot,
+    "do you want me to print it?" would make the robot the printer, and "my notebook" the robot's."""
+    def turned(m: re.Match[str]) -> str:
+        said = m.group(0).lower()
+        if said == "my":
+            return "a" if re.search(r"\b(?:seen|found|spotted|noticed|got|picked up|come across|taken|borrowed)\s*$",
+                                    words_[:m.start()], re.IGNORECASE) else "our"
+        return _TEACHER_WORDS[said]
+
+    return re.sub(r"(?<![\w'])(?:i'll|i will|i'm|i am|i've|i have|i'd|i was|i|me|mine|myself|my)(?![\w'])", turned,
+                  words_, flags=re.IGNORECASE)
+
+
+def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer) -> str:
+    """What the robot asks or tells someone, with the things and rooms "it", "them" and "in there" stand for
+    named: the listener never heard the teacher's earlier words, so "Have you seen it?" would be nobody's."""
+    earlier = ". ".join(ctx.said)
+    out = words_
+    for pronoun, plural in (("it", False), ("them", True)):
+        for m in reversed(list(re.finditer(rf"\b{pronoun}(?:'s)?\b(?!')", out))):
+            if pronoun == "it" and (_DUMMY_IT.search(out[max(0, m.start() - 5):m.end() + 20]) or
+                                    re.match(r"\s+(?:or|and)\b", out[m.end():])):
+                continue
+            thing = _referent(plural, f"{earlier}. {out[:m.start()]}", gaz)
+            if thing is None and _ROOM_USE.search(out[:m.start()]):
+                thing = _referent(plural, f"{earlier}. {out[:m.start()]}", gaz, rooms=True)
+            if thing is None or thing in out.lower():
+                continue
+            if m.group(0).endswith("'s"):  # "if it's the one that keeps jamming": the printer is
+                thing += " has" if re.match(r"\s+(?:been|got|gone|had)\b", out[m.end():]) else " is"
+            out = out[:m.start()] + thing + out[m.end():]
+    out = _teacher_as_us(out)
+    there = re.search(r"\b(in|into|out of|from) there\b", out)
+    if there:
+        rooms = [r for r in gaz.places_in(earlier) if hasattr(gaz.find(r), "min")]
+        if rooms:
+            out = out[:there.start()] + f"{there.group(1)} {ctx.the(rooms[-1])}" + out[there.end():]
+    return out
+
+
 def _resolve_it(message: str, ctx: _Context) -> str:
     """A message that starts "it's …" or "they're …" about the thing just asked about names it: "it's moved
     to the kitchen" → "The fire drill debrief has moved to the kitchen" (the listener never heard the
@@ -2632,7 +2792,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
                          r")(?:\s+(?:too|as well|also))?", message.strip(" .!"), re.IGNORECASE):
         raise _Unread(f"What should I tell {who}? I'm not sure “{message}” is the message.")
     message = _resolve_it(message, ctx)
-    message = _sentence(message)
+    message = _sentence(_referents_named(message, ctx, gaz))
     if not message:
         raise _Unread()
     people = named or list(ctx.people)

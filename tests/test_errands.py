@@ -1405,3 +1405,65 @@ def test_an_errand_then_a_saved_task_in_one_turn_uses_the_task_and_the_plan_is_n
 def test_an_answer_that_starts_with_go_is_still_an_answer() -> None:
     replies, program = converse_in_building("ask her if she wants tea or coffee", "go to Hannah")
     assert program is not None and 'Ask("Hannah"' in program, replies
+
+
+# -- what "it", "them", "there" and the teacher's "I" stand for, in words passed on ---------------------------
+THINGS = ["laminator", "heating", "coffee machine", "umbrella", "projector", "spare key"]
+SAID_BEFORE = ["The {thing}'s on the blink again. ", "I've lost my {thing}. ", "So we've got a new {thing}. ",
+               "Quick one about the {thing}: "]
+ASKED_WITH_IT = ["whether {they} want it fixed", "if {they}'ve seen it", "whether it's working for {them}",
+                 "if {they}'ve used it today", "whether {they} need it this afternoon"]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(THINGS), st.sampled_from(SAID_BEFORE), st.sampled_from(ASKED_WITH_IT),
+       st.sampled_from([("Priya", "she", "her"), ("Ben", "he", "him"), ("whoever's in office 13", "they", "them")]))
+def test_what_it_stands_for_is_named_to_a_listener_who_never_heard_it(
+        thing: str, before: str, asked: str, who: tuple[str, str, str]) -> None:
+    person, they, them = who
+    text = before.format(thing=thing) + f"Could you ask {person} " + asked.format(they=they, them=them) + "?"
+    r = translate(text, BUILDING)
+    if r.program is None:
+        assert r.questions, text  # never silent
+        return
+    asks = [str(c.args[1]) for c, _ in calls(r.program) if c.name == "Ask"]
+    assert asks, text
+    for words in asks:
+        assert re.search(rf"\bthe (?:new )?{thing}\b", words.lower()), (text, words)
+        assert not re.search(r"\bit\b", words), (text, words)
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ("Go round meeting rooms 3 and 4 and take a photo of each whiteboard, then go and ask Hannah if she wants them "
+     "wiped.", "Do you want the whiteboards wiped?"),
+    ("Check whether the kitchen's empty; if it is, ask Ben if he wants to use it for his team huddle.",
+     "Do you want to use the kitchen for your team huddle?"),
+    ("go to the design lab and look for the printer. when you find it, take a photo. then ask Maya if it's still "
+     "jamming", "Is the printer still jamming?"),
+    ("Ask Ben whether he wants me to print the holiday rota.", "Do you want us to print the holiday rota?"),
+    ("Go round both labs and ask whoever's there if they've seen my red notebook.", "Have you seen a red notebook?"),
+])
+def test_words_passed_on_name_their_things_and_speak_for_the_office(text: str, words: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    said = [str(c.args[1] if c.name == "Ask" else c.args[0]) for c, _ in calls(r.program) if c.name in ("Ask", "Say")]
+    assert words in said, said
+
+
+@pytest.mark.parametrize(("text", "room", "value"), [
+    ("If the boardroom's empty, go and tell Priya she can have it now. Otherwise just come back.", "meeting room 4",
+     "no"),
+    ("if meeting room 3 is free can you tell Wei he can use it", "meeting room 3", "no"),
+    ("If the kitchen is in use, come back and tell me.", "kitchen", "yes"),
+])
+def test_a_room_said_empty_or_in_use_is_looked_in_first_and_the_rest_depends_on_it(
+        text: str, room: str, value: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    first, look = r.program.vertices[0].content, r.program.vertices[1].content
+    assert isinstance(first, Do) and first.action == Call(name="Navigate", args=(room,))
+    assert isinstance(look, Do) and look.action == Call(name="LookFor", args=("person",))
+    branch = r.program.vertices[2].content
+    assert isinstance(branch, If) and branch.condition == Call(name="Is", args=(look.keep, value))
+    said = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+    assert not any(re.search(r"\bit\b", s) for s in said), said  # "you can have it": which room?
