@@ -4,6 +4,11 @@
 # typing slips seen in errands, written as people type them
 slips:
   u: you
+  every1: everyone
+  evry1: everyone
+  any1: anyone
+  some1: someone
+  no1: no one
   ur: your
   shes: she's
   hes: he's

@@ -133,6 +133,14 @@ def prepare(text: str) -> str:
     text = re.sub(r"\b(one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)\s+o'clock\b",
                   lambda m: f"{_HOURS.index(m.group(1).lower()) + 1} o'clock", text, flags=re.IGNORECASE)
     text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
+    text = re.sub(r"(?<![\w'])(?:'cause|cos|coz|cuz)(?![\w'])", "because", text, flags=re.IGNORECASE)
+    # spoken fillers: "so basically I need you to, like, go check …" (not "would you like", kept)
+    text = re.sub(r",\s*(?:like|you know|i mean|kind of|sort of)\s*,", ",", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(?:so\s+)?basically,?\s+|(?<=[.!?,]\s)(?:like|so),\s+|^(?:like|so),\s+", "", text,
+                  flags=re.IGNORECASE)
+    text = re.sub(r"\b((?:hey|hi|hiya|oi|morning|afternoon|ok|okay|right)),?\s+(?:buddy|mate|pal|robot|robo|"
+                  r"bot|dude|chum|my friend)\b", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(you to),\s+(?=[a-z])", r"\1 ", text)  # "I need you to, go check": the filler's comma
     text = re.sub(r"\s+[-–—]\s+", ": ", text)  # "Aisha - lunch today, yes or no?": a dash introduces, like a colon
     text = re.sub(r"\b(?:would you mind|do you mind|could you be so kind as|how about)\s+\w+ing\b[^.!?]*",
                   lambda m: re.sub(r"(?<=\b(?:mind|then) )\w+ing\b|(?<=\band )\w+ing\b|(?<=\babout )\w+ing\b",
@@ -301,7 +309,8 @@ _PURPOSE = re.compile(r"(?:,?\s+(?:so (?:that )?(?:i|we) (?:can|could|know|don't
                       r"and (?:then )?(?:i'll|i will|i can|we'll)\b|"
                       r"(?:as |because )?i (?:want|need|'d like) "
                       r"to (?:check|see|know|make sure)|i forgot|i've forgotten)|"
-                      r",\s*(?:i've|i have|we've|we have) got|,\s*(?:i'm|we're) (?:waiting|hoping|desperate|dying))"
+                      r",\s*(?:i've|i have|we've|we have) got|,\s*(?:i'm|we're) (?:waiting|hoping|desperate|dying)|"
+                      r",?\s*(?:because|since) (?:i|we)(?:'ve|'m|'re| have| am| are)? )"
                       r"\b.*$", re.IGNORECASE)  # the teacher's reason: "…, I've got a massive job to print"
 
 
@@ -1186,10 +1195,12 @@ _FUNCTION = {"the", "a", "an", "to", "of", "and", "or", "is", "are", "be", "you"
              "wednesday", "thursday", "friday", "minute", "minutes", "hour", "half", "past", "quarter"}
 
 
-_CHECK_FOR_ME = re.compile(r"^(?:check|see|find out|look and see)\s+(?:if|whether)\s+(?:there(?:'s| is| are)\b|"
+_CHECK_FOR_ME = re.compile(r"^(?:check|see|find out|look and see)\s+(?:if|whether|that)\s+(?:there(?:'s| is| are)\b|"
                            r"(?:anyone|anybody|someone|somebody)(?:'s)?\s+(?:is\s+|are\s+)?(?:in|at|there)\b|"
                            r"(?:the )?[a-z0-9' ]+?(?:'s| is| are) "
-                           r"(?:free|empty|in use|occupied|busy|available|taken)\b)",
+                           r"(?:free|empty|in use|occupied|busy|available|taken)\b)|"
+                           r"^(?:check|see)\s+(?:the )?[a-z0-9' ]+?(?:'s| is) "
+                           r"(?:free|empty|in use|occupied|busy|available|taken)\b",
                            re.IGNORECASE)
 """A look asked as a question to the robot ("can you check whether the kitchen's empty?"): told back."""
 _TEACHER_ASKS = re.compile(r"^(?:(?:is|are)\s+(?:there\s+)?)?(?:anyone|anybody|someone|somebody)(?:'s)?\s+(?:in|at|"
@@ -1363,7 +1374,7 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     low = text.lower()
     if gaz.people_named(text):
         return True
-    if _COME_BACK.match(_strip_lead(low.strip(" .!?")).strip(" .!?")):
+    if any(_COME_BACK.match(_strip_lead(said.strip(" .!?")).strip(" .!?")) for said in _sentences(low)):
         return True  # "and then come back": to the teacher, in a building (never "move back — how far?")
     if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|tell them|"
                  r"tell him|tell her|"
@@ -1376,6 +1387,10 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
                     r"taken)\b", _strip_lead(text), re.IGNORECASE)
     if free and gaz.place(free.group("room")):
         return True  # "Is the kitchen empty?": a look, told back
+    free = re.search(r"\b(?:check|see|make sure)\s+(?:that\s+)?(?:the\s+)?(?P<room>[\w' ]+?)(?:'s| is)\s+(?:still\s+)?"
+                     r"(?:free|empty|in use|occupied|busy|available|taken)\b", text, re.IGNORECASE)
+    if free and gaz.place(free.group("room")) and hasattr(gaz.find(gaz.place(free.group("room")) or ""), "min"):
+        return True  # "Can you check the boardroom is empty?": a look there
     if re.search(r"\busually (?:in|at)\b.*\b(?:might|may|could|sometimes)\b", low) and len(gaz.places_in(text)) > 1:
         return True  # "it's usually in the print room but it might be in store cupboard 2": where to look, in turn
     if re.search(r"\b(?:until|when|once) you(?:'ve| have)? (?:find|found|spot|spotted|come across|track down)\b", low) \
@@ -1590,6 +1605,13 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     if re.fullmatch(r"(?:go and |just )?(?:have a (?:look|peek|quick look)|take a look|look|check|go and see|"
                     r"go see|pop your head in|stick your head in)", low) and ctx.last_looks:
         return []  # "Is the boardroom free? Have a look": the look just made
+    m = re.fullmatch(r"(?:go and |just |then )?(?:have a (?:look|peek|quick look)|take a look|look|check|go and see|"
+                     r"pop your head|stick your head)(?: in| into| round| inside)? (?P<room>.+)", low)
+    theirs = m is not None and bool(ctx.last_looks) and bool(re.fullmatch(r"(?:his|her|their) (?:office|room|desk)",
+                                                                          m.group("room"))) and \
+        ctx.called.get(ctx.last_looks[-1][0], "").endswith("'s office")  # the office of the one asked about
+    if m and ctx.last_looks and (theirs or gaz.place(m.group("room")) in [room for room, _ in ctx.last_looks]):
+        return []  # "Is Tom in today? Have a look in his office.": that look, where it was to be made
     trailing = re.match(r"^(?P<act>.+?)\s+if (?P<cond>it is|it's there|there is one|there's one|so|it is there|"
                         r"they are|they're there|yes|you find (?:it|one|them))$", clause, re.IGNORECASE)
     if trailing and (ctx.last_looks or ctx.last_asks):  # "photo if it is": the branch, said last
@@ -1692,7 +1714,8 @@ _ROOM_STATE = re.compile(r"^(?:and |but )?(?:if|when) (?:the )?(?P<room>[\w' ]+?
                          r"not (?:empty|free|available))"
                          r"(?:\s+(?:now|at the moment|right now))?[\s,]+(?:then\s+)?(?P<rest>\S.*)$", re.IGNORECASE)
 _ROOM_STATE_LEAD = re.compile(r"(?:[Aa]nd |[Bb]ut )?(?:[Ii]f|[Ww]hen) (?:(?:the|The) [a-z][\w' ]*?|[a-z][\w' ]*?|"
-                              r"(?:Meeting room|Office|Store cupboard) \d+)(?:'s| is)\s+(?:still\s+)?(?:empty|free|available|in use|occupied|"
+                              r"(?:Meeting room|Office|Store cupboard) \d+)(?:'s| is)\s+(?:still\s+)?"
+                              r"(?:empty|free|available|in use|occupied|"
                               r"busy|taken|not (?:empty|free|available))(?:\s+(?:now|at the moment|right now))?")
 _FOR_EACH_WHO = re.compile(r"^(?:for (?:everyone|everybody|each person|anyone|anybody|those|each one|every one|"
                            r"all those|the ones|whoever|each of them) (?:who|that)|(?:everyone|everybody|anyone|"
@@ -2522,7 +2545,8 @@ def _or_list(items: tuple[str, ...]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " or " + items[-1]
 
 
-_TOPIC_SKIP = {"you", "minute", "time", "today", "tomorrow", "morning", "afternoon", "one", "bit", "something",
+_TOPIC_SKIP = {"you", "that", "thats", "that's",
+               "minute", "time", "today", "tomorrow", "morning", "afternoon", "one", "bit", "something",
                "anything", "thing", "way", "o'clock", "option", "lot", "week", "day"}
 
 
@@ -2660,6 +2684,8 @@ def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer) -> str:
             if pronoun == "it" and (_DUMMY_IT.search(out[max(0, m.start() - 5):m.end() + 20]) or
                                     re.match(r"\s+(?:or|and)\b", out[m.end():])):
                 continue
+            if any(np not in _NO_REFERENT for _, np in _noun_phrases(out[:m.start()])):
+                continue  # "a blue mug with a duck on it": the listener hears what "it" is
             thing = _referent(plural, f"{earlier}. {out[:m.start()]}", gaz)
             if thing is None and _ROOM_USE.search(out[:m.start()]):
                 thing = _referent(plural, f"{earlier}. {out[:m.start()]}", gaz, rooms=True)

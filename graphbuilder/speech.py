@@ -183,7 +183,7 @@ def direct_question(clause: str, name: str | None = None) -> str:
         subject, rest = [words[0]], words[1:]
         addressed = low[0] in ("he", "she", "they", "you") or (name is not None and low[0] == name.lower())
     elif low[0] in ("he's", "she's", "they're", "it's", "there's", "he'd", "she'd", "they'd", "he'll", "she'll",
-                    "they'll", "they've", "you're", "you'd"):
+                    "they'll", "they've", "you're", "you'd", "that's", "that'd", "that'll", "this's"):
         pron, aux = low[0].split("'")
         subject, rest = [pron], ["'" + aux, *words[1:]]
         addressed = pron in ("he", "she", "they", "you")
