@@ -134,6 +134,9 @@ def prepare(text: str) -> str:
                   lambda m: f"{_HOURS.index(m.group(1).lower()) + 1} o'clock", text, flags=re.IGNORECASE)
     text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
     text = re.sub(r"(?<![\w'])(?:'cause|cos|coz|cuz)(?![\w'])", "because", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(whether|if) or not\b", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(ask\s+[A-Z][a-z]+)\s+(?:two|three|a couple of|a few|some) (?:things|questions)\s*[:,-]\s*",
+                  r"\1 ", text, flags=re.IGNORECASE)  # "Ask Priya two things: does she …, and is she …"
     # spoken fillers: "so basically I need you to, like, go check …" (not "would you like", kept)
     text = re.sub(r",\s*(?:like|you know|i mean|kind of|sort of)\s*,", ",", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(?:so\s+)?basically,?\s+|(?<=[.!?,]\s)(?:like|so),\s+|^(?:like|so),\s+", "", text,
@@ -160,7 +163,8 @@ _COUNT_PEOPLE = re.compile(r"^(?:(?:can|could|would) you |please )?(?:go and |ju
                            r"(?P<rest>(?:want|wants|would like|are|have|has|need|can|will|fancy|like|'d like)\b.*?)"
                            r"[?.!]*$", re.IGNORECASE)
 _COUNT_ROOMS = re.compile(r"^(?:(?:can|could|would) you (?:count |find out |tell me |check )?|please )?how many "
-                          r"(?:of )?(?:the )?(?P<rooms>[a-z ]+?) (?:have|has|have got|'ve got|contain) "
+                          r"(?:of )?(?:the )?(?P<rooms>[a-z ]+?) (?:actually |really |still )?(?:have|has|have got|"
+                          r"'ve got|contain) "
                           r"(?P<thing>(?:a|an|any) [a-z -]+?)(?: in (?:them|it))?[?.!]*$", re.IGNORECASE)
 
 
@@ -203,6 +207,20 @@ def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
         if m and kind in _ROOM_KINDS and thing is not None and m.group("rooms").lower().endswith("s"):
             # "Are there any first-aid kits in the store cupboards? Let me know.": a look in each, told back
             sentence = f"check each {kind} for a {thing} and tell me which have one"
+            counted = True
+        names = _alternation(list(gaz.person_names)) or "(?!)"
+        m = re.match(rf"^(?:(?:can|could|would) you |please )?(?:go and |just )?(?:count|find out|tell me|check|see) "
+                     rf"how many (?:of )?(?P<people>(?:{names})(?:(?:,\s*|,?\s+and\s+)(?:{names}))+) "
+                     r"(?P<rest>(?:want|wants|would like|are|have|has|need|can|will|fancy|like|'d like)\b.*?)"
+                     r"(?:,?\s+and (?:then )?(?:come (?:back )?(?:and )?)?(?:tell|let) me(?: know)?(?: the number| the "
+                     r"total| how many)?)?[?.!]*$", sentence.strip(), re.IGNORECASE) or \
+            re.match(rf"^(?:(?:can|could|would) you |please )?(?:go round|go around|visit|ask|check with) "
+                     rf"(?P<people>(?:{names})(?:(?:,\s*|,?\s+and\s+|,?\s+then\s+)(?:{names}))+)"
+                     r"(?: in that order| in turn| one by one)?,? and (?:count|tell me|find out) (?:up )?how many "
+                     r"(?:of them )?(?P<rest>(?:want|wants|would like|are|have|has|need|can|will|fancy|like|'d like)"
+                     r"\b.*?)[?.!]*$", sentence.strip(), re.IGNORECASE)
+        if m:  # "Find out how many of Priya, Aisha and Wei would like a cuppa": each asked, the count told
+            sentence = f"ask {m.group('people')} if they {m.group('rest')} and tell me how many do"
             counted = True
         m = _COUNT_PEOPLE.match(sentence.strip())
         if m and gaz.place(m.group("room")) is not None:
@@ -695,6 +713,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
             reading.changes_earlier = True
             return reading
     ctx.background = [b.strip().rstrip(".") for b in background or []]  # said in earlier turns of a chat
+    ctx.said = list(ctx.background)  # what "it" may stand for: "… the server room" (turn 1), "in there" (turn 2)
     for said in ctx.background:  # "bring me a coffee" (refused), then "just ask Sofia if she wants one": a coffee
         things = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", said.lower())
         ctx.last_thing = things[-1] if things else ctx.last_thing
@@ -834,6 +853,11 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 ctx.last_thing = f"{'an' if singular[:1] in 'aeiou' else 'a'} {singular}"
             continue
         sentence = _same_again(sentence, gaz)
+        sentence = re.sub(r"\b(?:tell|let) (?:the ones|those|everyone|everybody|anyone|anybody|all the ones|whoever)"
+                          r" (?:who|that) (?P<say>says?|said) (?P<v>yes|no) (?:to )?(?P<what>\w.*?)(?=[.!?]*$)",
+                          lambda m: f"for everyone who says {m.group('v')}, tell them to {m.group('what')}"
+                          if not re.match(r"(?:know|that)\b", m.group("what")) else m.group(0),
+                          sentence, flags=re.IGNORECASE)  # "… and tell the ones who say yes to meet at 2"
         # "if either of them hasn't, tell them …": whoever of them answered no
         sentence = re.sub(r"\bif (?:either|any|one|none) of (?:them|you) (?P<no>hasn't|haven't|doesn't|don't|can't|"
                           r"isn't|aren't|won't|wasn't|didn't|says no|said no)\b"
@@ -1207,7 +1231,8 @@ _TEACHER_ASKS = re.compile(r"^(?:(?:is|are)\s+(?:there\s+)?)?(?:anyone|anybody|s
                            r"there)\b|"
                            r"^(?:is|are)\s+(?:there|anyone|anybody|someone|somebody|it|they|"
                            r"(?:the )?[a-z0-9' ]+ (?:free|empty|in use|occupied|busy|available|taken)|"
-                           r"[A-Z][a-z]+ (?:in|at (?:his|her) desk|around))\b", re.IGNORECASE)
+                           r"[A-Z][a-z]+ (?:in|at (?:his|her) desk|around)|"
+                           r"(?:the|a|an|any|my|our) [a-z][\w -]*? (?:still )?(?:in|at) )\b", re.IGNORECASE)
 
 
 def _answer_teacher(ctx: _Context) -> Branch:
@@ -1376,6 +1401,8 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
         return True
     if any(_COME_BACK.match(_strip_lead(said.strip(" .!?")).strip(" .!?")) for said in _sentences(low)):
         return True  # "and then come back": to the teacher, in a building (never "move back — how far?")
+    if re.search(r"\b(?:let|letting)\s+(?:him|her|them|everyone|everybody)\s+know\b", low):
+        return True  # "pop along to Hannah's office and let her know …": a message for whoever's room it is
     if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|tell them|"
                  r"tell him|tell her|"
                  r"come tell me|anyone|anybody|someone|somebody|nobody|no one|who's in|whoever|everyone|"
@@ -1387,6 +1414,10 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
                     r"taken)\b", _strip_lead(text), re.IGNORECASE)
     if free and gaz.place(free.group("room")):
         return True  # "Is the kitchen empty?": a look, told back
+    there = re.match(r"^(?:is|are)\s+(?:the|a|an|any|my|our)\s+(?P<thing>[a-z][\w -]*?)\s+(?:still\s+)?(?:in|at)\s+"
+                     r"(?P<room>[\w' ]+?)[?.!]*$", _strip_lead(text.strip()), re.IGNORECASE)
+    if there and gaz.kind(there.group("thing")) is not None and gaz.place(there.group("room")) is not None:
+        return True  # "Is the step ladder still in store cupboard 1?": a look there, told back
     free = re.search(r"\b(?:check|see|make sure)\s+(?:that\s+)?(?:the\s+)?(?P<room>[\w' ]+?)(?:'s| is)\s+(?:still\s+)?"
                      r"(?:free|empty|in use|occupied|busy|available|taken)\b", text, re.IGNORECASE)
     if free and gaz.place(free.group("room")) and hasattr(gaz.find(gaz.place(free.group("room")) or ""), "min"):
@@ -1432,7 +1463,10 @@ def _is_filler(clause: str) -> bool:
         r"you rock|much obliged)\b", low))
 
 
-_CONTEXT_START = re.compile(r"^(?:i've|i have|i'm|i am|i want|i need to book|it's|it is|the|he's|she's|they're|"
+_CONTEXT_START = re.compile(r"^(?:(?:he|she|they|it|we)\s+(?:never|always|usually|normally|often|sometimes|rarely|"
+                            r"hardly|tends?|keeps?|hates?|loves?|forgets?|doesn't|don't|didn't|won't|can't|isn't|"
+                            r"aren't|wasn't)\b|"
+                            r"i've|i have|i'm|i am|i want|i need to book|it's|it is|the|he's|she's|they're|"
                             r"doing|having|getting|"
                             r"running|planning|organising|organizing|sorting|"
                             r"he is|she is|they are|he sits|she sits|he works|she works|they sit|hope|so the|"
@@ -2070,11 +2104,23 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
         topic = _topic_phrase(two.group("one"))
         asked = [a.person for a in ctx.last_asks if a.person]
         who = " and ".join(asked) if asked else two.group("who")
+        asked_first = list(ctx.last_asks)
         second = _ask(f"{who} whether {two.group('two')}", gaz, ctx)
+        ctx.last_asks = asked_first + ctx.last_asks  # "report back": both answers
         for step in second if topic else []:  # "… whether he wants me to print it": it is the holiday rota
             if isinstance(step, AskStep):
                 step.question = re.sub(r"\b(print|send|book|bring|sign|check|email|copy|file|read) it\b",
                                        rf"\1 the {topic}", step.question)
+        return first + second
+    aux = r"(?:does|do|did|is|are|can|could|will|would|has|have)\s+(?:he|she|they)\b"
+    two = re.match(rf"^(?P<who>[A-Z][a-z]+(?:(?:,\s*|\s+and\s+)[A-Z][a-z]+)*)\s*[:,]?\s+(?P<one>{aux}.+?),?\s+and\s+"
+                   rf"(?P<two>{aux}.+?)[?.!]*$", rest)
+    if two and gaz.people_named(two.group("who")):
+        # "ask Priya two things: does she want tea or coffee, and is she coming to the 3 o'clock": two questions
+        first = _ask(f"{two.group('who')} {two.group('one')}", gaz, ctx)
+        before = list(ctx.last_asks)
+        second = _ask(f"{two.group('who')} {two.group('two')}", gaz, ctx)
+        ctx.last_asks = before + ctx.last_asks  # "report back": both answers
         return first + second
     rest = re.sub(r"^(?:them |everyone |people )?who (wants|would like|'d like|needs|fancies|is having|'s having|"
                   r"is coming|'s coming|can)\b", r"them whether they \1", rest,
@@ -2124,6 +2170,7 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
     if not q.strip():
         raise _Unread(f"What should I ask {who_text or 'them'}?")
     q = re.sub(r",?\s+(?:and|but)\s*,?\s*$", "", q)  # "whether he'd like a biscuit and, if he wants one, …"
+    q = re.sub(r",?\s+or not\s*([?.!]*)\s*$", r"\1", q)  # "whether she's coming or not": the same yes/no question
     # "if the parcel is his" is asked about too: read as whole, it made one held-out errand wrong (see docs)
     if _CUT_OFF.search(q.strip(" .?!")):
         raise _Unread(f"The errand stops at “{q.strip()}”: what should I do then?")
@@ -2674,13 +2721,14 @@ def _teacher_as_us(words_: str) -> str:
                   words_, flags=re.IGNORECASE)
 
 
-def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer) -> str:
+def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer, *, they: bool = False) -> str:
     """What the robot asks or tells someone, with the things and rooms "it", "them" and "in there" stand for
     named: the listener never heard the teacher's earlier words, so "Have you seen it?" would be nobody's."""
     earlier = ". ".join(ctx.said)
     out = words_
-    for pronoun, plural in (("it", False), ("them", True)):
-        for m in reversed(list(re.finditer(rf"\b{pronoun}(?:'s)?\b(?!')", out))):
+    pronouns = (("it", False), ("them", True), *((("they", True),) if they else ()))
+    for pronoun, plural in pronouns:  # "they" only when said to one person: to a group, "they" is the listeners
+        for m in reversed(list(re.finditer(rf"\b{pronoun}(?:'s|'re|'ve)?\b(?!')", out, re.IGNORECASE))):
             if pronoun == "it" and (_DUMMY_IT.search(out[max(0, m.start() - 5):m.end() + 20]) or
                                     re.match(r"\s+(?:or|and)\b", out[m.end():])):
                 continue
@@ -2693,6 +2741,10 @@ def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer) -> str:
                 continue
             if m.group(0).endswith("'s"):  # "if it's the one that keeps jamming": the printer is
                 thing += " has" if re.match(r"\s+(?:been|got|gone|had)\b", out[m.end():]) else " is"
+            elif m.group(0).endswith(("'re", "'ve")):  # "they're ready in the print room": the printouts are
+                thing += " are" if m.group(0).endswith("'re") else " have"
+            if m.start() == 0 or re.match(r"[.!?]\s*$", out[:m.start()]):
+                thing = thing[:1].upper() + thing[1:]
             out = out[:m.start()] + thing + out[m.end():]
     out = _teacher_as_us(out)
     there = re.search(r"\b(in|into|out of|from) there\b", out)
@@ -2818,7 +2870,7 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
                          r")(?:\s+(?:too|as well|also))?", message.strip(" .!"), re.IGNORECASE):
         raise _Unread(f"What should I tell {who}? I'm not sure “{message}” is the message.")
     message = _resolve_it(message, ctx)
-    message = _sentence(_referents_named(message, ctx, gaz))
+    message = _sentence(_referents_named(message, ctx, gaz, they=len(named) == 1 or low_who in ("him", "her")))
     if not message:
         raise _Unread()
     people = named or list(ctx.people)
@@ -3580,7 +3632,12 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             steps.append(SayStep(f"I left out {room}: {_reason(why, room)}"))
         ctx.left_out.clear()
         return steps
-    if re.fullmatch(_EVERYTHING, what) and len(ctx.groups) > 1:
+    generic = not what or re.fullmatch(r"(?:what|how) (?:she|he|they|[a-z]+) (?:said|says|answered|answers|thinks?)|"
+                                       r"(?:the|their|his|her) answers?|what (?:she|he|they) (?:said|says) to (?:both|"
+                                       r"each)(?: of them)?", what)
+    several = len([g for g in ctx.groups if ctx.groups[g]]) > 1
+    if (re.fullmatch(_EVERYTHING, what) or (generic and len({a.group for a in asks}) > 1)) and several:
+        # "ask him if he's free and whether he wants a coffee. Report back.": both answers, not the last alone
         steps.append(SayStep(". ".join(_report_group(g, ctx) for g in ctx.groups if ctx.groups[g])))
         return steps
     if not asks:

@@ -166,12 +166,34 @@ def _is_present_s(verb: str) -> bool:
     return low.endswith("s") and not low.endswith("ss") and low not in _NOT_VERBS_ENDING_S and len(low) > 2
 
 
+_AFTER_IS = frozenset(("free", "empty", "ready", "broken", "there", "here", "still", "in", "on", "at", "back", "out",
+                       "off", "open", "closed", "locked", "full", "available", "busy", "ok", "okay", "fine", "late",
+                       "early", "done", "finished", "not", "a", "an", "the", "very", "really", "too", "all", "working",
+                       "running", "leaking", "going", "coming", "jamming", "missing", "gone", "up", "down", "over",
+                       "clean", "dirty", "tidy", "messy", "safe", "booked", "taken", "any", "still"))
+
+
+def _contractions_opened(words: list[str]) -> list[str]:
+    """ "the charging dock's free" → "the charging dock is free", "the parcel's arrived" → "… has arrived": a
+    thing's "'s" before what is said of it is "is" or "has", not a possessive (a name's is left to the caller)."""
+    out: list[str] = []
+    for i, w in enumerate(words):
+        m = re.fullmatch(r"([a-z][\w-]*)'s", w)
+        nxt = words[i + 1].lower() if i + 1 < len(words) else ""
+        if m and i > 0 and (nxt in _AFTER_IS or nxt.endswith("ing") or _is_past(nxt) or nxt in ("been", "got")):
+            out += [m.group(1), "has" if (_is_past(nxt) and nxt not in _AFTER_IS) or nxt in ("been", "got") else "is"]
+        else:
+            out.append(w)
+    return out
+
+
 def direct_question(clause: str, name: str | None = None) -> str:
     """An indirect yes/no question put as the robot asks it: "she can make it" → "Can you make it?",
     "he wants a coffee" → "Do you want a coffee?", "the parcel is his" → "Is the parcel yours?"."""
     words = _words(clause.strip().rstrip("?.!"))
     if not words:
         return ""
+    words = _contractions_opened(words)
     low = [w.lower() for w in words]
     if name and low[0] == f"{name.lower()}'s" and len(low) > 1:  # "Lena's lost her badge": Lena has lost …
         words = [name, "has" if _is_past(low[1]) or low[1] in ("got", "been") else "is", *words[1:]]

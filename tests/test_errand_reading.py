@@ -36,3 +36,31 @@ def test_another_person_place_choice_or_shape_is_not() -> None:
                    GOLD.replace('do Say("Priya said {meeting/Priya}")', 'do Say("the weather is fine")'),
                    GOLD.replace("V(4, if", "V(4, if").replace("then 5 else 6", "then 6 else 5")):
         assert same_errand(parse(GOLD), parse(change), BUILDING) is not None, change
+
+
+def test_a_persons_judgment_of_the_words_decides_over_the_rule() -> None:
+    from benchmarks.errand_reading import Words
+
+    said = GOLD.replace("Priya can't make it", "The 3 o'clock is a no for Priya")  # too few words shared
+    assert same_errand(parse(GOLD), parse(said), BUILDING) is not None  # the rule alone rejects it
+    judged = {("errand", "Priya can't make it", "The 3 o'clock is a no for Priya"): True}
+    words = Words("errand", judged)
+    assert same_errand(parse(GOLD), parse(said), BUILDING, words) is None and words.used
+    close = GOLD.replace("Priya said {meeting/Priya}", "Priya said {meeting/Priya} today")  # the rule accepts it
+    assert same_errand(parse(GOLD), parse(close), BUILDING) is None
+    against = {("errand", "Priya said {meeting/Priya}", "Priya said {meeting/Priya} today"): False}
+    assert same_errand(parse(GOLD), parse(close), BUILDING, Words("errand", against)) is not None
+    assert same_errand(parse(GOLD), parse(said), BUILDING, Words("another errand", judged)) is not None
+
+
+def test_collecting_for_adjudication_gathers_every_differing_pair_with_the_rules_verdict() -> None:
+    from benchmarks.errand_reading import Words
+
+    both = GOLD.replace("Priya can't make it", "The 3 o'clock is a no for Priya").replace(
+        "Priya said {meeting/Priya}", "Priya said {meeting/Priya} today")
+    words = Words("errand", collect=True)
+    assert same_errand(parse(GOLD), parse(both), BUILDING, words) is None
+    assert sorted(words.pairs) == sorted([("Priya said {meeting/Priya}", "Priya said {meeting/Priya} today", True),
+                                          ("Priya can't make it", "The 3 o'clock is a no for Priya", False)])
+    other_place = both.replace('Navigate("home")', 'Navigate("kitchen")')
+    assert same_errand(parse(GOLD), parse(other_place), BUILDING, Words("errand", collect=True)) is not None

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from benchmarks.errand_reading import TUNED, judge, load
+from benchmarks.errand_reading import TUNED, adjudications, judge, load
 from graphbuilder.errands import read_errand
 from graphbuilder.speech import direct_question, statement
 from graphbuilder.translate import read_turn, translate
@@ -464,11 +464,12 @@ def test_a_world_without_people_leaves_teaching_to_the_teaching_reader() -> None
 
 # -- the tuned corpus: floors ------------------------------------------------------------------------------
 def test_the_tuned_errands_hold_their_floor() -> None:
-    outcomes = [judge(e, BUILDING) for e in load(TUNED)]
+    judged = adjudications(TUNED)  # a person's judgment of differing words, where there is one
+    outcomes = [judge(e, BUILDING, judged) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 362, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 19, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 403, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 20, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
@@ -477,8 +478,8 @@ def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
     outcomes = run_dialogues(TUNED, lambda _: None)
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 22, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 13, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 23, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 12, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
