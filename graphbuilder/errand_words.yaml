@@ -99,7 +99,9 @@ greetings: [hi, hello, hey, hiya, morning, good morning, afternoon, good afterno
             hello robot, hi there, hey there, thanks, thank you, thanks a lot, cheers, ta, thx, many thanks,
             thanks so much, much appreciated, please, ok, okay, right, so, um, uh, er, erm, well, fair enough,
             ok fair enough, okay fair enough, no problem, no worries, never mind, oh well, fine, ok then,
-            okay then, right then, sure, great, perfect, lovely, cool]
+            okay then, right then, sure, great, perfect, lovely, cool, howdy, yo, yo robot, dear robot,
+            hey buddy, hi buddy, do me a favour, do me a favor, sorry to bother you, sorry, one more thing,
+            sorry one more thing, oh one more thing, hello there, good day, evening, good evening]
 openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, hey, hi, please, oh, oh and, and,
           also, then, first, firstly, next, after that, afterwards, finally, lastly, now, actually, oh and also,
           and also, hi robot, hey robot, hiya, morning, alright, all right, on your way back, on the way back,
@@ -107,7 +109,10 @@ openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, 
           in the end, when you're done, once you're done, when you've finished, once you've finished,
           anyway, quick one, quick question, fyi, by the way, btw, oh by the way, one more thing, also,
           either way, whatever he says, whatever she says, whatever they say, whatever the answer, whatever the answer is,
-          whatever answer you get, regardless, in any case, in either case, both ways, whichever it is]
+          whatever answer you get, regardless, in any case, in either case, both ways, whichever it is,
+          howdy, yo, yo robot, dear robot, hi there, hey there, hello there, do me a favour and, do me a favor and,
+          do me a favour, do me a favor, sorry to bother you but, sorry to bother you, sorry to bug you but,
+          sorry one more thing, sorry, one more thing, one more thing, oh one more thing, evening, good evening]
 politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
@@ -136,7 +141,9 @@ that_words: [that]
 report_phrases: [come back and tell me, come back and let me know, come back and report, come tell me,
                  come and tell me, report back, report back to me, let me know, tell me, then tell me,
                  get back to me, come back to me, back to me with everything, back to me, and tell me,
-                 tell me when you're back, tell me when you get back, report to me]
+                 tell me when you're back, tell me when you get back, report to me, ping me, fill me in,
+                 keep me posted, give me a shout, give me a shout back, drop me a message, message me, update me,
+                 let me have the answer, let me have the answers]
 come_back: [come back, come back here, come back to me, return, return to me, go back, head back, get back,
             then back, back here, come straight back, and come back]
 

@@ -122,6 +122,17 @@ class ErrandReading:
 _QUOTES = str.maketrans({"’": "'", "‘": "'", "“": '"', "”": '"', "–": "-", "—": "-"})
 
 
+def _room_range(m: re.Match[str]) -> str:
+    """ "offices 5 to 8" → "office 5, office 6, office 7 and office 8" (a range said the other way runs down)."""
+    kind = m.group(1)[:-1].lower() if m.group(1).lower() != "offices" else "office"
+    a, b = int(m.group(2)), int(m.group(3))
+    if abs(b - a) > 20 or a == b:
+        return m.group(0)
+    numbers = list(range(a, b + 1)) if a < b else list(range(a, b - 1, -1))
+    rooms = [f"{kind} {n}" for n in numbers]
+    return ", ".join(rooms[:-1]) + " and " + rooms[-1]
+
+
 def prepare(text: str) -> str:
     """The errand's words with typing slips mended and spacing made regular (nothing else changes)."""
     text = text.translate(_QUOTES)
@@ -135,10 +146,24 @@ def prepare(text: str) -> str:
     text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
     text = re.sub(r"(?<![\w'])(?:'cause|cos|coz|cuz)(?![\w'])", "because", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(whether|if) or not\b", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(offices|meeting rooms|store cupboards) (\d{1,2})\s*(?:to|through|thru|till|until|-|–)\s*"
+                  r"(\d{1,2})\b", _room_range, text, flags=re.IGNORECASE)  # "offices 5 to 8": each, in order
+    text = re.sub(r"\b(?!(?:who|what|where|there|here|that|it|he|she|everyone|everybody|someone|somebody|anyone|"
+                  r"anybody|nobody|one|let)'s)(?P<thing>[a-z][\w-]*)'s "
+                  r"(?P<rest>(?:still )?(?:there|here|around|about|in|at|on|back|gone|"
+                  r"missing|free|empty|working|broken|ok|okay))\b", r"\g<thing> is \g<rest>", text)
+    # "the fire extinguisher's still there": is, not a possessive (a name's "'s" is kept: "Priya's in" reads the same)
+    text = re.sub(r"\bunless (she|he|they) (?:says?|said) (yes|no)\b",
+                  lambda m: f"if {m.group(1)} says {'no' if m.group(2).lower() == 'yes' else 'yes'}", text,
+                  flags=re.IGNORECASE)  # "Unless she says yes, ask Ben": if she says no
+    text = re.sub(r"\b(?:in case|just in case)\s+(?=(?:she|he|they|it|there)\b)", "if ", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(ask\s+[A-Z][a-z]+)\s+(?:two|three|a couple of|a few|some) (?:things|questions)\s*[:,-]\s*",
                   r"\1 ", text, flags=re.IGNORECASE)  # "Ask Priya two things: does she …, and is she …"
     # spoken fillers: "so basically I need you to, like, go check …" (not "would you like", kept)
     text = re.sub(r",\s*(?:like|you know|i mean|kind of|sort of)\s*,", ",", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(you|to|and|just|then)\s+(?:like|y'know|you know),\s+", r"\1 ", text, flags=re.IGNORECASE)
+    text = re.sub(r",?\s+in (?:that|this|the same) order\s*(?=,|\s+(?:whether|if|and|then)\b)", "", text,
+                  flags=re.IGNORECASE)  # "ask Wei, Sofia and Daniel, in that order, whether …": the order said
     text = re.sub(r"\b(?:so\s+)?basically,?\s+|(?<=[.!?,]\s)(?:like|so),\s+|^(?:like|so),\s+", "", text,
                   flags=re.IGNORECASE)
     text = re.sub(r"\b((?:hey|hi|hiya|oi|morning|afternoon|ok|okay|right)),?\s+(?:buddy|mate|pal|robot|robo|"
@@ -261,7 +286,8 @@ _CLAUSE_LEAD = (r"(?:ask|tell|come|go|check|look|take|report|let|see|find|visit|
                 r"try|on your way|return|get back|back to|skip|and tell|and let|bring|fetch|carry|grab|hand|give|"
                 r"pick up|drop|water|open|sing|put|leave|deliver|in each|in every|at each|in all|either way|"
                 r"whatever (?:he|she|they) says?|whatever the answer|regardless|in any case|in either case|say|"
-                r"announce|shout|call out|read out|just say|wherever)")
+                r"announce|shout|call out|read out|just say|wherever|ping me|fill me in|keep me posted|update me|"
+                r"message me)")
 _SPLIT = re.compile(r",?\s+(?:and then|and after that|then(?!\s+\d)|after that|and)\s+(?=" + _CLAUSE_LEAD + r"\b)|"
                     r",\s+(?=" + _CLAUSE_LEAD + r"\b)|:\s+(?=" + _CLAUSE_LEAD + r"\b)", re.IGNORECASE)
 
@@ -616,7 +642,9 @@ _REPORT = re.compile(r"\b(come back and (?:tell|let) me(?: know)?|come (?:and )?
                      r"come back with|"
                      r"let me know|tell me|get back to me|back to me with everything|report to me|give me|"
                      r"(?:come )?back to me with|"
-                     r"come back and report)\b(.*)$", re.IGNORECASE)
+                     r"come back and report|ping me|fill me in|keep me posted|give me a shout|"
+                     r"drop me a (?:line|message)|"
+                     r"message me|update me)\b(.*)$", re.IGNORECASE)
 _COME_BACK = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:come (?:straight )?back(?: here| to me)?(?: again)?|"
                         r"return(?: to me)?|"
                         r"(?:go|head|get|pop|nip|run|hurry|scoot|zip|whizz|come straight) back|back here|"
@@ -945,6 +973,9 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         reading.steps += _ask_told(list(ctx.people), gaz, ctx)
     if ctx.count_wanted and ctx.here != "home" and reading.steps and not reading.questions:
         reading.steps += _report("how many", gaz, ctx)  # "how many of them …?": the count is told back
+    if ctx.pending is not None and any(isinstance(st, SayStep) and "{" + ctx.pending[0] + "}" in st.words
+                                       for st in _walk(reading.steps)):
+        ctx.pending = None  # "could you check whether anyone's in the kitchen and let me know?": told once
     if ctx.pending is not None and reading.steps:  # "is anyone in office 13?": the answer is told back
         reading.steps += [*_go("home", ctx), _answer_teacher(ctx)]
     elif ctx.pending_which and ctx.here != "home":  # "every meeting room: is there a whiteboard in it?"
@@ -1404,7 +1435,7 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
     if re.search(r"\b(?:let|letting)\s+(?:him|her|them|everyone|everybody)\s+know\b", low):
         return True  # "pop along to Hannah's office and let her know …": a message for whoever's room it is
     if re.search(r"\b(ask|asking|find out|check with|report back|let me know|come back and tell|tell me|tell them|"
-                 r"tell him|tell her|"
+                 r"tell him|tell her|ping me|fill me in|keep me posted|"
                  r"come tell me|anyone|anybody|someone|somebody|nobody|no one|who's in|whoever|everyone|"
                  r"everybody|how many)\b", low):
         return True
@@ -1414,10 +1445,11 @@ def _is_errand(text: str, gaz: Gazetteer) -> bool:
                     r"taken)\b", _strip_lead(text), re.IGNORECASE)
     if free and gaz.place(free.group("room")):
         return True  # "Is the kitchen empty?": a look, told back
-    there = re.match(r"^(?:is|are)\s+(?:the|a|an|any|my|our)\s+(?P<thing>[a-z][\w -]*?)\s+(?:still\s+)?(?:in|at)\s+"
-                     r"(?P<room>[\w' ]+?)[?.!]*$", _strip_lead(text.strip()), re.IGNORECASE)
-    if there and gaz.kind(there.group("thing")) is not None and gaz.place(there.group("room")) is not None:
-        return True  # "Is the step ladder still in store cupboard 1?": a look there, told back
+    for said in _sentences(text):
+        there = re.match(r"^(?:is|are)\s+(?:the|a|an|any|my|our)\s+(?P<thing>[a-z][\w -]*?)\s+(?:still\s+)?(?:in|at)\s+"
+                         r"(?P<room>[\w' ]+?)[?.!]*$", _strip_lead(said.strip()), re.IGNORECASE)
+        if there and gaz.kind(there.group("thing")) is not None and gaz.place(there.group("room")) is not None:
+            return True  # "Is the step ladder still in store cupboard 1?": a look there, told back
     free = re.search(r"\b(?:check|see|make sure)\s+(?:that\s+)?(?:the\s+)?(?P<room>[\w' ]+?)(?:'s| is)\s+(?:still\s+)?"
                      r"(?:free|empty|in use|occupied|busy|available|taken)\b", text, re.IGNORECASE)
     if free and gaz.place(free.group("room")) and hasattr(gaz.find(gaz.place(free.group("room")) or ""), "min"):
@@ -2187,6 +2219,11 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
         q = re.sub(r"\b(on|of|in|about) it\b", rf"\1 {ctx.photo_said}", q, count=1)  # the listener never saw "it"
     q = _referents_named(q, ctx, gaz)
     question, choices, group = _question(q, direct, people)
+    named_in = [p.name for c in choices for p in gaz.people_named(c)]
+    if named_in:  # "ask Marco tea or coffee and Priya tea or coffee": a second person inside the answers
+        raise _Unread(f"I'm not sure what to ask: “{q.strip()}” has {named_in[0]} among the answers. Could you say "
+                      f"each person's question on its own (for example: ask Marco tea or coffee, then ask "
+                      f"{named_in[0]} the same)?")
     ctx.indirect = re.sub(r",?\s*(?:yes or no|y/n)\s*$", "", q.strip(" ,?"), flags=re.IGNORECASE)
     if room is not None and not people:  # whoever is in a room
         # "ask anyone in there if they've booked it": the room they are in is what "it" is
@@ -2475,7 +2512,8 @@ def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, 
         question = _sentence(f"{aux} you {to_listener(rest, name)}").rstrip("?") + "?"
     elif direct and re.match(r"^(which|what|when|where|how|who)\b", low):
         question = _wh_question(q, name)
-        if not choices and re.match(r"^(which|what)\b", low):
+        if not choices and re.match(r"^(which|what|who|where|when|how)\b", low):  # an open question: yes/no is no
+            # answer to "who are you here to see?"; the teacher says what answers to listen for
             raise _Unread(f"What answers should I offer for “{question}”? Say the choices, for example "
                           "“tea, coffee or water”.")
     elif direct or not re.search(r"\b(he|she|they|it|there|[A-Z][a-z]+|the|this|that|his|her|their)\b|"
@@ -2645,10 +2683,12 @@ def _noun_phrases(text: str) -> list[tuple[str, str]]:
         if token.lower() not in _DETERMINERS:
             continue
         said: list[str] = []
-        for t in tokens[i + 1:i + 5]:
+        for j, t in enumerate(tokens[i + 1:i + 5], start=i + 1):
             low = t.lower()
             bare = re.sub(r"'s$", "", low)
-            if not re.fullmatch(r"[a-z][\w-]*", bare) or bare in _NOT_IN_NP or (said and bare.endswith("ed")):
+            hour = re.fullmatch(r"\d{1,2}", bare) and tokens[j + 1:j + 2] == ["o'clock"]  # "the 3 o'clock"
+            if not (re.fullmatch(r"[a-z][\w'-]*", bare) or hour) or bare in _NOT_IN_NP or \
+                    (said and bare.endswith("ed")):
                 break
             said.append(bare)
             if bare != low:
@@ -2688,7 +2728,7 @@ def _referent(plural: bool, before: str, gaz: Gazetteer, rooms: bool = False) ->
     for det, np in reversed(_noun_phrases(before)):
         head = np.split()[-1]
         if head in _NO_REFERENT or np in _NO_REFERENT or gaz.person(np) is not None or gaz.person(head) is not None \
-                or re.search(r"\d|o'clock", np):
+                or (re.search(r"\d", np) and "o'clock" not in np):
             continue
         place = gaz.place(np)
         if place is not None and hasattr(gaz.find(place), "min"):
@@ -2743,7 +2783,7 @@ def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer, *, they: bool =
                 thing += " has" if re.match(r"\s+(?:been|got|gone|had)\b", out[m.end():]) else " is"
             elif m.group(0).endswith(("'re", "'ve")):  # "they're ready in the print room": the printouts are
                 thing += " are" if m.group(0).endswith("'re") else " have"
-            if m.start() == 0 or re.match(r"[.!?]\s*$", out[:m.start()]):
+            if re.search(r"[.!?]\s*$", out[:m.start()]):
                 thing = thing[:1].upper() + thing[1:]
             out = out[:m.start()] + thing + out[m.end():]
     out = _teacher_as_us(out)
@@ -3079,6 +3119,8 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     else:
         rooms = [r for r in _rooms_listed(clause, gaz) if gaz.find(r) is not None and
                  getattr(gaz.find(r), "category", None) not in (thing,)]
+        if any(hasattr(gaz.find(r), "min") for r in rooms):  # "on the sofa in the lobby": the lobby, looked in once
+            rooms = [r for r in rooms if hasattr(gaz.find(r), "min")]
         if not rooms:  # "a first-aid kit in the kitchen" names the kit there: the room it is in
             rooms = [room for r in _rooms_listed(clause, gaz) if getattr(gaz.find(r), "category", None) == thing
                      for room in gaz.places_in(clause[clause.lower().rfind(" in ") + 4:]) if
@@ -3340,6 +3382,14 @@ def _photo(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     if re.search(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", target_words):
         target_words = re.sub(r"\s+in (?:each|every)(?: one)?$|\s+in them$|\s+in each of them$", "", target_words)
         low = low + " each"
+    bare = not target_words or re.fullmatch(r"(?:it|them|one|(?:quick )?(?:photo|pic|picture|photograph|shot|snap))"
+                                            r"(?: (?:for me|too|as well|while you're at it|while you are at it))?",
+                                            target_words)
+    if bare and ctx.last_looks and ctx.last_looks[-1][1].kind != "person" and not ctx.every and \
+            ctx.branch_look is None and not ctx.search and \
+            not re.search(r"\b(?:each|every|all)\b", low):
+        room, look = ctx.last_looks[-1]  # "Is the plant still in the boardroom? Snap a pic": of the plant there
+        return [PhotoStep(_thing_in(look.kind, room, gaz))]
     every_kind = None
     for mm in _EVERY.finditer(clause):
         k = gaz.kind(mm.group(2))
@@ -3687,8 +3737,9 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         raise _Unread(f"“{what}”: should I tell you each answer, or only whose it is (and what if it's nobody's)?")
     m = re.search(r"\b(?:who|whose|which)(?:'s| is| are)?\s*(not|n't|didn't|can't|isn't|doesn't|won't)?", what)
     if m:
-        value = "no" if m.group(1) or re.search(r"\b(not|didn't|can't|won't|isn't|doesn't|hasn't)\b", what) else \
-            "yes"
+        value = "no" if m.group(1) or re.search(r"\b(not|didn't|can't|won't|isn't|doesn't|hasn't|haven't|aren't|"
+                                                r"wasn't|weren't|couldn't|wouldn't|said no|says no|say no|"
+                                                r"answered no)\b", what) else "yes"
         steps.append(SayStep(f"{_predicate(ctx.indirect, value)}: {{which {group} = {value}}}"))
         return steps
     steps.append(SayStep(f"{{each {group}}}"))

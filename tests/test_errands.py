@@ -1468,3 +1468,97 @@ def test_a_room_said_empty_or_in_use_is_looked_in_first_and_the_rest_depends_on_
     assert isinstance(branch, If) and branch.condition == Call(name="Is", args=(look.keep, value))
     said = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
     assert not any(re.search(r"\bit\b", s) for s in said), said  # "you can have it": which room?
+
+
+# -- the session of 2026-12-24: kinds found in a sixth author's errands and in probe phrasings -------------------
+def _places_gone(program: object) -> list[str]:
+    return [str(c.args[0]) for c, _ in calls(program) if c.name == "Navigate"]
+
+
+@pytest.mark.parametrize(("text", "rooms"), [
+    ("Ask all the people in offices 9 to 12 if they want lunch and tell me who said yes.",
+     ["office 9", "office 10", "office 11", "office 12", "home"]),
+    ("check offices 14 through 12 for anyone", ["office 14", "office 13", "office 12"]),
+])
+def test_a_range_of_rooms_is_each_room_in_the_order_said(text: str, rooms: list[str]) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert _places_gone(r.program) == rooms
+
+
+@pytest.mark.parametrize("text", [
+    "Ask Ben if he's free at 3 and whether he wants a coffee. Report back.",
+    "Ask Priya two things: does she want tea or coffee, and is she coming to the 3 o'clock. Report back.",
+])
+def test_report_back_after_several_questions_tells_every_answer(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    kept = [k for c, k in calls(r.program) if c.name == "Ask"]
+    said = " ".join(str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say")
+    assert len(kept) == 2 and all("{" + str(k) + "}" in said for k in kept), said
+
+
+@pytest.mark.parametrize("text", [
+    "Find out how many of Priya, Aisha, Marco and Wei would like a cuppa, and come and tell me the number.",
+    "Go round Marco, Aisha, Tom and Priya in that order and count how many want a sandwich from the lunch run.",
+])
+def test_a_count_over_named_people_asks_each_and_tells_how_many(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    asked = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Ask"]
+    named = [p.name for p in BUILDING.people if p.name in text]
+    assert sorted(asked) == sorted(named) and len(asked) == 4
+    said = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+    assert said and re.search(r"\{count [^}]+ = yes\}", said[-1]), said
+
+
+@pytest.mark.parametrize(("text", "value"), [
+    ("Ask Lena if she wants lunch. Unless she says yes, ask Ben.", "no"),
+    ("Ask Aisha if she can make the 3 o'clock. In case she can't, let Marco know he'll be chairing it.", "no"),
+])
+def test_unless_and_in_case_are_branches_on_the_answer(text: str, value: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    branch = next(v.content for v in r.program.vertices if isinstance(v.content, If))
+    assert branch.condition.args[1] == value
+    said = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+    assert not any(re.search(r"\bit\b", s) for s in said), said  # "chairing it": the 3 o'clock
+
+
+def test_a_things_presence_asked_of_the_robot_is_a_look_told_back() -> None:
+    r = translate("Is the step ladder still in store cupboard 1?", BUILDING)
+    assert r.program is not None, r.questions
+    names = [c.name for c, _ in calls(r.program)]
+    assert names[:3] == ["Navigate", "LookFor", "Navigate"] and "Say" in names
+    assert _places_gone(r.program) == ["store cupboard 1", "home"]
+
+
+@pytest.mark.parametrize("text", [
+    "Hey buddy, so basically I need you to, like, go check the print room and see if anyone's in there, 'cause "
+    "I've got a huge job to print. Just come back and tell me.",
+    "Sorry to bother you, but could you check whether anyone's in the kitchen and ping me?",
+    "Yo robot, is anyone in meeting room 2? Fill me in.",
+])
+def test_spoken_fillers_and_openers_are_read_through(text: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.name for c, _ in calls(r.program)][:2] == ["Navigate", "LookFor"]
+    assert _places_gone(r.program)[-1] == "home"
+
+
+def test_who_said_no_reports_the_noes() -> None:
+    r = translate("Could you ask Wei, Sofia and Daniel, in that order, whether they're OK with the fire drill, and "
+                  "tell me who said no?", BUILDING)
+    assert r.program is not None, r.questions
+    assert _places_gone(r.program) == ["office 5", "office 6", "office 7", "home"]
+    said = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+    assert said and "= no}" in said[-1] and "= yes}" not in said[-1], said
+
+
+@pytest.mark.parametrize(("text", "about"), [
+    ("Yo robot, ask Marco tea or coffee and Priya tea or coffee, then tell me both.", "Priya"),
+    ("could you see if anyone's in the lobby? If so, ask them who they're here to see.", "answers"),
+])
+def test_answers_it_cannot_offer_are_asked_about_never_guessed(text: str, about: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and any(about in q for q in r.questions), r.questions
