@@ -236,6 +236,8 @@ cannot:
   open: [open]
   water: [water]
   sing: [sing]
+  phone: [ring, phone, call up, give a ring, give a call, give a buzz, email, e-mail, text, whatsapp, slack,
+          dm, send an email to, send a text to, send a message to]
   handle: [empty the, empty a, empty my, empty his, empty her, empty all, empty out, empty it, empty them,
            empty those, empty these, shove, clean, wipe, tidy, tidy up, fix, repair, plug in, unplug, switch on, switch off, press, push, pull,
            lift, move the, move these, move those, move this, put away, hang up, sign, write, staple, pour, cook,

@@ -146,6 +146,9 @@ def prepare(text: str) -> str:
     text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
     text = re.sub(r"(?<![\w'])(?:'cause|cos|coz|cuz)(?![\w'])", "because", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(whether|if) or not\b", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(?:[Pp]ass|[Gg]ive|[Tt]ake) (?:on )?(?:a|this|the|my) (?:message|note) (?:on )?to ([A-Z][a-z]+)"
+                  r"\s*[:,-]\s*|\b[Gg]ive ([A-Z][a-z]+) (?:a|this|the|my) message\s*[:,-]\s*",
+                  lambda m: f"tell {m.group(1) or m.group(2)} that ", text)  # "Pass a message to Wei: …": tell him
     text = re.sub(r"\b(offices|meeting rooms|store cupboards) (\d{1,2})\s*(?:to|through|thru|till|until|-|–)\s*"
                   r"(\d{1,2})\b", _room_range, text, flags=re.IGNORECASE)  # "offices 5 to 8": each, in order
     text = re.sub(r"\b(?!(?:who|what|where|there|here|that|it|he|she|everyone|everybody|someone|somebody|anyone|"
@@ -1561,6 +1564,15 @@ _LEADING_VERB = re.compile(r"^(?:ask|tell|go|check|look|take|come|report|let|see
 def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandReading) -> list[Step]:
     w = words()
     low = clause.lower()
+    passed = re.match(r"^(?:and |then |just )*(?:pass|relay|give) (?:it|that|this|the answer|his answer|her answer|"
+                      r"their answers?) (?:on )?to (?P<who>.+)$|^(?:and |then |just )*(?:pass|relay) on (?:it|that|"
+                      r"the answer) to (?P<who2>.+)$", low)
+    asked_one = ctx.last_asks[-1] if ctx.last_asks and ctx.last_asks[-1].person else None
+    if passed and asked_one is not None and gaz.people_named(passed.group("who") or passed.group("who2") or ""):
+        # "ask Daniel if he wants coffee, and whatever he says, pass it on to Wei": his answer, told to Wei
+        who = passed.group("who") or passed.group("who2")
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", low)))
+        return _tell(f"tell {who} whatever {asked_one.person} says", gaz, ctx)
     _refuse_if_cannot(clause, gaz)
     unsure = re.match(r"^(if (?:he|she|they|you|[a-z]+) (?:doesn't|don't|does not|do not) know|if not sure|"
                       r"if (?:he|she|they)(?:'s| is|'re| are) (?:not sure|unsure)|"
@@ -1972,6 +1984,14 @@ def _refuse_if_cannot(clause: str, gaz: Gazetteer) -> None:
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can't water plants (I have no arm).")
         if what == "sing":
             raise _Refused(f"I can't {clause[m.start():].rstrip('.')}: I can say words, not sing.")
+        if what == "phone":
+            if re.search(r"\b(?:if|whether|tell|let|remind|ask)\b", low[:m.start()]) or \
+                    not gaz.people_named(clause[m.start():]):
+                continue  # "ask her if she can text me", "the phone in the lobby": words of a question, or a thing
+            said = _cut_at_next_order(clause[m.start():]).rstrip(".")
+            raise _Refused(f"I can't {said[:1].lower()}{said[1:]}: I can't "
+                           "phone or message "
+                           "people. I can go to them and ask or tell them in person.")
         if what == "handle":
             if re.search(r"\b(?:if|whether|tell|let|remind|ask)\b", low[:m.start()]):
                 continue
@@ -2488,7 +2508,8 @@ def _who(text: str, gaz: Gazetteer, ctx: _Context) -> tuple[list[Any], str | lis
         raise _Unread(f"I don't know anyone called {unknown.group(1)} here. Who do you mean?")
     if ctx.every and low in ("", "them", "people", "each one"):
         return [], list(ctx.every)
-    raise _Unread(f"Who should I ask? I don't know who “{text.strip()}” is.")
+    raise _Unread(f"Who should I ask? I don't know who “{text.strip()}” is." if text.strip() else
+                  "Who should I ask? The errand doesn't say who.")
 
 
 _CHOICES = re.compile(r"(?P<list>(?:[\w'-]+(?: [\w'-]+){0,2},\s+)*[\w'-]+(?: [\w'-]+){0,2}),?\s+or\s+"
@@ -2863,6 +2884,12 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             raise _Unread(f"The errand stops at “{what_text.strip()}”: what should I tell {m.group('who')}?")
     who, what = m.group("who"), what_text
     low_who = who.lower()
+    about = re.match(r"^(?:tell|inform|remind|let)\s+" + re.escape(who) + r"(?:\s+know)?\s+about\s", clause,
+                     re.IGNORECASE)
+    if about and clause.lower().startswith("remind"):  # "remind Lena about the 3 o'clock meeting"
+        what = f"just a reminder about {what}"
+    elif about:  # "tell Ben about the cake": what about it is the teacher's to say
+        raise _Unread(f"What should I tell {who} about {what.strip(' .!?')}? Say the message itself.")
     if low_who.endswith(" know"):
         who = who[:-5]
         low_who = who.lower()
@@ -3552,13 +3579,21 @@ def _visit(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     verbs = [v for v in words()["visit_verbs"] if v not in ("find", "look for", "go find")]
     verbs += ["go round", "go around", "look round", "look around", "look in", "go", "first", "then", "first the",
               "start with", "start at", "then the", "after that the"]
+    people = gaz.people_named(clause)
+    if len(people) == 1:  # "find Sofia", "knock on Ben's door", "track down Wei": to where they are
+        verbs += ["find", "go find", "go and find", "track down", "knock on", "knock at"]
     m = re.match(r"^(?:" + _alternation(verbs) + r"|on your way back,? (?:go to|stop at)?)\s*(.*)$", low)
     target = m.group(1) if m else low
-    people = gaz.people_named(clause)
-    if people and len(people) == 1 and re.fullmatch(r"(?:to\s+)?(?:see\s+)?" + re.escape(people[0].name.lower())
-                                                   + r"(?:'s (?:office|room|desk))?", target.strip()):
-        ctx.people = people
-        return _go(gaz.room_of(people[0]), ctx)
+    at = re.fullmatch(r"(?:to\s+)?(?:see\s+)?" + re.escape(people[0].name.lower()) +
+                      r"(?:'s (?:office|room|desk|door))?(?:\s+(?:in|at)\s+(?P<where>.+))?", target.strip()) \
+        if len(people) == 1 else None
+    where = gaz.place(at.group("where")) if at and at.group("where") else None
+    if at and (not at.group("where") or (where is not None and hasattr(gaz.find(where), "min"))):
+        ctx.people = people  # "pop over to Priya in office 1": there (where the teacher says she is)
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", target)))  # "knock on Ben's door"
+        if where is not None and where != gaz.room_of(people[0]):
+            ctx.found = people[0].name  # "Priya in the kitchen": asked there, not in her office
+        return _go(where or gaz.room_of(people[0]), ctx)
     if people and re.fullmatch(re.escape(people[0].name.lower()), low):  # "Ben." opening an errand
         ctx.people = people
         return []

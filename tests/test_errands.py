@@ -1562,3 +1562,37 @@ def test_who_said_no_reports_the_noes() -> None:
 def test_answers_it_cannot_offer_are_asked_about_never_guessed(text: str, about: str) -> None:
     r = translate(text, BUILDING)
     assert r.program is None and any(about in q for q in r.questions), r.questions
+
+
+@pytest.mark.parametrize(("text", "rooms", "asked"), [
+    ("pop over to Priya in office 1 and ask if she wants tea or coffee", ["office 1"], "Priya"),
+    ("pop over to Priya in the kitchen and ask if she wants tea", ["kitchen"], "Priya"),
+    ("Find Sofia and ask if she'd prefer tea or coffee", ["office 6"], "Sofia"),
+    ("Knock on Ben's door and ask if he wants coffee", ["office 11"], "Ben"),
+])
+def test_going_to_a_person_is_going_where_they_are(text: str, rooms: list[str], asked: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert _places_gone(r.program) == rooms
+    assert [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Ask"] == [asked]
+
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("Could ya remind Lena about the 3 o'clock meeting", "Just a reminder about the 3 o'clock meeting"),
+    ("Pass a message to Wei: the client is running 20 minutes late.", "The client is running 20 minutes late"),
+    ("Ask Daniel if he wants coffee, and whatever he says, pass it on to Wei.", "Daniel says {coffee/Daniel}"),
+])
+def test_messages_and_answers_passed_on_are_said_in_full(text: str, said: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert said in [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+
+
+@pytest.mark.parametrize(("text", "question"), [
+    ("tell Ben about the cake", "What should I tell Ben about the cake?"),
+    ("Ring Grace on her mobile", "I can't ring Grace on her mobile"),
+    ("Could you email Marco the agenda?", "I can't email Marco"),
+])
+def test_a_message_without_its_words_or_by_phone_is_asked_or_refused(text: str, question: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is None and any(q.startswith(question) for q in r.questions), r.questions
