@@ -4,6 +4,11 @@
 # typing slips seen in errands, written as people type them
 slips:
   u: you
+  r: are
+  lmk: let me know
+  rn: right now
+  nvm: never mind
+  asap: now
   every1: everyone
   evry1: everyone
   any1: anyone
@@ -112,7 +117,8 @@ openers: [um, uh, er, erm, so, right, right so, ok, okay, ok so, okay so, well, 
           whatever answer you get, regardless, in any case, in either case, both ways, whichever it is,
           howdy, yo, yo robot, dear robot, hi there, hey there, hello there, do me a favour and, do me a favor and,
           do me a favour, do me a favor, sorry to bother you but, sorry to bother you, sorry to bug you but,
-          sorry one more thing, sorry, one more thing, one more thing, oh one more thing, evening, good evening]
+          sorry one more thing, sorry, one more thing, one more thing, oh one more thing, evening, good evening,
+          but]
 politeness: [could you please, could you possibly, could you just, could you, can you please, can you just,
              can you, would you mind, would you please, would you be able to, would you, will you, please could
              you, please can you, i need you to, i'd like you to, i want you to, i'd love it if you could,
@@ -125,7 +131,8 @@ politeness: [could you please, could you possibly, could you just, could you, ca
              when you get a chance, when you get a sec, when you have a minute, when you've got a minute]
 
 # words that go to a person or a place first ("pop over to Aisha and ask"), read as a visit
-visit_verbs: [go and see, go see, go to, go and, go into, go round to, go over to, go down to, pop over to,
+visit_verbs: [walk down, walk along, walk to, walk over to, walk round, walk around, walk, wander down, wander along,
+              wander round, wander to, wander over to, head over to, go and see, go see, go to, go and, go into, go round to, go over to, go down to, pop over to,
               pop along to, pop into, pop in to, pop to, pop round to, nip to, nip over to, nip into, swing by,
               head to, head over to, visit, drop by, drop in on, stop by, call in on, pop in on, pop along,
               wander over to, run over to, go find, find, look for, nip up to, nip down to, pop up to, pop down to,
@@ -143,7 +150,7 @@ report_phrases: [come back and tell me, come back and let me know, come back and
                  get back to me, come back to me, back to me with everything, back to me, and tell me,
                  tell me when you're back, tell me when you get back, report to me, ping me, fill me in,
                  keep me posted, give me a shout, give me a shout back, drop me a message, message me, update me,
-                 let me have the answer, let me have the answers]
+                 let me have the answer, let me have the answers, then report, and report, report]
 come_back: [come back, come back here, come back to me, return, return to me, go back, head back, get back,
             then back, back here, come straight back, and come back]
 

@@ -133,6 +133,10 @@ def _room_range(m: re.Match[str]) -> str:
     return ", ".join(rooms[:-1]) + " and " + rooms[-1]
 
 
+_COMMON_WORDS = frozenset(("grace", "will", "mark", "bill", "rose", "may", "june", "joy", "hope", "faith", "sky",
+                           "summer", "autumn", "dawn", "amber", "ivy", "jack", "frank", "sunny", "max"))
+
+
 def prepare(text: str) -> str:
     """The errand's words with typing slips mended and spacing made regular (nothing else changes)."""
     text = text.translate(_QUOTES)
@@ -162,6 +166,35 @@ def prepare(text: str) -> str:
     text = re.sub(r"\b(?:in case|just in case)\s+(?=(?:she|he|they|it|there)\b)", "if ", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(ask\s+[A-Z][a-z]+)\s+(?:two|three|a couple of|a few|some) (?:things|questions)\s*[:,-]\s*",
                   r"\1 ", text, flags=re.IGNORECASE)  # "Ask Priya two things: does she …, and is she …"
+    text = re.sub(r"\b(and|then|just)\s+like\s+(?=(?:tell|ask|go|check|let|come|take|see|pop|find)\b)", r"\1 ", text,
+                  flags=re.IGNORECASE)  # "and like tell me who"
+    text = re.sub(r"(?P<before>(?:^|[.!?]\s+)(?![^,.!?]*\b(?:if|when|unless|once|after|before|whether)\b)"
+                  r"[^,.!?]{12,}?),"
+                  r"\s+(?P<ask>(?:could|can|would|will) you\b)",
+                  lambda m: f"{m.group('before')}. {m.group('ask')[:1].upper()}{m.group('ask')[1:]}", text,
+                  flags=re.IGNORECASE)  # "the coffee machine's been acting up all morning, could you …": two sentences
+    # dictated speech: "go to office, uh, office 10 and ask Lena if she, if she got the parcel"
+    text = re.sub(r"(?:,\s*)?(?<![\w'])(?:um+|uh+|erm+|er+|hmm+)(?![\w'])(?:\s*,)?", " ", text, flags=re.IGNORECASE)
+    text = re.sub(r"\s+([,.!?])", r"\1", text)
+    for _ in range(2):  # "can you, can you check", "all the, all the meeting rooms", "is, is cancelled"
+        text = re.sub(r"\b((?:[a-z']+\s+){0,2}[a-z']+),?\s+\1\b(?!')", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(office|meeting room|store cupboard),\s+(\1 \d+)", r"\2", text, flags=re.IGNORECASE)
+    # words of English said another way: "ask to Lena", "say to Priya that", "the office of Marco", "please you go"
+    text = re.sub(r"\bask to (?=[A-Z])", "ask ", text)
+    text = re.sub(r"\bsay to ([A-Z][a-z]+) that\b", r"tell \1 that", text)
+    text = re.sub(r"\b(?:the )?office of ([A-Z][a-z]+)\b", r"\1's office", text)
+    text = re.sub(r"\b([Pp]lease) you (?=[a-z])", r"\1 ", text)
+    text = re.sub(r"\b([Ii]) want know\b", r"\1 want to know", text)
+    text = re.sub(r"\bor nah\b", "or not", text, flags=re.IGNORECASE)
+    text = re.sub(r"[\s,]*(?<![\w'])(?:lol|lmao|haha+|hehe+|rofl|xx+)(?![\w'])", "", text, flags=re.IGNORECASE)
+    text = re.sub(r",\s*after (?=(?:tell|come|let|report)\b)", ", then ", text, flags=re.IGNORECASE)  # "after tell me"
+    text = re.sub(r",\s*(?:and\s*,?\s*)?(?:yeah|yep|ok|okay|alright)\s*,\s*", ", ", text, flags=re.IGNORECASE)
+    text = re.sub(r"\b(?:confirm|verify|double[- ]check)(?= (?:that|whether|if|there)\b)", "check", text,
+                  flags=re.IGNORECASE)
+    text = re.sub(r"\b(?:once|when|after) you(?:'ve| have) (?:asked|checked|seen|visited|done|been to) "
+                  r"(?:all|both|each|"
+                  r"everyone|them all|all of them|all three|all four|the lot)(?: of them)?,\s*", "", text,
+                  flags=re.IGNORECASE)  # "Once you've asked all three, please come back": after them, as said
     # spoken fillers: "so basically I need you to, like, go check …" (not "would you like", kept)
     text = re.sub(r",\s*(?:like|you know|i mean|kind of|sort of)\s*,", ",", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(you|to|and|just|then)\s+(?:like|y'know|you know),\s+", r"\1 ", text, flags=re.IGNORECASE)
@@ -725,6 +758,10 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         return None
     gaz = _gazetteer(world)
     prepared = prepare(text)
+    if gaz.person_names:  # "ask sofia tea or coffee": a name typed in lower case is still the name
+        prepared = re.sub(r"\b(" + _alternation(list(gaz.person_names)) + r")\b",
+                          lambda m: m.group(1) if m.group(1)[:1].isupper() or m.group(1).lower() in _COMMON_WORDS
+                          else m.group(1)[:1].upper() + m.group(1)[1:], prepared, flags=re.IGNORECASE)
     asked_before = so_far is not None and any(
         isinstance(v.content, Do) and v.content.action.name in ("Ask", "LookFor") for v in so_far.vertices)
     if not _is_errand(prepared, gaz) and not (asked_before and (_ANSWER_WORDS.search(prepared) or
@@ -909,7 +946,7 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
                 ctx.said.append(previous)
             previous = clause
             bare = _strip_lead(clause)
-            if not bare or _is_filler(bare):
+            if not bare or _is_filler(bare) or _is_filler(clause):
                 ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))  # "Thanks a million"
                 continue
             thing = re.findall(r"\b(an? (?!few\b|bit\b|lot\b|minute\b|word\b|quick\b)[a-z][a-z-]+)\b", bare.lower())
@@ -1695,9 +1732,19 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     if trailing and (ctx.last_looks or ctx.last_asks):  # "photo if it is": the branch, said last
         return _branch("yes", trailing.group("act"), gaz, ctx, reading, otherwise=False)
     m = re.match(r"^(?P<who>[A-Z][a-z]+)\s*[:,]\s+(?P<q>.+)$", clause)
-    if m and gaz.person(m.group("who")) is not None and not _LEADING_VERB.match(m.group("q")):
+    if m and gaz.person(m.group("who")) is not None and not _LEADING_VERB.match(m.group("q")) and \
+            not re.fullmatch(r"(?:the )?same(?: question| thing| again)?(?: please)?[.!?]*", m.group("q").strip(),
+                             re.IGNORECASE):
         # "Hannah: would she like a snack?", "Aisha: lunch today, yes or no?"
         return _ask(f"{m.group('who')} {m.group('q')}", gaz, ctx)
+    if re.fullmatch(r"(?:and |then )?(?:report|report in|report it all|tally it|tally them|tally up|tally|"
+                    r"come back and say|come back and say so|say)", low) and (ctx.last_asks or ctx.last_looks):
+        return _report("tally" if "tally" in low else "", gaz, ctx)  # "…, then report.": what was asked, told back
+    reported = re.match(r"^(?:and |then )?report (?P<what>(?:who|which|what|how many|the number|the total|the count|"
+                        r"whether|if)\b.*)$", low)
+    if reported and (ctx.last_asks or ctx.last_looks):  # "Report who.", "report which ones have none"
+        return _report("how many" if re.match(r"the (?:number|total|count)", reported.group("what")) else
+                       reported.group("what"), gaz, ctx)
     if re.fullmatch(r"(?:come|then come|come on)", low):
         return _go("home", ctx)  # "then come and tell me …": the coming is back
     if re.fullmatch(r"(?:go|go and|and go|then go|now go|go on|knock|knock first|knock on the door)", low):
@@ -1744,7 +1791,8 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         person = gaz.people_named(clause)[0]
         rest = clause[m.start(1):]
         if re.match(rf"^{re.escape(person.name)}\b", rest, re.IGNORECASE) and not re.search(
-                r"\b(is in|is at his desk|is at her desk|is there|is around)\b", rest, re.IGNORECASE):
+                r"\b(is in|is at his desk|is at her desk|is there|is around|are in|are there|are around|are both in|"
+                r"are at their desks)\b", rest, re.IGNORECASE):
             return _ask(f"{person.name} whether {rest}", gaz, ctx, subject_named=True)
     announced = _announce(clause, gaz, ctx)
     if announced is not None:
@@ -1765,11 +1813,14 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         return _look_in([room], ctx.last_looks[-1][1].kind, gaz, ctx, keep_every=True)
     # "Then Aisha." / "and Daniel too" / "then ask Sofia the same": the last question again
     people = gaz.people_named(clause)
-    if people and ctx.question and re.fullmatch(r"(?:and |then |also |now )*(?:ask )?(?:"
+    if people and ctx.question and re.fullmatch(r"(?:and |then |also |now |next |last |lastly |finally |after that )*"
+                                                r"(?:ask )?(?:"
                                                 + _alternation([p.name.lower() for p in people])
                                                 + r")(?:,? (?:and |then )*(?:"
                                                 + _alternation([p.name.lower() for p in people]) + r"))*"
-                                                r"(?: too| as well| the same| also)?", low):
+                                                r"(?: too| as well| the same| also|,? (?:the )?same(?: question| "
+                                                r"thing| again)?)?", low):
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[a-z']+", low)))  # "last Marco", "next Aisha"
         return _ask_people(people, *ctx.question, gaz, ctx)
     if people and ctx.told and re.fullmatch(r"(?:oh,? )?(?:and |then |also |now )*(?:tell )?(?:"
                                             + _alternation([p.name.lower() for p in people])
@@ -2141,6 +2192,11 @@ def _with_event(q: str, ctx: _Context) -> str:
     event = next((m.group(1).lower() for said in reversed(ctx.background) for m in [re.match(
         r"^(?:the |our |my )?([a-z]+(?: [a-z]+)?) (?:is|are|'s|rsvps|invites|tickets|sign-ups)\b", said,
         re.IGNORECASE)] if m), None)
+    if event is None:  # "remind Lena about the 3 o'clock meeting and ask if she's still coming": that meeting
+        event = next((m.group(1) for said in reversed(ctx.said) for m in [re.search(
+            r"\bthe ((?:\d{1,2} o'clock|[a-z]+)(?: [a-z]+)?? (?:meeting|party|lunch|drinks|quiz|talk|demo|workshop|"
+            r"training|walkthrough|drill|review|call|session|social|briefing|stand-up|standup)|\d{1,2} o'clock)\b",
+            said, re.IGNORECASE)] if m), None)
     return f"{q.strip(' ?.,')} to the {event}" if event is not None else q
 
 
@@ -2231,7 +2287,7 @@ def _ask(rest: str, gaz: Gazetteer, ctx: _Context, *, subject_named: bool = Fals
                           r"(?:\s+(?:too|as well|then))?\s*$", q.strip(" ?."), re.IGNORECASE):  # "a normal one"
         q = re.sub(r"\bone((?:\s+(?:too|as well|then))?\s*[?.]?\s*)$", ctx.last_thing + r"\1", q.strip())  # "wants one"
     if re.fullmatch(r"(?:he|she|they|you)(?:'s|'re| is| are) (?:still )?(?:coming|going|up for it)",
-                    q.strip(" ?.,"), re.IGNORECASE) and not ctx.background:
+                    q.strip(" ?.,"), re.IGNORECASE) and not ctx.background and _with_event(q, ctx) == q:
         raise _Unread(f"“{q.strip(' ?.,')}”: coming to what, or going where? Say what it is, for example “if they're "
                       "coming to the quiz on Friday”.")
     q = _with_event(q, ctx)
@@ -2531,6 +2587,8 @@ def _question(q: str, direct: bool, people: list[Any]) -> tuple[str, tuple[str, 
         aux, _pron, rest = q.split(None, 2) if len(q.split()) > 2 else ([*q.split(), "", ""])[:3]
         aux = _agree(aux.lower()) if aux.lower() in ("does", "is", "has", "was") else aux.lower()  # "does he": "do you"
         question = _sentence(f"{aux} you {to_listener(rest, name)}").rstrip("?") + "?"
+    elif direct and not choices and re.match(r"^(?:he|she|they)(?:'s|'d|'ll|'re)?\s+\w", low):
+        question = direct_question(q, name)  # "ask him he has the fire drill information, yes or no": the "if" unsaid
     elif direct and re.match(r"^(which|what|when|where|how|who)\b", low):
         question = _wh_question(q, name)
         if not choices and re.match(r"^(which|what|who|where|when|how)\b", low):  # an open question: yes/no is no
@@ -3061,6 +3119,15 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
     person = gaz.person(present.group("who")) if present else None
     if present and person is None and present.group("who").lower() in ("he", "she") and len(ctx.people) == 1:
         person = ctx.people[0]  # "Omar's meant to be back today: can you see if he's at his desk?"
+    several = gaz.people_named(clause)
+    together = re.search(r"\b(?:are|'re)\s+(?:both\s+|all\s+)?(?:in|there|around|about|at their desks|in today)\b", low)
+    if len(several) > 1 and together and not _EVERY.search(clause) and not re.search(r"\b(?:ask|tell)\b", low):
+        # "see if Maya and Jun are in the design lab": a look where each of them is (once for a shared room)
+        stated = [r for r in _rooms_listed(clause[together.start():], gaz) if hasattr(gaz.find(r), "min")]
+        rooms = stated or list(dict.fromkeys(gaz.room_of(p) for p in several))
+        ctx.someone_word = "someone"
+        ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", clause)))
+        return _look_in(rooms, "person", gaz, ctx)
     if person is not None and not _EVERY.search(clause):  # "is Daniel at his desk", "check whether Grace is in"
         room = gaz.room_of(person)
         ctx.someone_word = "someone"
@@ -3694,7 +3761,8 @@ def _report(what: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
             the = ctx.the(room)
             steps.append(SayStep(f"{thing} in {the}: {{{looks[-1].key}}}"))
             return steps
-        value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no)\b", what) else "yes"
+        value = "no" if re.search(r"\b(empty|don't|do not|doesn't|haven't|hasn't|missing|not|no|none|without|lack|"
+                                  r"lacking)\b", what) else "yes"
         if re.search(r"\bhow many\b", what):
             rooms_kind = getattr(gaz.find(ctx.last_looks[-1][0]), "category", None) or "place"
             worded = re.search(r"\bhow many(?: of them| rooms| offices)? (?P<verb>are|were) (?P<how>occupied|empty|"

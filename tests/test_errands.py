@@ -1596,3 +1596,39 @@ def test_messages_and_answers_passed_on_are_said_in_full(text: str, said: str) -
 def test_a_message_without_its_words_or_by_phone_is_asked_or_refused(text: str, question: str) -> None:
     r = translate(text, BUILDING)
     assert r.program is None and any(q.startswith(question) for q in r.questions), r.questions
+
+
+@pytest.mark.parametrize(("text", "asked", "question"), [
+    ("Um, okay, so, go to office, uh, office 10 and ask Lena if she, if she got the parcel, and then, uh, come back "
+     "and tell me.", "Lena", "Did you get the parcel?"),
+    ("ask sofia tea or coffee then ask daniel the same lol", "Sofia", "Would you like tea or coffee?"),
+    ("Go to office of Marco and ask him he has the fire drill information, yes or no.", "Marco",
+     "Do you have the fire drill information?"),
+    ("Please you go to office 5 and ask to Wei if he is coming in the meeting of three o'clock, after tell me.", "Wei",
+     "Are you coming in the meeting of 3 o'clock?"),
+])
+def test_dictated_texted_and_second_language_errands_are_read_as_meant(text: str, asked: str, question: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    asks = [(str(c.args[0]), str(c.args[1])) for c, _ in calls(r.program) if c.name == "Ask"]
+    assert asks[0] == (asked, question), asks
+
+
+@pytest.mark.parametrize(("text", "hole"), [
+    ("Priya, Wei, Daniel: meeting at three, yes or no. Report who.", "= yes}"),
+    ("Check every meeting room for a first-aid kit and report which ones have none.", "= no}"),
+    ("Daniel, then Wei, then Ben: coffee yes or no. Tally it.", "{count coffee = yes}"),
+])
+def test_a_terse_report_says_what_was_asked_for(text: str, hole: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    said = [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+    assert said and hole in said[-1], said
+
+
+def test_several_people_said_to_be_in_are_looked_for_where_they_are() -> None:
+    r = translate("go see if maya and jun r in the design lab and lmk who", BUILDING)
+    assert r.program is not None, r.questions
+    assert [c.name for c, _ in calls(r.program)][:2] == ["Navigate", "LookFor"]
+    assert _places_gone(r.program) == ["design lab", "home"]
+    assert not [c for c, _ in calls(r.program) if c.name == "Ask"]  # never "Do you and Jun are in …?"
