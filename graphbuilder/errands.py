@@ -186,6 +186,12 @@ def prepare(text: str) -> str:
     text = re.sub(r"\b([Pp]lease) you (?=[a-z])", r"\1 ", text)
     text = re.sub(r"\b([Ii]) want know\b", r"\1 want to know", text)
     text = re.sub(r"\bor nah\b", "or not", text, flags=re.IGNORECASE)
+    text = re.sub(r",\s*but (?=(?:don't|do not|never|please don't|make sure you don't)\b)", ". ", text,
+                  flags=re.IGNORECASE)  # "ask Lena …, but don't go near office 12": a thing not to do, on its own
+    text = re.sub(r"\b(?!(?:and|then|back|to|please|just|you|can|could|will|would|or|but|also|me|after)\b)"
+                  r"([a-z0-9]+)\s+"
+                  r"(?=(?:let me know|lmk|tell me|report back|get back to me|ping me)\s*[.!?]*$)", r"\1. ",
+                  text, flags=re.IGNORECASE)  # "ask aisha if shes doing lunch today lmk": the report its own
     text = re.sub(r"[\s,]*(?<![\w'])(?:lol|lmao|haha+|hehe+|rofl|xx+)(?![\w'])", "", text, flags=re.IGNORECASE)
     text = re.sub(r",\s*after (?=(?:tell|come|let|report)\b)", ", then ", text, flags=re.IGNORECASE)  # "after tell me"
     text = re.sub(r",\s*(?:and\s*,?\s*)?(?:yeah|yep|ok|okay|alright)\s*,\s*", ", ", text, flags=re.IGNORECASE)
@@ -2840,7 +2846,7 @@ def _teacher_as_us(words_: str) -> str:
                   words_, flags=re.IGNORECASE)
 
 
-def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer, *, they: bool = False) -> str:
+def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer, *, they: bool = False, us: bool = True) -> str:
     """What the robot asks or tells someone, with the things and rooms "it", "them" and "in there" stand for
     named: the listener never heard the teacher's earlier words, so "Have you seen it?" would be nobody's."""
     earlier = ". ".join(ctx.said)
@@ -2865,7 +2871,7 @@ def _referents_named(words_: str, ctx: _Context, gaz: Gazetteer, *, they: bool =
             if re.search(r"[.!?]\s*$", out[:m.start()]):
                 thing = thing[:1].upper() + thing[1:]
             out = out[:m.start()] + thing + out[m.end():]
-    out = _teacher_as_us(out)
+    out = _teacher_as_us(out) if us else out
     there = re.search(r"\b(in|into|out of|from) there\b", out)
     if there:
         rooms = [r for r in gaz.places_in(earlier) if hasattr(gaz.find(r), "min")]
@@ -2974,7 +2980,8 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
         return _ask_people(named, *ctx.question, gaz, ctx)  # "tell Ben the same question": ask him it too
     relayed = re.fullmatch(r"(?:whichever|whatever|what|which(?: one)?)\s+(?:she|he|they|[A-Z][a-z]+)\s+(?:says|said|"
                            r"picks|picked|chooses|chose|decides|decided|goes for|went for|wants|answers|answered)"
-                           r"(?: on)?[\s.!?]*", what.strip(), re.IGNORECASE)
+                           r"(?: on)?[\s.!?]*|(?:her|his|their|the) (?:answers?|reply|replies|decision|choice)"
+                           r"[\s.!?]*", what.strip(), re.IGNORECASE)
     if relayed and ctx.last_asks and ctx.last_asks[-1].person:  # "then tell Lena whichever she says": her answer
         asked = ctx.last_asks[-1]
         ctx.consumed.update(*(_forms(w) for w in re.findall(r"[A-Za-z']+", what)))
@@ -2995,7 +3002,12 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
                          r")(?:\s+(?:too|as well|also))?", message.strip(" .!"), re.IGNORECASE):
         raise _Unread(f"What should I tell {who}? I'm not sure “{message}” is the message.")
     message = _resolve_it(message, ctx)
-    message = _sentence(_referents_named(message, ctx, gaz, they=len(named) == 1 or low_who in ("him", "her")))
+    mine = bool(re.search(r"(?<![\w'])(?:i|i'm|im|i'll|i've|i'd|me|my|mine|myself)(?![\w'])", message or "",
+                          re.IGNORECASE))
+    message = _sentence(_referents_named(message, ctx, gaz, they=len(named) == 1 or low_who in ("him", "her"),
+                                         us=not mine))
+    if mine and message:  # "tell Lena I'm running late": the teacher's own words, said as theirs
+        message = f"A message for you: “{message.rstrip('.')}.”"
     if not message:
         raise _Unread()
     people = named or list(ctx.people)
