@@ -128,10 +128,14 @@ politeness: [could you please, could you possibly, could you just, could you, ca
              any chance you could, any chance you can, any chance of you, do you think you could, think you could,
              would it be possible to, would it be possible for you to, mind if you, could i ask you to,
              can i ask you to, i was wondering if you could, i wondered if you could, wonder if you could,
-             when you get a chance, when you get a sec, when you have a minute, when you've got a minute]
+             when you get a chance, when you get a sec, when you have a minute, when you've got a minute,
+             would you possibly be able to, would you be able to possibly, could you possibly be able to,
+             would it be all right if i asked you to, would it be ok if i asked you to, would it be okay to ask you to,
+             i was hoping you could, i was hoping that you could, i wonder if you could possibly, could you perhaps,
+             would you perhaps, could you maybe, can you maybe, perhaps, possibly, maybe]
 
 # words that go to a person or a place first ("pop over to Aisha and ask"), read as a visit
-visit_verbs: [walk down, walk along, walk to, walk over to, walk round, walk around, walk, wander down, wander along,
+visit_verbs: [pop by, pop by to, nip by, swing past, go past, stop in at, walk down, walk along, walk to, walk over to, walk round, walk around, walk, wander down, wander along,
               wander round, wander to, wander over to, head over to, go and see, go see, go to, go and, go into, go round to, go over to, go down to, pop over to,
               pop along to, pop into, pop in to, pop to, pop round to, nip to, nip over to, nip into, swing by,
               head to, head over to, visit, drop by, drop in on, stop by, call in on, pop in on, pop along,

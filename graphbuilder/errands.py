@@ -150,6 +150,9 @@ def prepare(text: str) -> str:
     text = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", text)  # "a cable n then see …" (typed as said), not "y/n"
     text = re.sub(r"(?<![\w'])(?:'cause|cos|coz|cuz)(?![\w'])", "because", text, flags=re.IGNORECASE)
     text = re.sub(r"\b(whether|if) or not\b", r"\1", text, flags=re.IGNORECASE)
+    text = re.sub(r"\bthe (east|west|north|south|design|robotics) and (east|west|north|south|design|robotics) "
+                  r"(corridors|labs|offices)\b", lambda m: f"the {m.group(1)} {m.group(3)[:-1]} and the {m.group(2)} "
+                  f"{m.group(3)[:-1]}", text, flags=re.IGNORECASE)  # "the west and north corridors": each of them
     text = re.sub(r"\b(?:[Pp]ass|[Gg]ive|[Tt]ake) (?:on )?(?:a|this|the|my) (?:message|note) (?:on )?to ([A-Z][a-z]+)"
                   r"\s*[:,-]\s*|\b[Gg]ive ([A-Z][a-z]+) (?:a|this|the|my) message\s*[:,-]\s*",
                   lambda m: f"tell {m.group(1) or m.group(2)} that ", text)  # "Pass a message to Wei: …": tell him
@@ -168,9 +171,13 @@ def prepare(text: str) -> str:
                   r"\1 ", text, flags=re.IGNORECASE)  # "Ask Priya two things: does she …, and is she …"
     text = re.sub(r"\b(and|then|just)\s+like\s+(?=(?:tell|ask|go|check|let|come|take|see|pop|find)\b)", r"\1 ", text,
                   flags=re.IGNORECASE)  # "and like tell me who"
+    text = re.sub(r",?\s*(?:if it's not too much trouble|if it's no trouble|if it's convenient|"
+                  r"if you have a (?:moment|sec|minute)|only if you have a moment|if you don't mind|"
+                  r"when you have a moment)\s*,", ",", text,
+                  flags=re.IGNORECASE)  # politeness between commas
     text = re.sub(r"(?P<before>(?:^|[.!?]\s+)(?![^,.!?]*\b(?:if|when|unless|once|after|before|whether)\b)"
-                  r"[^,.!?]{12,}?),"
-                  r"\s+(?P<ask>(?:could|can|would|will) you\b)",
+                  r"[^.!?]{12,}?),"
+                  r"\s+(?:but\s+|so\s+)?(?P<ask>(?:could|can|would|will) you\b)",
                   lambda m: f"{m.group('before')}. {m.group('ask')[:1].upper()}{m.group('ask')[1:]}", text,
                   flags=re.IGNORECASE)  # "the coffee machine's been acting up all morning, could you …": two sentences
     # dictated speech: "go to office, uh, office 10 and ask Lena if she, if she got the parcel"
@@ -265,7 +272,8 @@ def _how_many_rewritten(sentences: list[str], gaz: Gazetteer) -> list[str]:
             sentence = f"come back and tell me {sentence.strip().rstrip('?').lower()}"  # "… How many said yes?"
         sentence = re.sub(r"\b(?:each of |all of |every one of )?the (?P<room>[a-z0-9 ]+?) "
                           r"(?:lot|crowd|folk|gang|people)\b",
-                          lambda m: f"everyone in the {m.group('room')}" if gaz.place(m.group("room")) else m.group(0),
+                          lambda m: f"everyone in the {m.group('room')}" if gaz.places.get(m.group("room").lower())
+                          else m.group(0),
                           sentence, flags=re.IGNORECASE)  # "ask each of the design lab lot": everyone there
         m = re.match(r"^(?:is|are) there (?:any|a|an) (?P<thing>[a-z -]+?) in (?:the |each of the |any of the )?"
                      r"(?P<rooms>[a-z ]+?)\?$", sentence.strip(), re.IGNORECASE)
@@ -764,6 +772,10 @@ def read_errand(text: str, world: Any, so_far: Program | None = None,
         return None
     gaz = _gazetteer(world)
     prepared = prepare(text)
+    prepared = re.sub(r"(?:^|(?<=[.!?]\s))(?P<place>[A-Za-z][\w' ]{2,30}?):\s*(?P<q>(?:is|are)\b[^?.!]*?)\s+there\b",
+                      lambda m: f"{m.group('q')} in {m.group('place')}" if gaz.places.get(m.group("place").lower()) or
+                      gaz.places.get("the " + m.group("place").lower()) else m.group(0), prepared)
+    # ("Robotics lab: is the toolbox there?": is the toolbox in the robotics lab)
     if gaz.person_names:  # "ask sofia tea or coffee": a name typed in lower case is still the name
         prepared = re.sub(r"\b(" + _alternation(list(gaz.person_names)) + r")\b",
                           lambda m: m.group(1) if m.group(1)[:1].isupper() or m.group(1).lower() in _COMMON_WORDS
@@ -2997,6 +3009,8 @@ def _tell(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step]:
     if topic and re.search(r"\bspares\b(?!\s+(?:of|for)\b)", message):  # "there are spares": spare fire warden vests
         message = re.sub(r"\bspares\b", f"spare {re.sub(r'^(?:your|their|his|her|my|our) ', '', topic)}", message)
     message = re.sub(r"^So\s+", "", message)
+    message = re.sub(r",?\s+(?:too|as well|also|while you're at it|while you are at it|while you're there)$", "",
+                     message.rstrip(" .!"), flags=re.IGNORECASE)  # "oh and tell Wei … too": one more errand
     if re.match(r"^(?:oh|and|also|too|then|but|or|um|uh|er)\b", message, re.IGNORECASE) or \
             re.fullmatch(r"(?:" + (_alternation([p.name for p in gaz.people_named(message)]) or "(?!)") +
                          r")(?:\s+(?:too|as well|also))?", message.strip(" .!"), re.IGNORECASE):
@@ -3187,6 +3201,13 @@ def _look(clause: str, gaz: Gazetteer, ctx: _Context) -> list[Step] | None:
         thing, someone = "person", True  # "see if the new guy is there yet": someone we have no name for
     if someone and (thing is None or _SOMEONE.search(thing or "")):
         thing = "person"
+    if thing is None and _BARE_LOOK.match(clause.strip()):
+        ahead = ctx.text[ctx.text.lower().find(low[-20:]) + 20:] if low[-20:] in ctx.text.lower() else ""
+        later = re.match(r"^[\s,]*(?:and |then )?(?:tell me|let me know|see|check|report)\s+(?:if|whether)\s+"
+                         r"there(?:'s| is| are)\s+(?:an?|any|the|some)?\s*(?P<thing>[a-z][a-z -]*?)"
+                         r"(?=\s+(?:in there|there|in it|inside)\b|[?.!,]|$)", ahead, re.IGNORECASE)
+        if later and gaz.kind(later.group("thing")) is not None:
+            thing = later.group("thing")  # "look in store cupboard 1 and tell me whether there's a ladder in there"
     if thing is None:
         thing = _look_implied(clause, gaz, ctx)
         bare = _BARE_LOOK.match(clause.strip())

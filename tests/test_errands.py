@@ -1632,3 +1632,35 @@ def test_several_people_said_to_be_in_are_looked_for_where_they_are() -> None:
     assert [c.name for c, _ in calls(r.program)][:2] == ["Navigate", "LookFor"]
     assert _places_gone(r.program) == ["design lab", "home"]
     assert not [c for c, _ in calls(r.program) if c.name == "Ask"]  # never "Do you and Jun are in …?"
+
+
+@pytest.mark.parametrize(("text", "said"), [
+    ("tell lena im running 10 min late for the meeting", "A message for you: “I'm running 10 min late for the meeting.”"),
+    ("Ask Aisha whether she prefers the 3 o'clock or a later slot. Once you're done, tell Marco her answer.",
+     "Aisha says {slot/Aisha}"),
+    ("oh and tell Wei the 3 o'clock is moved to the boardroom too", "The 3 o'clock is moved to the boardroom"),
+])
+def test_a_message_passed_on_is_the_teachers_in_their_own_words(text: str, said: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert said in [str(c.args[0]) for c, _ in calls(r.program) if c.name == "Say"]
+
+
+@pytest.mark.parametrize(("text", "thing", "room"), [
+    ("Robotics lab: is the toolbox there? Come back and say.", "toolbox", "robotics lab"),
+    ("Please forgive me for asking, I'm new and I don't know where anything is yet, but could you look in store "
+     "cupboard 1 and tell me whether there's a step ladder in there?", "ladder", "store cupboard 1"),
+])
+def test_a_look_whose_thing_is_said_elsewhere_in_the_errand_looks_for_it(text: str, thing: str, room: str) -> None:
+    r = translate(text, BUILDING)
+    assert r.program is not None, r.questions
+    assert (Call(name="LookFor", args=(thing,)), f"{thing}/{room}") in calls(r.program)
+    assert _places_gone(r.program) == [room, "home"]
+
+
+def test_a_question_with_a_thing_not_to_do_asks_only_the_question() -> None:
+    r = translate("It's Hannah's birthday tomorrow, shh! Ask Lena and Ben whether they'll chip in for a card, but "
+                  "don't go near office 12.", BUILDING)
+    assert r.program is not None, r.questions
+    assert {str(c.args[1]) for c, _ in calls(r.program) if c.name == "Ask"} == {"Will you chip in for a card?"}
+    assert any("office 12" in a for a in r.assumptions)
