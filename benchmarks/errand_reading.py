@@ -105,6 +105,45 @@ def _canonical(program: Program) -> Program:
     return relabel(merged, renumbering(merged))
 
 
+def _told_either_way(program: Program) -> Program:
+    """`if Is(k, "yes") then Say(A) else Say(B)`, both going on to one place, on a yes/no answer, tells what
+    `Say("A; B {k}")` tells: the answer, said both ways ("Someone is in office 7" / "Nobody is in office 7"
+    against "Someone in office 7: {person/office 7}"). Both shapes of one report compare as one; their words
+    are left to the rule (or a person's judgment)."""
+    by_id = {v.id: v for v in program.vertices}
+    into: dict[int, int] = {}
+    for v in program.vertices:
+        for t in v.content.targets():
+            into[t] = into.get(t, 0) + 1
+    yes_no = {v.content.keep for v in program.vertices if isinstance(v.content, Do) and v.content.keep and
+              (v.content.action.name == "LookFor" or (v.content.action.name == "Ask" and
+               len(v.content.action.args) == 3 and set(v.content.action.args[2]) == {"yes", "no"}))}  # type: ignore[arg-type]
+    gone: set[int] = set()
+    replaced: dict[int, Do] = {}
+    for v in program.vertices:
+        c = v.content
+        if not (isinstance(c, If) and c.condition.name == "Is" and c.condition.args[0] in yes_no):
+            continue
+        arms = [by_id.get(c.then), by_id.get(c.orelse)]
+        says = [x.content for x in arms if x is not None and isinstance(x.content, Do) and
+                x.content.action.name == "Say" and x.content.keep is None and into.get(x.id, 0) == 1]
+        if len(says) != 2 or says[0].then != says[1].then:
+            continue
+        first, second = says if c.condition.args[1] == "yes" else says[::-1]
+        negated = re.compile(r"\b(?:no|not|nobody|no one|none|never|empty|missing|isn't|aren't|can't|cannot|won't|"
+                             r"doesn't|don't|didn't|hasn't|haven't|wasn't)\b|n't\b", re.IGNORECASE)
+        if negated.search(str(first.action.args[0])) and not negated.search(str(second.action.args[0])):
+            continue  # the "yes" arm says no: told the wrong way round, never the same as the answer said
+        words = (f"{str(first.action.args[0]).rstrip(' .;')}; {str(second.action.args[0]).rstrip(' .;')} "
+                 f"{{{c.condition.args[0]}}}")
+        replaced[v.id] = Do(action=Call(name="Say", args=(words,)), then=first.then)
+        gone.update(x.id for x in arms if x is not None)
+    if not replaced:
+        return program
+    return Program(vertices=tuple(v.model_copy(update={"content": replaced.get(v.id, v.content)})
+                                  for v in program.vertices if v.id not in gone))
+
+
 def _yes_first(program: Program) -> Program:
     """`if Is(k, "no") then A else B` on a yes/no answer is `if Is(k, "yes") then B else A`: one branch, said
     either way round."""
@@ -228,9 +267,23 @@ def _same_call(a: Call, b: Call, world: Any, keys: dict[str, str], words: Words)
 
 
 def same_errand(gold: Program, produced: Program, world: Any, words: Words | None = None) -> str | None:
-    """None when `produced` does what `gold` does; else the first difference, for the report."""
+    """None when `produced` does what `gold` does; else the first difference, for the report. A report told
+    either way in one and said with its answer in the other (`_told_either_way`) is compared in that shape."""
     words = words or Words()
-    g, p = _canonical(gold), _canonical(produced)
+    kept = len(words.pairs)
+    problem = _same_shape(_canonical(gold), _canonical(produced), world, words)
+    if problem is not None and "vertices" in problem:
+        told_g, told_p = _told_either_way(gold), _told_either_way(produced)
+        if (told_g is not gold) != (told_p is not produced):  # one side branches where the other says its answer
+            del words.pairs[kept:]
+            again = _same_shape(_canonical(told_g), _canonical(told_p), world, words)
+            if again is None:
+                return None
+            del words.pairs[kept:]
+    return problem
+
+
+def _same_shape(g: Program, p: Program, world: Any, words: Words) -> str | None:
     if len(g) != len(p):
         return f"{len(p)} vertices, the gold has {len(g)}"
     keys: dict[str, str] = {}

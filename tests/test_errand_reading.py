@@ -64,3 +64,29 @@ def test_collecting_for_adjudication_gathers_every_differing_pair_with_the_rules
                                           ("Priya can't make it", "The 3 o'clock is a no for Priya", False)])
     other_place = both.replace('Navigate("home")', 'Navigate("kitchen")')
     assert same_errand(parse(GOLD), parse(other_place), BUILDING, Words("errand", collect=True)) is not None
+
+
+TOLD = '''P(V(1, do Navigate("office 7") then 2),
+V(2, do LookFor("person") -> "person/office 7" then 3)
+::V(3, do Navigate("home") then 4)
+::V(4, do Say("Someone in Daniel's office: {person/office 7}") then 5)
+::V(5, end)
+::nil)'''
+EITHER_WAY = '''P(V(1, do Navigate("office 7") then 2),
+V(2, do LookFor("person") -> "person/office 7" then 3)
+::V(3, do Navigate("home") then 4)
+::V(4, if Is("person/office 7", "yes") then 5 else 7)
+::V(5, do Say("Someone is in Daniel's office") then 6)
+::V(6, end)
+::V(7, do Say("Nobody is in Daniel's office") then 6)
+::nil)'''
+
+
+def test_a_report_told_either_way_is_the_report_of_its_answer_but_never_the_wrong_way_round() -> None:
+    assert same_errand(parse(TOLD), parse(EITHER_WAY), BUILDING) is None
+    assert same_errand(parse(EITHER_WAY), parse(TOLD), BUILDING) is None
+    someone, nobody = "Someone is in Daniel's office", "Nobody is in Daniel's office"
+    swapped = EITHER_WAY.replace(someone, "X").replace(nobody, someone).replace("X", nobody)
+    assert same_errand(parse(TOLD), parse(swapped), BUILDING) is not None
+    elsewhere = EITHER_WAY.replace('Navigate("home") then 4', 'Navigate("kitchen") then 4')
+    assert same_errand(parse(TOLD), parse(elsewhere), BUILDING) is not None

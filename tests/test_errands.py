@@ -1635,7 +1635,8 @@ def test_several_people_said_to_be_in_are_looked_for_where_they_are() -> None:
 
 
 @pytest.mark.parametrize(("text", "said"), [
-    ("tell lena im running 10 min late for the meeting", "A message for you: “I'm running 10 min late for the meeting.”"),
+    ("tell lena im running 10 min late for the meeting",
+     "A message for you: “I'm running 10 min late for the meeting.”"),
     ("Ask Aisha whether she prefers the 3 o'clock or a later slot. Once you're done, tell Marco her answer.",
      "Aisha says {slot/Aisha}"),
     ("oh and tell Wei the 3 o'clock is moved to the boardroom too", "The 3 o'clock is moved to the boardroom"),
