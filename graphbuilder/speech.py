@@ -173,6 +173,13 @@ _AFTER_IS = frozenset(("free", "empty", "ready", "broken", "there", "here", "sti
                        "clean", "dirty", "tidy", "messy", "safe", "booked", "taken", "any", "still"))
 
 
+_ING_NOUNS = frozenset(("meeting", "morning", "evening", "building", "ceiling", "wedding", "booking", "briefing",
+                        "training", "thing", "something", "anything", "nothing", "everything", "ring", "spring",
+                        "parking", "catering", "heating", "lighting", "wiring", "ending", "opening", "outing",
+                        "painting", "recording", "setting", "timing", "wing", "king", "clothing", "seating",
+                        "offering", "reading", "hearing", "filing", "printing", "ordering", "planning", "funding"))
+
+
 def _contractions_opened(words: list[str]) -> list[str]:
     """ "the charging dock's free" → "the charging dock is free", "the parcel's arrived" → "… has arrived": a
     thing's "'s" before what is said of it is "is" or "has", not a possessive (a name's is left to the caller)."""
@@ -180,7 +187,8 @@ def _contractions_opened(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         m = re.fullmatch(r"([a-z][\w-]*)'s", w)
         nxt = words[i + 1].lower() if i + 1 < len(words) else ""
-        if m and i > 0 and (nxt in _AFTER_IS or nxt.endswith("ing") or _is_past(nxt) or nxt in ("been", "got")):
+        if m and i > 0 and (nxt in _AFTER_IS or (nxt.endswith("ing") and nxt not in _ING_NOUNS) or _is_past(nxt) or
+                            nxt in ("been", "got")):
             out += [m.group(1), "has" if (_is_past(nxt) and nxt not in _AFTER_IS) or nxt in ("been", "got") else "is"]
         else:
             out.append(w)

@@ -48,6 +48,9 @@ def calls(program: object) -> list[tuple[Call, str | None]]:
     ("he has a spare charger", "Do you have a spare charger?"),
     ("she has to leave early", "Do you have to leave early?"),
     ("he has finished the report", "Have you finished the report?"),
+    ("the charging dock's free", "Is the charging dock free?"),
+    ("the parcel's arrived", "Has the parcel arrived?"),
+    ("she's got the minutes from this morning's meeting", "Have you got the minutes from this morning's meeting?"),
 ])
 def test_an_indirect_question_is_asked_directly_with_every_word_kept(indirect: str, direct: str) -> None:
     assert direct_question(indirect) == direct
@@ -468,8 +471,8 @@ def test_the_tuned_errands_hold_their_floor() -> None:
     outcomes = [judge(e, BUILDING, judged) for e in load(TUNED)]
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 403, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 20, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 414, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 17, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
@@ -478,8 +481,8 @@ def test_the_tuned_errand_dialogues_hold_their_floor() -> None:
     outcomes = run_dialogues(TUNED, lambda _: None)
     right = sum(o.verdict == "right" for o in outcomes)
     wrong = [o.errand.text for o in outcomes if o.verdict == "wrong"]
-    assert right >= 23, f"{right} of {len(outcomes)} right"
-    assert len(wrong) <= 12, wrong  # issue 18 wants 0: these are the ones still to fix
+    assert right >= 25, f"{right} of {len(outcomes)} right"
+    assert len(wrong) <= 10, wrong  # issue 18 wants 0: these are the ones still to fix
 
 
 # -- errands taught over several chat turns --------------------------------------------------------------
