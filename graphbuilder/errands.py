@@ -15,7 +15,6 @@ question that names it, and something the robot cannot do (carry, open a door, a
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -25,6 +24,7 @@ import yaml
 
 from interpreter.ast import Call, Do, End, If, Program, Vertex
 
+from . import patterns as re  # `re`, with a cache for the reader's many patterns
 from .assemble import CARRY_INSTEAD
 from .assemble import _to_listener as said_back
 from .speech import _agree, _is_participle, _sentence, direct_question, statement, to_listener

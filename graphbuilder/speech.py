@@ -9,7 +9,7 @@ inversion), so they are exact where a tagger guesses.
 
 from __future__ import annotations
 
-import re
+from . import patterns as re  # `re`, with a cache for the reader's many patterns
 
 AUX = {"can", "could", "will", "would", "should", "shall", "may", "might", "must", "is", "are", "was", "were",
        "has", "have", "had", "does", "do", "did", "'s", "'re", "'d", "'ll", "'ve", "can't", "won't", "isn't",
