@@ -228,11 +228,39 @@ class RecordingStream:
         self._call(self.stream.send_columns, entity, **kwargs)
 
     def flush(self, timeout_sec: float) -> None:
-        self._call(self.stream.flush, timeout_sec=timeout_sec)
+        """Wait for what was logged to reach the file, at most `timeout_sec`. It is waited for a second at a
+        time: when rerun's writer has died (a full disk, the size limit), its flush would wait out the whole
+        timeout, so after each second the folder is asked, and a failure it shows ends the wait at once."""
+        if self.problem is not None:
+            return
+        end = time.monotonic() + timeout_sec
+        while True:
+            try:
+                self.stream.flush(timeout_sec=max(0.05, min(1.0, end - time.monotonic())))
+                return
+            except RuntimeError as err:
+                failure = _write_failure(err, self.path)
+                if failure.errno != errno.EIO or time.monotonic() >= end:  # the folder says why, or time is up
+                    self.problem = failure
+                    return
 
-    def disconnect(self) -> None:
-        with contextlib.suppress(RuntimeError):  # a stream whose writer already failed: `problem` says so
-            self.stream.disconnect()
+    def disconnect(self, timeout_sec: float = 10.0) -> None:
+        """Close the file. After its writer failed (a full disk), rerun's disconnect can block for good (seen
+        about once in six chats at a 60 kB file limit), so it is waited for at most `timeout_sec`; a stream
+        that does not close is a `problem`, and rerun's own exit hook, which would wait on it again, is
+        dropped."""
+        closed = threading.Event()
+
+        def close() -> None:
+            with contextlib.suppress(RuntimeError):  # a stream whose writer already failed: `problem` says so
+                self.stream.disconnect()
+            closed.set()
+
+        threading.Thread(target=close, name="recording-close", daemon=True).start()
+        if not closed.wait(timeout_sec if self.problem is None else min(timeout_sec, 2.0)):  # a dead writer
+            self.problem = self.problem or WriteError(errno.EIO, "the recording could not be closed",
+                                                      str(self.path))
+            rr.unregister_shutdown()
 
 
 class _Rows:

@@ -853,3 +853,42 @@ def test_an_empty_task_says_so_and_after_a_save_says_what_happened(tmp_path: Pat
     assert said[0] == [EMPTY_TASK]  # before the first turn: not a blank view
     assert said[2] == [f"Saved 'greeting' (2 steps).\nA new task. {EMPTY_TASK}"]  # what the save did
     assert 3 not in said  # still no steps: the graph shown stays what it said
+
+
+# -- a writer that died: closing is bounded, and the reason is kept -------------------------------------------
+class _StuckStream:
+    """A rerun stream after its file writer died: a flush times out, a disconnect never returns."""
+
+    def __init__(self) -> None:
+        import threading
+
+        self.never = threading.Event()
+
+    def flush(self, timeout_sec: float) -> None:
+        import time
+
+        time.sleep(timeout_sec)
+        raise RuntimeError("flush timed out")
+
+    def disconnect(self) -> None:
+        self.never.wait()
+
+
+def test_a_recording_whose_writer_died_closes_within_its_bounds_and_says_so(tmp_path: Path) -> None:
+    import time
+
+    from sim.recording import RecordingStream
+
+    rec = RecordingStream("test", tmp_path / "run.rrd")
+    rec.stream = _StuckStream()  # type: ignore[assignment]
+    t0 = time.monotonic()
+    rec.flush(timeout_sec=1.5)  # the folder is healthy, so it is waited out, a second at a time
+    assert 1.4 <= time.monotonic() - t0 < 3.0 and rec.problem is not None
+    t0 = time.monotonic()
+    rec.disconnect(timeout_sec=5.0)  # with a problem known, only a short wait
+    assert time.monotonic() - t0 < 3.0
+    fresh = RecordingStream("test", tmp_path / "other.rrd")
+    fresh.stream = _StuckStream()  # type: ignore[assignment]
+    t0 = time.monotonic()
+    fresh.disconnect(timeout_sec=1.0)
+    assert time.monotonic() - t0 < 2.0 and fresh.problem is not None and "could not be closed" in str(fresh.problem)
