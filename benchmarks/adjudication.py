@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import random
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -46,42 +47,36 @@ def _programs(folder: Path, world: Any) -> list[tuple[Errand, Any]]:
     return out
 
 
-def pairs(folder: Path) -> list[dict[str, Any]]:
-    """The differing word pairs of the programs that differ from their golds only in words."""
+def _differing(folder: Path) -> Iterator[tuple[Errand, str, str, bool]]:
+    """(errand, gold's words, program's words, the rule's verdict) for each pair of words that differs in a
+    program whose only differences from its gold are words."""
     from sim.world import load_world
 
     world = load_world("building")
-    judged = adjudications(folder)
-    found: list[dict[str, Any]] = []
     for errand, program in _programs(folder, world):
         if errand.gold is None or program is None:
             continue
         words = Words(errand.text, collect=True)
-        if same_errand(errand.gold, program, world, words) is not None:
-            continue
-        for gold, produced, rule in words.pairs:
-            if (errand.text, gold, produced) not in judged:
-                found.append({"errand": errand.text, "gold": gold, "program": produced, "rule": rule})
-    return found
+        if same_errand(errand.gold, program, world, words) is None:
+            for gold, produced, rule in words.pairs:
+                yield errand, gold, produced, rule
+
+
+def pairs(folder: Path) -> list[dict[str, Any]]:
+    """The differing word pairs of the programs that differ from their golds only in words, not yet judged."""
+    judged = adjudications(folder)
+    return [{"errand": errand.text, "gold": gold, "program": produced, "rule": rule}
+            for errand, gold, produced, rule in _differing(folder) if (errand.text, gold, produced) not in judged]
 
 
 def agreement(folder: Path) -> tuple[int, int, int, int]:
     """(both same, rule same / person not, rule not / person same, both not) over the adjudged pairs."""
-    from sim.world import load_world
-
-    world = load_world("building")
     judged = adjudications(folder)
     counts = [0, 0, 0, 0]
-    for errand, program in _programs(folder, world):
-        if errand.gold is None or program is None:
-            continue
-        words = Words(errand.text, collect=True)
-        if same_errand(errand.gold, program, world, words) is not None:
-            continue
-        for gold, produced, rule in words.pairs:
-            person = judged.get((errand.text, gold, produced))
-            if person is not None:
-                counts[(0 if rule else 2) + (0 if person else 1)] += 1
+    for errand, gold, produced, rule in _differing(folder):
+        person = judged.get((errand.text, gold, produced))
+        if person is not None:
+            counts[(0 if rule else 2) + (0 if person else 1)] += 1
     return counts[0], counts[1], counts[2], counts[3]
 
 

@@ -105,6 +105,13 @@ def _canonical(program: Program) -> Program:
     return relabel(merged, renumbering(merged))
 
 
+def _yes_no_keys(program: Program) -> set[str]:
+    """The keys holding a yes / no answer: a look's, or a yes-or-no question's."""
+    return {v.content.keep for v in program.vertices if isinstance(v.content, Do) and v.content.keep and
+            (v.content.action.name == "LookFor" or (v.content.action.name == "Ask" and
+             len(v.content.action.args) == 3 and set(v.content.action.args[2]) == {"yes", "no"}))}  # type: ignore[arg-type]
+
+
 def _told_either_way(program: Program) -> Program:
     """`if Is(k, "yes") then Say(A) else Say(B)`, both going on to one place, on a yes/no answer, tells what
     `Say("A; B {k}")` tells: the answer, said both ways ("Someone is in office 7" / "Nobody is in office 7"
@@ -115,9 +122,7 @@ def _told_either_way(program: Program) -> Program:
     for v in program.vertices:
         for t in v.content.targets():
             into[t] = into.get(t, 0) + 1
-    yes_no = {v.content.keep for v in program.vertices if isinstance(v.content, Do) and v.content.keep and
-              (v.content.action.name == "LookFor" or (v.content.action.name == "Ask" and
-               len(v.content.action.args) == 3 and set(v.content.action.args[2]) == {"yes", "no"}))}  # type: ignore[arg-type]
+    yes_no = _yes_no_keys(program)
     gone: set[int] = set()
     replaced: dict[int, Do] = {}
     for v in program.vertices:
@@ -147,9 +152,7 @@ def _told_either_way(program: Program) -> Program:
 def _yes_first(program: Program) -> Program:
     """`if Is(k, "no") then A else B` on a yes/no answer is `if Is(k, "yes") then B else A`: one branch, said
     either way round."""
-    yes_no = {v.content.keep for v in program.vertices if isinstance(v.content, Do) and v.content.keep and
-              (v.content.action.name == "LookFor" or (v.content.action.name == "Ask" and
-               len(v.content.action.args) == 3 and set(v.content.action.args[2]) == {"yes", "no"}))}  # type: ignore[arg-type]
+    yes_no = _yes_no_keys(program)
     def flipped(v: Any) -> Any:
         c = v.content
         if isinstance(c, If) and c.condition.name == "Is" and c.condition.args[0] in yes_no and \

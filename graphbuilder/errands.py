@@ -1654,7 +1654,7 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
         named = ctx.the(stated)
         for step in _walk(branched):  # "tell Priya she can have it": the listener never heard which room "it" is
             if isinstance(step, SayStep):
-                step.words = re.sub(r"\b(have|use|book|take|grab|borrow|use) it\b", rf"\1 {named}", step.words)
+                step.words = re.sub(r"\b(have|use|book|take|grab|borrow) it\b", rf"\1 {named}", step.words)
         return [*first_look, *branched]
     # "if so, tell her …" / "otherwise …": a branch on the question just asked
     m = re.match(r"^(" + _alternation(w["if_yes"]) + r")(?![\w'])[\s,]*(?:then\s+)?(.*)$", low)
@@ -1856,14 +1856,13 @@ def _read_clause(clause: str, gaz: Gazetteer, ctx: _Context, reading: ErrandRead
     raise _Unread()
 
 
+_STATES = r"(?:empty|free|available|in use|occupied|busy|taken|not (?:empty|free|available))"  # a room's, said
 _ROOM_STATE = re.compile(r"^(?:and |but )?(?:if|when) (?:the )?(?P<room>[\w' ]+?)(?:'s| is)\s+(?:still\s+)?"
-                         r"(?P<state>empty|free|available|in use|occupied|busy|taken|"
-                         r"not (?:empty|free|available))"
+                         rf"(?P<state>{_STATES})"
                          r"(?:\s+(?:now|at the moment|right now))?[\s,]+(?:then\s+)?(?P<rest>\S.*)$", re.IGNORECASE)
 _ROOM_STATE_LEAD = re.compile(r"(?:[Aa]nd |[Bb]ut )?(?:[Ii]f|[Ww]hen) (?:(?:the|The) [a-z][\w' ]*?|[a-z][\w' ]*?|"
                               r"(?:Meeting room|Office|Store cupboard) \d+)(?:'s| is)\s+(?:still\s+)?"
-                              r"(?:empty|free|available|in use|occupied|"
-                              r"busy|taken|not (?:empty|free|available))(?:\s+(?:now|at the moment|right now))?")
+                              rf"{_STATES}(?:\s+(?:now|at the moment|right now))?")
 _FOR_EACH_WHO = re.compile(r"^(?:for (?:everyone|everybody|each person|anyone|anybody|those|each one|every one|"
                            r"all those|the ones|whoever|each of them) (?:who|that)|(?:everyone|everybody|anyone|"
                            r"anybody|those) (?:who|that)|whoever)\s+(?P<cond>.+?)[,\s]+"
@@ -2768,7 +2767,7 @@ _NOT_IN_NP = frozenset((*_DETERMINERS, "and", "or", "then", "so", "but", "if", "
                         "are", "was", "were", "has", "have", "had", "be", "been", "do", "does", "did", "can", "could",
                         "will", "would", "want", "wants", "need", "needs", "says", "said", "all", "again", "still",
                         "yet", "now", "please", "to", "for", "of", "in", "on", "at", "with", "by", "from", "there",
-                        "here", "keeps", "that", "which", "who", "today", "tomorrow", "too", "as", "well", "about"))
+                        "here", "keeps", "which", "who", "today", "tomorrow", "too", "as", "well", "about"))
 
 
 def _noun_phrases(text: str) -> list[tuple[str, str]]:
